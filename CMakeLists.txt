@@ -1,0 +1,36 @@
+cmake_minimum_required(VERSION 3.25)
+project(rad VERSION 0.1.0 DESCRIPTION "Simulation and evaluation harness for robot-assisted dressing" LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+
+option(RAD_BUILD_TESTS "Build the unit, closed-loop and error-path tests" ON)
+option(RAD_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(RAD_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+# Absolute path of the shipped models, compiled into the programs as the default data folder.
+set(RAD_MODELS_DIR ${PROJECT_SOURCE_DIR}/models)
+
+if(RAD_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# Warnings for the project's own code only.
+add_library(rad_warnings INTERFACE)
+target_compile_options(rad_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor)
+
+include(cmake/RadDependencies.cmake)
+
+add_subdirectory(controller)
+
+if(RAD_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

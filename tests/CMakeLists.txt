@@ -1,0 +1,18 @@
+include(GoogleTest)
+
+# rad_add_test(NAME SOURCES a.cc b.cc LIBS rad::controller ... [LABELS l])
+# One GoogleTest program per source folder unit; tests see the source tree's models through
+# RAD_MODELS_DIR and a scratch folder through RAD_TEST_TMPDIR.
+function(rad_add_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main rad_warnings)
+  target_compile_definitions(${name} PRIVATE
+    RAD_MODELS_DIR="${RAD_MODELS_DIR}"
+    RAD_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    RAD_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${ARG_LABELS}")
+endfunction()
+
+add_subdirectory(controller)

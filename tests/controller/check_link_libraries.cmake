@@ -1,0 +1,7 @@
+file(READ ${FILE} libs)
+foreach(forbidden mujoco OSMesa osmesa franka GL)
+  if(libs MATCHES "${forbidden}")
+    message(FATAL_ERROR "rad::controller links '${forbidden}': ${libs}")
+  endif()
+endforeach()
+message(STATUS "rad::controller links only: ${libs}")
