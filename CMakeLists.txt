@@ -29,6 +29,12 @@ target_compile_options(rad_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow 
 include(cmake/RadDependencies.cmake)
 
 add_subdirectory(controller)
+foreach(folder sim hw)
+  if(EXISTS ${PROJECT_SOURCE_DIR}/${folder}/CMakeLists.txt)
+    add_subdirectory(${folder})
+  endif()
+endforeach()
+add_subdirectory(scenarios)
 
 if(RAD_BUILD_TESTS)
   enable_testing()

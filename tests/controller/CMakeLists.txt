@@ -1,6 +1,11 @@
+file(GLOB controller_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc)
 rad_add_test(controller_test
-  SOURCES yaml_reader_test.cc
+  SOURCES ${controller_test_sources}
   LIBS rad::controller)
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/dialogue/CMakeLists.txt)
+  add_subdirectory(dialogue)
+endif()
 
 # The controller must not be able to see MuJoCo: a source that includes mujoco.h, compiled with
 # the controller's own flags, has to fail.

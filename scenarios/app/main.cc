@@ -1,0 +1,27 @@
+// The `rad` command-line program.
+#include <cstdio>
+#include <exception>
+#include <iostream>
+
+#include "commands.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"rad: simulation and evaluation harness for robot-assisted dressing"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "rad 0.1.0");
+  rad::app::Handler handler;
+  rad::app::AddNluCommands(app, &handler);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : 2;  // usage errors are exit code 2
+  }
+  if (!handler) return 0;
+  try {
+    return handler();
+  } catch (const std::exception& e) {
+    std::cerr << "rad: error: " << e.what() << "\n";
+    return 2;
+  }
+}
