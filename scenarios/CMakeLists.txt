@@ -1,4 +1,10 @@
-# The `rad` program (build/bin/rad).
-add_executable(rad app/main.cc app/nlu_command.cc)
+# The `rad` program (build/bin/rad). Each command group lives in app/<group>_command.cc.
+file(GLOB rad_app_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*.cc)
+add_executable(rad ${rad_app_sources})
 target_link_libraries(rad PRIVATE rad::controller CLI11::CLI11 nlohmann_json::nlohmann_json rad_warnings)
+foreach(lib rad::dialogue rad::sim rad::render rad::scenarios rad::hw)
+  if(TARGET ${lib})
+    target_link_libraries(rad PRIVATE ${lib})
+  endif()
+endforeach()
 target_compile_definitions(rad PRIVATE RAD_MODELS_DIR="${RAD_MODELS_DIR}")

@@ -10,6 +10,9 @@ namespace rad::app {
 // Set by a subcommand's callback; main() runs it after parsing.
 using Handler = std::function<int()>;
 
-void AddNluCommands(CLI::App& app, Handler* handler);
+void AddNluCommands(CLI::App& app, Handler* handler);    // rad nlu parse|evaluate
+void AddSceneCommands(CLI::App& app, Handler* handler);  // rad scene export
+void AddRunCommands(CLI::App& app, Handler* handler);    // rad run|paper|validate|chat
+void AddHwCommands(CLI::App& app, Handler* handler);     // rad hw
 
 }  // namespace rad::app

@@ -11,6 +11,9 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "rad 0.1.0");
   rad::app::Handler handler;
   rad::app::AddNluCommands(app, &handler);
+  rad::app::AddSceneCommands(app, &handler);
+  rad::app::AddRunCommands(app, &handler);
+  rad::app::AddHwCommands(app, &handler);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

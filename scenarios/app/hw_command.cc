@@ -1,0 +1,8 @@
+#include "commands.h"
+
+namespace rad::app {
+
+// Registers nothing until this command group lands.
+void AddHwCommands(CLI::App& /*app*/, Handler* /*handler*/) {}
+
+}  // namespace rad::app
