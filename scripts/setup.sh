@@ -6,7 +6,7 @@ set -euo pipefail
 packages=(
   build-essential cmake pkg-config git
   clang clang-format clang-tidy libclang-rt-14-dev
-  libmujoco-dev libmujoco-samples
+  libmujoco-dev libmujoco-samples libqhull-dev
   libeigen3-dev liburdfdom-dev libyaml-cpp-dev
   libosmesa6-dev libgl-dev
   libgtest-dev libgmock-dev libbenchmark-dev
