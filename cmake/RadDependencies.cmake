@@ -33,9 +33,9 @@ if(RAD_BUILD_BENCHMARKS)
   rad_require(benchmark libbenchmark-dev)
 endif()
 
-# urdfdom 3.0 exports variables rather than a target: wrap them in one.
+# urdfdom's variables do not leave rad_require's function scope, but its imported targets do:
+# wrap the model parser (which brings console_bridge and tinyxml) in one target.
 if(NOT TARGET rad_urdfdom)
   add_library(rad_urdfdom INTERFACE)
-  target_include_directories(rad_urdfdom SYSTEM INTERFACE ${urdfdom_INCLUDE_DIRS})
-  target_link_libraries(rad_urdfdom INTERFACE ${urdfdom_LIBRARIES})
+  target_link_libraries(rad_urdfdom INTERFACE urdfdom::urdfdom_model)
 endif()
