@@ -8,7 +8,7 @@ packages=(
   clang clang-format clang-tidy libclang-rt-14-dev
   libmujoco-dev libmujoco-samples libqhull-dev
   libeigen3-dev liburdfdom-dev libyaml-cpp-dev
-  libosmesa6-dev libgl-dev
+  libosmesa6-dev libgl-dev zlib1g-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libcli11-dev nlohmann-json3-dev libfmt-dev
   ffmpeg python3 python3-matplotlib
