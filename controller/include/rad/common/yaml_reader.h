@@ -42,8 +42,7 @@ class YamlMap {
                      const std::vector<std::string>& choices);
   // A fixed-length list of numbers, each in [lo, hi].
   std::vector<double> Doubles(const std::string& key, const std::vector<double>& fallback,
-                              std::size_t length,
-                              double lo = -std::numeric_limits<double>::max(),
+                              std::size_t length, double lo = -std::numeric_limits<double>::max(),
                               double hi = std::numeric_limits<double>::max());
   // A required key: @throws ConfigError when absent.
   YAML::Node Required(const std::string& key);

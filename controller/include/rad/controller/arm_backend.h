@@ -19,8 +19,8 @@ class BackendError : public std::runtime_error {
 // Result of a call inside the control loop: the loop never sees exceptions from a backend.
 enum class BackendStatus : std::uint8_t {
   kOk = 0,
-  kStopped = 1,        // the robot stopped itself (user stop, reflex, lost packets): read the mode
-  kFault = 2,          // the backend failed; `LastError` says why; the loop must stop safely
+  kStopped = 1,  // the robot stopped itself (user stop, reflex, lost packets): read the mode
+  kFault = 2,    // the backend failed; `LastError` says why; the loop must stop safely
 };
 
 class ArmBackend {

@@ -31,29 +31,29 @@ std::string_view ToString(Request r);
 
 // Controller states; the tick's telemetry and every state-change event carry one.
 enum class ControllerState : std::uint8_t {
-  kIdle = 0,           // at home, waiting for a dressing request
-  kAwaitGarment,       // gripper open, waiting for the garment
-  kGrasping,           // closing the gripper on the garment
-  kAligning,           // moving to the hand-alignment pose
-  kDressing,           // pulling the sleeve toward the next waypoint
-  kWaypointPause,      // holding at a waypoint for a pose update
-  kUserPaused,         // the person asked to pause
-  kSnagHold,           // stopped after a hazardous force, before compliance
-  kSnagPrompt,         // compliant, waiting for the person's choice
-  kSnagAssisting,      // compliant while the person frees the fabric
-  kSnagFollowUp,       // asked whether to abort or try autonomously
-  kRecoveryCompliance, // autonomous: brief compliance to release tension
-  kRetracting,         // autonomous: retracting along the path
-  kReapproaching,      // autonomous: re-approaching on an adjusted path
-  kPainPrompt,         // paused after a pain report, waiting for gentler or abort
-  kSpeedCheck,         // paused after a speed reduction, asking whether it is better
-  kFinishing,          // dressing done: releasing the garment, going home
-  kAbortOpening,       // abort: opening the gripper
-  kAbortSafe,          // abort: moving to the safe pose
-  kAbortHome,          // abort: moving home
-  kCompleted,          // terminal: dressed, at home, at rest
-  kAborted,            // terminal: aborted, at home, at rest
-  kEmergencyStopped,   // terminal: halted by the emergency stop
+  kIdle = 0,            // at home, waiting for a dressing request
+  kAwaitGarment,        // gripper open, waiting for the garment
+  kGrasping,            // closing the gripper on the garment
+  kAligning,            // moving to the hand-alignment pose
+  kDressing,            // pulling the sleeve toward the next waypoint
+  kWaypointPause,       // holding at a waypoint for a pose update
+  kUserPaused,          // the person asked to pause
+  kSnagHold,            // stopped after a hazardous force, before compliance
+  kSnagPrompt,          // compliant, waiting for the person's choice
+  kSnagAssisting,       // compliant while the person frees the fabric
+  kSnagFollowUp,        // asked whether to abort or try autonomously
+  kRecoveryCompliance,  // autonomous: brief compliance to release tension
+  kRetracting,          // autonomous: retracting along the path
+  kReapproaching,       // autonomous: re-approaching on an adjusted path
+  kPainPrompt,          // paused after a pain report, waiting for gentler or abort
+  kSpeedCheck,          // paused after a speed reduction, asking whether it is better
+  kFinishing,           // dressing done: releasing the garment, going home
+  kAbortOpening,        // abort: opening the gripper
+  kAbortSafe,           // abort: moving to the safe pose
+  kAbortHome,           // abort: moving home
+  kCompleted,           // terminal: dressed, at home, at rest
+  kAborted,             // terminal: aborted, at home, at rest
+  kEmergencyStopped,    // terminal: halted by the emergency stop
 };
 inline constexpr int kNumControllerStates = 23;
 std::string_view ToString(ControllerState s);
@@ -63,60 +63,60 @@ enum class ForceBand : std::uint8_t { kNormal = 0, kPotential = 1, kHazardous = 
 std::string_view ToString(ForceBand b);
 
 enum class PromptKind : std::uint8_t {
-  kPlaceGarment = 0,   // put the garment in the gripper and confirm
-  kSnagAssistOrAbort,  // a snag: will you help, or shall I abort?
-  kSnagFollowUp,       // stuck: abort, or shall I try myself?
-  kPainGentlerOrAbort, // pain: gentler, or abort?
-  kSpeedCheck,         // speed reduced: better, or stop?
-  kPaused,             // paused: say when to resume
+  kPlaceGarment = 0,    // put the garment in the gripper and confirm
+  kSnagAssistOrAbort,   // a snag: will you help, or shall I abort?
+  kSnagFollowUp,        // stuck: abort, or shall I try myself?
+  kPainGentlerOrAbort,  // pain: gentler, or abort?
+  kSpeedCheck,          // speed reduced: better, or stop?
+  kPaused,              // paused: say when to resume
 };
 std::string_view ToString(PromptKind p);
 
 enum class AbortReason : std::uint8_t {
   kNone = 0,
-  kUserRequest,        // the person asked
-  kRecoveryTimeout,    // autonomous recovery gave up (40 s by default)
-  kMinimumSpeed,       // a gentler speed was asked below the minimum
-  kNoReply,            // the person did not answer in time
-  kSensorFault,        // the force reading was invalid for too long
-  kPoseLost,           // the person's pose was lost for too long while moving
+  kUserRequest,      // the person asked
+  kRecoveryTimeout,  // autonomous recovery gave up (40 s by default)
+  kMinimumSpeed,     // a gentler speed was asked below the minimum
+  kNoReply,          // the person did not answer in time
+  kSensorFault,      // the force reading was invalid for too long
+  kPoseLost,         // the person's pose was lost for too long while moving
 };
 std::string_view ToString(AbortReason r);
 
 enum class EventType : std::uint8_t {
-  kStateChanged = 0,   // a: new state, b: previous state
-  kBandCrossed,        // a: new band, b: previous band; force_n: filtered magnitude
-  kSnagStarted,        // a potential snag begins (15 N crossed upwards); index: snag number
-  kSnagEscalated,      // the hazardous threshold crossed during a snag; index: snag number
-  kSnagResolved,       // a snag ended with the force back in the normal band; value: duration [s]
-  kPaused,             // the motion stopped (any cause); a: state that caused it
-  kComplianceOn,       // compliance mode entered
-  kComplianceOff,      // trajectory mode back
-  kPromptRequested,    // a: PromptKind
-  kRequestReceived,    // a: Request; b: 1 if acted on, 0 if ignored in this state
-  kRecoveryAttempt,    // autonomous retract-and-retry started; index: attempt number in this snag
-  kRecoveryTimeout,    // gave up; value: seconds since the escalation
-  kResumed,            // the motion went on
-  kSpeedChanged,       // value: new speed factor; value2: previous
-  kWaypointReached,    // index: waypoint (0 hand alignment, 1 LWRS, 2 LELB, 3 LSHO)
-  kGripper,            // a: GripperAction
-  kAbortStarted,       // a: AbortReason
+  kStateChanged = 0,  // a: new state, b: previous state
+  kBandCrossed,       // a: new band, b: previous band; force_n: filtered magnitude
+  kSnagStarted,       // a potential snag begins (15 N crossed upwards); index: snag number
+  kSnagEscalated,     // the hazardous threshold crossed during a snag; index: snag number
+  kSnagResolved,      // a snag ended with the force back in the normal band; value: duration [s]
+  kPaused,            // the motion stopped (any cause); a: state that caused it
+  kComplianceOn,      // compliance mode entered
+  kComplianceOff,     // trajectory mode back
+  kPromptRequested,   // a: PromptKind
+  kRequestReceived,   // a: Request; b: 1 if acted on, 0 if ignored in this state
+  kRecoveryAttempt,   // autonomous retract-and-retry started; index: attempt number in this snag
+  kRecoveryTimeout,   // gave up; value: seconds since the escalation
+  kResumed,           // the motion went on
+  kSpeedChanged,      // value: new speed factor; value2: previous
+  kWaypointReached,   // index: waypoint (0 hand alignment, 1 LWRS, 2 LELB, 3 LSHO)
+  kGripper,           // a: GripperAction
+  kAbortStarted,      // a: AbortReason
   kSafePoseReached,
   kHomeReached,
   kEmergencyStop,
-  kSensorFault,        // a: 0 force invalid, 1 pose lost
-  kRobotStopped,       // the backend reported a stop; a: RobotMode
+  kSensorFault,   // a: 0 force invalid, 1 pose lost
+  kRobotStopped,  // the backend reported a stop; a: RobotMode
 };
 std::string_view ToString(EventType t);
 
 struct Event {
-  double time_s = 0.0;     // backend time of the tick [s]
+  double time_s = 0.0;  // backend time of the tick [s]
   EventType type = EventType::kStateChanged;
-  std::uint8_t a = 0;      // small payload, meaning per type (see EventType)
+  std::uint8_t a = 0;  // small payload, meaning per type (see EventType)
   std::uint8_t b = 0;
-  std::int32_t index = -1; // snag, attempt or waypoint number, per type
-  double force_n = 0.0;    // filtered end-effector force magnitude at the tick [N]
-  double value = 0.0;      // per type (durations [s], speed factors)
+  std::int32_t index = -1;  // snag, attempt or waypoint number, per type
+  double force_n = 0.0;     // filtered end-effector force magnitude at the tick [N]
+  double value = 0.0;       // per type (durations [s], speed factors)
   double value2 = 0.0;
 };
 

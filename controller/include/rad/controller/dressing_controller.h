@@ -1,0 +1,173 @@
+// The dressing controller: pulls the sleeve from the hand over the wrist (LWRS), elbow (LELB) and
+// shoulder (LSHO) and runs the garment-snag and pain strategies. One `Tick` per control period:
+// state + person pose + queued requests in, torque command + events out. The tick allocates
+// nothing, locks nothing, does no I/O and reads no clock: time comes in through ArmState.
+//
+// Strategies (see controller/README.md for the full transition table):
+//  - force bands: a rise above potential_snag_n starts a snag, above hazardous_n escalates it;
+//  - human: stop, hold stiff for hold_before_compliance_s, yield (compliance) and ask; on
+//    "assist" stay compliant until "fixed", then resume; "cannot resolve" asks abort-or-autonomous;
+//  - autonomous: stop, hold, yield for recovery_compliance_s, retract retract_distance_m along the
+//    path on a path raised adjust_step_m per attempt, re-approach; resolved when the force is back
+//    in the normal band; recovery_timeout_s after the escalation it aborts;
+//  - hybrid: autonomous attempts first (hybrid_max_attempts), then ask the person;
+//  - pain: pause and ask; "more gentle" lowers the speed factor by speed_step and asks again; a
+//    request below min_speed_factor aborts;
+//  - baseline (strategy none, pain disabled): the path goes on whatever the force; only the
+//    emergency stop halts it.
+// Abort: open the gripper, move to the safe pose, then home. Every run ends in kCompleted,
+// kAborted or kEmergencyStopped, at rest.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <array>
+
+#include "rad/controller/arm_types.h"
+#include "rad/controller/controller_config.h"
+#include "rad/controller/events.h"
+#include "rad/controller/force_monitor.h"
+#include "rad/controller/impedance_controller.h"
+#include "rad/controller/kinematics.h"
+#include "rad/controller/person_pose.h"
+#include "rad/controller/point_motion.h"
+
+namespace rad {
+
+// Waypoint indices along the dressing path.
+enum Waypoint : int { kHandAlign = 0, kWrist = 1, kElbow = 2, kShoulder = 3, kNumWaypoints = 4 };
+const char* WaypointName(int waypoint);  // "HAND", "LWRS", "LELB", "LSHO"
+
+// What the controller is doing, for logs, plots and the HUD. Updated every tick.
+struct ControllerTelemetry {
+  double time_s = 0.0;  // [s]
+  ControllerState state = ControllerState::kIdle;
+  ForceBand band = ForceBand::kNormal;
+  double force_n = 0.0;              // filtered end-effector force magnitude [N]
+  double speed_factor = 1.0;         // live speed factor [fraction of dressing speed]
+  double ee_speed_mps = 0.0;         // measured end-effector speed [m/s]
+  double reference_speed_mps = 0.0;  // speed of the motion reference [m/s]
+  int target_waypoint = -1;          // waypoint being approached, -1 none
+  int last_waypoint = -1;            // last waypoint reached, -1 none
+  int snag_count = 0;                // snags started so far
+  int attempt = 0;                   // autonomous attempts in the current snag
+  ImpedanceMode mode = ImpedanceMode::kTrajectory;
+  Eigen::Vector3d ee_position = Eigen::Vector3d::Zero();         // [m]
+  Eigen::Vector3d reference_position = Eigen::Vector3d::Zero();  // [m]
+};
+
+class DressingController {
+ public:
+  // @pre `kinematics` outlives the controller. @throws ConfigError for an invalid config.
+  DressingController(const ControllerConfig& config, const PandaKinematics& kinematics);
+
+  // Starts over in kIdle, holding the measured pose of `state`.
+  void Reset(const ArmState& state);
+
+  // One control period. Pops every queued request, appends events to `events()` (not cleared
+  // here: the caller drains them), returns the command. Allocation-free.
+  ArmCommand Tick(const ArmState& state, const PersonPose& pose, RequestQueue* requests);
+
+  [[nodiscard]] const EventBuffer& events() const { return events_; }
+  void ClearEvents() { events_.Clear(); }
+  [[nodiscard]] const ControllerTelemetry& telemetry() const { return telemetry_; }
+  [[nodiscard]] ControllerState state() const { return state_; }
+  [[nodiscard]] const ControllerConfig& config() const { return config_; }
+  // Where the path goes now, from the filtered keypoints [m] (for plots and the dry run).
+  [[nodiscard]] Eigen::Vector3d WaypointPosition(int waypoint) const;
+
+ private:
+  // A snag episode: starts at the first rise above the potential band.
+  struct Snag {
+    bool active = false;
+    bool escalated = false;
+    int index = -1;
+    double start_s = 0.0;
+    double escalation_s = 0.0;
+    double peak_n = 0.0;
+    int attempts = 0;
+    bool human_asked = false;
+  };
+  // Where an exit (finish or abort) sequence is.
+  enum class ExitPhase : std::uint8_t { kOpening, kSafe, kHome, kSettling };
+
+  void HandleRequest(Request r);
+  void HandleForce(const ForceMonitor::Sample& s);
+  void UpdatePose(const PersonPose& pose);
+  void StepState();
+  void EnterState(ControllerState next);
+  void Emit(EventType type, std::uint8_t a = 0, std::uint8_t b = 0, std::int32_t index = -1,
+            double value = 0.0, double value2 = 0.0);
+  void Prompt(PromptKind kind);
+  void SetCompliance(bool on);
+  void HoldHere();
+  void BeginSnag();
+  void EscalateSnag();
+  void StartSnagResponse();
+  void StartAutonomousCycle();
+  void ResolveEscalatedSnag();
+  void ResumeDressing();
+  void StartAbort(AbortReason reason);
+  void CheckRecoveryTimeout();
+  bool HazardBlocksPath();
+  void StartHumanPrompt();
+  void StartFinish();
+  void PauseForUser();
+  void ReduceSpeed();
+  bool MoveTo(const Eigen::Vector3d& target, double speed);
+  [[nodiscard]] bool IsMoving() const;
+  [[nodiscard]] bool AtRest() const;
+  [[nodiscard]] double TimeInState() const { return now_ - state_since_; }
+  [[nodiscard]] Eigen::Vector3d PathDirection() const;
+
+  ControllerConfig config_;
+  const PandaKinematics& kinematics_;
+  ForceMonitor force_;
+  CartesianImpedanceController impedance_;
+  PointMotion motion_;
+  EventBuffer events_;
+  ControllerTelemetry telemetry_;
+
+  ControllerState state_ = ControllerState::kIdle;
+  ControllerState paused_from_ = ControllerState::kIdle;  // state to resume after a user pause
+  double now_ = 0.0;
+  double last_time_ = -1.0;
+  double dt_ = 1e-3;
+  double state_since_ = 0.0;
+  double speed_factor_ = 1.0;
+  int target_waypoint_ = kHandAlign;
+  int last_waypoint_ = -1;
+  Snag snag_;
+  int snag_count_ = 0;
+  AbortReason abort_reason_ = AbortReason::kNone;
+  ExitPhase exit_phase_ = ExitPhase::kOpening;
+  bool exit_is_abort_ = false;
+  bool compliant_ = false;
+  GripperAction gripper_ = GripperAction::kNone;
+  GripperAction gripper_sent_ = GripperAction::kNone;
+
+  // Measured and reference poses.
+  Vector7d q_ = Vector7d::Zero();
+  Vector7d dq_ = Vector7d::Zero();
+  Eigen::Isometry3d tip_ = Eigen::Isometry3d::Identity();
+  Matrix67d jacobian_ = Matrix67d::Zero();
+  CartesianTarget target_;
+  Eigen::Quaterniond dressing_orientation_ = Eigen::Quaterniond::Identity();
+  Vector7d q_home_ = Vector7d::Zero();
+  Eigen::Vector3d home_position_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d safe_position_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d hold_point_ = Eigen::Vector3d::Zero();  // where the escalation stopped us
+  Eigen::Vector3d retract_point_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d path_offset_ = Eigen::Vector3d::Zero();  // autonomous adjustment [m]
+  bool autonomous_active_ = false;                         // the recovery clock runs
+  double recovery_clock_s_ = 0.0;                          // when autonomous recovery began [s]
+
+  // Filtered keypoints (hand, wrist, elbow, shoulder) and their freshness.
+  std::array<Eigen::Vector3d, 4> keypoints_{};
+  bool pose_seen_ = false;
+  double pose_stamp_s_ = -1.0;
+  double pose_lost_since_ = -1.0;
+  bool pose_fault_reported_ = false;
+};
+
+}  // namespace rad
