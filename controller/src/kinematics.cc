@@ -73,6 +73,14 @@ int LineOfElement(const std::string& text, const std::string& element, const std
   return line > 0 ? line : LineOf(text, "\"" + name + "\"");
 }
 
+// urdfdom names the offending element in brackets ("Joint [panda_joint2] ..."): find its line.
+int LineOfBracketedName(const std::string& text, const std::string& errors) {
+  const std::size_t open = errors.find('[');
+  const std::size_t close = errors.find(']', open);
+  if (open == std::string::npos || close == std::string::npos || close == open + 1) return 0;
+  return LineOf(text, "name=\"" + errors.substr(open + 1, close - open - 1) + "\"");
+}
+
 Eigen::Isometry3d PoseToIsometry(const urdf::Pose& pose) {
   Eigen::Isometry3d out = Eigen::Isometry3d::Identity();
   const Eigen::Quaterniond rotation(pose.rotation.w, pose.rotation.x, pose.rotation.y,
@@ -129,7 +137,7 @@ PandaKinematics PandaKinematics::FromUrdfString(const std::string& urdf,
   std::string errors;
   const urdf::ModelInterfaceSharedPtr model = ParseCollectingErrors(urdf, &errors);
   if (!model) {
-    throw ConfigError(source_name, 0, 0,
+    throw ConfigError(source_name, LineOfBracketedName(urdf, errors), 0,
                       "not a valid URDF" + (errors.empty() ? std::string() : ": " + errors));
   }
   if (!model->getLink(base_link)) {
@@ -220,6 +228,7 @@ Eigen::Isometry3d PandaKinematics::Forward(const Vector7d& q) const {
   return ForwardTo(q, kNumJoints);
 }
 
+// `joint` outside 0..7 is clamped: below 0 acts as 0, above 7 as the tip.
 Eigen::Isometry3d PandaKinematics::ForwardTo(const Vector7d& q, int joint) const {
   const int last = joint < 0 ? 0 : (joint > kNumJoints - 1 ? kNumJoints - 1 : joint);
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();

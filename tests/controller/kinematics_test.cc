@@ -263,17 +263,33 @@ TEST(KinematicsErrorTest, TooFewJoints) {
       kUrdfPath, "has 6 revolute joints");
 }
 
+// 1-based line of the first line of `text` that contains `needle`, 0 if none.
+int LineContaining(const std::string& text, const std::string& needle) {
+  std::istringstream lines(text);
+  std::string line;
+  for (int number = 1; std::getline(lines, line); ++number) {
+    if (line.find(needle) != std::string::npos) return number;
+  }
+  return 0;
+}
+
+TEST(KinematicsErrorTest, RevoluteJointWithoutLimitsPointsAtItsLine) {
+  std::string urdf = ReadFile(kUrdfPath);
+  const std::size_t joint2 = urdf.find(R"(<joint name="panda_joint2")");
+  const std::size_t limit = urdf.find("<limit", joint2);
+  urdf.erase(limit, urdf.find("/>", limit) + 2 - limit);
+  const ConfigError e =
+      ExpectConfigError([&] { (void)PandaKinematics::FromUrdfString(urdf, "nolimit.urdf"); },
+                        "nolimit.urdf", "panda_joint2");
+  EXPECT_EQ(e.line(), LineContaining(urdf, R"(<joint name="panda_joint2")"));
+  EXPECT_GT(e.line(), 0);
+}
+
 TEST(KinematicsErrorTest, PrismaticJointInChainPointsAtItsLine) {
   const ConfigError e = ExpectConfigError(
       [] { (void)PandaKinematics::FromUrdfFile(kUrdfPath, "panda_link0", "panda_leftfinger"); },
       kUrdfPath, "'panda_finger_joint1'");
-  std::istringstream lines(ReadFile(kUrdfPath));
-  std::string line;
-  int number = 0, expected = 0;
-  while (std::getline(lines, line)) {
-    ++number;
-    if (line.find(R"(<joint name="panda_finger_joint1")") != std::string::npos) expected = number;
-  }
+  const int expected = LineContaining(ReadFile(kUrdfPath), R"(<joint name="panda_finger_joint1")");
   ASSERT_GT(expected, 0);
   EXPECT_EQ(e.line(), expected);
 }
