@@ -13,3 +13,7 @@ target_compile_definitions(rad_render PRIVATE RAD_MODELS_DIR="${RAD_MODELS_DIR}"
 target_link_libraries(rad_render
   PUBLIC mujoco::mujoco
   PRIVATE PkgConfig::OSMesa ZLIB::ZLIB rad::controller rad_warnings)
+
+# rad_render_mjcf: a still or a clip of any MJCF file, for checking scenes and cameras by eye.
+add_executable(rad_render_mjcf ${CMAKE_CURRENT_SOURCE_DIR}/tools/render_mjcf.cc)
+target_link_libraries(rad_render_mjcf PRIVATE rad::render rad::controller CLI11::CLI11 rad_warnings)
