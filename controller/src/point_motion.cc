@@ -14,7 +14,7 @@ bool PointMotion::Step(const Eigen::Vector3d& target, double v_cap, double dt) {
   speed_ = std::max(speed_, 0.0);
   const double step = speed_ * dt;
   // Within one tick of the target at a speed that the braking law would take there: arrive.
-  if (d <= 1e-9 || (step >= d && speed_ <= 2.0 * max_accel_ * dt + 1e-12)) {
+  if (d <= 1e-9 || (step >= d && speed_ <= 4.0 * max_accel_ * dt + 1e-12)) {
     position_ = target;
     velocity_.setZero();
     speed_ = 0.0;

@@ -13,18 +13,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "alloc_counter.h"
 #include "rad/controller/kinematics.h"
-
-// Counts heap allocations. Weak, so that another test file's replacement wins without a link
-// error; the allocation test then notices that nothing is counted and skips.
-namespace {
-std::atomic<long> g_allocations{0};
-}  // namespace
-__attribute__((weak)) void* operator new(std::size_t size) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
 
 namespace rad {
 namespace {
@@ -387,13 +377,6 @@ TEST(ImpedanceConfigTest, RejectsNonsense) {
 }
 
 TEST(ImpedanceRealTimeTest, KinematicsAndComputeDoNotAllocate) {
-  const long probe_start = g_allocations.load();
-  int* probe = new int(1);
-  asm volatile("" : : "g"(probe) : "memory");  // keep the compiler from eliding the pair
-  delete probe;
-  if (g_allocations.load() == probe_start) {
-    GTEST_SKIP() << "another operator new replacement is in this binary; nothing is counted";
-  }
   CartesianImpedanceController controller;
   const PandaKinematics& panda = Panda();
   const Vector7d q0 = NearReady(60), zero = Vector7d::Zero();
@@ -403,7 +386,7 @@ TEST(ImpedanceRealTimeTest, KinematicsAndComputeDoNotAllocate) {
   Matrix67d jacobian;
   double sink = 0.0;
 
-  const long start = g_allocations.load();
+  const long start = testing::AllocationCount();
   for (int n = 0; n < 10000; ++n) {
     const Vector7d q = q0 + Vector7d::Constant(1e-5 * n);
     panda.ForwardAndJacobian(q, &tip, &jacobian);
@@ -412,7 +395,7 @@ TEST(ImpedanceRealTimeTest, KinematicsAndComputeDoNotAllocate) {
     const JointVector tau = controller.Compute(n * kDt, q, zero, tip, jacobian, zero, target, q0);
     sink += tau[0];
   }
-  EXPECT_EQ(g_allocations.load() - start, 0);
+  EXPECT_EQ(testing::AllocationCount() - start, 0);
   EXPECT_TRUE(std::isfinite(sink));
 }
 

@@ -6,6 +6,8 @@
 //   v_goal = min(v_cap, sqrt(2 a_max d)),   d = |target - p|
 //   v     <- v + clamp(v_goal - v, -2 a_max dt, a_max dt)   (braking may use up to 2 a_max)
 //   p     <- p + v dt (target - p) / d
+// On the arrival tick the reference lands on the target and its speed (then at most 4 a_max dt)
+// drops to zero.
 #pragma once
 
 #include <Eigen/Core>

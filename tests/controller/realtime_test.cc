@@ -1,0 +1,79 @@
+// Real-time discipline: the control tick allocates nothing.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <new>
+
+#include "alloc_counter.h"
+#include "controller_rig.h"
+
+namespace {
+std::atomic<long> g_allocations{0};
+}  // namespace
+
+// Replaced for the whole test binary; counting costs one relaxed increment.
+void* operator new(std::size_t size) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+
+namespace rad::testing {
+
+long AllocationCount() { return g_allocations.load(std::memory_order_relaxed); }
+
+namespace {
+
+TEST(RealTime, CounterSeesAllocations) {
+  const long before = AllocationCount();
+  int* p = new int(3);
+  asm volatile("" : : "g"(p) : "memory");  // keep the pair from being elided
+  delete p;
+  EXPECT_EQ(AllocationCount() - before, 1);
+}
+
+// 100,000 ticks through dressing, a snag with autonomous recovery, pain, pause and abort,
+// counting only inside DressingController::Tick.
+TEST(RealTime, ControllerTickAllocatesNothingOver100000Ticks) {
+  ControllerConfig cfg = FastConfig(SnagStrategy::kHybrid);
+  FakeArm arm(cfg.motion.q_home);
+  DressingController controller(cfg, TestKinematics());
+  SpringSnag snag;
+  snag.arm_at = TestPose(0).wrist + Eigen::Vector3d(0, 0, 0.075);
+  arm.SetForce([&](double, const Eigen::Vector3d& ee) { return snag.Force(ee); });
+  RequestQueue queue;
+  ArmState state;
+  arm.Read(&state);
+  controller.Reset(state);
+  queue.Push(Request::kStartDressing);
+  queue.Push(Request::kGarmentReady);
+  long allocations = 0;
+  int ticks = 0;
+  for (; ticks < 100000; ++ticks) {
+    if (ticks == 30000) snag.released = true;
+    if (ticks == 40000) queue.Push(Request::kReportPain);
+    if (ticks == 40100) queue.Push(Request::kMoreGentle);
+    if (ticks == 40200) queue.Push(Request::kSpeedOk);
+    if (ticks == 45000) queue.Push(Request::kPause);
+    if (ticks == 46000) queue.Push(Request::kResume);
+    if (ticks == 47000 && controller.state() == ControllerState::kSnagPrompt) {
+      queue.Push(Request::kSnagFixed);
+    }
+    arm.Read(&state);
+    const PersonPose pose = TestPose(state.time_s);
+    const long before = AllocationCount();
+    const ArmCommand command = controller.Tick(state, pose, &queue);
+    controller.ClearEvents();
+    allocations += AllocationCount() - before;
+    arm.Write(command);
+  }
+  EXPECT_EQ(allocations, 0);
+  EXPECT_EQ(ticks, 100000);
+  EXPECT_GT(controller.telemetry().snag_count, 0);  // the snag path was exercised
+}
+
+}  // namespace
+}  // namespace rad::testing
