@@ -1,22 +1,25 @@
 # Camera presets for off-screen renders (rad::render). Distances in metres, angles in degrees.
 # azimuth_deg turns about world z (0 looks along +x, 90 along +y); elevation_deg < 0 looks down.
-# A preset with track_body aims at that body's origin plus track_offset when the model has the
-# body, and at the fixed lookat otherwise.
+# The dressing scene puts the robot base at the origin and the person's left shoulder near
+# (0.6, 0.2, 0.2), facing the robot (-x).
+# Each preset uses, in order of preference: model_camera (a <camera> of the MJCF) when the model
+# has it; track_body (aim at that body's origin plus track_offset) when the model has the body;
+# otherwise the fixed lookat.
 cameras:
   side:
-    lookat: [0.4, 0.0, 0.7]
+    lookat: [0.35, 0.1, 0.25]
     distance_m: 2.4
     azimuth_deg: 90
     elevation_deg: -15
   front:
-    lookat: [0.4, 0.0, 0.7]
+    lookat: [0.35, 0.1, 0.25]
     distance_m: 2.4
-    azimuth_deg: 180
-    elevation_deg: -15
+    azimuth_deg: 0
+    elevation_deg: -20
   arm:
-    lookat: [0.6, 0.2, 0.8]
-    distance_m: 0.9
-    azimuth_deg: 135
-    elevation_deg: -25
-    track_body: left_forearm
+    lookat: [0.5, 0.15, 0.1]
+    distance_m: 0.8
+    azimuth_deg: 45
+    elevation_deg: -30
+    track_body: person_forearm
     track_offset: [0.0, 0.0, 0.0]

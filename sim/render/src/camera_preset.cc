@@ -20,21 +20,21 @@ int BodyId(const CameraPreset& preset, const mjModel& model) {
 std::vector<CameraPreset> DefaultCameraPresets() {
   std::vector<CameraPreset> presets(3);
   presets[0].name = "side";
-  presets[0].lookat = {0.4, 0.0, 0.7};
+  presets[0].lookat = {0.35, 0.1, 0.25};
   presets[0].distance_m = 2.4;
   presets[0].azimuth_deg = 90.0;
   presets[0].elevation_deg = -15.0;
   presets[1].name = "front";
-  presets[1].lookat = {0.4, 0.0, 0.7};
+  presets[1].lookat = {0.35, 0.1, 0.25};
   presets[1].distance_m = 2.4;
-  presets[1].azimuth_deg = 180.0;
-  presets[1].elevation_deg = -15.0;
+  presets[1].azimuth_deg = 0.0;
+  presets[1].elevation_deg = -20.0;
   presets[2].name = "arm";
-  presets[2].lookat = {0.6, 0.2, 0.8};
-  presets[2].distance_m = 0.9;
-  presets[2].azimuth_deg = 135.0;
-  presets[2].elevation_deg = -25.0;
-  presets[2].track_body = "left_forearm";
+  presets[2].lookat = {0.5, 0.15, 0.1};
+  presets[2].distance_m = 0.8;
+  presets[2].azimuth_deg = 45.0;
+  presets[2].elevation_deg = -30.0;
+  presets[2].track_body = "person_forearm";
   return presets;
 }
 
@@ -64,6 +64,7 @@ std::vector<CameraPreset> LoadCameraPresets(const std::string& path) {
     preset.elevation_deg = map.Double("elevation_deg", -20.0, -90.0, 90.0);
     preset.track_body = map.String("track_body", "");
     preset.track_offset = ToArray(map.Doubles("track_offset", {0.0, 0.0, 0.0}, 3, -10.0, 10.0));
+    preset.model_camera = map.String("model_camera", "");
     map.Finish();
     presets.push_back(std::move(preset));
   }
@@ -77,6 +78,11 @@ const CameraPreset& FindCamera(const std::vector<CameraPreset>& presets, const s
     known += (known.empty() ? "" : ", ") + preset.name;
   }
   throw RenderError("no camera preset named '" + name + "'; known presets: " + known);
+}
+
+int ModelCameraId(const CameraPreset& preset, const mjModel& model) {
+  if (preset.model_camera.empty()) return -1;
+  return mj_name2id(&model, mjOBJ_CAMERA, preset.model_camera.c_str());
 }
 
 bool TracksBody(const CameraPreset& preset, const mjModel& model) {

@@ -189,12 +189,18 @@ const Image& OffscreenRenderer::Render(const mjData& data, const CameraPreset& c
                                        const HudInfo* hud) {
   State& s = *state_;
   s.MakeCurrent();
-  const std::array<double, 3> lookat = CameraLookat(camera, *s.model, data);
-  s.camera.type = mjCAMERA_FREE;
-  for (int i = 0; i < 3; ++i) s.camera.lookat[i] = lookat[i];
-  s.camera.distance = camera.distance_m;
-  s.camera.azimuth = camera.azimuth_deg;
-  s.camera.elevation = camera.elevation_deg;
+  const int fixed = ModelCameraId(camera, *s.model);
+  if (fixed >= 0) {
+    s.camera.type = mjCAMERA_FIXED;
+    s.camera.fixedcamid = fixed;
+  } else {
+    const std::array<double, 3> lookat = CameraLookat(camera, *s.model, data);
+    s.camera.type = mjCAMERA_FREE;
+    for (int i = 0; i < 3; ++i) s.camera.lookat[i] = lookat[i];
+    s.camera.distance = camera.distance_m;
+    s.camera.azimuth = camera.azimuth_deg;
+    s.camera.elevation = camera.elevation_deg;
+  }
 
   // mjv_updateScene takes a mutable mjData for historical reasons; it only reads the state here
   // (no skins are edited, no perturbation is applied), which the determinism test checks.

@@ -21,8 +21,8 @@ TEST(CameraPresetTest, ShippedFileHasSideFrontAndArm) {
   const auto presets = LoadCameraPresets(DefaultCameraFile());
   ASSERT_EQ(presets.size(), 3u);
   EXPECT_EQ(FindCamera(presets, "side").azimuth_deg, 90.0);
-  EXPECT_EQ(FindCamera(presets, "front").azimuth_deg, 180.0);
-  EXPECT_EQ(FindCamera(presets, "arm").track_body, "left_forearm");
+  EXPECT_EQ(FindCamera(presets, "front").azimuth_deg, 0.0);
+  EXPECT_EQ(FindCamera(presets, "arm").track_body, "person_forearm");
   // The built-in presets match the shipped file.
   const auto builtin = DefaultCameraPresets();
   ASSERT_EQ(builtin.size(), presets.size());
@@ -32,6 +32,7 @@ TEST(CameraPresetTest, ShippedFileHasSideFrontAndArm) {
     EXPECT_EQ(b.distance_m, f.distance_m) << b.name;
     EXPECT_EQ(b.elevation_deg, f.elevation_deg) << b.name;
     EXPECT_EQ(b.track_body, f.track_body) << b.name;
+    EXPECT_EQ(b.model_camera, f.model_camera) << b.name;
   }
 }
 
@@ -73,7 +74,7 @@ TEST(CameraPresetTest, TracksTheBodyWhenPresentAndFallsBackOtherwise) {
   CameraPreset preset = FindCamera(DefaultCameraPresets(), "arm");
   preset.track_offset = {0.1, 0.0, 0.0};
   ASSERT_TRUE(TracksBody(preset, *model));
-  const int body = mj_name2id(model.get(), mjOBJ_BODY, "left_forearm");
+  const int body = mj_name2id(model.get(), mjOBJ_BODY, "person_forearm");
   const auto at = CameraLookat(preset, *model, *data);
   EXPECT_DOUBLE_EQ(at[0], data->xpos[3 * body] + 0.1);
   EXPECT_DOUBLE_EQ(at[2], data->xpos[3 * body + 2]);

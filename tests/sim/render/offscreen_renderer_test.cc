@@ -178,6 +178,27 @@ TEST_F(OffscreenRendererTest, ArmCameraFallsBackWhenTheBodyIsMissing) {
   EXPECT_GT(ImageStats(image).variance, 50.0);
 }
 
+TEST_F(OffscreenRendererTest, ModelCameraIsUsedWhenPresentAndSkippedWhenAbsent) {
+  const char* xml = R"(
+<mujoco><worldbody>
+  <camera name="overhead" pos="0 0 4" xyaxes="1 0 0 0 1 0"/>
+  <geom type="plane" size="2 2 0.1" rgba="0.4 0.5 0.6 1"/>
+  <geom type="sphere" pos="0.5 0.5 0.2" size="0.2" rgba="1 0.2 0.2 1"/>
+</worldbody></mujoco>)";
+  auto model = testing::LoadModel(xml);
+  auto data = testing::MakeData(*model);
+  OffscreenRenderer renderer(*model, Options(RenderQuality::kFast, 160, 120));
+  CameraPreset free_camera = FindCamera(DefaultCameraPresets(), "side");
+  const Image free_image = renderer.Render(*data, free_camera);
+  CameraPreset overhead = free_camera;
+  overhead.model_camera = "overhead";
+  EXPECT_EQ(ModelCameraId(overhead, *model), 0);
+  EXPECT_NE(renderer.Render(*data, overhead).rgb, free_image.rgb);
+  overhead.model_camera = "no_such_camera";
+  EXPECT_EQ(ModelCameraId(overhead, *model), -1);
+  EXPECT_EQ(renderer.Render(*data, overhead).rgb, free_image.rgb);
+}
+
 TEST_F(OffscreenRendererTest, RejectsUnsupportedSizesAndQualityNames) {
   EXPECT_THROW(OffscreenRenderer(*model_, Options(RenderQuality::kFast, 0, 480)), RenderError);
   EXPECT_THROW(OffscreenRenderer(*model_, Options(RenderQuality::kFast, 640, 100000)), RenderError);

@@ -39,9 +39,9 @@ inline constexpr const char* kTestScene = R"(
       <freejoint/>
       <geom type="box" size="0.08 0.08 0.08" rgba="0.8 0.8 0.8 1"/>
     </body>
-    <body name="left_upper_arm" pos="-0.5 -0.4 0.9">
+    <body name="person_upper_arm" pos="-0.5 -0.4 0.9">
       <geom type="capsule" fromto="0 0 0 0 0 -0.3" size="0.05" rgba="0.85 0.7 0.6 1"/>
-      <body name="left_forearm" pos="0 0 -0.3">
+      <body name="person_forearm" pos="0 0 -0.3">
         <joint name="elbow" type="hinge" axis="1 0 0" limited="true" range="-2 0" damping="0.5"/>
         <geom type="capsule" fromto="0 0 0 0.28 0 0" size="0.04" rgba="0.85 0.7 0.6 1"/>
       </body>

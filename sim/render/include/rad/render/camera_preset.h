@@ -1,5 +1,6 @@
-// Named viewpoints for renders: a free camera aimed at a world point, or following a body when
-// the model has it.
+// Named viewpoints for renders: one of the model's own cameras, a free camera following a body,
+// or a free camera aimed at a fixed world point; each falls back to the next when the model lacks
+// the named camera or body.
 #pragma once
 
 #include <mujoco/mujoco.h>
@@ -18,13 +19,16 @@ struct CameraPreset {
   double elevation_deg = -20.0;                 // negative looks down (deg)
   std::string track_body;                       // body to follow; empty: fixed look-at
   std::array<double, 3> track_offset{0.0, 0.0, 0.0};  // added to the body's position (m)
+  std::string model_camera;  // camera defined in the MJCF to use instead, when the model has it
 };
 
-// The built-in presets: "side", "front" and "arm" (close-up following `left_forearm`).
+// The built-in presets: "side", "front" and "arm" (close-up following `person_forearm`), aimed
+// at the dressing scene: robot base at the origin, the person's left shoulder near (0.6, 0.2, 0.2).
 [[nodiscard]] std::vector<CameraPreset> DefaultCameraPresets();
 
 // Reads presets from YAML (`cameras: {name: {lookat, distance_m, azimuth_deg, elevation_deg,
-// track_body, track_offset}}`), strictly: unknown keys and out-of-range values are errors.
+// track_body, track_offset, model_camera}}`), strictly: unknown keys and out-of-range values are
+// errors.
 // @throws ConfigError naming file, line and column.
 [[nodiscard]] std::vector<CameraPreset> LoadCameraPresets(const std::string& path);
 
@@ -42,5 +46,8 @@ struct CameraPreset {
 
 // True when the preset follows a body the model has.
 [[nodiscard]] bool TracksBody(const CameraPreset& preset, const mjModel& model);
+
+// Id of the model camera the preset names, or -1 when it names none or the model lacks it.
+[[nodiscard]] int ModelCameraId(const CameraPreset& preset, const mjModel& model);
 
 }  // namespace rad::render
