@@ -29,7 +29,7 @@ constexpr const char* kScene = R"(
         <geom type="capsule" fromto="0 0 0 0.4 0 0" size="0.035" rgba="0.2 0.6 0.9 1"/>
       </body>
     </body>
-    <body name="left_forearm" pos="0.6 0.2 0.8">
+    <body name="person_forearm" pos="0.6 0.2 0.8">
       <geom type="capsule" fromto="0 0 0 0.28 0 0" size="0.04" rgba="0.85 0.7 0.6 1"/>
     </body>
   </worldbody>
