@@ -734,6 +734,11 @@ ArmCommand DressingController::Tick(const ArmState& state, const PersonPose& pos
     while (requests->Pop(&r)) HandleRequest(r);
   }
   StepState();
+  // A transition made this tick may have entered a path state while the force is hazardous.
+  if (state_ == ControllerState::kAligning || state_ == ControllerState::kDressing ||
+      state_ == ControllerState::kReapproaching) {
+    HazardBlocksPath();
+  }
 
   ArmCommand command;
   if (state_ == ControllerState::kEmergencyStopped) {

@@ -28,6 +28,7 @@ class Rig {
     ArmState s;
     arm_.Read(&s);
     controller_.Reset(s);
+    visited_.insert(controller_.state());
   }
 
   // One control period; returns the command sent.
