@@ -1,3 +1,12 @@
+# rad::scenarios: scenario files, metrics and result writers (no simulator needed).
+file(GLOB rad_scenarios_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cc)
+add_library(rad_scenarios ${rad_scenarios_sources})
+add_library(rad::scenarios ALIAS rad_scenarios)
+target_include_directories(rad_scenarios PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(rad_scenarios
+  PUBLIC rad::controller yaml-cpp nlohmann_json::nlohmann_json
+  PRIVATE rad_warnings)
+
 # The `rad` program (build/bin/rad). Each command group lives in app/<group>_command.cc.
 file(GLOB rad_app_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*.cc)
 add_executable(rad ${rad_app_sources})

@@ -1,0 +1,141 @@
+// Scenario files: a trial set (shared settings + trials) read strictly from YAML, validated, and
+// written back resolved (every default filled in) next to every result. The schema is documented
+// in scenarios/README.md.
+#pragma once
+
+#include <yaml-cpp/yaml.h>
+
+#include <cstdint>
+#include <map>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "rad/controller/controller_config.h"
+
+namespace rad::scenarios {
+
+// Which strategy a trial runs; maps onto SnagStrategy plus the pain switch.
+enum class StrategyMode : std::uint8_t { kHuman, kAutonomous, kHybrid, kPain, kBaseline };
+std::string_view ToString(StrategyMode m);
+SnagStrategy SnagStrategyFor(StrategyMode m);
+bool PainEnabledFor(StrategyMode m);
+
+enum class SnagKind : std::uint8_t {
+  kFabricCaught,  // the sleeve is caught on something: a spring between the fabric and an anchor
+  kDirectForce,   // a force applied straight to the end effector (a push or a pull)
+};
+enum class SnagAnchor : std::uint8_t { kRobot, kLimb };  // what the fabric is caught on
+enum class ReleaseRule : std::uint8_t {
+  kPerson,   // the participant frees it (after answering "assist", or on their own without prompts)
+  kRetract,  // a retraction frees it (distance or probability per attempt)
+  kNever,    // nothing frees it
+};
+// What the participant chooses when the robot asks about this snag.
+enum class SnagResponse : std::uint8_t {
+  kAssist,                // help, free the fabric after the fixing time, say it is fixed
+  kAbort,                 // ask to abort straight away
+  kAssistThenAbort,       // help, fail for give_up_after_s, say so, then ask to abort
+  kAssistThenAutonomous,  // help, fail for give_up_after_s, say so, then hand over to the robot
+};
+std::string_view ToString(SnagKind k);
+std::string_view ToString(SnagAnchor a);
+std::string_view ToString(ReleaseRule r);
+std::string_view ToString(SnagResponse r);
+
+// Waypoint names along the path: HAND (alignment), LWRS, LELB, LSHO.
+int WaypointIndex(std::string_view name);  // -1 when unknown
+
+// Where along the dressing path something happens: either a fraction of the whole path from the
+// hand alignment point (0) to the shoulder (1), or a fraction of the segment ending at a waypoint.
+struct PathLocation {
+  double path_fraction = -1.0;    // [0, 1], or -1 when `segment` is used
+  int segment = -1;               // 1 LWRS, 2 LELB, 3 LSHO (segment ending there), or -1
+  double segment_fraction = 0.5;  // [0, 1] along that segment
+  // A single number in [0, 1] for ordering: segments count as thirds of the path.
+  [[nodiscard]] double Ordinal() const;
+};
+
+struct SnagSpec {
+  PathLocation where;
+  SnagKind kind = SnagKind::kFabricCaught;
+  SnagAnchor anchor = SnagAnchor::kRobot;
+  double stiffness_n_per_m = 400.0;  // fabric_caught: spring once the slack is taken up [N/m]
+  double slack_m = 0.01;             // fabric_caught: free travel before it pulls [m]
+  double breakaway_n = 0.0;          // the fabric slips free at this tension; 0 never [N]
+  double force_n = 0.0;              // direct_force: peak force [N]
+  double duration_s = 0.0;           // direct_force: how long it is applied [s]
+  ReleaseRule release = ReleaseRule::kPerson;
+  double retract_distance_m = 0.0;   // retract: freed by a retraction at least this long [m]
+  double release_probability = 0.0;  // retract: chance each attempt frees it [0, 1]
+  SnagResponse response = SnagResponse::kAssist;
+  double fixing_time_s = -1.0;    // freeing takes this long; -1 the participant's [s]
+  double give_up_after_s = 30.0;  // assist_then_*: tries this long before giving up [s]
+};
+
+// A pain report: the participant says it hurts, then asks for gentler motion some number of times.
+enum class PainFinally : std::uint8_t {
+  kSpeedOk,      // after the gentler requests, confirm the speed is fine
+  kAbort,        // after them, ask to abort
+  kUntilMinimum  // keep asking for gentler motion until the robot cannot go slower
+};
+std::string_view ToString(PainFinally f);
+struct PainSpec {
+  PathLocation where;        // reported when the path reaches this point...
+  int at_waypoint = -1;      // ...or during the pause at this waypoint (1..3), -1 when unused
+  int gentler_requests = 1;  // "more gentle" replies after the report [count]
+  PainFinally finally = PainFinally::kSpeedOk;
+};
+
+struct ParticipantSpec {
+  std::string posture = "neutral";      // a posture name known to the person model
+  std::string arm_motion = "still";     // still | sway | drift (the sim interprets it)
+  double arm_motion_amplitude_m = 0.0;  // [m]
+  double force_tolerance_n = 40.0;      // baseline: the force above which it becomes too much [N]
+  double tolerance_time_s = 1.0;        // ...for this long before pressing the e-stop [s]
+  double reaction_delay_s = 2.0;        // from a prompt to starting to type [s]
+  double typing_speed_cps = 6.0;        // characters per second [1/s]
+  double typo_probability = 0.0;        // per word, a letter swapped [0, 1]
+  double fixing_time_s = 3.0;           // freeing a snag by hand [s]
+};
+
+// Situation keys for phrases; each has one or more alternatives.
+const std::vector<std::string>& PhraseKeys();
+using Phrases = std::map<std::string, std::vector<std::string>>;
+
+struct TrialSpec {
+  std::string id;  // [A-Za-z0-9_-], unique within the set (used as a folder name)
+  StrategyMode mode = StrategyMode::kHuman;
+  std::uint64_t seed = 0;
+  double time_limit_s = 600.0;  // the trial is cut off after this much simulated time [s]
+  ParticipantSpec participant;
+  std::vector<SnagSpec> snags;  // ordered along the path
+  std::vector<PainSpec> pain;
+  Phrases phrases;              // every key, defaults folded in
+  ControllerConfig controller;  // the set's controller with this mode's strategy applied
+  std::string source_file;      // where the trial was read from
+  int source_line = 0;          // 1-based line of the trial entry
+};
+
+struct TrialSet {
+  std::string name;  // e.g. human_intervention
+  std::string description;
+  YAML::Node controller_yaml;  // as written in the file (for the record)
+  YAML::Node sim;              // simulator settings, kept opaque for the simulator
+  std::vector<TrialSpec> trials;
+  std::string source_file;
+};
+
+// Loads and validates a trial set. @throws ConfigError naming file:line:column.
+TrialSet LoadTrialSet(const std::string& path);
+// Same, from text; `source_name` stands for the file in messages. @throws ConfigError.
+TrialSet ParseTrialSet(const std::string& text, const std::string& source_name);
+TrialSet ParseTrialSet(const YAML::Node& root, const std::string& source_name);
+
+// The resolved form of a set (every default filled in, one entry per trial), loadable again.
+YAML::Node ToYaml(const TrialSet& set);
+// One trial as a set of its own: what goes into scenario.resolved.yaml.
+YAML::Node ResolvedTrialYaml(const TrialSet& set, const TrialSpec& trial);
+std::string EmitYaml(const YAML::Node& node);
+
+}  // namespace rad::scenarios
