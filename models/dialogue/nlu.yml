@@ -1,0 +1,378 @@
+# Training examples for rad's dressing chatbot (Rasa 3 format). The held-out test set is
+# test_nlu.yml; nothing in it may appear here.
+version: "3.1"
+nlu:
+- intent: start_dressing
+  examples: |
+    - let's get dressed
+    - start dressing
+    - can you help me put my jacket on
+    - i'd like to put my coat on please
+    - begin the dressing
+    - help me get dressed please
+    - start
+    - let's begin
+    - I'm ready to get dressed
+    - could we start putting the jacket on
+    - time to get my jacket on
+    - put the jacket on me
+    - start the task
+    - lets start
+    - can we get going with the dressing
+    - please help me with my sleeve
+    - dress me please
+    - begin
+    - I want to put on my cardigan
+    - start helping me dress
+    - ready when you are, lets do the jacket
+    - strat dressing
+    - hepl me get dressed
+    - i need help putting my coat on
+    - could you dress my left arm
+- intent: garment_ready
+  examples: |
+    - the jacket is in your gripper
+    - ok it's in your hand now
+    - garment's in
+    - I've put the coat in the gripper
+    - you've got it now
+    - it's in place
+    - the sleeve is in your grip
+    - the jacket is ready
+    - i placed the garment
+    - there you go, it's in
+    - the coat is loaded
+    - it's in the gripper
+    - garment placed
+    - I put it in your hand
+    - you can grab it now
+    - you're holding the jacket now
+    - all set, the garment is in
+    - jacket ready
+    - its in ur gripper
+    - the sleeve is in position
+    - ive given you the coat
+    - ready, garment is placed
+    - take the jacket, it's there
+    - you have the jacket now
+    - you have it
+- intent: snag_assist
+  examples: |
+    - yes, I'll free it
+    - I can sort it out
+    - I'll untangle it
+    - let me free the sleeve
+    - I'll help with that
+    - i can help you
+    - I'll adjust the fabric
+    - let me untangle the sleeve myself
+    - I will pull it loose
+    - I'll sort the jacket out for you
+    - I can fix that
+    - leave it to me
+    - I'll deal with it
+    - let me have a go at freeing it
+    - i'll straighten the garment
+    - I can unhook it
+    - I'll loosen the fabric
+    - I'll handle the snag
+    - let me get it unstuck
+    - i can sort teh sleeve
+    - sure, I'll free the fabric
+    - I'll help you free it
+    - ok I'll give you a hand
+- intent: snag_fixed
+  examples: |
+    - it's free now
+    - all sorted, the sleeve is loose
+    - I've untangled it
+    - fixed it
+    - the fabric is free
+    - it's not caught anymore
+    - I got it loose
+    - the snag is cleared
+    - the jacket is free now, carry on
+    - sorted it
+    - unstuck now
+    - i freed the sleeve
+    - the garment is no longer caught
+    - all clear
+    - the fabric's untangled, you can continue
+    - ok I've sorted the snag
+    - done, it's loose
+    - fixed, go ahead
+    - its freed
+    - i've fixed teh snag
+    - snag's gone
+    - free now, you can continue
+    - that's it sorted, off you go
+- intent: cannot_resolve
+  examples: |
+    - I can't free it
+    - I'm unable to fix it
+    - it won't come loose
+    - I can't reach it
+    - it's too stuck for me
+    - I tried but it's still caught
+    - I can't do it
+    - no luck, it's still snagged
+    - I'm not able to untangle it
+    - it's beyond me
+    - I can't get it unstuck
+    - it won't budge
+    - I cant sort it out
+    - I'm struggling, it's still stuck
+    - I can't manage it
+    - couldn't free the sleeve
+    - I don't think I can fix this
+    - it's stuck and I can't move it
+    - my hand won't reach the fabric
+    - sorry, I can't untangle it
+    - i cnat fix it
+    - impossible for me to free
+- intent: try_autonomous
+  examples: |
+    - try it yourself
+    - you have a go
+    - can you sort it out on your own
+    - try to free it yourself
+    - do it yourself
+    - see if you can fix it
+    - you try
+    - give it a try on your own
+    - attempt it yourself
+    - work it out yourself
+    - try to get it loose by yourself
+    - you handle it
+    - let the robot try
+    - have a try yourself
+    - try freeing it on your own
+    - try another way
+    - try backing off and going again
+    - see if you can unstick it
+    - you do it
+    - go ahead and try yourself
+    - trry it urself
+    - could you attempt it
+    - try it on your own then
+    - let the arm do it
+    - you sort it out
+    - the robot can try
+- intent: abort_task
+  examples: |
+    - abort
+    - stop the task
+    - cancel the dressing
+    - forget it, stop everything
+    - end the task
+    - I want to stop dressing
+    - stop dressing me
+    - call it off
+    - let's stop here and finish
+    - I don't want to continue
+    - abort the dressing please
+    - cancel
+    - we're done, abort
+    - quit
+    - finish now, stop the whole thing
+    - stop it all
+    - scrap it
+    - give up on the jacket
+    - I've had enough, end it
+    - abandon the task
+    - abrot
+    - stopp the dressing
+    - end this now
+    - no more dressing today
+    - terminate the task
+- intent: more_gentle
+  examples: |
+    - slow down
+    - be more gentle
+    - go slower please
+    - a bit slower
+    - gentler please
+    - you're going too fast
+    - can you take it easier
+    - reduce the speed
+    - softer please
+    - too quick
+    - not so fast
+    - slower
+    - ease up a bit
+    - could you be gentler
+    - take it slowly
+    - yes, more gently please
+    - more gently
+    - lower the speed
+    - go easy on me
+    - careful, slower
+    - slow it down a little
+    - slowr please
+    - be gentel
+    - even slower
+    - still too fast
+    - you're pulling too hard
+- intent: report_pain
+  examples: |
+    - ouch
+    - that hurts
+    - it hurts
+    - I'm in pain
+    - my arm hurts
+    - ow that's painful
+    - that's too tight
+    - my shoulder is sore
+    - it's pinching me
+    - I feel pain in my elbow
+    - that's uncomfortable
+    - ow
+    - you're hurting me
+    - it's painful
+    - my wrist aches
+    - this is really uncomfortable
+    - argh my arm
+    - that really hurt
+    - aah it hurts
+    - my elbow is killing me
+    - hurts
+    - ouhc
+    - it hurst
+    - the sleeve is squeezing my arm
+    - I'm not comfortable
+- intent: pause_dressing
+  examples: |
+    - pause
+    - stop for a moment
+    - wait
+    - hold on
+    - hang on a second
+    - one moment please
+    - can you pause
+    - hold still
+    - wait a sec
+    - stop
+    - stop moving
+    - freeze
+    - give me a minute
+    - pause the dressing
+    - just a moment
+    - hold it there
+    - stay still for a bit
+    - halt
+    - wait please
+    - pasue
+    - hold up
+    - let me catch my breath
+    - can we take a break
+    - stop right now
+    - freeze now
+    - stop there for now
+- intent: resume_dressing
+  examples: |
+    - resume
+    - carry on
+    - keep going
+    - continue
+    - go on
+    - you can continue now
+    - let's keep going
+    - please resume
+    - ok continue dressing
+    - start again
+    - continue where you left off
+    - go ahead
+    - proceed
+    - unpause
+    - back to it
+    - you may carry on
+    - let's go on
+    - ready to continue
+    - move on
+    - resme
+    - contniue
+    - keep on going please
+    - I'm ready, carry on
+    - resume dressing me
+    - resume now
+    - ok you can start moving again
+- intent: speed_ok
+  examples: |
+    - that's better
+    - this speed is fine
+    - much better
+    - that's good
+    - the speed is ok now
+    - perfect, like that
+    - yes that's comfortable
+    - this is fine
+    - it's better now
+    - good speed
+    - better thanks
+    - feels fine
+    - this pace is ok
+    - that's much more comfortable
+    - keep this speed
+    - that's alright now
+    - it feels ok
+    - fine like this
+    - happy with that speed
+    - nice and slow, good
+    - thats beter
+    - ok this is good
+    - great, that's fine
+- intent: affirm
+  examples: |
+    - yes
+    - yeah
+    - yep
+    - sure
+    - ok
+    - okay
+    - of course
+    - definitely
+    - absolutely
+    - that's right
+    - correct
+    - yes please
+    - indeed
+    - uh huh
+    - sounds good
+    - alright
+    - y
+    - yes i do
+    - yess
+    - ya
+    - certainly
+    - I agree
+    - yes it is
+    - fine then
+    - right then
+    - alright then
+- intent: deny
+  examples: |
+    - no
+    - nope
+    - nah
+    - not really
+    - no thanks
+    - I don't think so
+    - no way
+    - negative
+    - not at all
+    - never
+    - no it isn't
+    - don't
+    - definitely not
+    - it's not better
+    - n
+    - no, not yet
+    - not now
+    - I'd rather not
+    - noo
+    - absolutely not
+    - no that's wrong
+    - no it's the same
+    - it isn't
+    - I don't believe so
+    - no it's not working

@@ -1,0 +1,387 @@
+#include "rad/dialogue/dialogue_manager.h"
+
+#include <gtest/gtest.h>
+
+#include <vector>
+
+#include "test_util.h"
+
+namespace rad::dialogue {
+namespace {
+
+using S = ControllerState;
+using testing::ShippedData;
+using testing::ShippedModel;
+
+// Plays the controller's side: emits the events a DressingController would, and collects the
+// requests the dialogue sends.
+class DialogueTest : public ::testing::Test {
+ protected:
+  DialogueTest() : dm_(ShippedModel(), ShippedData().domain, &queue_) {}
+
+  std::vector<std::string> Emit(EventType type, std::uint8_t a = 0, std::uint8_t b = 0,
+                                double value = 0.0, double value2 = 0.0, std::int32_t index = -1) {
+    Event e;
+    e.time_s = (t_ += 0.1);
+    e.type = type;
+    e.a = a;
+    e.b = b;
+    e.value = value;
+    e.value2 = value2;
+    e.index = index;
+    return dm_.OnEvent(e);
+  }
+  std::vector<std::string> State(S s) {
+    const S prev = dm_.state();
+    return Emit(EventType::kStateChanged, static_cast<std::uint8_t>(s),
+                static_cast<std::uint8_t>(prev));
+  }
+  std::vector<std::string> Prompt(PromptKind p) {
+    return Emit(EventType::kPromptRequested, static_cast<std::uint8_t>(p));
+  }
+  Turn Say(const char* text) { return dm_.OnUserText(t_ += 1.0, text); }
+  // Requests the controller would pop this tick.
+  std::vector<Request> Drain() {
+    std::vector<Request> out;
+    Request r;
+    while (queue_.Pop(&r)) out.push_back(r);
+    return out;
+  }
+  // A turn that sent exactly `r`.
+  void ExpectSent(const Turn& t, Request r) {
+    EXPECT_TRUE(t.request.has_value()) << t.text << " (" << t.intent << ")";
+    if (t.request) {
+      EXPECT_EQ(*t.request, r) << t.text << " (" << t.intent << ")";
+    }
+    EXPECT_TRUE(t.queued) << t.text;
+    EXPECT_EQ(Drain(), std::vector<Request>{r}) << t.text;
+    EXPECT_FALSE(t.reply.empty()) << t.text;
+  }
+  void ExpectNothingSent(const Turn& t) {
+    EXPECT_FALSE(t.request.has_value()) << t.text << " sent " << RequestName(*t.request);
+    EXPECT_TRUE(Drain().empty()) << t.text;
+    EXPECT_FALSE(t.reply.empty()) << t.text;
+  }
+  // The start of a dressing up to the arm moving along the sleeve.
+  void StartDressing() {
+    ExpectSent(Say("hi, could you help me get my coat on?"), Request::kStartDressing);
+    State(S::kAwaitGarment);
+    EXPECT_EQ(Prompt(PromptKind::kPlaceGarment).size(), 1u);
+    ExpectSent(Say("ok it's there now"), Request::kGarmentReady);
+    State(S::kGrasping);
+    State(S::kAligning);
+    State(S::kDressing);
+  }
+  // A snag escalates, the arm stops, goes compliant and asks.
+  void Snag() {
+    Emit(EventType::kSnagStarted, 0, 0, 0, 0, 1);
+    Emit(EventType::kSnagEscalated, 0, 0, 0, 0, 1);
+    State(S::kSnagHold);
+    Emit(EventType::kPaused, static_cast<std::uint8_t>(S::kSnagHold));
+    EXPECT_EQ(Emit(EventType::kComplianceOn).size(), 1u);
+    State(S::kSnagPrompt);
+    const auto replies = Prompt(PromptKind::kSnagAssistOrAbort);
+    ASSERT_EQ(replies.size(), 1u);
+    EXPECT_EQ(dm_.context(), PromptKind::kSnagAssistOrAbort);
+  }
+  // The last robot turn's response name.
+  std::string LastResponse() const {
+    for (auto it = dm_.log().rbegin(); it != dm_.log().rend(); ++it) {
+      if (it->speaker == Turn::Speaker::kRobot) return it->response;
+    }
+    return {};
+  }
+
+  RequestQueue queue_;
+  DialogueManager dm_;
+  double t_ = 0.0;
+};
+
+TEST_F(DialogueTest, SnagWithThePersonsHelp) {
+  StartDressing();
+  Snag();
+  const Turn help = Say("sure, I can help");
+  ExpectSent(help, Request::kSnagAssist);
+  EXPECT_EQ(help.context, "snag_assist_or_abort");
+  Emit(EventType::kRequestReceived, static_cast<std::uint8_t>(Request::kSnagAssist), 1);
+  EXPECT_EQ(State(S::kSnagAssisting).size(), 1u);  // go ahead, tell me when
+  EXPECT_FALSE(dm_.context().has_value());
+  ExpectSent(Say("done, keep going"), Request::kSnagFixed);
+  Emit(EventType::kComplianceOff);
+  Emit(EventType::kSnagResolved, 0, 0, 3.02);
+  State(S::kDressing);
+  const auto resumed = Emit(EventType::kResumed);
+  ASSERT_EQ(resumed.size(), 1u);
+  EXPECT_EQ(LastResponse(), "utter_resumed");
+  Emit(EventType::kWaypointReached, 0, 0, 0, 0, 3);
+  State(S::kFinishing);
+  Emit(EventType::kHomeReached);
+  EXPECT_EQ(State(S::kCompleted).size(), 1u);
+  EXPECT_EQ(LastResponse(), "utter_completed");
+}
+
+TEST_F(DialogueTest, SnagThePersonCannotFixThenAutonomousRecovery) {
+  StartDressing();
+  Snag();
+  ExpectSent(Say("I can't fix it"), Request::kCannotResolve);
+  State(S::kSnagFollowUp);
+  Prompt(PromptKind::kSnagFollowUp);
+  EXPECT_EQ(LastResponse(), "utter_prompt_snag_follow_up");
+  const Turn go = Say("have a go yourself");
+  ExpectSent(go, Request::kTryAutonomous);
+  EXPECT_EQ(go.context, "snag_follow_up");
+  State(S::kRecoveryCompliance);
+  Emit(EventType::kComplianceOn);
+  EXPECT_EQ(LastResponse(), "utter_recovery_compliance");
+  const auto attempt = Emit(EventType::kRecoveryAttempt, 0, 0, 0, 0, 1);
+  ASSERT_EQ(attempt.size(), 1u);
+  EXPECT_NE(attempt[0].find("attempt 1"), std::string::npos) << attempt[0];
+  State(S::kRetracting);
+  State(S::kReapproaching);
+  Emit(EventType::kSnagResolved, 0, 0, 15.2);
+  EXPECT_EQ(LastResponse(), "utter_recovery_done");
+  State(S::kDressing);
+  Emit(EventType::kResumed);
+  EXPECT_EQ(LastResponse(), "utter_resumed");
+}
+
+TEST_F(DialogueTest, AYesAfterTheFollowUpMeansTryYourself) {
+  StartDressing();
+  Snag();
+  ExpectSent(Say("no"), Request::kCannotResolve);  // not helping: offer both ways out
+  State(S::kSnagFollowUp);
+  Prompt(PromptKind::kSnagFollowUp);
+  ExpectNothingSent(Say("nope"));  // ambiguous between the two: ask again
+  ExpectSent(Say("yes"), Request::kTryAutonomous);
+}
+
+TEST_F(DialogueTest, RecoveryTimeoutAborts) {
+  StartDressing();
+  Snag();
+  ExpectSent(Say("you try it"), Request::kTryAutonomous);
+  State(S::kRecoveryCompliance);
+  Emit(EventType::kRecoveryTimeout, 0, 0, 40.8);
+  const auto r =
+      Emit(EventType::kAbortStarted, static_cast<std::uint8_t>(AbortReason::kRecoveryTimeout));
+  ASSERT_EQ(r.size(), 1u);
+  EXPECT_EQ(LastResponse(), "utter_abort_recovery_timeout");
+}
+
+TEST_F(DialogueTest, PainGentlerTwiceThenMinimumSpeedAbort) {
+  StartDressing();
+  Emit(EventType::kWaypointReached, 0, 0, 0, 0, 2);
+  ExpectSent(Say("ouch, that hurts my elbow"), Request::kReportPain);
+  State(S::kPainPrompt);
+  Prompt(PromptKind::kPainGentlerOrAbort);
+  const Turn gentler = Say("yes please, gentler");
+  ExpectSent(gentler, Request::kMoreGentle);
+  EXPECT_EQ(gentler.context, "pain_gentler_or_abort");
+  auto r = Emit(EventType::kSpeedChanged, 0, 0, 0.75, 1.0);
+  ASSERT_EQ(r.size(), 1u);
+  EXPECT_NE(r[0].find("75%"), std::string::npos) << r[0];
+  State(S::kSpeedCheck);
+  r = Prompt(PromptKind::kSpeedCheck);
+  ASSERT_EQ(r.size(), 1u);
+  EXPECT_NE(r[0].find("75%"), std::string::npos) << r[0];
+  ExpectSent(Say("no, still too fast"), Request::kMoreGentle);
+  Emit(EventType::kSpeedChanged, 0, 0, 0.5, 0.75);
+  EXPECT_DOUBLE_EQ(dm_.speed_factor(), 0.5);
+  State(S::kSpeedCheck);
+  Prompt(PromptKind::kSpeedCheck);
+  ExpectSent(Say("it still hurts"), Request::kMoreGentle);  // pain after a reduction: slower
+  r = Emit(EventType::kAbortStarted, static_cast<std::uint8_t>(AbortReason::kMinimumSpeed));
+  ASSERT_EQ(r.size(), 1u);
+  EXPECT_EQ(LastResponse(), "utter_abort_minimum_speed");
+  State(S::kAbortOpening);
+  EXPECT_FALSE(dm_.context().has_value());
+  State(S::kAbortSafe);
+  State(S::kAbortHome);
+  Emit(EventType::kHomeReached);
+  EXPECT_EQ(LastResponse(), "utter_home_reached");
+  State(S::kAborted);
+}
+
+TEST_F(DialogueTest, SpeedCheckAnswers) {
+  StartDressing();
+  ExpectSent(Say("my arm hurts"), Request::kReportPain);
+  State(S::kPainPrompt);
+  Prompt(PromptKind::kPainGentlerOrAbort);
+  ExpectNothingSent(Say("no"));  // gentler or abort? a bare no picks neither
+  EXPECT_EQ(dm_.log().back().response, "utter_ask_pain_choice_again");
+  ExpectSent(Say("yes"), Request::kMoreGentle);
+  Emit(EventType::kSpeedChanged, 0, 0, 0.75, 1.0);
+  State(S::kSpeedCheck);
+  Prompt(PromptKind::kSpeedCheck);
+  ExpectSent(Say("yes"), Request::kSpeedOk);
+  State(S::kDressing);
+  Emit(EventType::kResumed);
+  State(S::kSpeedCheck);
+  Prompt(PromptKind::kSpeedCheck);
+  ExpectSent(Say("that's much better, thanks"), Request::kSpeedOk);
+}
+
+TEST_F(DialogueTest, AbortAtThePainPrompt) {
+  StartDressing();
+  ExpectSent(Say("too tight"), Request::kReportPain);
+  State(S::kPainPrompt);
+  Prompt(PromptKind::kPainGentlerOrAbort);
+  ExpectSent(Say("abort please"), Request::kAbort);
+  Emit(EventType::kAbortStarted, static_cast<std::uint8_t>(AbortReason::kUserRequest));
+  EXPECT_EQ(LastResponse(), "utter_abort_user");
+}
+
+TEST_F(DialogueTest, PauseAndResume) {
+  StartDressing();
+  ExpectSent(Say("pause"), Request::kPause);
+  Emit(EventType::kPaused, static_cast<std::uint8_t>(S::kUserPaused));
+  State(S::kUserPaused);
+  const auto r = Prompt(PromptKind::kPaused);
+  ASSERT_EQ(r.size(), 1u);
+  ExpectNothingSent(Say("ok"));  // a yes answers nothing here
+  ExpectSent(Say("resume"), Request::kResume);
+  State(S::kDressing);
+  EXPECT_EQ(Emit(EventType::kResumed).size(), 1u);
+}
+
+TEST_F(DialogueTest, FallbackAsksAgainAndLeavesTheRobotAlone) {
+  StartDressing();
+  const Turn t = Say("purple monkey dishwasher");
+  EXPECT_EQ(t.intent, "nlu_fallback");
+  ExpectNothingSent(t);
+  EXPECT_EQ(t.response, "utter_ask_rephrase");
+}
+
+TEST_F(DialogueTest, UnclearStopOrPainCueHaltsAMovingRobot) {
+  const char* unclear_cues[] = {"erm ow", "wait what", "stop purple monkey", "hmm hurts?",
+                                "argh the purple thing"};
+  for (S moving : {S::kAligning, S::kDressing, S::kRetracting, S::kReapproaching}) {
+    State(moving);
+    for (const char* text : unclear_cues) {
+      const Turn t = Say(text);
+      ASSERT_TRUE(t.request.has_value()) << text;
+      // Fallback with a cue pauses; a clear reading may do more (pain, pause), never continue.
+      if (t.intent == "nlu_fallback") {
+        EXPECT_EQ(*t.request, Request::kPause) << text;
+        EXPECT_EQ(t.response, "utter_paused_unclear");
+      }
+      EXPECT_NE(*t.request, Request::kResume) << text;
+      Drain();
+    }
+  }
+  // The same unclear cue while the arm is still: nothing is sent.
+  State(S::kIdle);
+  const Turn still = Say("wait what");
+  if (still.intent == "nlu_fallback") ExpectNothingSent(still);
+}
+
+TEST_F(DialogueTest, FallbackWithACueIsForcedToFallBack) {
+  // A scripted fallback: a threshold nobody reaches makes every message unclear.
+  NluConfig strict = ShippedData().config;
+  strict.fallback_threshold = 0.9999;
+  RequestQueue queue;
+  DialogueManager dm(IntentClassifier::Train(ShippedData().nlu, strict), ShippedData().domain,
+                     &queue);
+  Event e;
+  e.type = EventType::kStateChanged;
+  e.a = static_cast<std::uint8_t>(S::kDressing);
+  dm.OnEvent(e);
+  const Turn hurt = dm.OnUserText(1.0, "it hurts");
+  EXPECT_EQ(hurt.intent, "nlu_fallback");
+  ASSERT_TRUE(hurt.request.has_value());
+  EXPECT_EQ(*hurt.request, Request::kPause);
+  const Turn calm = dm.OnUserText(2.0, "keep going");
+  EXPECT_EQ(calm.intent, "nlu_fallback");
+  EXPECT_FALSE(calm.request.has_value());
+  e.a = static_cast<std::uint8_t>(S::kSnagPrompt);
+  dm.OnEvent(e);
+  EXPECT_FALSE(dm.OnUserText(3.0, "it hurts").request.has_value());  // not moving
+}
+
+TEST_F(DialogueTest, CueMessagesNeverSendAContinueRequest) {
+  const char* texts[] = {
+      "yes, ouch",       "ok it's in, wait", "keep going, it hurts", "that's better but sore",
+      "resume, no stop", "done, hang on"};
+  const PromptKind prompts[] = {PromptKind::kPlaceGarment, PromptKind::kSnagAssistOrAbort,
+                                PromptKind::kSnagFollowUp, PromptKind::kPainGentlerOrAbort,
+                                PromptKind::kSpeedCheck,   PromptKind::kPaused};
+  for (S s : {S::kDressing, S::kAwaitGarment, S::kSnagPrompt, S::kSpeedCheck, S::kUserPaused}) {
+    for (PromptKind p : prompts) {
+      State(s);
+      Prompt(p);
+      for (const char* text : texts) {
+        const Turn t = Say(text);
+        if (!t.request) continue;
+        for (Request bad : {Request::kResume, Request::kSpeedOk, Request::kSnagFixed,
+                            Request::kGarmentReady, Request::kStartDressing}) {
+          EXPECT_NE(*t.request, bad) << text << " in " << ContextName(p);
+        }
+      }
+      Drain();
+    }
+  }
+}
+
+TEST_F(DialogueTest, GlobalIntentsWorkAnywhere) {
+  for (S s : {S::kIdle, S::kDressing, S::kSnagAssisting, S::kSpeedCheck, S::kUserPaused}) {
+    State(s);
+    ExpectSent(Say("stop the task"), Request::kAbort);
+    // After a speed reduction, pain means "slower again" (see README).
+    ExpectSent(Say("that hurts"),
+               s == S::kSpeedCheck ? Request::kMoreGentle : Request::kReportPain);
+    ExpectSent(Say("hold on"), Request::kPause);
+    ExpectSent(Say("slow down"), Request::kMoreGentle);
+  }
+}
+
+TEST_F(DialogueTest, EveryTurnIsLogged) {
+  StartDressing();
+  const std::size_t before = dm_.log().size();
+  const Turn t = Say("slow down please");
+  ASSERT_EQ(dm_.log().size(), before + 1);
+  const Turn& logged = dm_.log().back();
+  EXPECT_EQ(logged.speaker, Turn::Speaker::kPerson);
+  EXPECT_DOUBLE_EQ(logged.time_s, t.time_s);
+  EXPECT_EQ(logged.text, "slow down please");
+  EXPECT_EQ(logged.intent, "more_gentle");
+  EXPECT_GT(logged.confidence, 0.3);
+  EXPECT_EQ(logged.reply, t.reply);
+  ASSERT_TRUE(logged.request.has_value());
+  EXPECT_EQ(*logged.request, Request::kMoreGentle);
+  Emit(EventType::kSpeedChanged, 0, 0, 0.75, 1.0);
+  EXPECT_EQ(dm_.log().back().speaker, Turn::Speaker::kRobot);
+  EXPECT_EQ(dm_.log().back().response, "utter_speed_changed");
+}
+
+TEST_F(DialogueTest, AFullQueueIsReportedNotWaitedOn) {
+  for (int i = 0; i < 64; ++i) ASSERT_TRUE(queue_.Push(Request::kPause));
+  const Turn t = Say("hold on");
+  EXPECT_FALSE(t.queued);
+  EXPECT_EQ(t.response, "utter_queue_full");
+}
+
+TEST_F(DialogueTest, IgnoredRequestsAreExplained) {
+  State(S::kDressing);
+  ExpectSent(Say("resume"), Request::kResume);
+  const auto r = Emit(EventType::kRequestReceived, static_cast<std::uint8_t>(Request::kResume), 0);
+  ASSERT_EQ(r.size(), 1u);
+  EXPECT_EQ(LastResponse(), "utter_request_not_now");
+  EXPECT_TRUE(
+      Emit(EventType::kRequestReceived, static_cast<std::uint8_t>(Request::kResume), 1).empty());
+}
+
+TEST_F(DialogueTest, PromptContextEndsWhenTheStateMovesOn) {
+  State(S::kDressing);
+  Prompt(PromptKind::kSnagAssistOrAbort);  // prompt first, state change after: still open
+  State(S::kSnagPrompt);
+  EXPECT_EQ(dm_.context(), PromptKind::kSnagAssistOrAbort);
+  State(S::kDressing);
+  EXPECT_FALSE(dm_.context().has_value());
+  ExpectNothingSent(Say("yes"));
+  EXPECT_EQ(dm_.log().back().response, "utter_nothing_to_confirm");
+  State(S::kAwaitGarment);  // no prompt event: the state implies it
+  EXPECT_EQ(dm_.context(), PromptKind::kPlaceGarment);
+  ExpectSent(Say("yes"), Request::kGarmentReady);
+}
+
+}  // namespace
+}  // namespace rad::dialogue
