@@ -180,12 +180,6 @@ SnagSpec ParseSnag(YamlMap m, const SnagSpec& d, bool location_required) {
   }
   const bool gives_up = s.response == SnagResponse::kAssistThenAbort ||
                         s.response == SnagResponse::kAssistThenAutonomous;
-  if (s.response == SnagResponse::kAssist && s.release == ReleaseRule::kNever &&
-      s.breakaway_n <= 0.0) {
-    fail("response",
-         "response: assist on a snag nobody can free (release: never) would wait forever; use "
-         "assist_then_abort or assist_then_autonomous");
-  }
   if (gives_up && s.give_up_after_s <= 0.0) {
     fail("give_up_after_s", "give_up_after_s must be > 0 for " + std::string(ToString(s.response)));
   }
@@ -338,6 +332,12 @@ void ValidateTrial(const TrialSpec& t, YamlMap& m) {
     if (!asks && snags[i]["response"].IsDefined()) {
       throw m.ErrorAt(snags[i]["response"], "a " + std::string(ToString(t.mode)) +
                                                 " trial never asks about a snag: drop 'response'");
+    }
+    if (asks && s.response == SnagResponse::kAssist && s.release == ReleaseRule::kNever &&
+        s.breakaway_n <= 0.0) {
+      throw m.ErrorAt(snags[i],
+                      "response: assist on a snag nobody can free (release: never) would wait "
+                      "forever; use assist_then_abort or assist_then_autonomous");
     }
     if (t.mode == StrategyMode::kHuman && s.response == SnagResponse::kAssist &&
         s.release == ReleaseRule::kRetract) {
