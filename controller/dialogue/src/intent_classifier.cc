@@ -45,13 +45,13 @@ void ForEachNgram(std::string_view normalised, const NluConfig& c, Emit&& emit) 
     const std::string_view w(padded, len + 2);
     for (int n = c.char_min_ngram; n <= c.char_max_ngram; ++n) {
       const auto un = static_cast<std::size_t>(n);
-      if (un > w.size()) {
-        emit(Fnv(static_cast<std::uint8_t>(10 + n), w), 1);
-        continue;
+      const auto kind = static_cast<std::uint8_t>(10 + n);
+      // As scikit-learn's char_wb: a padded token no longer than n counts once, whole.
+      if (un >= w.size()) {
+        emit(Fnv(kind, w), 1);
+        break;
       }
-      for (std::size_t off = 0; off + un <= w.size(); ++off) {
-        emit(Fnv(static_cast<std::uint8_t>(10 + n), w.substr(off, un)), 1);
-      }
+      for (std::size_t off = 0; off + un <= w.size(); ++off) emit(Fnv(kind, w.substr(off, un)), 1);
     }
   }
 }
