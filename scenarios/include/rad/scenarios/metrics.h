@@ -1,0 +1,136 @@
+// The paper's table figures computed from what a trial logged: its controller events and its
+// time series. Nothing here reads the scenario or the reference; every column is defined once,
+// in ColumnDefinitions(), and those definitions are printed under the tables.
+#pragma once
+
+#include <array>
+#include <limits>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "rad/controller/events.h"
+#include "rad/scenarios/scenario.h"
+
+namespace rad::scenarios {
+
+// One row of timeseries.csv, recorded by the runner once per logged tick.
+struct TimeSample {
+  double time_s = 0.0;                  // [s]
+  std::array<double, 3> force_xyz_n{};  // external force at the end effector, base frame [N]
+  double force_n = 0.0;                 // filtered magnitude the controller uses [N]
+  double ee_speed_mps = 0.0;            // measured end-effector speed [m/s]
+  double speed_factor = 1.0;            // [fraction of the dressing speed]
+  ControllerState state = ControllerState::kIdle;
+  int waypoint = -1;                    // last waypoint reached, -1 none
+  std::vector<double> snag_tensions_n;  // tension of each scheduled snag, 0 when slack [N]
+};
+
+// A closed interval of observed values; empty until the first Add.
+struct Range {
+  double min = std::numeric_limits<double>::quiet_NaN();
+  double max = std::numeric_limits<double>::quiet_NaN();
+  int count = 0;
+  void Add(double v);
+  void Merge(const Range& other);
+  [[nodiscard]] bool empty() const { return count == 0; }
+};
+
+// One snag episode, reconstructed from the events (and the time series for its peak).
+struct SnagRecord {
+  enum class End : std::uint8_t { kOpen, kResolved, kAborted };
+  int index = -1;
+  double start_s = 0.0;        // potential threshold crossed upwards [s]
+  double escalation_s = -1.0;  // hazardous threshold crossed, -1 never [s]
+  double end_s = -1.0;         // resolved or abort started, -1 still open at the end [s]
+  End end = End::kOpen;
+  double peak_force_n = 0.0;      // highest filtered force from start to end [N]
+  double resolved_force_n = 0.0;  // filtered force at the resolution event [N]
+  double duration_s = 0.0;        // see ColumnDefinitions(): from start (potential) or escalation
+  int attempts = 0;               // autonomous retract-and-retry cycles in this snag
+  bool timed_out = false;         // the autonomous recovery gave up on it
+  double timeout_after_s = 0.0;   // escalation to the timeout event [s]
+  [[nodiscard]] bool escalated() const { return escalation_s >= 0.0; }
+};
+
+struct TrialSummary {
+  std::string id;
+  StrategyMode mode = StrategyMode::kHuman;
+  std::vector<SnagRecord> snag_records;
+  int snags = 0;
+  int potential_snags = 0;
+  int potential_resolved = 0;
+  int escalated_snags = 0;
+  int escalated_resolved = 0;
+  int escalated_aborted = 0;
+  int attempts = 0;
+  int resolved_attempts = 0;
+  int timeouts = 0;
+  int timeout_attempts = 0;
+  int hazardous_entries = 0;
+  int aborts = 0;
+  Range potential_force_n, potential_time_s;
+  Range resolved_force_n, resolved_time_s;
+  Range aborted_force_n, aborted_time_s;
+  Range timeout_force_n, timeout_time_s;
+  Range escalated_force_n;
+  std::vector<double> recovery_durations_s;
+  int trajectory_pauses = 0;
+  int pain_pauses = 0;
+  int speed_check_pauses = 0;
+  int snag_prompts = 0;
+  int replies = 0;
+  int last_waypoint = -1;
+  std::string waypoint_reached = "none";  // HAND, LWRS, LELB, LSHO or none
+  std::string outcome = "unfinished";     // completed, aborted, emergency_stop, unfinished
+  std::string abort_reason = "none";
+  double duration_s = 0.0;
+};
+
+// @pre `events` in time order. `samples` may be empty (peaks then come from the events alone).
+TrialSummary SummarizeTrial(const std::string& id, StrategyMode mode,
+                            const std::vector<Event>& events,
+                            const std::vector<TimeSample>& samples);
+
+// Which of the paper's tables a set fills.
+enum class TableKind : std::uint8_t { kHumanIntervention, kAutonomousRecovery, kPain, kBaseline };
+TableKind TableKindFor(StrategyMode mode);
+std::string_view ToString(TableKind k);
+
+struct SetSummary {
+  std::string name;
+  TableKind kind = TableKind::kHumanIntervention;
+  std::vector<TrialSummary> trials;  // in the scenario's order
+  TrialSummary total;                // counts summed, ranges merged, durations concatenated
+  [[nodiscard]] double MeanRecoveryS() const;  // NaN when nothing was recovered
+};
+SetSummary AggregateSet(const std::string& name, TableKind kind,
+                        const std::vector<TrialSummary>& trials);
+
+// The figures of one set with the summary.json keys of its table kind.
+nlohmann::json SetSummaryJson(const SetSummary& set);
+// One trial's figures (per-trial summary.json).
+nlohmann::json TrialSummaryJson(const TrialSummary& trial);
+
+// Column definitions, the single source for table notes and documentation.
+struct ColumnDefinition {
+  TableKind table;
+  std::string column;  // as printed in the table header
+  std::string key;     // summary.json key
+  std::string definition;
+};
+const std::vector<ColumnDefinition>& ColumnDefinitions();
+
+// Key events of the first escalated snag that was resolved with the person's help (Table 2).
+struct FirstSnagEvents {
+  bool found = false;
+  std::string trial_id;
+  double potential_s = 0.0, escalated_s = 0.0, paused_s = 0.0, compliance_s = 0.0, prompted_s = 0.0,
+         confirmed_s = 0.0, resumed_s = 0.0;  // trial time [s]
+  double potential_force_n = 0.0, escalated_force_n = 0.0, resolved_force_n = 0.0;  // [N]
+  double recovery_s = 0.0;  // escalation to resolution, as the controller reported it [s]
+};
+FirstSnagEvents FindFirstAssistedSnag(const std::string& trial_id,
+                                      const std::vector<Event>& events);
+
+}  // namespace rad::scenarios

@@ -1,0 +1,307 @@
+// Table figures from synthetic event sequences, emitted in the order the dressing controller
+// emits them (see controller/src/dressing_controller.cc); expectations are worked out by hand.
+#include "rad/scenarios/metrics.h"
+
+#include <gtest/gtest.h>
+
+#include <set>
+#include <vector>
+
+namespace rad::scenarios {
+namespace {
+
+constexpr std::uint8_t U(auto v) { return static_cast<std::uint8_t>(v); }
+
+class Log {
+ public:
+  Log& Add(double t, EventType type, std::uint8_t a = 0, std::uint8_t b = 0, int index = -1,
+           double force = 0.0, double value = 0.0, double value2 = 0.0) {
+    Event e;
+    e.time_s = t;
+    e.type = type;
+    e.a = a;
+    e.b = b;
+    e.index = index;
+    e.force_n = force;
+    e.value = value;
+    e.value2 = value2;
+    events.push_back(e);
+    return *this;
+  }
+  Log& State(double t, ControllerState to, ControllerState from) {
+    return Add(t, EventType::kStateChanged, U(to), U(from));
+  }
+  Log& Reply(double t, Request r, bool acted = true) {
+    return Add(t, EventType::kRequestReceived, U(r), acted ? 1 : 0);
+  }
+  Log& Prompt(double t, PromptKind k) { return Add(t, EventType::kPromptRequested, U(k)); }
+  Log& Band(double t, ForceBand to, ForceBand from, double f) {
+    return Add(t, EventType::kBandCrossed, U(to), U(from), -1, f);
+  }
+  std::vector<Event> events;
+};
+
+TimeSample Sample(double t, double f) {
+  TimeSample s;
+  s.time_s = t;
+  s.force_n = f;
+  return s;
+}
+
+using CS = ControllerState;
+using FB = ForceBand;
+
+// Human trial: a light snag, an escalated snag freed by the person, an escalated snag that ends
+// in the person's abort.
+Log HumanTrial() {
+  Log l;
+  l.Add(5.0, EventType::kWaypointReached, 0, 0, 0, 3.0);
+  // Snag 0: potential only, 6.0 to 7.5 s; the controller saw a peak of 21.3 N.
+  l.Band(6.0, FB::kPotential, FB::kNormal, 15.2).Add(6.0, EventType::kSnagStarted, 0, 0, 0, 15.2);
+  l.Band(7.5, FB::kNormal, FB::kPotential, 14.0)
+      .Add(7.5, EventType::kSnagResolved, 0, 0, 0, 14.0, 1.5, 21.3);
+  l.Add(9.0, EventType::kWaypointReached, 0, 0, 1, 2.0);
+  // Snag 1: escalates at 12.0 s, the person frees it, resolved 6.5 s after the escalation.
+  l.Band(10.0, FB::kPotential, FB::kNormal, 15.1).Add(10.0, EventType::kSnagStarted, 0, 0, 1, 15.1);
+  l.Band(12.0, FB::kHazardous, FB::kPotential, 35.2)
+      .Add(12.0, EventType::kSnagEscalated, 0, 0, 1, 35.2)
+      .Add(12.0, EventType::kPaused, U(CS::kDressing), 0, -1, 35.2)
+      .State(12.0, CS::kSnagHold, CS::kDressing);
+  l.Add(12.4, EventType::kComplianceOn, 0, 0, -1, 34.0)
+      .Prompt(12.4, PromptKind::kSnagAssistOrAbort)
+      .State(12.4, CS::kSnagPrompt, CS::kSnagHold);
+  l.State(15.0, CS::kSnagAssisting, CS::kSnagPrompt).Reply(15.0, Request::kSnagAssist);
+  l.Add(18.5, EventType::kComplianceOff, 0, 0, -1, 2.0)
+      .Add(18.5, EventType::kSnagResolved, 1, 0, 1, 2.0, 6.5, 36.0)
+      .Add(18.5, EventType::kResumed, 0, 0, -1, 2.0)
+      .State(18.5, CS::kDressing, CS::kSnagAssisting)
+      .Reply(18.5, Request::kSnagFixed);
+  // Snag 2: escalates at 21.0 s; the person tries, gives up, and asks to abort at 53.0 s.
+  l.Add(20.0, EventType::kSnagStarted, 0, 0, 2, 16.0);
+  l.Add(21.0, EventType::kSnagEscalated, 0, 0, 2, 35.1)
+      .Add(21.0, EventType::kPaused, U(CS::kDressing), 0, -1, 35.1);
+  l.Add(21.4, EventType::kComplianceOn).Prompt(21.4, PromptKind::kSnagAssistOrAbort);
+  l.Reply(24.0, Request::kSnagAssist);
+  l.Prompt(50.0, PromptKind::kSnagFollowUp).Reply(50.0, Request::kCannotResolve);
+  l.Add(53.0, EventType::kAbortStarted, U(AbortReason::kUserRequest), 0, -1, 33.0)
+      .Add(53.0, EventType::kGripper, U(GripperAction::kOpen))
+      .State(53.0, CS::kAbortOpening, CS::kSnagFollowUp)
+      .Reply(53.0, Request::kAbort);
+  l.Add(56.0, EventType::kSafePoseReached).Add(60.0, EventType::kHomeReached);
+  l.State(61.0, CS::kAborted, CS::kAbortHome);
+  return l;
+}
+
+std::vector<TimeSample> HumanSamples() {
+  // 22.0 N inside snag 0 (above the event's 21.3), 35.9 N inside snag 1 (below its 36.0),
+  // 37.5 N inside snag 2, and 50 N after everything (outside every snag).
+  return {Sample(6.5, 22.0), Sample(12.1, 35.9), Sample(22.0, 37.5), Sample(70.0, 50.0)};
+}
+
+TEST(MetricsTest, HumanTrial) {
+  const Log l = HumanTrial();
+  const TrialSummary s = SummarizeTrial("t", StrategyMode::kHuman, l.events, HumanSamples());
+  EXPECT_EQ(s.snags, 3);
+  EXPECT_EQ(s.potential_snags, 1);
+  EXPECT_EQ(s.potential_resolved, 1);
+  EXPECT_EQ(s.escalated_snags, 2);
+  EXPECT_EQ(s.escalated_resolved, 1);
+  EXPECT_EQ(s.escalated_aborted, 1);
+  EXPECT_EQ(s.aborts, 1);
+  EXPECT_EQ(s.hazardous_entries, 1);  // snag 2's crossing was not logged as a band event here
+  EXPECT_DOUBLE_EQ(s.potential_force_n.min, 22.0);
+  EXPECT_DOUBLE_EQ(s.potential_time_s.max, 1.5);
+  EXPECT_DOUBLE_EQ(s.resolved_force_n.max, 36.0);
+  EXPECT_DOUBLE_EQ(s.resolved_time_s.min, 6.5);
+  EXPECT_DOUBLE_EQ(s.aborted_force_n.max, 37.5);
+  EXPECT_DOUBLE_EQ(s.aborted_time_s.min, 53.0 - 21.0);
+  ASSERT_EQ(s.recovery_durations_s.size(), 1u);
+  EXPECT_EQ(s.trajectory_pauses, 2);
+  EXPECT_EQ(s.snag_prompts, 2);
+  EXPECT_EQ(s.replies, 5);  // assist, fixed, assist, cannot resolve, abort
+  EXPECT_EQ(s.waypoint_reached, "LWRS");
+  EXPECT_EQ(s.outcome, "aborted");
+  EXPECT_EQ(s.abort_reason, "user_request");
+  EXPECT_DOUBLE_EQ(s.duration_s, 70.0);
+  EXPECT_EQ(s.attempts, 0);
+  EXPECT_EQ(s.timeouts, 0);
+}
+
+TEST(MetricsTest, AutonomousTrialCountsAttemptsPerSnag) {
+  Log l;
+  l.Add(8.0, EventType::kSnagStarted, 0, 0, 0, 15.0);
+  l.Add(10.0, EventType::kSnagEscalated, 0, 0, 0, 35.3).Add(10.0, EventType::kPaused);
+  l.Add(10.4, EventType::kComplianceOn).State(10.4, CS::kRecoveryCompliance, CS::kSnagHold);
+  l.Add(11.4, EventType::kRecoveryAttempt, 0, 0, 1).Add(11.4, EventType::kComplianceOff);
+  l.Add(20.0, EventType::kSnagResolved, 1, 1, 0, 9.0, 10.0, 35.5);
+  l.Add(30.0, EventType::kSnagStarted, 0, 0, 1, 15.5);
+  l.Add(31.0, EventType::kSnagEscalated, 0, 0, 1, 35.05);
+  for (int k = 1; k <= 3; ++k) l.Add(25.0 + 8.0 * k, EventType::kRecoveryAttempt, 0, 0, k);
+  l.Add(71.01, EventType::kRecoveryTimeout, 0, 0, 1, 35.2, 40.01)
+      .Add(71.01, EventType::kAbortStarted, U(AbortReason::kRecoveryTimeout));
+  l.State(90.0, CS::kAborted, CS::kAbortHome);
+  const TrialSummary s = SummarizeTrial("a", StrategyMode::kAutonomous, l.events, {});
+  EXPECT_EQ(s.snags, 2);
+  EXPECT_EQ(s.escalated_snags, 2);
+  EXPECT_EQ(s.attempts, 4);
+  EXPECT_EQ(s.escalated_resolved, 1);
+  EXPECT_EQ(s.resolved_attempts, 1);
+  EXPECT_EQ(s.timeouts, 1);
+  EXPECT_EQ(s.timeout_attempts, 3);
+  EXPECT_DOUBLE_EQ(s.timeout_time_s.min, 40.01);
+  EXPECT_DOUBLE_EQ(s.timeout_force_n.max, 35.2);  // from the timeout event's force
+  EXPECT_DOUBLE_EQ(s.resolved_force_n.max, 35.5);
+  EXPECT_EQ(s.escalated_aborted, 1);
+  EXPECT_NEAR(s.aborted_time_s.max, 40.01, 1e-9);
+  EXPECT_EQ(s.abort_reason, "recovery_timeout");
+}
+
+TEST(MetricsTest, PainTrialPauses) {
+  Log l;
+  for (int w = 0; w <= 2; ++w) l.Add(5.0 * (w + 1), EventType::kWaypointReached, 0, 0, w);
+  l.Add(15.5, EventType::kPaused, U(CS::kWaypointPause))
+      .State(15.5, CS::kPainPrompt, CS::kWaypointPause)
+      .Prompt(15.5, PromptKind::kPainGentlerOrAbort)
+      .Reply(15.5, Request::kReportPain);
+  l.Add(19.0, EventType::kSpeedChanged, 0, 0, -1, 0.0, 0.75, 1.0)
+      .State(19.0, CS::kSpeedCheck, CS::kPainPrompt)
+      .Prompt(19.0, PromptKind::kSpeedCheck)
+      .Reply(19.0, Request::kMoreGentle);
+  l.Add(23.0, EventType::kSpeedChanged, 0, 0, -1, 0.0, 0.5, 0.75)
+      .Prompt(23.0, PromptKind::kSpeedCheck)
+      .Reply(23.0, Request::kMoreGentle);
+  l.Add(27.0, EventType::kAbortStarted, U(AbortReason::kMinimumSpeed))
+      .Reply(27.0, Request::kMoreGentle);
+  l.State(40.0, CS::kAborted, CS::kAbortHome);
+  const TrialSummary s = SummarizeTrial("p", StrategyMode::kPain, l.events, {});
+  EXPECT_EQ(s.trajectory_pauses, 3);
+  EXPECT_EQ(s.pain_pauses, 1);
+  EXPECT_EQ(s.speed_check_pauses, 2);
+  EXPECT_EQ(s.waypoint_reached, "LELB");
+  EXPECT_EQ(s.outcome, "aborted");
+  EXPECT_EQ(s.abort_reason, "minimum_speed");
+  EXPECT_EQ(s.snags, 0);
+
+  const SetSummary set = AggregateSet("pain", TableKind::kPain, {s});
+  const nlohmann::json j = SetSummaryJson(set);
+  ASSERT_EQ(j["trials"].size(), 1u);
+  EXPECT_EQ(j["trials"][0]["trajectory_hri_pauses"], 3);
+  EXPECT_EQ(j["trials"][0]["pain_hri_pauses"], 1);
+  EXPECT_EQ(j["trials"][0]["speed_check_hri_pauses"], 2);
+  EXPECT_EQ(j["trials"][0]["waypoint_reached"], "LELB");
+  EXPECT_EQ(j["trials"][0]["status"], "aborted");
+}
+
+TEST(MetricsTest, BaselineForceRangeAndEmergencyStop) {
+  Log l;
+  l.Add(10.0, EventType::kSnagStarted, 0, 0, 0, 15.0)
+      .Add(10.5, EventType::kSnagEscalated, 0, 0, 0, 35.0)
+      .Add(12.0, EventType::kSnagResolved, 1, 0, 0, 14.0, 1.5, 45.0);
+  l.Add(20.0, EventType::kSnagStarted, 0, 0, 1, 15.0)
+      .Add(20.4, EventType::kSnagEscalated, 0, 0, 1, 35.0)
+      .Add(22.0, EventType::kSnagResolved, 1, 0, 1, 14.0, 1.6, 52.0);
+  l.Add(30.0, EventType::kSnagStarted, 0, 0, 2, 15.0)
+      .Add(30.3, EventType::kSnagEscalated, 0, 0, 2, 35.0);
+  l.Add(33.0, EventType::kEmergencyStop, 0, 0, -1, 49.0)
+      .State(33.0, CS::kEmergencyStopped, CS::kDressing);
+  const TrialSummary s =
+      SummarizeTrial("b", StrategyMode::kBaseline, l.events, {Sample(32.0, 58.3)});
+  EXPECT_EQ(s.escalated_snags, 3);
+  EXPECT_DOUBLE_EQ(s.escalated_force_n.min, 45.0);
+  EXPECT_DOUBLE_EQ(s.escalated_force_n.max, 58.3);
+  EXPECT_EQ(s.outcome, "emergency_stop");
+  const nlohmann::json j = SetSummaryJson(AggregateSet("baseline", TableKind::kBaseline, {s}));
+  EXPECT_EQ(j["trials"][0]["escalated_snags"], 3);
+  EXPECT_DOUBLE_EQ(j["trials"][0]["force_n"][1].get<double>(), 58.3);
+  EXPECT_EQ(j["trials"][0]["outcome"], "emergency_stop");
+}
+
+TEST(MetricsTest, AggregateMergesTrialsWithTheIssueKeys) {
+  const Log h = HumanTrial();
+  const TrialSummary a = SummarizeTrial("t1", StrategyMode::kHuman, h.events, HumanSamples());
+  Log l;
+  l.Add(3.0, EventType::kSnagStarted, 0, 0, 0, 15.3)
+      .Add(3.5, EventType::kSnagResolved, 0, 0, 0, 14.0, 0.5, 16.0)
+      .Add(4.0, EventType::kSnagStarted, 0, 0, 1, 15.0)
+      .Add(5.0, EventType::kSnagEscalated, 0, 0, 1, 35.0)
+      .Add(7.5, EventType::kSnagResolved, 1, 0, 1, 3.0, 2.5, 35.4);
+  l.State(50.0, CS::kCompleted, CS::kFinishing);
+  const TrialSummary b = SummarizeTrial("t2", StrategyMode::kHuman, l.events, {});
+  const SetSummary set = AggregateSet("human_intervention", TableKind::kHumanIntervention, {a, b});
+  const nlohmann::json j = SetSummaryJson(set);
+  std::set<std::string> keys;
+  for (const auto& [k, v] : j.items()) keys.insert(k);
+  const std::set<std::string> expected{"trials",
+                                       "snags",
+                                       "potential_snags",
+                                       "escalated_snags",
+                                       "escalated_resolved",
+                                       "aborts",
+                                       "potential_force_n",
+                                       "potential_time_s",
+                                       "resolved_force_n",
+                                       "resolved_time_s",
+                                       "aborted_force_n",
+                                       "aborted_time_s",
+                                       "mean_recovery_s"};
+  EXPECT_EQ(keys, expected);
+  EXPECT_EQ(j["trials"], 2);
+  EXPECT_EQ(j["snags"], 5);
+  EXPECT_EQ(j["potential_snags"], 2);
+  EXPECT_EQ(j["escalated_snags"], 3);
+  EXPECT_EQ(j["escalated_resolved"], 2);
+  EXPECT_EQ(j["aborts"], 1);
+  EXPECT_DOUBLE_EQ(j["potential_force_n"][0].get<double>(), 16.0);
+  EXPECT_DOUBLE_EQ(j["potential_force_n"][1].get<double>(), 22.0);
+  EXPECT_DOUBLE_EQ(j["potential_time_s"][0].get<double>(), 0.5);
+  EXPECT_DOUBLE_EQ(j["resolved_force_n"][0].get<double>(), 35.4);
+  EXPECT_DOUBLE_EQ(j["resolved_time_s"][1].get<double>(), 6.5);
+  EXPECT_DOUBLE_EQ(j["mean_recovery_s"].get<double>(), (6.5 + 2.5) / 2.0);
+  EXPECT_EQ(set.total.potential_force_n.count, 2);
+
+  const nlohmann::json auto_json =
+      SetSummaryJson(AggregateSet("autonomous_recovery", TableKind::kAutonomousRecovery, {b}));
+  for (const char* k : {"potential_resolved", "attempts", "resolved_attempts", "timeouts",
+                        "timeout_attempts", "timeout_force_n", "timeout_time_s"}) {
+    EXPECT_TRUE(auto_json.contains(k)) << k;
+  }
+  EXPECT_TRUE(auto_json["timeout_force_n"][0].is_null());  // no timeouts: an empty range
+}
+
+TEST(MetricsTest, FirstAssistedSnagKeyEvents) {
+  const Log l = HumanTrial();
+  const FirstSnagEvents f = FindFirstAssistedSnag("t", l.events);
+  ASSERT_TRUE(f.found);
+  EXPECT_DOUBLE_EQ(f.potential_s, 10.0);  // snag 0 never escalated: snag 1 is the first
+  EXPECT_DOUBLE_EQ(f.potential_force_n, 15.1);
+  EXPECT_DOUBLE_EQ(f.escalated_s, 12.0);
+  EXPECT_DOUBLE_EQ(f.paused_s, 12.0);
+  EXPECT_DOUBLE_EQ(f.compliance_s, 12.4);
+  EXPECT_DOUBLE_EQ(f.prompted_s, 12.4);
+  EXPECT_DOUBLE_EQ(f.confirmed_s, 18.5);
+  EXPECT_DOUBLE_EQ(f.resumed_s, 18.5);
+  EXPECT_DOUBLE_EQ(f.recovery_s, 6.5);
+  EXPECT_DOUBLE_EQ(f.resolved_force_n, 2.0);
+  // Without the person's confirmation there is no assisted snag to show.
+  std::vector<Event> without;
+  for (const Event& e : l.events) {
+    if (!(e.type == EventType::kRequestReceived && e.a == U(Request::kSnagFixed))) {
+      without.push_back(e);
+    }
+  }
+  EXPECT_FALSE(FindFirstAssistedSnag("t", without).found);
+}
+
+TEST(MetricsTest, EveryTableColumnIsDefined) {
+  std::set<std::string> pain_keys;
+  for (const auto& d : ColumnDefinitions()) {
+    EXPECT_FALSE(d.definition.empty()) << d.column;
+    if (d.table == TableKind::kPain) pain_keys.insert(d.key);
+  }
+  EXPECT_EQ(pain_keys,
+            (std::set<std::string>{"trajectory_hri_pauses", "pain_hri_pauses",
+                                   "speed_check_hri_pauses", "waypoint_reached", "status"}));
+}
+
+}  // namespace
+}  // namespace rad::scenarios
