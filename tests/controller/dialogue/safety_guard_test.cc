@@ -95,3 +95,31 @@ TEST(SafetyGuard, ContinueIntentsAreExactlyTheSix) {
 
 }  // namespace
 }  // namespace rad::dialogue
+
+namespace rad::dialogue {
+namespace {
+
+// Every continue example of the training data, with a cue before or after it, must lose its
+// continue reading: thousands of phrasings the classifier knows well.
+TEST(SafetyGuard, CuesAddedToEveryContinueExampleMaskIt) {
+  const char* cues[] = {"ouch",      "stop",  "it hurts", "wait",  "hold on",
+                        "too tight", "pause", "ow ow",    "abort", "that's sore"};
+  int checked = 0;
+  for (const NluIntent& intent : testing::ShippedData().nlu.intents) {
+    if (!IsContinueIntent(intent.name)) continue;
+    for (const NluExample& ex : intent.examples) {
+      for (const char* cue : cues) {
+        for (const std::string& text : {std::string(cue) + ", " + ex.text, ex.text + " " + cue,
+                                        ex.text + "... " + cue + "!"}) {
+          const ParseResult r = ShippedModel().Parse(text);
+          ++checked;
+          EXPECT_FALSE(IsContinueIntent(r.intent)) << text << " -> " << r.intent;
+        }
+      }
+    }
+  }
+  EXPECT_GT(checked, 3000);
+}
+
+}  // namespace
+}  // namespace rad::dialogue
