@@ -134,7 +134,18 @@ ControllerConfig ParseControllerConfig(YamlMap& map) {
     m.Finish();
   }
   map.Finish();
-  ValidateControllerConfig(c, map.file());
+  try {
+    ValidateControllerConfig(c, map.file());
+  } catch (const ConfigError& e) {
+    // Point at the section the rule is about, so the message carries a line and column.
+    const std::string what = e.what();
+    const std::string message = what.substr(what.find(": ") + 2);
+    const char* section = message.rfind("pain", 0) == 0     ? "pain"
+                          : message.rfind("motion", 0) == 0 ? "motion"
+                                                            : "force";
+    YAML::Node at = map.node().IsMap() ? map.node()[section] : YAML::Node();
+    throw YamlError(map.file(), at.IsDefined() ? at : map.node(), message);
+  }
   return c;
 }
 
