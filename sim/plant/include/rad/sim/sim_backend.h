@@ -1,0 +1,167 @@
+// The simulated Panda in the dressing scene, behind the same ArmBackend seam as the real arm.
+//
+// Each Write applies the command for one control period (1 ms): the torques go to the motor
+// actuators (clamped to +-87 / +-12 N m like the real limits), the arm's gravity torques are
+// added as the real robot adds them in torque control, and physics advances by
+// control_period / timestep steps. Read then reports what libfranka would: q, dq, tau_J,
+// O_T_EE (TCP), coriolis, and O_F_ext_hat_K estimated from the joint-torque residual of the
+// constraint forces (weld to the sleeve, hand contacts) through the sensor model.
+//
+// Not thread-safe; one instance per trial. Everything inside Write/Read is allocation-free.
+#pragma once
+
+#include <Eigen/Core>
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "rad/controller/arm_backend.h"
+#include "rad/sim/pose_sensor.h"
+#include "rad/sim/rng.h"
+#include "rad/sim/scene_builder.h"
+#include "rad/sim/sim_config.h"
+#include "rad/sim/wrench_sensor.h"
+
+namespace rad::sim {
+
+// What a snag is doing, for logs and tests.
+struct SnagStatus {
+  bool active = false;  // triggered and not yet released
+  bool released = false;
+  double trigger_time_s = -1.0;
+  double release_time_s = -1.0;
+  double tension_n = 0.0;  // current spring tension, or direct-force magnitude [N]
+  double peak_tension_n = 0.0;
+};
+
+class SimBackend final : public ArmBackend {
+ public:
+  // `config.models_dir` must name the models folder. Nothing is loaded before Configure.
+  explicit SimBackend(SimConfig config);
+  ~SimBackend() override;
+
+  // Builds and loads the scene, places robot and sleeve, lets the sleeve settle with the arm
+  // braked. @throws BackendError (wrapping ConfigError messages).
+  void Configure() override;
+  // Releases the brakes (or recovers from a reflex / released user stop); time restarts at 0.
+  // @throws BackendError when not configured or while the user stop is pressed.
+  void Start() override;
+  BackendStatus Read(ArmState* state) override;
+  BackendStatus Write(const ArmCommand& command) override;
+  void Stop() noexcept override;
+  [[nodiscard]] double ControlPeriod() const override { return config_.physics.control_period_s; }
+  [[nodiscard]] std::string LastError() const override { return last_error_; }
+
+  // Emergency (user) stop: the joints are braked, robot_mode = kUserStopped, Read and Write
+  // return kStopped until it is released and Start is called again.
+  void PressEmergencyStop();
+  void ReleaseEmergencyStop();
+
+  // Snags (indices into config().snags).
+  [[nodiscard]] int SnagCount() const { return static_cast<int>(snags_.size()); }
+  [[nodiscard]] const SnagStatus& Snag(int id) const { return snags_.at(id).status; }
+  void TriggerSnag(int id);  // starts it now, whatever its trigger
+  void ReleaseSnag(int id);  // frees it now (the person or the scenario did it)
+  // While true, the person works on fabric_caught snags released by person_help; each is freed
+  // after its fixing_time_s of help.
+  void SetPersonHelping(bool helping) { helping_ = helping; }
+
+  // The simulated camera (fed every tick).
+  [[nodiscard]] SimPoseSource& pose_source() { return pose_; }
+  // Ground truth, for logs and tests.
+  [[nodiscard]] Keypoints TrueKeypoints() const;
+  [[nodiscard]] const Wrench& TrueExternalWrench() const { return true_wrench_; }
+  [[nodiscard]] Eigen::Vector3d TcpPosition() const;
+  [[nodiscard]] Eigen::Vector3d CuffPosition() const;
+  [[nodiscard]] Eigen::Vector3d RingPosition(int ring) const;
+  // Share of the hand->shoulder distance the TCP has covered (0 at the hand, 1 at the shoulder).
+  [[nodiscard]] double PathProgress() const;
+  [[nodiscard]] const Keypoints& StartKeypoints() const { return start_keypoints_; }
+  [[nodiscard]] double time_s() const;
+  // Sum of MuJoCo's warning counters for this simulation.
+  [[nodiscard]] int WarningCount() const;
+
+  [[nodiscard]] const SimConfig& config() const { return config_; }
+  [[nodiscard]] const Posture& posture() const { return posture_; }
+  [[nodiscard]] const std::string& scene_xml() const { return xml_; }
+  [[nodiscard]] const ScenePlacement& placement() const { return placement_; }
+  // For the renderer: read-only views of the live model and data (null before Configure).
+  [[nodiscard]] const mjModel* model() const { return model_.get(); }
+  [[nodiscard]] const mjData* data() const { return data_.get(); }
+
+ private:
+  struct SnagRuntime {
+    SnagConfig config;
+    SnagStatus status;
+    int ring_body = -1;
+    int anchor_body = 0;  // 0: world
+    int site = -1;
+    Eigen::Vector3d attach_local = Eigen::Vector3d::Zero();  // on the ring
+    Eigen::Vector3d anchor_local = Eigen::Vector3d::Zero();  // on the anchor body
+    double last_length_m = 0.0;
+    double help_time_s = 0.0;
+    double max_progress_taut = -1e9;
+  };
+
+  void ApplyForces(double t_s);
+  void ApplySnagForces(double t_s, double dt_s);
+  void UpdateSnags(double dt_s);
+  void ActivateSnag(SnagRuntime* snag);
+  void ComputeExternalWrench();
+  void FillState();
+  void SetGripperTarget(double width_m);
+  [[nodiscard]] double GravityTorque(int dof) const;
+  [[nodiscard]] Eigen::Vector3d BodyPoint(int body, const Eigen::Vector3d& local) const;
+
+  SimConfig config_;
+  Posture posture_;
+  std::string xml_;
+  ScenePlacement placement_;
+  ModelPtr model_;
+  DataPtr data_;
+
+  // Looked up once at Configure.
+  std::array<int, 7> arm_qpos_{};
+  std::array<int, 7> arm_dof_{};
+  std::array<int, 7> arm_act_{};
+  int gripper_act_ = -1;
+  int finger_qpos_ = -1;
+  std::array<int, 6> person_act_{};
+  std::array<int, 6> person_dof_{};
+  std::array<int, 4> keypoint_site_{};  // hand, wrist, elbow, shoulder
+  std::array<int, 3> person_body_{};    // upper arm, forearm, hand
+  int tcp_site_ = -1;
+  int cuff_site_ = -1;
+  int hand_body_ = -1;
+  int robot_anchor_body_ = -1;
+  int weld_ = -1;
+  std::vector<int> ring_body_;
+  std::vector<double> jacp_, jacr_;  // 3 x nv scratch for the TCP Jacobian
+
+  std::vector<SnagRuntime> snags_;
+  Rng rng_;
+  WrenchSensorModel sensor_;
+  SimPoseSource pose_;
+
+  ArmState state_{};
+  Wrench true_wrench_{};
+  JointVector tau_ext_{};
+  JointVector brake_q_{};
+  Keypoints start_keypoints_{};
+  Eigen::Vector3d path_origin_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d path_dir_ = Eigen::Vector3d::UnitX();
+  double path_length_m_ = 1.0;
+  double start_time_s_ = 0.0;
+  int steps_per_tick_ = 1;
+  GripperAction last_gripper_ = GripperAction::kNone;
+  bool configured_ = false;
+  bool running_ = false;
+  bool estop_ = false;
+  bool reflex_ = false;
+  bool helping_ = false;
+  int bad_qacc_warnings_ = 0;
+  std::string last_error_;
+};
+
+}  // namespace rad::sim

@@ -1,0 +1,572 @@
+#include "rad/sim/sim_backend.h"
+
+#include <Eigen/Dense>
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+#include "rad/common/config_error.h"
+
+namespace rad::sim {
+namespace {
+
+constexpr double kSettleTimeS = 0.4;  // sleeve drops onto the hand before the controller starts
+
+int MustId(const mjModel* m, mjtObj type, const std::string& name) {
+  const int id = mj_name2id(m, type, name.c_str());
+  if (id < 0) throw BackendError("sim: the scene lacks '" + name + "'");
+  return id;
+}
+
+double Ramp(double t, double start, double duration) {
+  return std::clamp((t - start) / duration, 0.0, 1.0);
+}
+
+}  // namespace
+
+SimBackend::SimBackend(SimConfig config)
+    : config_(std::move(config)),
+      rng_(config_.seed),
+      sensor_(config_.force_sensor, config_.seed + 1),
+      pose_(config_.pose_sensor, config_.seed + 2) {}
+
+SimBackend::~SimBackend() = default;
+
+void SimBackend::Configure() {
+  last_error_.clear();
+  try {
+    posture_ = ResolvePosture(config_);
+    xml_ = AssembleScene(config_, posture_, &placement_, &model_);
+  } catch (const ConfigError& e) {
+    throw BackendError(std::string("sim: ") + e.what());
+  }
+  mjModel* m = model_.get();
+  data_.reset(mj_makeData(m));
+  mjData* d = data_.get();
+  if (m->nkey < 1) throw BackendError("sim: the scene has no start keyframe");
+  mj_resetDataKeyframe(m, d, 0);
+
+  for (int j = 0; j < 7; ++j) {
+    const std::string n = std::to_string(j + 1);
+    const int jid = MustId(m, mjOBJ_JOINT, "panda_joint" + n);
+    arm_qpos_[j] = m->jnt_qposadr[jid];
+    arm_dof_[j] = m->jnt_dofadr[jid];
+    arm_act_[j] = MustId(m, mjOBJ_ACTUATOR, "panda_motor" + n);
+  }
+  gripper_act_ = MustId(m, mjOBJ_ACTUATOR, "panda_gripper");
+  finger_qpos_ = m->jnt_qposadr[MustId(m, mjOBJ_JOINT, "panda_finger_joint1")];
+  for (int i = 0; i < 6; ++i) {
+    const std::string n = std::string("person_") + kPersonJoints[i];
+    person_act_[i] = MustId(m, mjOBJ_ACTUATOR, n);
+    person_dof_[i] = m->jnt_dofadr[MustId(m, mjOBJ_JOINT, n)];
+  }
+  const char* sites[4] = {"person_lhand", "person_lwrs", "person_lelb", "person_lsho"};
+  for (int i = 0; i < 4; ++i) keypoint_site_[i] = MustId(m, mjOBJ_SITE, sites[i]);
+  person_body_ = {MustId(m, mjOBJ_BODY, "person_upper_arm"),
+                  MustId(m, mjOBJ_BODY, "person_forearm"), MustId(m, mjOBJ_BODY, "person_hand")};
+  tcp_site_ = MustId(m, mjOBJ_SITE, kTcpSite);
+  cuff_site_ = MustId(m, mjOBJ_SITE, kCuffSite);
+  hand_body_ = MustId(m, mjOBJ_BODY, kHandBody);
+  robot_anchor_body_ = MustId(m, mjOBJ_BODY, "panda_link4");
+  weld_ = MustId(m, mjOBJ_EQUALITY, kGraspWeld);
+  ring_body_.assign(config_.sleeve.rings, -1);
+  for (int i = 0; i < config_.sleeve.rings; ++i) {
+    ring_body_[i] = MustId(m, mjOBJ_BODY, "sleeve" + std::to_string(i));
+  }
+  jacp_.assign(3 * m->nv, 0.0);
+  jacr_.assign(3 * m->nv, 0.0);
+  const double ratio = config_.physics.control_period_s / m->opt.timestep;
+  steps_per_tick_ = std::max(1, static_cast<int>(std::lround(ratio)));
+
+  snags_.clear();
+  for (std::size_t i = 0; i < config_.snags.size(); ++i) {
+    SnagRuntime s;
+    s.config = config_.snags[i];
+    if (s.config.ring < 1 || s.config.ring >= config_.sleeve.rings) {
+      throw BackendError("sim: snag '" + s.config.name + "' names ring " +
+                         std::to_string(s.config.ring) + ", the sleeve has rings 1.." +
+                         std::to_string(config_.sleeve.rings - 1));
+    }
+    s.ring_body = ring_body_[s.config.ring];
+    s.site = MustId(m, mjOBJ_SITE, "snag" + std::to_string(i) + "_anchor");
+    switch (s.config.anchor) {
+      case SnagAnchor::kUpperArm:
+        s.anchor_body = person_body_[0];
+        break;
+      case SnagAnchor::kForearm:
+        s.anchor_body = person_body_[1];
+        break;
+      case SnagAnchor::kHand:
+        s.anchor_body = person_body_[2];
+        break;
+      case SnagAnchor::kRobot:
+        s.anchor_body = robot_anchor_body_;
+        break;
+      case SnagAnchor::kWorld:
+        s.anchor_body = 0;
+        break;
+    }
+    const double rc = config_.sleeve.ring_radius_m * std::cos(M_PI / config_.sleeve.ring_sides);
+    s.attach_local = Eigen::Vector3d(0, 0, rc);  // where the ring rests on the arm
+    snags_.push_back(s);
+  }
+
+  // Fingers closed on the cuff (or open), the weld as configured.
+  const double width =
+      config_.gripper.start_grasped ? config_.gripper.closed_width_m : config_.gripper.open_width_m;
+  SetGripperTarget(width);
+  m->eq_active[weld_] = config_.gripper.start_grasped ? 1 : 0;
+  mj_forward(m, d);
+  start_keypoints_ = TrueKeypoints();
+  path_origin_ = start_keypoints_.hand;
+  path_dir_ = start_keypoints_.shoulder - start_keypoints_.hand;
+  path_length_m_ = std::max(1e-6, path_dir_.norm());
+  path_dir_ /= path_length_m_;
+
+  // Settle: arm braked at its start pose while the sleeve drops onto the hand.
+  for (int j = 0; j < 7; ++j) brake_q_[j] = d->qpos[arm_qpos_[j]];
+  estop_ = false;
+  reflex_ = false;
+  running_ = false;
+  configured_ = true;
+  const int settle_steps = static_cast<int>(kSettleTimeS / m->opt.timestep);
+  mj_step1(m, d);
+  for (int k = 0; k < settle_steps; ++k) {
+    ApplyForces(d->time);
+    mj_step2(m, d);
+    mj_step1(m, d);
+  }
+  ComputeExternalWrench();
+  if (WarningCount() > 0) {
+    throw BackendError("sim: MuJoCo warned while the scene settled (check the sleeve settings)");
+  }
+  state_ = ArmState{};
+  FillState();
+  state_.robot_mode = RobotMode::kIdle;
+}
+
+void SimBackend::Start() {
+  if (!configured_) throw BackendError("sim: Start before Configure");
+  if (estop_) throw BackendError("sim: release the emergency stop before Start");
+  reflex_ = false;
+  running_ = true;
+  start_time_s_ = data_->time;
+  sensor_.Reset(true_wrench_, config_.seed + 1);
+  pose_.Reset(config_.seed + 2);
+  rng_.Seed(config_.seed);
+  FillState();
+}
+
+void SimBackend::Stop() noexcept {
+  if (!configured_) return;
+  if (running_) {
+    for (int j = 0; j < 7; ++j) brake_q_[j] = data_->qpos[arm_qpos_[j]];
+  }
+  running_ = false;
+  state_.robot_mode = estop_ ? RobotMode::kUserStopped : RobotMode::kIdle;
+}
+
+void SimBackend::PressEmergencyStop() {
+  if (!configured_) return;
+  if (!estop_ && !reflex_) {
+    for (int j = 0; j < 7; ++j) brake_q_[j] = data_->qpos[arm_qpos_[j]];
+  }
+  estop_ = true;
+  state_.robot_mode = RobotMode::kUserStopped;
+}
+
+void SimBackend::ReleaseEmergencyStop() {
+  estop_ = false;
+  running_ = false;
+  state_.robot_mode = RobotMode::kIdle;
+}
+
+double SimBackend::time_s() const { return data_ ? data_->time - start_time_s_ : 0.0; }
+
+int SimBackend::WarningCount() const {
+  if (!data_) return 0;
+  int n = 0;
+  for (int i = 0; i < mjNWARNING; ++i) n += data_->warning[i].number;
+  return n;
+}
+
+void SimBackend::SetGripperTarget(double width_m) {
+  data_->ctrl[gripper_act_] = std::clamp(width_m / 2.0, 0.0, 0.04);
+}
+
+Eigen::Vector3d SimBackend::BodyPoint(int body, const Eigen::Vector3d& local) const {
+  const mjData* d = data_.get();
+  const Eigen::Map<const Eigen::Vector3d> x(d->xpos + 3 * body);
+  const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> r(d->xmat + 9 * body);
+  return x + r * local;
+}
+
+Keypoints SimBackend::TrueKeypoints() const {
+  Keypoints k;
+  const mjtNum* s = data_->site_xpos;
+  k.hand = Eigen::Map<const Eigen::Vector3d>(s + 3 * keypoint_site_[0]);
+  k.wrist = Eigen::Map<const Eigen::Vector3d>(s + 3 * keypoint_site_[1]);
+  k.elbow = Eigen::Map<const Eigen::Vector3d>(s + 3 * keypoint_site_[2]);
+  k.shoulder = Eigen::Map<const Eigen::Vector3d>(s + 3 * keypoint_site_[3]);
+  return k;
+}
+
+Eigen::Vector3d SimBackend::TcpPosition() const {
+  return Eigen::Map<const Eigen::Vector3d>(data_->site_xpos + 3 * tcp_site_);
+}
+
+Eigen::Vector3d SimBackend::CuffPosition() const {
+  return Eigen::Map<const Eigen::Vector3d>(data_->site_xpos + 3 * cuff_site_);
+}
+
+Eigen::Vector3d SimBackend::RingPosition(int ring) const {
+  return Eigen::Map<const Eigen::Vector3d>(data_->xpos + 3 * ring_body_.at(ring));
+}
+
+double SimBackend::PathProgress() const {
+  return (TcpPosition() - path_origin_).dot(path_dir_) / path_length_m_;
+}
+
+// Generalised gravity force on one hinge: axis . ((c - p) x M g) over the subtree it carries.
+double SimBackend::GravityTorque(int dof) const {
+  const mjModel* m = model_.get();
+  const mjData* d = data_.get();
+  const int jnt = m->dof_jntid[dof];
+  const int body = m->jnt_bodyid[jnt];
+  const Eigen::Map<const Eigen::Vector3d> c(d->subtree_com + 3 * body);
+  const Eigen::Map<const Eigen::Vector3d> p(d->xanchor + 3 * jnt);
+  const Eigen::Map<const Eigen::Vector3d> a(d->xaxis + 3 * jnt);
+  const Eigen::Map<const Eigen::Vector3d> g(m->opt.gravity);
+  return a.dot((c - p).cross(m->body_subtreemass[body] * g));
+}
+
+void SimBackend::ApplyForces(double t_s) {
+  const mjModel* m = model_.get();
+  mjData* d = data_.get();
+  mju_zero(d->qfrc_applied, m->nv);
+  mju_zero(d->xfrc_applied, 6 * m->nbody);
+  // The robot carries its own weight (hand and fingers are its declared load); the person
+  // carries the weight of their arm. Neither carries the garment.
+  if (config_.robot.gravity_compensation) {
+    for (int j = 0; j < 7; ++j) d->qfrc_applied[arm_dof_[j]] -= GravityTorque(arm_dof_[j]);
+  }
+  for (int i = 0; i < 6; ++i) d->qfrc_applied[person_dof_[i]] -= GravityTorque(person_dof_[i]);
+  // Brakes: the user stop, a reflex, or an arm not under control.
+  if (estop_ || reflex_ || !running_) {
+    for (int j = 0; j < 7; ++j) {
+      const double tau =
+          config_.robot.brake_stiffness_nm_per_rad * (brake_q_[j] - d->qpos[arm_qpos_[j]]) -
+          config_.robot.brake_damping_nms_per_rad * d->qvel[arm_dof_[j]];
+      d->ctrl[arm_act_[j]] = tau;
+    }
+  }
+  // The person's arm: posture plus the configured drifts and sudden flexions.
+  const double t = t_s - start_time_s_;
+  for (int i = 0; i < 6; ++i) d->ctrl[person_act_[i]] = 0.0;
+  if (running_ || estop_ || reflex_) {
+    for (const PersonMotionConfig& mo : config_.motions) {
+      for (int i = 0; i < 6; ++i) {
+        if (mo.joint == kPersonJoints[i]) {
+          d->ctrl[person_act_[i]] += mo.amplitude_rad * Ramp(t, mo.start_s, mo.duration_s);
+        }
+      }
+    }
+  }
+  ApplySnagForces(t, m->opt.timestep);
+}
+
+void SimBackend::ApplySnagForces(double t, double dt_s) {
+  const mjModel* m = model_.get();
+  mjData* d = data_.get();
+  for (SnagRuntime& s : snags_) {
+    if (!s.status.active) continue;
+    if (s.config.kind == SnagKind::kDirectForce) {
+      const auto& prof = s.config.profile_s_n;
+      const double tau = t - s.status.trigger_time_s;
+      double f = 0.0;
+      if (tau >= prof.front()[0] && tau <= prof.back()[0]) {
+        for (std::size_t k = 1; k < prof.size(); ++k) {
+          if (tau <= prof[k][0]) {
+            const double w = (tau - prof[k - 1][0]) / (prof[k][0] - prof[k - 1][0]);
+            f = prof[k - 1][1] + w * (prof[k][1] - prof[k - 1][1]);
+            break;
+          }
+        }
+      }
+      s.status.tension_n = std::abs(f);
+      mjtNum force[3] = {f * s.config.direction[0], f * s.config.direction[1],
+                         f * s.config.direction[2]};
+      mjtNum torque[3] = {0, 0, 0};
+      mj_applyFT(m, d, force, torque, d->xpos + 3 * s.ring_body, s.ring_body, d->qfrc_applied);
+      continue;
+    }
+    const Eigen::Vector3d pr = BodyPoint(s.ring_body, s.attach_local);
+    const Eigen::Vector3d pa = BodyPoint(s.anchor_body, s.anchor_local);
+    const Eigen::Vector3d delta = pr - pa;
+    const double length = delta.norm();
+    const double rate = (length - s.last_length_m) / dt_s;
+    s.last_length_m = length;
+    const double stretch = length - s.config.slack_m;
+    double tension = 0.0;
+    if (stretch > 0.0) {
+      tension =
+          std::max(0.0, s.config.stiffness_n_per_m * stretch + s.config.damping_ns_per_m * rate);
+    }
+    s.status.tension_n = tension;
+    if (tension <= 0.0 || length < 1e-9) continue;
+    const Eigen::Vector3d u = delta / length;
+    mjtNum torque[3] = {0, 0, 0};
+    mjtNum on_ring[3] = {-tension * u.x(), -tension * u.y(), -tension * u.z()};
+    mjtNum p_ring[3] = {pr.x(), pr.y(), pr.z()};
+    mj_applyFT(m, d, on_ring, torque, p_ring, s.ring_body, d->qfrc_applied);
+    if (s.anchor_body > 0) {
+      mjtNum on_anchor[3] = {-on_ring[0], -on_ring[1], -on_ring[2]};
+      mjtNum p_anchor[3] = {pa.x(), pa.y(), pa.z()};
+      mj_applyFT(m, d, on_anchor, torque, p_anchor, s.anchor_body, d->qfrc_applied);
+    }
+  }
+}
+
+void SimBackend::ActivateSnag(SnagRuntime* s) {
+  mjModel* m = model_.get();
+  const double t = time_s();
+  s->status.active = true;
+  s->status.trigger_time_s = t;
+  s->help_time_s = 0.0;
+  s->max_progress_taut = -1e9;
+  if (s->config.kind == SnagKind::kFabricCaught) {
+    // Caught where the ring touches the arm now: the anchor takes that point on its body.
+    const Eigen::Vector3d p = BodyPoint(s->ring_body, s->attach_local);
+    const mjData* d = data_.get();
+    const Eigen::Map<const Eigen::Vector3d> x(d->xpos + 3 * s->anchor_body);
+    const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> r(d->xmat +
+                                                                           9 * s->anchor_body);
+    s->anchor_local = r.transpose() * (p - x);
+    s->last_length_m = 0.0;
+    m->site_bodyid[s->site] = s->anchor_body;
+    for (int k = 0; k < 3; ++k) m->site_pos[3 * s->site + k] = s->anchor_local[k];
+  }
+}
+
+void SimBackend::TriggerSnag(int id) {
+  SnagRuntime& s = snags_.at(id);
+  if (!s.status.active && !s.status.released) ActivateSnag(&s);
+}
+
+void SimBackend::ReleaseSnag(int id) {
+  SnagRuntime& s = snags_.at(id);
+  if (s.status.released) return;
+  s.status.active = false;
+  s.status.released = true;
+  s.status.release_time_s = time_s();
+  s.status.tension_n = 0.0;
+}
+
+void SimBackend::UpdateSnags(double dt_s) {
+  const double t = time_s();
+  const double progress = PathProgress();
+  for (std::size_t i = 0; i < snags_.size(); ++i) {
+    SnagRuntime& s = snags_[i];
+    if (s.status.released) continue;
+    if (!s.status.active) {
+      const bool by_time = s.config.trigger_time_s >= 0.0 && t >= s.config.trigger_time_s;
+      const bool by_progress =
+          s.config.trigger_progress >= 0.0 && progress >= s.config.trigger_progress;
+      if (running_ && (by_time || by_progress)) ActivateSnag(&s);
+      continue;
+    }
+    s.status.peak_tension_n = std::max(s.status.peak_tension_n, s.status.tension_n);
+    if (s.config.kind == SnagKind::kDirectForce) {
+      if (t - s.status.trigger_time_s > s.config.profile_s_n.back()[0]) {
+        ReleaseSnag(static_cast<int>(i));
+      }
+      continue;
+    }
+    if (s.config.release == SnagRelease::kPersonHelp && helping_) {
+      s.help_time_s += dt_s;
+      if (s.help_time_s >= s.config.fixing_time_s) ReleaseSnag(static_cast<int>(i));
+      continue;
+    }
+    if (s.config.release == SnagRelease::kRetraction) {
+      if (s.status.tension_n > 0.0) s.max_progress_taut = std::max(s.max_progress_taut, progress);
+      if ((s.max_progress_taut - progress) * path_length_m_ >= s.config.retract_distance_m) {
+        if (rng_.Uniform() < s.config.release_probability) {
+          ReleaseSnag(static_cast<int>(i));
+        } else {
+          s.max_progress_taut = -1e9;  // stays caught: the next retraction draws again
+        }
+      }
+    }
+  }
+}
+
+// tau_ext = constraint forces on the arm's joints without its joint-limit forces (the real
+// robot's residual sees the environment, not its own end stops); F = pinv(J^T) tau_ext at the
+// TCP, base frame, acting on the robot. Called between mj_step2 and mj_step1, where the
+// constraint rows, their forces and the kinematics belong to the same state.
+void SimBackend::ComputeExternalWrench() {
+  const mjModel* m = model_.get();
+  const mjData* d = data_.get();
+  Eigen::Matrix<double, 7, 1> tau;
+  for (int j = 0; j < 7; ++j) tau[j] = d->qfrc_constraint[arm_dof_[j]];
+  for (int i = 0; i < d->nefc; ++i) {
+    if (d->efc_type[i] != mjCNSTR_LIMIT_JOINT) continue;
+    const int dof = m->jnt_dofadr[d->efc_id[i]];
+    for (int j = 0; j < 7; ++j) {
+      if (dof != arm_dof_[j]) continue;
+      double jij = 0.0;  // the row's Jacobian entry for this dof (+-1)
+      if (mj_isSparse(m)) {
+        for (int k = 0; k < d->efc_J_rownnz[i]; ++k) {
+          if (d->efc_J_colind[d->efc_J_rowadr[i] + k] == dof)
+            jij = d->efc_J[d->efc_J_rowadr[i] + k];
+        }
+      } else {
+        jij = d->efc_J[i * m->nv + dof];
+      }
+      tau[j] -= jij * d->efc_force[i];
+    }
+  }
+  mj_jacSite(m, d, jacp_.data(), jacr_.data(), tcp_site_);
+  Eigen::Matrix<double, 6, 7> jac;
+  for (int j = 0; j < 7; ++j) {
+    for (int r = 0; r < 3; ++r) {
+      jac(r, j) = jacp_[r * m->nv + arm_dof_[j]];
+      jac(3 + r, j) = jacr_[r * m->nv + arm_dof_[j]];
+    }
+  }
+  const Eigen::Matrix<double, 6, 6> jjt =
+      jac * jac.transpose() + 1e-6 * Eigen::Matrix<double, 6, 6>::Identity();
+  const Eigen::Matrix<double, 6, 1> f = jjt.ldlt().solve(jac * tau);
+  for (int i = 0; i < 6; ++i) true_wrench_[i] = f[i];
+  for (int j = 0; j < 7; ++j) tau_ext_[j] = tau[j];
+}
+
+void SimBackend::FillState() {
+  const mjModel* m = model_.get();
+  const mjData* d = data_.get();
+  state_.time_s = time_s();
+  for (int j = 0; j < 7; ++j) {
+    const int dof = arm_dof_[j];
+    state_.q[j] = d->qpos[arm_qpos_[j]];
+    state_.dq[j] = d->qvel[dof];
+    const double gravity = config_.robot.gravity_compensation ? -GravityTorque(dof) : 0.0;
+    state_.tau_J[j] = d->actuator_force[arm_act_[j]] + gravity;
+    // qfrc_bias = C(q, dq) dq + g(q), with g(q) = -(generalised gravity force)
+    state_.coriolis[j] = d->qfrc_bias[dof] + GravityTorque(dof);
+  }
+  const double alpha =
+      config_.force_sensor.cutoff_hz > 0
+          ? ControlPeriod() / (ControlPeriod() + 1.0 / (2 * M_PI * config_.force_sensor.cutoff_hz))
+          : 1.0;
+  for (int j = 0; j < 7; ++j) {
+    state_.tau_ext_hat_filtered[j] += alpha * (tau_ext_[j] - state_.tau_ext_hat_filtered[j]);
+  }
+  const mjtNum* p = d->site_xpos + 3 * tcp_site_;
+  const mjtNum* r = d->site_xmat + 9 * tcp_site_;  // row-major
+  Transform t{};
+  for (int row = 0; row < 3; ++row) {
+    for (int col = 0; col < 3; ++col) t[4 * col + row] = r[3 * row + col];
+    t[12 + row] = p[row];
+  }
+  t[15] = 1.0;
+  state_.O_T_EE = t;
+  state_.O_F_ext_hat_K = sensor_.output();
+  state_.gripper_width_m = 2.0 * d->qpos[finger_qpos_];
+  state_.gripper_grasped = m->eq_active[weld_] != 0;
+  state_.robot_mode = estop_     ? RobotMode::kUserStopped
+                      : reflex_  ? RobotMode::kReflex
+                      : running_ ? RobotMode::kMove
+                                 : RobotMode::kIdle;
+  state_.control_command_success_rate = 1.0;
+}
+
+BackendStatus SimBackend::Read(ArmState* state) {
+  if (!configured_) {
+    last_error_ = "sim: Read before Configure";
+    return BackendStatus::kFault;
+  }
+  *state = state_;
+  if (!last_error_.empty()) return BackendStatus::kFault;
+  return (estop_ || reflex_ || !running_) ? BackendStatus::kStopped : BackendStatus::kOk;
+}
+
+BackendStatus SimBackend::Write(const ArmCommand& command) {
+  if (!configured_) {
+    last_error_ = "sim: Write before Configure";
+    return BackendStatus::kFault;
+  }
+  if (!last_error_.empty()) return BackendStatus::kFault;
+  mjModel* m = model_.get();
+  mjData* d = data_.get();
+  const bool moving = running_ && !estop_ && !reflex_;
+  if (moving) {
+    for (int j = 0; j < 7; ++j) {
+      if (!std::isfinite(command.tau_J_d[j])) {
+        last_error_ = "sim: non-finite torque command on joint " + std::to_string(j + 1);
+        return BackendStatus::kFault;
+      }
+      d->ctrl[arm_act_[j]] = command.tau_J_d[j];  // ctrlrange clamps to the Panda's limits
+    }
+    if (command.gripper != last_gripper_) {
+      if (command.gripper == GripperAction::kGrasp) {
+        SetGripperTarget(config_.gripper.closed_width_m);
+        if ((CuffPosition() - TcpPosition()).norm() <= config_.gripper.capture_radius_m &&
+            m->eq_active[weld_] == 0) {
+          // Hold the cuff where it is now: the weld's reference becomes the current offset.
+          const Eigen::Map<const Eigen::Vector3d> ph(d->xpos + 3 * hand_body_);
+          const Eigen::Quaterniond qh(d->xquat[4 * hand_body_], d->xquat[4 * hand_body_ + 1],
+                                      d->xquat[4 * hand_body_ + 2], d->xquat[4 * hand_body_ + 3]);
+          const int rb = ring_body_[0];
+          const Eigen::Map<const Eigen::Vector3d> pr(d->xpos + 3 * rb);
+          const Eigen::Quaterniond qr(d->xquat[4 * rb], d->xquat[4 * rb + 1], d->xquat[4 * rb + 2],
+                                      d->xquat[4 * rb + 3]);
+          const Eigen::Vector3d rel_p = qh.conjugate() * (pr - ph);
+          const Eigen::Quaterniond rel_q = qh.conjugate() * qr;
+          mjtNum* data = m->eq_data + mjNEQDATA * weld_;
+          data[0] = data[1] = data[2] = 0.0;
+          data[3] = rel_p.x();
+          data[4] = rel_p.y();
+          data[5] = rel_p.z();
+          data[6] = rel_q.w();
+          data[7] = rel_q.x();
+          data[8] = rel_q.y();
+          data[9] = rel_q.z();
+          m->eq_active[weld_] = 1;
+        }
+      } else if (command.gripper == GripperAction::kOpen) {
+        SetGripperTarget(config_.gripper.open_width_m);
+        m->eq_active[weld_] = 0;
+      }
+      last_gripper_ = command.gripper;
+    }
+  }
+  for (int k = 0; k < steps_per_tick_; ++k) {
+    ApplyForces(d->time);
+    mj_step2(m, d);
+    if (k == steps_per_tick_ - 1) ComputeExternalWrench();
+    mj_step1(m, d);
+  }
+  if (d->warning[mjWARN_BADQACC].number != bad_qacc_warnings_ ||
+      d->warning[mjWARN_BADQPOS].number > 0 || d->warning[mjWARN_BADQVEL].number > 0) {
+    bad_qacc_warnings_ = d->warning[mjWARN_BADQACC].number;
+    last_error_ = "sim: the physics diverged (MuJoCo reset the state)";
+    return BackendStatus::kFault;
+  }
+  UpdateSnags(ControlPeriod());
+  sensor_.Update(true_wrench_, ControlPeriod());
+  if (running_ && config_.force_sensor.reflex_enabled && !estop_ && !reflex_) {
+    const auto& f = sensor_.output();
+    if (std::sqrt(f[0] * f[0] + f[1] * f[1] + f[2] * f[2]) >
+        config_.force_sensor.reflex_threshold_n) {
+      reflex_ = true;
+      for (int j = 0; j < 7; ++j) brake_q_[j] = d->qpos[arm_qpos_[j]];
+    }
+  }
+  pose_.Capture(time_s(), TrueKeypoints());
+  FillState();
+  if (command.motion_finished && running_) Stop();
+  return (estop_ || reflex_ || !running_) ? BackendStatus::kStopped : BackendStatus::kOk;
+}
+
+}  // namespace rad::sim

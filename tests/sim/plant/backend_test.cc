@@ -1,0 +1,191 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+
+#include "sim_test_util.h"
+
+namespace rad::sim::testing {
+namespace {
+
+class Backend : public MujocoTest {};
+
+double MaxJointChange(const JointVector& a, const JointVector& b) {
+  double m = 0.0;
+  for (int i = 0; i < 7; ++i) m = std::max(m, std::abs(a[i] - b[i]));
+  return m;
+}
+
+// Zero torque for `seconds`; returns the largest joint excursion from the start [rad].
+double HoldWithZeroTorque(SimBackend* sim, double seconds) {
+  ArmState s0, s;
+  sim->Read(&s0);
+  double worst = 0.0;
+  for (int k = 0; k < static_cast<int>(seconds / 1e-3); ++k) {
+    EXPECT_EQ(sim->Write(ArmCommand{}), BackendStatus::kOk);
+    sim->Read(&s);
+    worst = std::max(worst, MaxJointChange(s.q, s0.q));
+  }
+  return worst;
+}
+
+TEST_F(Backend, GravityIsCompensatedLikeTheRealRobot) {
+  SimConfig c = DefaultConfig();
+  c.gripper.start_grasped = false;  // nothing but the robot's own weight
+  SimBackend sim(c);
+  sim.Configure();
+  sim.Start();
+  EXPECT_LT(HoldWithZeroTorque(&sim, 2.0), 2e-3);
+
+  c.robot.gravity_compensation = false;
+  SimBackend falling(c);
+  falling.Configure();
+  falling.Start();
+  EXPECT_GT(HoldWithZeroTorque(&falling, 0.5), 0.05);
+}
+
+TEST_F(Backend, StateIsFilledLikeLibfranka) {
+  SimBackend sim(DefaultConfig());
+  sim.Configure();
+  ArmState s;
+  EXPECT_EQ(sim.Read(&s), BackendStatus::kStopped);  // not started: brakes on
+  EXPECT_EQ(s.robot_mode, RobotMode::kIdle);
+  sim.Start();
+  ASSERT_EQ(sim.Write(ArmCommand{}), BackendStatus::kOk);
+  ASSERT_EQ(sim.Read(&s), BackendStatus::kOk);
+  EXPECT_EQ(s.robot_mode, RobotMode::kMove);
+  EXPECT_NEAR(s.time_s, 1e-3, 1e-12);
+  const Eigen::Isometry3d fk = DhTcp(s.q);
+  const Eigen::Map<const Eigen::Matrix4d> t(s.O_T_EE.data());
+  EXPECT_LT((t.block<3, 1>(0, 3) - fk.translation()).norm(), 1e-9);
+  EXPECT_LT((t.block<3, 3>(0, 0) - fk.linear()).norm(), 1e-9);
+  EXPECT_TRUE(s.gripper_grasped);
+  EXPECT_NEAR(s.gripper_width_m, sim.config().gripper.closed_width_m, 2e-3);
+  // At rest with zero command the measured torque is the gravity the robot carries.
+  for (int j = 0; j < 7; ++j) EXPECT_LT(std::abs(s.coriolis[j]), 1e-2) << j;
+  EXPECT_GT(std::abs(s.tau_J[1]), 1.0);
+  // The sleeve's weight hangs on the hand: a small downward force, no more.
+  EXPECT_LT(ForceNorm(sim.TrueExternalWrench()), 3.0);
+  EXPECT_DOUBLE_EQ(sim.ControlPeriod(), 1e-3);
+}
+
+TEST_F(Backend, GripperReleasesAndRegraspsTheCuff) {
+  SimBackend sim(DefaultConfig());
+  sim.Configure();
+  sim.Start();
+  PathDriver hold = MakeDressingDriver(sim, 0.0);
+  ArmState s;
+  EXPECT_LT((sim.CuffPosition() - sim.TcpPosition()).norm(), 3e-3);
+  ArmCommand open;
+  sim.Read(&s);
+  open = hold.Command(s);
+  open.gripper = GripperAction::kOpen;
+  sim.Write(open);
+  sim.Read(&s);
+  EXPECT_FALSE(s.gripper_grasped);
+  ArmCommand grasp = hold.Command(s);
+  grasp.gripper = GripperAction::kGrasp;  // the cuff has not moved yet: it is caught again
+  sim.Write(grasp);
+  sim.Read(&s);
+  EXPECT_TRUE(s.gripper_grasped);
+  open.gripper = GripperAction::kOpen;
+  for (int k = 0; k < 800; ++k) {
+    sim.Read(&s);
+    ArmCommand cmd = hold.Command(s);
+    cmd.gripper = GripperAction::kOpen;
+    sim.Write(cmd);
+  }
+  sim.Read(&s);
+  EXPECT_FALSE(s.gripper_grasped);
+  EXPECT_NEAR(s.gripper_width_m, sim.config().gripper.open_width_m, 2e-3);
+  EXPECT_GT((sim.CuffPosition() - sim.TcpPosition()).norm(), 0.02);  // the sleeve dropped
+  ArmCommand late = hold.Command(s);
+  late.gripper = GripperAction::kGrasp;
+  sim.Write(late);
+  sim.Read(&s);
+  EXPECT_FALSE(s.gripper_grasped);  // too far from the fingers
+}
+
+TEST_F(Backend, EmergencyStopBrakesTheArm) {
+  SimBackend sim(DefaultConfig());
+  sim.Configure();
+  sim.Start();
+  PathDriver drv = MakeDressingDriver(sim, 0.08);
+  ArmState s;
+  for (int k = 0; k < 1000; ++k) {
+    sim.Read(&s);
+    ASSERT_EQ(sim.Write(drv.Command(s)), BackendStatus::kOk);
+  }
+  sim.PressEmergencyStop();
+  ArmState at_stop;
+  EXPECT_EQ(sim.Read(&at_stop), BackendStatus::kStopped);
+  EXPECT_EQ(at_stop.robot_mode, RobotMode::kUserStopped);
+  for (int k = 0; k < 1000; ++k) {
+    sim.Read(&s);
+    ArmCommand push = drv.Command(s);
+    push.tau_J_d[0] = 40.0;  // ignored while braked
+    EXPECT_EQ(sim.Write(push), BackendStatus::kStopped);
+  }
+  sim.Read(&s);
+  EXPECT_LT(MaxJointChange(s.q, at_stop.q), 0.01);
+  EXPECT_THROW(sim.Start(), BackendError);
+  sim.ReleaseEmergencyStop();
+  sim.Start();
+  EXPECT_EQ(sim.Write(drv.Command(s)), BackendStatus::kOk);
+}
+
+TEST_F(Backend, OptionalReflexStopsAboveTheCollisionThreshold) {
+  SimConfig c = DefaultConfig();
+  c.force_sensor.reflex_enabled = true;
+  c.force_sensor.reflex_threshold_n = 10.0;
+  SnagConfig tug;
+  tug.kind = SnagKind::kDirectForce;
+  tug.ring = 1;
+  tug.trigger_time_s = 0.2;
+  tug.trigger_progress = -1;
+  tug.profile_s_n = {{0.0, 0.0}, {0.3, 25.0}, {1.0, 25.0}};
+  tug.direction = {0, 0, -1};
+  c.snags = {tug};
+  SimBackend sim(c);
+  sim.Configure();
+  sim.Start();
+  PathDriver hold = MakeDressingDriver(sim, 0.0);
+  ArmState s;
+  BackendStatus status = BackendStatus::kOk;
+  int k = 0;
+  for (; k < 1500 && status == BackendStatus::kOk; ++k) {
+    sim.Read(&s);
+    status = sim.Write(hold.Command(s));
+  }
+  EXPECT_EQ(status, BackendStatus::kStopped);
+  sim.Read(&s);
+  EXPECT_EQ(s.robot_mode, RobotMode::kReflex);
+  EXPECT_GT(ForceNorm(s.O_F_ext_hat_K), 10.0);
+  EXPECT_LT(k, 700);  // fired on the way up to 25 N, before 0.2 s + 0.3 s of ramp
+}
+
+TEST_F(Backend, BadCallsFaultInsteadOfThrowing) {
+  SimBackend sim(DefaultConfig());
+  ArmState s;
+  EXPECT_EQ(sim.Read(&s), BackendStatus::kFault);
+  EXPECT_EQ(sim.Write(ArmCommand{}), BackendStatus::kFault);
+  EXPECT_THROW(sim.Start(), BackendError);
+  sim.Configure();
+  sim.Start();
+  ArmCommand bad;
+  bad.tau_J_d[3] = std::nan("");
+  EXPECT_EQ(sim.Write(bad), BackendStatus::kFault);
+  EXPECT_NE(sim.LastError().find("joint 4"), std::string::npos);
+  sim.Stop();
+  sim.Stop();  // safe twice
+}
+
+TEST_F(Backend, ConfigureReportsAnUnreachableLayout) {
+  SimConfig c = DefaultConfig();
+  c.person.shoulder_in_base_m = {1.6, 0.0, 0.2};
+  SimBackend sim(c);
+  EXPECT_THROW(sim.Configure(), BackendError);
+}
+
+}  // namespace
+}  // namespace rad::sim::testing

@@ -1,0 +1,206 @@
+// Closed-loop checks of the sleeve and the snags with a test-side impedance driver pulling the
+// sleeve from the hand to the shoulder (the real dressing controller is tested elsewhere).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <vector>
+
+#include "dressing_util.h"
+
+namespace rad::sim::testing {
+namespace {
+
+class Dressing : public MujocoTest {};
+
+struct DriveResult {
+  double peak_n = 0.0;  // largest |O_F_ext_hat_K| force
+  double final_progress = 0.0;
+  double last_n = 0.0;
+};
+
+// Drives along the path for `seconds`; `each` runs after every tick.
+template <typename Each>
+DriveResult Drive(SimBackend* sim, PathDriver* drv, double seconds, Each each) {
+  DriveResult r;
+  ArmState s;
+  for (int k = 0; k < static_cast<int>(seconds / 1e-3); ++k) {
+    sim->Read(&s);
+    EXPECT_EQ(sim->Write(drv->Command(s)), BackendStatus::kOk) << sim->LastError();
+    sim->Read(&s);
+    r.last_n = ForceNorm(s.O_F_ext_hat_K);
+    r.peak_n = std::max(r.peak_n, r.last_n);
+    each(s);
+  }
+  r.final_progress = sim->PathProgress();
+  return r;
+}
+DriveResult Drive(SimBackend* sim, PathDriver* drv, double seconds) {
+  return Drive(sim, drv, seconds, [](const ArmState&) {});
+}
+
+TEST_F(Dressing, NoSnagStaysInTheNormalBandAllTheWayToTheShoulder) {
+  SimBackend sim(DefaultConfig());
+  sim.Configure();
+  sim.Start();
+  PathDriver drv = MakeDressingDriver(sim, kSpeed);
+  double early_peak = 0.0;
+  const DriveResult r = Drive(&sim, &drv, 10.0, [&](const ArmState& s) {
+    if (s.time_s < 1.0) early_peak = std::max(early_peak, ForceNorm(s.O_F_ext_hat_K));
+  });
+  std::printf("no snag: peak %.2f N, start-up %.2f N, progress %.3f\n", r.peak_n, early_peak,
+              r.final_progress);
+  EXPECT_LT(r.peak_n, 15.0);
+  EXPECT_GT(r.final_progress, 0.97);
+  // The sleeve is felt: its weight and drag, not a zero reading.
+  EXPECT_GT(r.peak_n, 1.0);
+}
+
+TEST_F(Dressing, SevereSnagEscalatesWhileTheRobotPushesAndDropsWhenItRetracts) {
+  SimConfig c = DefaultConfig();
+  c.snags = {CaughtOnForearm(1500.0, 0.02, SnagRelease::kNever)};
+  SimBackend sim(c);
+  sim.Configure();
+  sim.Start();
+  PathDriver drv = MakeDressingDriver(sim, kSpeed);
+  double t_cross = -1.0;
+  const DriveResult push = Drive(&sim, &drv, 8.0, [&](const ArmState& s) {
+    if (t_cross < 0 && ForceNorm(s.O_F_ext_hat_K) > 35.0) t_cross = s.time_s;
+  });
+  std::printf("severe: peak %.2f N (crossed 35 N at %.2f s), tension %.1f N\n", push.peak_n,
+              t_cross, sim.Snag(0).peak_tension_n);
+  EXPECT_TRUE(sim.Snag(0).active);
+  ASSERT_GT(t_cross, 0.0);
+  EXPECT_GT(push.peak_n, 40.0);  // with no strategy it keeps climbing past the baseline's 40 N
+  // Retract 0.15 m toward the hand.
+  ArmState s;
+  sim.Read(&s);
+  const Eigen::Vector3d here = sim.TcpPosition();  // from where the TCP is, not the reference
+  drv.Restart(
+      s.time_s, here,
+      here - 0.15 * (sim.StartKeypoints().shoulder - sim.StartKeypoints().hand).normalized());
+  const DriveResult back = Drive(&sim, &drv, 3.0);
+  std::printf("severe after retraction: %.2f N\n", back.last_n);
+  EXPECT_LT(back.last_n, 10.0);
+  EXPECT_FALSE(sim.Snag(0).released);  // a complex snag never lets go by itself
+}
+
+TEST_F(Dressing, LightSnagPeaksInThePotentialBand) {
+  SimConfig c = DefaultConfig();
+  c.snags = {CaughtOnForearm(60.0, 0.0, SnagRelease::kNever)};
+  SimBackend sim(c);
+  sim.Configure();
+  sim.Start();
+  PathDriver drv = MakeDressingDriver(sim, kSpeed);
+  const DriveResult r = Drive(&sim, &drv, 10.0);
+  std::printf("light: peak %.2f N, tension %.1f N\n", r.peak_n, sim.Snag(0).peak_tension_n);
+  EXPECT_GT(r.peak_n, 15.0);
+  EXPECT_LT(r.peak_n, 35.0);
+}
+
+TEST_F(Dressing, SimpleSnagLetsGoAfterRetraction) {
+  SimConfig c = DefaultConfig();
+  SnagConfig snag = CaughtOnForearm(1500.0, 0.02, SnagRelease::kRetraction);
+  snag.retract_distance_m = 0.05;
+  c.snags = {snag};
+  SimBackend sim(c);
+  sim.Configure();
+  sim.Start();
+  PathDriver drv = MakeDressingDriver(sim, kSpeed);
+  double t_cross = -1.0;
+  Drive(&sim, &drv, 8.0, [&](const ArmState& s) {
+    if (t_cross < 0 && ForceNorm(s.O_F_ext_hat_K) > 35.0) {
+      t_cross = s.time_s;
+      const Eigen::Vector3d here = sim.TcpPosition();
+      drv.Restart(
+          s.time_s, here,
+          here - 0.1 * (sim.StartKeypoints().shoulder - sim.StartKeypoints().hand).normalized());
+    }
+  });
+  ASSERT_GT(t_cross, 0.0);
+  EXPECT_TRUE(sim.Snag(0).released);
+  EXPECT_GT(sim.Snag(0).release_time_s, t_cross);
+}
+
+TEST_F(Dressing, PersonHelpFreesTheSnagAfterTheFixingTime) {
+  SimConfig c = DefaultConfig();
+  SnagConfig snag = CaughtOnForearm(1500.0, 0.02, SnagRelease::kPersonHelp);
+  snag.fixing_time_s = 2.0;
+  c.snags = {snag};
+  SimBackend sim(c);
+  sim.Configure();
+  sim.Start();
+  PathDriver drv = MakeDressingDriver(sim, kSpeed);
+  Drive(&sim, &drv, 5.0);
+  ASSERT_TRUE(sim.Snag(0).active);
+  const double tension = sim.Snag(0).tension_n;
+  EXPECT_GT(tension, 10.0);
+  sim.SetPersonHelping(true);
+  Drive(&sim, &drv, 1.9);
+  EXPECT_TRUE(sim.Snag(0).active);
+  Drive(&sim, &drv, 0.2);
+  EXPECT_TRUE(sim.Snag(0).released);
+  EXPECT_EQ(sim.Snag(0).tension_n, 0.0);
+}
+
+TEST_F(Dressing, DirectForceFollowsItsProfile) {
+  SimConfig c = DefaultConfig();
+  SnagConfig tug;
+  tug.kind = SnagKind::kDirectForce;
+  tug.ring = 2;
+  tug.trigger_time_s = 1.0;
+  tug.trigger_progress = -1;
+  tug.profile_s_n = {{0.0, 0.0}, {0.5, 20.0}, {1.0, 20.0}, {1.5, 0.0}};
+  c.snags = {tug};
+  SimBackend sim(c);
+  sim.Configure();
+  sim.Start();
+  PathDriver drv = MakeDressingDriver(sim, 0.0);
+  double at_plateau = 0.0;
+  Drive(&sim, &drv, 3.0, [&](const ArmState& s) {
+    if (std::abs(s.time_s - 2.0) < 5e-4) at_plateau = ForceNorm(s.O_F_ext_hat_K);
+  });
+  EXPECT_NEAR(sim.Snag(0).peak_tension_n, 20.0, 0.05);
+  EXPECT_NEAR(at_plateau, 20.0, 3.0);  // the tug reaches the hand through the sleeve
+  EXPECT_TRUE(sim.Snag(0).released);
+}
+
+// Same configuration and seed: byte-identical states tick by tick; another seed differs.
+std::vector<ArmState> Record(std::uint64_t seed, double seconds) {
+  SimConfig c = DefaultConfig();
+  c.seed = seed;
+  c.snags = {CaughtOnForearm(800.0, 0.02, SnagRelease::kRetraction)};
+  c.motions = {PersonMotionConfig{"elbow_flexion", 1.0, 0.3, 0.2}};
+  SimBackend sim(c);
+  sim.Configure();
+  sim.Start();
+  PathDriver drv = MakeDressingDriver(sim, kSpeed);
+  std::vector<ArmState> out;
+  Drive(&sim, &drv, seconds, [&](const ArmState& s) { out.push_back(s); });
+  return out;
+}
+
+bool SameBytes(const ArmState& a, const ArmState& b) {
+  return std::memcmp(a.q.data(), b.q.data(), sizeof(a.q)) == 0 &&
+         std::memcmp(a.dq.data(), b.dq.data(), sizeof(a.dq)) == 0 &&
+         std::memcmp(a.tau_J.data(), b.tau_J.data(), sizeof(a.tau_J)) == 0 &&
+         std::memcmp(a.O_F_ext_hat_K.data(), b.O_F_ext_hat_K.data(), sizeof(a.O_F_ext_hat_K)) ==
+             0 &&
+         std::memcmp(a.O_T_EE.data(), b.O_T_EE.data(), sizeof(a.O_T_EE)) == 0;
+}
+
+TEST_F(Dressing, SameSeedGivesByteIdenticalRuns) {
+  const std::vector<ArmState> a = Record(11, 4.0);
+  const std::vector<ArmState> b = Record(11, 4.0);
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) ASSERT_TRUE(SameBytes(a[i], b[i])) << "tick " << i;
+  const std::vector<ArmState> other = Record(12, 0.5);
+  bool differs = false;
+  for (std::size_t i = 0; i < other.size(); ++i) differs |= !SameBytes(a[i], other[i]);
+  EXPECT_TRUE(differs);
+}
+
+TEST_F(Dressing, TwentySecondsWithoutNanOrWarning) { Endurance(20.0); }
+
+}  // namespace
+}  // namespace rad::sim::testing

@@ -1,0 +1,139 @@
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "rad/controller/kinematics.h"
+#include "rad/sim/rng.h"
+#include "rad/sim/scene_builder.h"
+#include "sim_test_util.h"
+
+namespace rad::sim::testing {
+namespace {
+
+const std::string kModels = RAD_MODELS_DIR;
+
+std::string Read(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+class PandaModel : public MujocoTest {
+ protected:
+  void SetUp() override {
+    MujocoTest::SetUp();
+    model_ = LoadModelFromXml(Read(kModels + "/panda/panda.xml"), "panda.xml");
+    data_.reset(mj_makeData(model_.get()));
+  }
+  // Random joint vector inside the limits of the loaded model.
+  std::array<double, 7> RandomQ(Rng* rng) const {
+    std::array<double, 7> q{};
+    for (int j = 0; j < 7; ++j) {
+      const double lo = model_->jnt_range[2 * j], hi = model_->jnt_range[2 * j + 1];
+      q[j] = lo + (hi - lo) * rng->Uniform();
+    }
+    return q;
+  }
+  Eigen::Isometry3d MujocoTcp(const std::array<double, 7>& q) {
+    for (int j = 0; j < 7; ++j) data_->qpos[j] = q[j];
+    mj_kinematics(model_.get(), data_.get());
+    const int site = mj_name2id(model_.get(), mjOBJ_SITE, kTcpSite);
+    Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+    t.translation() = Eigen::Map<const Eigen::Vector3d>(data_->site_xpos + 3 * site);
+    t.linear() =
+        Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(data_->site_xmat + 9 * site);
+    return t;
+  }
+  ModelPtr model_;
+  DataPtr data_;
+};
+
+double AngleBetween(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b) {
+  return Eigen::AngleAxisd(a.transpose() * b).angle();
+}
+
+TEST_F(PandaModel, LimitsMassesAndActuatorsMatchTheDataSheet) {
+  ASSERT_EQ(model_->nu, 8);
+  const double lo[7] = {-2.8973, -1.7628, -2.8973, -3.0718, -2.8973, -0.0175, -2.8973};
+  const double hi[7] = {2.8973, 1.7628, 2.8973, -0.0698, 2.8973, 3.7525, 2.8973};
+  const double mass[7] = {4.970684, 0.646926, 3.228604, 3.587895, 1.225946, 1.666555, 0.735522};
+  for (int j = 0; j < 7; ++j) {
+    EXPECT_DOUBLE_EQ(model_->jnt_range[2 * j], lo[j]);
+    EXPECT_DOUBLE_EQ(model_->jnt_range[2 * j + 1], hi[j]);
+    EXPECT_DOUBLE_EQ(model_->actuator_ctrlrange[2 * j + 1], j < 4 ? 87.0 : 12.0);
+    EXPECT_DOUBLE_EQ(model_->body_mass[model_->jnt_bodyid[j]], mass[j]);
+  }
+  const int hand = mj_name2id(model_.get(), mjOBJ_BODY, kHandBody);
+  EXPECT_NEAR(model_->body_subtreemass[hand], 0.73, 1e-9);
+}
+
+TEST_F(PandaModel, ForwardKinematicsMatchesTheDhTable) {
+  Rng rng(42);
+  for (int i = 0; i < 200; ++i) {
+    const auto q = RandomQ(&rng);
+    const Eigen::Isometry3d a = MujocoTcp(q);
+    const Eigen::Isometry3d b = DhTcp(q);
+    ASSERT_LT((a.translation() - b.translation()).norm(), 1e-6) << "sample " << i;
+    ASSERT_LT(AngleBetween(a.linear(), b.linear()), 1e-6) << "sample " << i;
+  }
+}
+
+TEST_F(PandaModel, ForwardKinematicsMatchesTheUrdf) {
+  const PandaKinematics kin = PandaKinematics::FromUrdfFile(kModels + "/panda.urdf");
+  Rng rng(43);
+  for (int i = 0; i < 200; ++i) {
+    const auto q = RandomQ(&rng);
+    const Eigen::Isometry3d a = MujocoTcp(q);
+    const Eigen::Isometry3d b = kin.Forward(ToVector(q));
+    ASSERT_LT((a.translation() - b.translation()).norm(), 1e-6) << "sample " << i;
+    ASSERT_LT(AngleBetween(a.linear(), b.linear()), 1e-6) << "sample " << i;
+  }
+}
+
+class Scene : public MujocoTest {};
+
+TEST_F(Scene, EveryPostureLoadsWithTheDressingPathReachable) {
+  SimConfig c = DefaultConfig();
+  const PostureLibrary lib = LoadPostureLibrary(kModels + "/" + c.person.postures_file);
+  for (const auto& [name, posture] : lib) {
+    c.person.posture = name;
+    ScenePlacement place;
+    ModelPtr m;
+    const std::string xml = AssembleScene(c, posture, &place, &m);
+    ASSERT_TRUE(place.valid);
+    DataPtr d(mj_makeData(m.get()));
+    mj_kinematics(m.get(), d.get());
+    const Keypoints k = ReadKeypoints(m.get(), d.get());
+    const Eigen::Vector3d off(c.cuff_offset_m[0], c.cuff_offset_m[1], c.cuff_offset_m[2]);
+    const Eigen::Matrix3d r = GripperDownOrientation((k.shoulder - k.hand).normalized());
+    std::array<double, 7> seed = place.robot_q;
+    for (const Eigen::Vector3d& p : {k.hand, k.wrist, k.elbow, k.shoulder}) {
+      const IkResult ik = SolveTcpIk(m.get(), d.get(), p + off, r, seed);
+      EXPECT_LT(ik.position_error_m, 1e-4) << name;
+      EXPECT_LT(ik.orientation_error_rad, 1e-3) << name;
+      seed = ik.q;
+    }
+    // Adult left arm: segment lengths from the configuration.
+    EXPECT_NEAR((k.elbow - k.shoulder).norm(), c.person.upper_arm_length_m, 1e-9);
+    EXPECT_NEAR((k.wrist - k.elbow).norm(), c.person.forearm_length_m, 1e-9);
+    EXPECT_NEAR((k.hand - k.wrist).norm(), c.person.hand_length_m / 2, 1e-9);
+    EXPECT_NE(xml.find("<body name=\"sleeve0\""), std::string::npos);
+  }
+}
+
+TEST_F(Scene, UnknownPostureAndBadModelPathAreConfigErrors) {
+  SimConfig c = DefaultConfig();
+  c.person.posture = "slouch";
+  EXPECT_THROW((void)ResolvePosture(c), ConfigError);
+  c = DefaultConfig();
+  c.robot.model_file = "panda/missing.xml";
+  ScenePlacement place;
+  EXPECT_THROW((void)BuildSceneXml(c, ResolvePosture(c), place), ConfigError);
+  EXPECT_THROW((void)LoadModelFromXml("<mujoco><worldbody><geom/></world></mujoco>", "x.xml"),
+               ConfigError);
+}
+
+}  // namespace
+}  // namespace rad::sim::testing
