@@ -1,0 +1,78 @@
+// Result files of a run: per trial events.log, events.jsonl, timeseries.csv, summary.json; per
+// run tables.md/.csv/.tex, summary.json and comparison.md. Formatting is separate from writing,
+// so tests check the text; every file is written whole to a temporary name, then renamed.
+#pragma once
+
+#include <yaml-cpp/yaml.h>
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "rad/controller/events.h"
+#include "rad/scenarios/metrics.h"
+
+namespace rad::scenarios {
+
+// Writes `content` to `path` through `path`.tmp and a rename, creating parent folders; readers
+// never see half a file. @throws std::runtime_error naming the path.
+void WriteFileAtomic(const std::filesystem::path& path, const std::string& content);
+
+// A line of the conversation, for the logs.
+struct ChatLine {
+  double time_s = 0.0;  // [s]
+  std::string speaker;  // "robot" or "participant"
+  std::string text;
+};
+
+// Thresholds quoted in the log lines.
+struct LogContext {
+  double potential_snag_n = 15.0;  // [N]
+  double hazardous_n = 35.0;       // [N]
+};
+
+// One readable line per event (and per chat line), in time order.
+std::string FormatEventsLog(const std::vector<Event>& events, const std::vector<ChatLine>& chat,
+                            const LogContext& context = {});
+// One JSON object per line: events decoded, chat lines as type "chat".
+std::string FormatEventsJsonl(const std::vector<Event>& events, const std::vector<ChatLine>& chat);
+// Header with units; one snag tension column per scheduled snag (`num_snags`).
+std::string FormatTimeseriesCsv(const std::vector<TimeSample>& samples, int num_snags);
+
+// A table with the paper's rows and columns and a note defining every column.
+struct Table {
+  std::string title;
+  std::vector<std::string> header;
+  std::vector<std::vector<std::string>> rows;
+  std::string note;
+};
+// Tables 2 (when `first_snag.found`), 4, 5, 6 and 7 for the sets present in `sets`.
+std::vector<Table> BuildTables(const std::vector<SetSummary>& sets,
+                               const FirstSnagEvents& first_snag);
+std::string FormatTablesMarkdown(const std::vector<Table>& tables);
+std::string FormatTablesCsv(const std::vector<Table>& tables);
+std::string FormatTablesTex(const std::vector<Table>& tables);
+
+// summary.json of a run: one key per set (its name), laid out as its table kind.
+nlohmann::json RunSummaryJson(const std::vector<SetSummary>& sets);
+// Everything compared with the reference: the run summary plus `first_snag` (Table 2 intervals).
+nlohmann::json FiguresJson(const std::vector<SetSummary>& sets, const FirstSnagEvents& first_snag);
+
+// One figure beside the paper's.
+struct ComparisonRow {
+  std::string figure;  // e.g. human_intervention.snags, pain.trials[2].status
+  std::string ours;
+  std::string paper;
+  std::string rule;  // "exact" or "band [lo, hi]"
+  bool pass = false;
+};
+// Compares every figure of `reference` (results/reference/paper.yaml) whose top-level table is
+// present in `figures`; a figure missing from `figures` fails. @throws ConfigError for a
+// malformed reference, naming `reference_file`.
+std::vector<ComparisonRow> Compare(const nlohmann::json& figures, const YAML::Node& reference,
+                                   const std::string& reference_file);
+std::string FormatComparison(const std::vector<ComparisonRow>& rows);
+bool AllPass(const std::vector<ComparisonRow>& rows);
+
+}  // namespace rad::scenarios

@@ -1,0 +1,562 @@
+#include "rad/scenarios/writers.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdarg>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "rad/common/yaml_reader.h"
+
+namespace rad::scenarios {
+namespace {
+
+std::string Printf(const char* format, ...) __attribute__((format(printf, 1, 2)));
+std::string Printf(const char* format, ...) {
+  char buffer[512];
+  va_list args;
+  va_start(args, format);
+  const int n = std::vsnprintf(buffer, sizeof buffer, format, args);
+  va_end(args);
+  return std::string(buffer, static_cast<std::size_t>(std::clamp(n, 0, 511)));
+}
+
+const char* WaypointLabel(int w) {
+  static const char* kNames[] = {"HAND", "LWRS", "LELB", "LSHO"};
+  return w >= 0 && w < 4 ? kNames[w] : "none";
+}
+
+std::string Describe(const Event& e, const LogContext& c) {
+  switch (e.type) {
+    case EventType::kStateChanged:
+      return Printf("state %s -> %s",
+                    std::string(ToString(static_cast<ControllerState>(e.b))).c_str(),
+                    std::string(ToString(static_cast<ControllerState>(e.a))).c_str());
+    case EventType::kBandCrossed: {
+      const auto to = static_cast<ForceBand>(e.a);
+      const auto from = static_cast<ForceBand>(e.b);
+      if (to == ForceBand::kHazardous) {
+        return Printf("%.0f N crossed | force %.4f N", c.hazardous_n, e.force_n);
+      }
+      return Printf("force band %s -> %s | force %.4f N", std::string(ToString(from)).c_str(),
+                    std::string(ToString(to)).c_str(), e.force_n);
+    }
+    case EventType::kSnagStarted:
+      return Printf("potential snag %d detected (%.0f N) | force %.4f N", e.index,
+                    c.potential_snag_n, e.force_n);
+    case EventType::kSnagEscalated:
+      return Printf("snag %d escalated above %.0f N | force %.4f N", e.index, c.hazardous_n,
+                    e.force_n);
+    case EventType::kSnagResolved:
+      if (e.a == 0) {
+        return Printf("potential snag %d over after %.4f s, peak %.4f N | force %.4f N", e.index,
+                      e.value, e.value2, e.force_n);
+      }
+      return Printf("snag %d resolved | force %.4f N | recovery duration %.4f s (%d attempts)",
+                    e.index, e.force_n, e.value, e.b);
+    case EventType::kPaused:
+      return Printf("robot paused (was %s)",
+                    std::string(ToString(static_cast<ControllerState>(e.a))).c_str());
+    case EventType::kComplianceOn:
+      return "switched to compliance mode";
+    case EventType::kComplianceOff:
+      return "switched back to trajectory mode";
+    case EventType::kPromptRequested:
+      return Printf("prompt: %s", std::string(ToString(static_cast<PromptKind>(e.a))).c_str());
+    case EventType::kRequestReceived:
+      return Printf("request %s %s", std::string(ToString(static_cast<Request>(e.a))).c_str(),
+                    e.b ? "acted on" : "ignored in this state");
+    case EventType::kRecoveryAttempt:
+      return Printf("recovery attempt %d: retract and retry", e.index);
+    case EventType::kRecoveryTimeout:
+      return Printf("recovery gave up on snag %d, %.4f s after the escalation", e.index, e.value);
+    case EventType::kResumed:
+      return "dressing resumed";
+    case EventType::kSpeedChanged:
+      return Printf("speed factor %.2f -> %.2f", e.value2, e.value);
+    case EventType::kWaypointReached:
+      return Printf("waypoint %s reached", WaypointLabel(e.index));
+    case EventType::kGripper:
+      switch (static_cast<GripperAction>(e.a)) {
+        case GripperAction::kOpen:
+          return "gripper opened";
+        case GripperAction::kGrasp:
+          return "gripper closing on the garment";
+        default:
+          return "gripper unchanged";
+      }
+    case EventType::kAbortStarted:
+      return Printf("abort started (%s)",
+                    std::string(ToString(static_cast<AbortReason>(e.a))).c_str());
+    case EventType::kSafePoseReached:
+      return "safe pose reached";
+    case EventType::kHomeReached:
+      return "home reached";
+    case EventType::kEmergencyStop:
+      return Printf("EMERGENCY STOP | force %.4f N", e.force_n);
+    case EventType::kSensorFault:
+      return e.a == 0 ? "sensor fault: force reading invalid" : "sensor fault: person pose lost";
+    case EventType::kRobotStopped:
+      return Printf("the robot stopped itself (mode %d)", e.a);
+  }
+  return "?";
+}
+
+// Merges events and chat lines by time; at equal times events come first (the prompt is
+// emitted before its text is shown; a reply is typed before the event that acts on it, but is
+// only received at the tick that acts on it, so the order within a tick is kept as logged).
+template <typename OnEvent, typename OnChat>
+void Merge(const std::vector<Event>& events, const std::vector<ChatLine>& chat, OnEvent on_event,
+           OnChat on_chat) {
+  std::size_t i = 0, k = 0;
+  while (i < events.size() || k < chat.size()) {
+    if (k >= chat.size() || (i < events.size() && events[i].time_s <= chat[k].time_s)) {
+      on_event(events[i++]);
+    } else {
+      on_chat(chat[k++]);
+    }
+  }
+}
+
+std::string Fixed(double v, int decimals) {
+  if (!std::isfinite(v)) return "-";
+  return Printf("%.*f", decimals, v);
+}
+
+std::string RangeText(const Range& r, const char* dash) {
+  if (r.empty()) return "-";
+  return Fixed(r.min, 2) + dash + Fixed(r.max, 2);
+}
+
+std::string Note(TableKind kind) {
+  std::string note;
+  for (const auto& d : ColumnDefinitions()) {
+    if (d.table != kind) continue;
+    note += (note.empty() ? "" : " ") + d.column + ": " + d.definition + ".";
+  }
+  return note;
+}
+
+std::string TitleCase(const std::string& s) {
+  if (s == "completed") return "Completed";
+  if (s == "aborted") return "Aborted";
+  if (s == "emergency_stop") return "Emergency Stop";
+  if (s == "unfinished") return "Unfinished";
+  return s;
+}
+
+// Keeps the dash choice out of the table data: ranges are written with this marker and each
+// format substitutes its own dash.
+constexpr const char* kDash = "\x1f";
+
+std::string Substitute(std::string s, const std::string& dash) {
+  for (std::size_t p = s.find(kDash); p != std::string::npos; p = s.find(kDash, p + dash.size())) {
+    s.replace(p, 1, dash);
+  }
+  return s;
+}
+
+std::string CsvCell(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string out = "\"";
+  for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out + "\"";
+}
+
+std::string TexEscape(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    switch (c) {
+      case '&':
+      case '%':
+      case '#':
+      case '_':
+      case '$':
+        out += '\\';
+        out += c;
+        break;
+      case '>':
+        out += "$>$";
+        break;
+      default:
+        out += c;
+    }
+  }
+  return out;
+}
+
+std::string JsonText(const nlohmann::json& j) {
+  if (j.is_string()) return j.get<std::string>();
+  if (j.is_array() && j.size() == 2) {
+    if (j[0].is_null()) return "none";
+    return JsonText(j[0]) + "-" + JsonText(j[1]);
+  }
+  if (j.is_number_float()) return Printf("%.4g", j.get<double>());
+  return j.dump();
+}
+
+std::string YamlText(const YAML::Node& n) {
+  if (n.IsSequence() && n.size() == 2) return n[0].Scalar() + "-" + n[1].Scalar();
+  return n.Scalar();
+}
+
+}  // namespace
+
+void WriteFileAtomic(const std::filesystem::path& path, const std::string& content) {
+  if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
+  const std::filesystem::path tmp = path.string() + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    out << content;
+    out.flush();
+    if (!out) throw std::runtime_error("cannot write " + tmp.string());
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) {
+    std::filesystem::remove(tmp);
+    throw std::runtime_error("cannot rename " + tmp.string() + " to " + path.string() + ": " +
+                             ec.message());
+  }
+}
+
+std::string FormatEventsLog(const std::vector<Event>& events, const std::vector<ChatLine>& chat,
+                            const LogContext& context) {
+  std::string out;
+  Merge(
+      events, chat,
+      [&](const Event& e) { out += Printf("%11.4f s  ", e.time_s) + Describe(e, context) + "\n"; },
+      [&](const ChatLine& c) {
+        out += Printf("%11.4f s  ", c.time_s) +
+               (c.speaker == "robot" ? "robot says: \"" : "participant types: \"") + c.text +
+               "\"\n";
+      });
+  return out;
+}
+
+std::string FormatEventsJsonl(const std::vector<Event>& events, const std::vector<ChatLine>& chat) {
+  std::string out;
+  Merge(
+      events, chat,
+      [&](const Event& e) {
+        nlohmann::json j{{"time_s", e.time_s},
+                         {"type", std::string(ToString(e.type))},
+                         {"a", e.a},
+                         {"b", e.b},
+                         {"index", e.index},
+                         {"force_n", e.force_n},
+                         {"value", e.value},
+                         {"value2", e.value2},
+                         {"text", Describe(e, LogContext{})}};
+        out += j.dump() + "\n";
+      },
+      [&](const ChatLine& c) {
+        nlohmann::json j{
+            {"time_s", c.time_s}, {"type", "chat"}, {"speaker", c.speaker}, {"text", c.text}};
+        out += j.dump() + "\n";
+      });
+  return out;
+}
+
+std::string FormatTimeseriesCsv(const std::vector<TimeSample>& samples, int num_snags) {
+  std::string out = "time_s,fx_n,fy_n,fz_n,force_n,ee_speed_mps,speed_factor,state,waypoint";
+  for (int i = 0; i < num_snags; ++i) out += Printf(",snag_%d_tension_n", i + 1);
+  out += "\n";
+  for (const TimeSample& s : samples) {
+    out += Printf("%.4f,%.4f,%.4f,%.4f,%.4f,%.5f,%.3f,%s,%s", s.time_s, s.force_xyz_n[0],
+                  s.force_xyz_n[1], s.force_xyz_n[2], s.force_n, s.ee_speed_mps, s.speed_factor,
+                  std::string(ToString(s.state)).c_str(), WaypointLabel(s.waypoint));
+    for (int i = 0; i < num_snags; ++i) {
+      const double t = i < static_cast<int>(s.snag_tensions_n.size()) ? s.snag_tensions_n[i] : 0.0;
+      out += Printf(",%.4f", t);
+    }
+    out += "\n";
+  }
+  return out;
+}
+
+std::vector<Table> BuildTables(const std::vector<SetSummary>& sets,
+                               const FirstSnagEvents& first_snag) {
+  std::vector<Table> tables;
+  if (first_snag.found) {
+    Table t;
+    t.title = "Table 2: key events of the first escalated snag resolved with help (trial " +
+              first_snag.trial_id + ")";
+    t.header = {"Event", "Time (s)", "Since escalation (s)"};
+    const double e0 = first_snag.escalated_s;
+    auto row = [&](const std::string& what, double time) {
+      t.rows.push_back({what, Fixed(time, 4), Fixed(time - e0, 4)});
+    };
+    row("Potential snag detected (" + Fixed(first_snag.potential_force_n, 2) + " N)",
+        first_snag.potential_s);
+    row("Escalated snag (" + Fixed(first_snag.escalated_force_n, 2) + " N)", e0);
+    row("Robot paused", first_snag.paused_s);
+    row("Switched to compliance mode", first_snag.compliance_s);
+    row("User prompted via the chatbot", first_snag.prompted_s);
+    row("User confirmed the adjustment", first_snag.confirmed_s);
+    row("Resumed dressing", first_snag.resumed_s);
+    t.note =
+        "Time: trial clock from the start of the trial. Since escalation: time minus the "
+        "escalation time. Recovery duration reported by the controller: " +
+        Fixed(first_snag.recovery_s, 4) +
+        " s (escalation to resolution); force at "
+        "resolution: " +
+        Fixed(first_snag.resolved_force_n, 2) + " N (filtered magnitude).";
+    tables.push_back(t);
+  }
+  for (const SetSummary& set : sets) {
+    const TrialSummary& a = set.total;
+    const std::string n = std::to_string(set.trials.size());
+    Table t;
+    switch (set.kind) {
+      case TableKind::kHumanIntervention:
+        t.title = "Table 4: human-assisted snag resolution (" + set.name + ")";
+        t.header = {"",           "Trials", "Snags",     "Pot. Snags",
+                    "Esc. Snags", "Aborts", "Force (N)", "Time (s)"};
+        t.rows = {
+            {"All", n, std::to_string(a.snags), std::to_string(a.potential_snags),
+             std::to_string(a.escalated_snags), std::to_string(a.aborts), "-", "-"},
+            {"Potential Snags", "-", "-", std::to_string(a.potential_snags), "-", "-",
+             RangeText(a.potential_force_n, kDash), RangeText(a.potential_time_s, kDash)},
+            {"Esc. Snags (Resolved)", "-", "-", "-", std::to_string(a.escalated_resolved), "-",
+             RangeText(a.resolved_force_n, kDash), RangeText(a.resolved_time_s, kDash)},
+            {"Aborted Tasks", "-", "-", "-", std::to_string(a.escalated_aborted),
+             std::to_string(a.aborts), RangeText(a.aborted_force_n, kDash),
+             RangeText(a.aborted_time_s, kDash)},
+        };
+        t.note = Note(set.kind) + " Mean recovery here: " + Fixed(set.MeanRecoveryS(), 2) + " s.";
+        break;
+      case TableKind::kAutonomousRecovery:
+        t.title = "Table 5: autonomous snag mitigation (" + set.name + ")";
+        t.header = {"",           "Trials",   "Snags",     "Pot. Res.",
+                    "Esc. Snags", "Attempts", "Force (N)", "Time (s)"};
+        t.rows = {
+            {"All", n, std::to_string(a.snags), std::to_string(a.potential_resolved),
+             std::to_string(a.escalated_snags), std::to_string(a.attempts), "-", "-"},
+            {"Pot. Snags", "-", "-", std::to_string(a.potential_resolved), "-", "-",
+             RangeText(a.potential_force_n, kDash), RangeText(a.potential_time_s, kDash)},
+            {"Esc. Resolved", "-", "-", "-", std::to_string(a.escalated_resolved),
+             std::to_string(a.resolved_attempts), RangeText(a.resolved_force_n, kDash),
+             RangeText(a.resolved_time_s, kDash)},
+            {"Timeout Cases", "-", "-", "-", std::to_string(a.timeouts),
+             std::to_string(a.timeout_attempts), RangeText(a.timeout_force_n, kDash),
+             RangeText(a.timeout_time_s, kDash)},
+        };
+        t.note = Note(set.kind) + " Mean recovery here: " + Fixed(set.MeanRecoveryS(), 2) + " s.";
+        break;
+      case TableKind::kPain:
+        t.title = "Table 6: dressing with pain feedback (" + set.name + ")";
+        t.header = {"Trial",
+                    "Trajectory HRI Pauses",
+                    "Pain HRI Pauses",
+                    "Speed Check HRI Pauses",
+                    "Waypoints Reached",
+                    "Task Status"};
+        for (std::size_t i = 0; i < set.trials.size(); ++i) {
+          const TrialSummary& x = set.trials[i];
+          t.rows.push_back({std::to_string(i + 1), std::to_string(x.trajectory_pauses),
+                            std::to_string(x.pain_pauses), std::to_string(x.speed_check_pauses),
+                            x.waypoint_reached, TitleCase(x.outcome)});
+        }
+        t.note = Note(set.kind);
+        break;
+      case TableKind::kBaseline:
+        t.title = "Table 7: no control strategy (" + set.name + ")";
+        t.header = {"Trial", "Escalated Snags (>35N)", "Force Range (N)", "Outcome"};
+        for (std::size_t i = 0; i < set.trials.size(); ++i) {
+          const TrialSummary& x = set.trials[i];
+          t.rows.push_back({std::to_string(i + 1), std::to_string(x.escalated_snags),
+                            RangeText(x.escalated_force_n, kDash), TitleCase(x.outcome)});
+        }
+        t.note = Note(set.kind);
+        break;
+    }
+    tables.push_back(t);
+  }
+  return tables;
+}
+
+std::string FormatTablesMarkdown(const std::vector<Table>& tables) {
+  std::string out;
+  for (const Table& t : tables) {
+    out += "## " + t.title + "\n\n|";
+    for (const auto& h : t.header) out += " " + h + " |";
+    out += "\n|";
+    for (std::size_t i = 0; i < t.header.size(); ++i) out += "---|";
+    out += "\n";
+    for (const auto& row : t.rows) {
+      out += "|";
+      for (const auto& c : row) {
+        out += ' ';
+        out += Substitute(c, "–");
+        out += " |";
+      }
+      out += "\n";
+    }
+    out += "\n" + t.note + "\n\n";
+  }
+  return out;
+}
+
+std::string FormatTablesCsv(const std::vector<Table>& tables) {
+  std::string out;
+  for (const Table& t : tables) {
+    out += CsvCell(t.title) + "\n";
+    for (std::size_t i = 0; i < t.header.size(); ++i) {
+      if (i > 0) out += ',';
+      out += CsvCell(t.header[i]);
+    }
+    out += "\n";
+    for (const auto& row : t.rows) {
+      for (std::size_t i = 0; i < row.size(); ++i) {
+        if (i > 0) out += ',';
+        out += CsvCell(Substitute(row[i], "-"));
+      }
+      out += "\n";
+    }
+    out += CsvCell("Note: " + t.note) + "\n\n";
+  }
+  return out;
+}
+
+std::string FormatTablesTex(const std::vector<Table>& tables) {
+  std::string out;
+  for (const Table& t : tables) {
+    out += "\\begin{table}[h!]\n\\centering\n\\caption{" + TexEscape(t.title) + "}\n";
+    std::string spec = "|";
+    for (std::size_t i = 0; i < t.header.size(); ++i) spec += "c|";
+    out += "\\begin{tabular}{" + spec + "}\n";
+    out += "\\hline\n";
+    for (std::size_t i = 0; i < t.header.size(); ++i) {
+      if (i > 0) out += " & ";
+      out += "\\textbf{" + TexEscape(t.header[i]) + "}";
+    }
+    out += " \\\\ \\hline\n";
+    for (const auto& row : t.rows) {
+      for (std::size_t i = 0; i < row.size(); ++i) {
+        if (i > 0) out += " & ";
+        out += Substitute(TexEscape(row[i]), "--");
+      }
+      out += " \\\\ \\hline\n";
+    }
+    out += "\\end{tabular}\n\\par\\smallskip\\footnotesize " + TexEscape(t.note) + "\n";
+    out += "\\end{table}\n\n";
+  }
+  return out;
+}
+
+nlohmann::json RunSummaryJson(const std::vector<SetSummary>& sets) {
+  nlohmann::json j = nlohmann::json::object();
+  for (const SetSummary& s : sets) j[s.name] = SetSummaryJson(s);
+  return j;
+}
+
+nlohmann::json FiguresJson(const std::vector<SetSummary>& sets, const FirstSnagEvents& f) {
+  nlohmann::json j = RunSummaryJson(sets);
+  if (f.found) {
+    auto r = [](double v) { return std::round(v * 1e4) / 1e4; };
+    j["first_snag"] = {
+        {"pause_after_escalation_s", r(f.paused_s - f.escalated_s)},
+        {"compliance_after_pause_s", r(f.compliance_s - f.paused_s)},
+        {"prompt_after_compliance_s", r(f.prompted_s - f.compliance_s)},
+        {"resumed_after_confirmation_s", r(std::max(0.0, f.resumed_s - f.confirmed_s))},
+        {"recovery_s", r(f.recovery_s)},
+        {"resolved_force_n", r(f.resolved_force_n)},
+    };
+  }
+  return j;
+}
+
+std::vector<ComparisonRow> Compare(const nlohmann::json& figures, const YAML::Node& reference,
+                                   const std::string& file) {
+  std::vector<ComparisonRow> rows;
+  // Walks the reference; a mapping with `paper` is one figure.
+  auto walk = [&](auto&& self, const YAML::Node& node, const nlohmann::json* ours,
+                  const std::string& path) -> void {
+    if (node.IsMap() && node["paper"].IsDefined()) {
+      YamlMap m(node, file, path);
+      const YAML::Node paper = m.Required("paper");
+      const std::string rule = m.Choice("rule", "exact", {"exact", "band"});
+      const std::vector<double> band = m.Doubles("band", {0.0, 0.0}, 2);
+      m.String("why", "");
+      m.Finish();
+      if (rule == "band" && !node["band"].IsDefined()) {
+        throw m.ErrorAt(node, "'" + path + "' has rule band but no 'band'");
+      }
+      ComparisonRow row;
+      row.figure = path;
+      row.paper = YamlText(paper);
+      row.rule = rule == "exact" ? "exact" : Printf("band [%g, %g]", band[0], band[1]);
+      if (ours == nullptr) {
+        row.ours = "missing";
+      } else {
+        row.ours = JsonText(*ours);
+        if (rule == "exact") {
+          if (ours->is_string()) {
+            row.pass = ours->get<std::string>() == paper.Scalar();
+          } else if (ours->is_number()) {
+            row.pass = std::abs(ours->get<double>() - paper.as<double>()) < 1e-9;
+          }
+        } else {
+          auto inside = [&](const nlohmann::json& v) {
+            return v.is_number() && v.get<double>() >= band[0] - 1e-9 &&
+                   v.get<double>() <= band[1] + 1e-9;
+          };
+          row.pass = ours->is_array()
+                         ? ours->size() == 2 && inside((*ours)[0]) && inside((*ours)[1])
+                         : inside(*ours);
+        }
+      }
+      rows.push_back(row);
+      return;
+    }
+    if (node.IsMap()) {
+      for (const auto& kv : node) {
+        const std::string key = kv.first.Scalar();
+        const nlohmann::json* child =
+            ours != nullptr && ours->is_object() && ours->contains(key) ? &(*ours)[key] : nullptr;
+        self(self, kv.second, child, path.empty() ? key : path + "." + key);
+      }
+    } else if (node.IsSequence()) {
+      for (std::size_t i = 0; i < node.size(); ++i) {
+        const nlohmann::json* child =
+            ours != nullptr && ours->is_array() && i < ours->size() ? &(*ours)[i] : nullptr;
+        self(self, node[i], child, path + "[" + std::to_string(i) + "]");
+      }
+    } else {
+      throw YamlError(file, node, "'" + path + "' must be a figure (a mapping with 'paper')");
+    }
+  };
+  if (!reference.IsMap()) throw YamlError(file, reference, "the reference must be a mapping");
+  for (const auto& kv : reference) {
+    const std::string table = kv.first.Scalar();
+    if (table == "source") continue;
+    if (!figures.contains(table)) continue;  // that set was not run
+    walk(walk, kv.second, &figures[table], table);
+  }
+  return rows;
+}
+
+std::string FormatComparison(const std::vector<ComparisonRow>& rows) {
+  int passed = 0;
+  for (const auto& r : rows) passed += r.pass ? 1 : 0;
+  std::string out = "# Comparison with the paper\n\n";
+  out += Printf("%d of %zu figures within the rule.\n\n", passed, rows.size());
+  out += "| Figure | Replay | Paper | Rule | Result |\n|---|---|---|---|---|\n";
+  for (const auto& r : rows) {
+    out += "| " + r.figure + " | " + r.ours + " | " + r.paper + " | " + r.rule + " | " +
+           (r.pass ? "pass" : "FAIL") + " |\n";
+  }
+  out +=
+      "\nexact: the replay's value equals the paper's. band [lo, hi]: the replay's value, or "
+      "both ends of its range, lie within [lo, hi]. Ranges are written min-max.\n";
+  return out;
+}
+
+bool AllPass(const std::vector<ComparisonRow>& rows) {
+  return std::all_of(rows.begin(), rows.end(), [](const ComparisonRow& r) { return r.pass; });
+}
+
+}  // namespace rad::scenarios

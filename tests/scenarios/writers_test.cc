@@ -1,0 +1,189 @@
+#include "rad/scenarios/writers.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "event_script.h"
+#include "rad/common/config_error.h"
+#include "rad/common/yaml_reader.h"
+
+namespace rad::scenarios {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string Slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+bool Contains(const std::string& text, const std::string& what) {
+  return text.find(what) != std::string::npos;
+}
+
+TEST(WritersTest, AtomicWriteReplacesWholeFilesAndLeavesNoTemporary) {
+  const fs::path dir = fs::path(RAD_BINARY_DIR) / "tests" / "writers_atomic";
+  fs::remove_all(dir);
+  const fs::path file = dir / "a" / "b.txt";
+  WriteFileAtomic(file, "first\n");
+  EXPECT_EQ(Slurp(file), "first\n");
+  WriteFileAtomic(file, "second\n");
+  EXPECT_EQ(Slurp(file), "second\n");
+  EXPECT_FALSE(fs::exists(file.string() + ".tmp"));
+  // A folder where the file should go: the write fails and the folder is left as it was.
+  fs::create_directories(dir / "taken");
+  EXPECT_THROW(WriteFileAtomic(dir / "taken", "x"), std::exception);
+  EXPECT_TRUE(fs::is_directory(dir / "taken"));
+  fs::remove_all(dir);
+}
+
+TEST(WritersTest, EventsLogReadsLikeTheTrial) {
+  const Log l = HumanTrial();
+  const std::vector<ChatLine> chat{{12.4, "robot", "A snag: will you help, or shall I abort?"},
+                                   {15.0, "participant", "yes, I'll sort the sleeve out"}};
+  const std::string log = FormatEventsLog(l.events, chat, {15.0, 35.0});
+  EXPECT_TRUE(Contains(log, "potential snag 1 detected (15 N) | force 15.1000 N")) << log;
+  EXPECT_TRUE(Contains(log, "35 N crossed | force 35.2000 N"));
+  EXPECT_TRUE(Contains(log, "robot paused (was dressing)") || Contains(log, "robot paused (was "))
+      << log;
+  EXPECT_TRUE(Contains(log, "switched to compliance mode"));
+  EXPECT_TRUE(Contains(log, "switched back to trajectory mode"));
+  EXPECT_TRUE(Contains(log, "snag 1 resolved | force 2.0000 N | recovery duration 6.5000 s"));
+  EXPECT_TRUE(Contains(log, "gripper opened"));
+  EXPECT_TRUE(Contains(log, "safe pose reached"));
+  EXPECT_TRUE(Contains(log, "home reached"));
+  EXPECT_TRUE(Contains(log, "participant types: \"yes, I'll sort the sleeve out\""));
+  // The reply sits after the prompt event at 12.4 s and before the 18.5 s resolution.
+  const auto prompt = log.find("prompt: ");
+  const auto reply = log.find("participant types");
+  const auto resolved = log.find("snag 1 resolved");
+  EXPECT_LT(prompt, reply);
+  EXPECT_LT(reply, resolved);
+  // One line per event and chat line.
+  EXPECT_EQ(static_cast<std::size_t>(std::count(log.begin(), log.end(), '\n')),
+            l.events.size() + chat.size());
+}
+
+TEST(WritersTest, EventsJsonlIsOneObjectPerLine) {
+  const Log l = HumanTrial();
+  const std::vector<ChatLine> chat{{15.0, "participant", "yes \"quoted\""}};
+  std::istringstream in(FormatEventsJsonl(l.events, chat));
+  std::string line;
+  std::size_t n = 0, chats = 0;
+  while (std::getline(in, line)) {
+    const nlohmann::json j = nlohmann::json::parse(line);
+    ASSERT_TRUE(j.contains("time_s"));
+    ASSERT_TRUE(j.contains("type"));
+    if (j["type"] == "chat") {
+      ++chats;
+      EXPECT_EQ(j["text"], "yes \"quoted\"");
+    }
+    ++n;
+  }
+  EXPECT_EQ(n, l.events.size() + 1);
+  EXPECT_EQ(chats, 1u);
+}
+
+TEST(WritersTest, TimeseriesHeaderHasUnits) {
+  TimeSample s = Sample(0.5, 12.25);
+  s.force_xyz_n = {1.0, -2.0, 3.0};
+  s.ee_speed_mps = 0.05;
+  s.speed_factor = 0.75;
+  s.state = ControllerState::kDressing;
+  s.waypoint = 1;
+  s.snag_tensions_n = {4.5};
+  const std::string csv = FormatTimeseriesCsv({s}, 2);
+  EXPECT_EQ(csv,
+            "time_s,fx_n,fy_n,fz_n,force_n,ee_speed_mps,speed_factor,state,waypoint,"
+            "snag_1_tension_n,snag_2_tension_n\n"
+            "0.5000,1.0000,-2.0000,3.0000,12.2500,0.05000,0.750,dressing,LWRS,4.5000,0.0000\n");
+}
+
+TEST(WritersTest, TablesCarryComputedFiguresAndDefineEveryColumn) {
+  const Log l = HumanTrial();
+  const TrialSummary t = SummarizeTrial("t1", StrategyMode::kHuman, l.events, HumanSamples());
+  const SetSummary set = AggregateSet("human_intervention", TableKind::kHumanIntervention, {t});
+  const FirstSnagEvents first = FindFirstAssistedSnag("t1", l.events);
+  const std::vector<Table> tables = BuildTables({set}, first);
+  ASSERT_EQ(tables.size(), 2u);  // Table 2 and Table 4
+  const std::string md = FormatTablesMarkdown(tables);
+  EXPECT_TRUE(Contains(md, "| All | 1 | 3 | 1 | 2 | 1 | - | - |")) << md;
+  EXPECT_TRUE(Contains(md, "| Potential Snags | - | - | 1 | - | - | 22.00–22.00 | 1.50–1.50 |"));
+  EXPECT_TRUE(Contains(md, "| Esc. Snags (Resolved) | - | - | - | 1 | - | 36.00–36.00 |"));
+  EXPECT_TRUE(Contains(md, "| Aborted Tasks | - | - | - | 1 | 1 | 37.50–37.50 | 32.00–32.00 |"));
+  EXPECT_TRUE(Contains(md, "| Robot paused | 12.0000 | 0.0000 |"));
+  EXPECT_TRUE(Contains(md, "| Switched to compliance mode | 12.4000 | 0.4000 |"));
+  for (const auto& d : ColumnDefinitions()) {
+    if (d.table != TableKind::kHumanIntervention) continue;
+    EXPECT_TRUE(Contains(tables[1].note, d.column + ": " + d.definition)) << d.column;
+  }
+  const std::string csv = FormatTablesCsv(tables);
+  EXPECT_TRUE(Contains(csv, "Potential Snags,-,-,1,-,-,22.00-22.00,1.50-1.50"));
+  const std::string tex = FormatTablesTex(tables);
+  EXPECT_TRUE(Contains(tex, "22.00--22.00"));
+  EXPECT_TRUE(Contains(tex, "\\begin{tabular}{|c|c|c|c|c|c|c|c|}"));
+  EXPECT_FALSE(Contains(tex, "\x1f"));
+  EXPECT_FALSE(Contains(md, "\x1f"));
+}
+
+TEST(WritersTest, ComparisonAgainstThePaperReference) {
+  // A pain set whose first trial matches the paper's Table 6 row 1; trials 2 and 3 missing.
+  Log l;
+  for (int w = 0; w <= 2; ++w) l.Add(5.0 * (w + 1), EventType::kWaypointReached, 0, 0, w);
+  l.Prompt(15.5, PromptKind::kPainGentlerOrAbort)
+      .Prompt(19.0, PromptKind::kSpeedCheck)
+      .Prompt(23.0, PromptKind::kSpeedCheck)
+      .State(40.0, CS::kAborted, CS::kAbortHome);
+  const TrialSummary p = SummarizeTrial("p1", StrategyMode::kPain, l.events, {});
+  const SetSummary pain = AggregateSet("pain", TableKind::kPain, {p});
+  const nlohmann::json figures = FiguresJson({pain}, FirstSnagEvents{});
+  const std::string ref_file = std::string(RAD_SOURCE_DIR) + "/results/reference/paper.yaml";
+  const std::vector<ComparisonRow> rows = Compare(figures, LoadYamlFile(ref_file), ref_file);
+  ASSERT_EQ(rows.size(), 15u);  // 3 trials x 5 figures; other tables were not run
+  for (std::size_t i = 0; i < 5; ++i) EXPECT_TRUE(rows[i].pass) << rows[i].figure;
+  for (std::size_t i = 5; i < 15; ++i) {
+    EXPECT_FALSE(rows[i].pass) << rows[i].figure;
+    EXPECT_EQ(rows[i].ours, "missing");
+  }
+  EXPECT_EQ(rows[3].figure, "pain.trials[0].waypoint_reached");
+  EXPECT_FALSE(AllPass(rows));
+  const std::string md = FormatComparison(rows);
+  EXPECT_TRUE(Contains(md, "| pain.trials[0].status | aborted | aborted | exact | pass |")) << md;
+  EXPECT_TRUE(Contains(md, "5 of 15 figures"));
+}
+
+TEST(WritersTest, ComparisonBandsAndRanges) {
+  const YAML::Node ref = LoadYamlString(
+      "human_intervention:\n"
+      "  snags: {paper: 75, rule: exact}\n"
+      "  potential_force_n: {paper: [15.01, 25.77], rule: band, band: [15, 35]}\n"
+      "  mean_recovery_s: {paper: 6.98, rule: band, band: [2, 15]}\n",
+      "ref.yaml");
+  nlohmann::json figures;
+  figures["human_intervention"] = {
+      {"snags", 75}, {"potential_force_n", {15.2, 36.0}}, {"mean_recovery_s", 7.5}};
+  const auto rows = Compare(figures, ref, "ref.yaml");
+  ASSERT_EQ(rows.size(), 3u);
+  EXPECT_TRUE(rows[0].pass);
+  EXPECT_FALSE(rows[1].pass);  // 36 N lies outside [15, 35]
+  EXPECT_EQ(rows[1].ours, "15.2-36");
+  EXPECT_TRUE(rows[2].pass);
+  figures["human_intervention"]["potential_force_n"] = {15.2, 30.0};
+  EXPECT_TRUE(Compare(figures, ref, "ref.yaml")[1].pass);
+  const YAML::Node bad =
+      LoadYamlString("human_intervention:\n  snags: {paper: 75, rul: exact}\n", "bad.yaml");
+  try {
+    Compare(figures, bad, "bad.yaml");
+    FAIL() << "a misspelt key must be rejected";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("bad.yaml:2:", 0), 0u) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace rad::scenarios
