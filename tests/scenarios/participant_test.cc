@@ -1,0 +1,186 @@
+#include "rad/scenarios/participant.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <string>
+
+#include "event_script.h"
+
+namespace rad::scenarios {
+namespace {
+
+using Kind = ParticipantAction::Kind;
+
+// One trial of `mode` with short, known phrases; typing at 10 characters per second.
+TrialSpec Trial(const std::string& mode, const std::string& body,
+                const std::string& participant = "") {
+  const std::string text =
+      "set: s\n"
+      "defaults:\n"
+      "  participant: {reaction_delay_s: 1.5, typing_speed_cps: 10, "
+      "fixing_time_s: 3" +
+      participant +
+      "}\n"
+      "  phrases: {start: start dressing, garment_ready: ready, "
+      "snag_assist: I will help, snag_fixed: fixed it, cannot_resolve: "
+      "cannot, try_autonomous: you try, abort: abort, pain: it hurts, "
+      "more_gentle: gentler, speed_ok: fine, resume: go}\n"
+      "trials:\n"
+      "  - id: t\n"
+      "    seed: 5\n"
+      "    mode: " +
+      mode + "\n" + body;
+  return ParseTrialSet(text, "p.yaml").trials.at(0);
+}
+
+Event E(double t, EventType type, std::uint8_t a = 0, std::uint8_t b = 0, int index = -1) {
+  Event e;
+  e.time_s = t;
+  e.type = type;
+  e.a = a;
+  e.b = b;
+  e.index = index;
+  return e;
+}
+Event PromptAt(double t, PromptKind k) { return E(t, EventType::kPromptRequested, U(k)); }
+Event Ack(double t, Request r) { return E(t, EventType::kRequestReceived, U(r), 1); }
+
+TEST(ParticipantTest, AnswersAfterReactionAndTypingThenFreesTheSnag) {
+  SimulatedParticipant p(
+      Trial("human", "    snags:\n      - {at: {path_fraction: 0.5}, fixing_time_s: 2}\n"));
+  p.Start(0.0);
+  ASSERT_EQ(p.pending().size(), 1u);
+  EXPECT_DOUBLE_EQ(p.pending()[0].time_s, 1.5 + 14 / 10.0);  // "start dressing": 14 characters
+  EXPECT_EQ(p.pending()[0].text, "start dressing");
+  EXPECT_TRUE(p.Poll(2.8).empty());
+  ASSERT_EQ(p.Poll(2.9).size(), 1u);
+
+  p.OnEvent(PromptAt(5.0, PromptKind::kPlaceGarment));
+  p.OnEvent(PromptAt(12.4, PromptKind::kSnagAssistOrAbort));
+  // The snag prompt supersedes the unsent garment reply.
+  ASSERT_EQ(p.pending().size(), 1u);
+  EXPECT_EQ(p.pending()[0].situation, "snag_assist");
+  EXPECT_DOUBLE_EQ(p.pending()[0].time_s, 12.4 + 1.5 + 11 / 10.0);
+  p.Poll(100.0);
+  p.OnEvent(Ack(15.0, Request::kSnagAssist));
+  const std::vector<ParticipantAction> next = p.Poll(100.0);
+  ASSERT_EQ(next.size(), 2u);
+  EXPECT_EQ(next[0].kind, Kind::kFreeSnag);
+  EXPECT_EQ(next[0].snag, 0);
+  EXPECT_DOUBLE_EQ(next[0].time_s, 15.0 + 2.0);  // the snag's own fixing time
+  EXPECT_EQ(next[1].situation, "snag_fixed");
+  EXPECT_DOUBLE_EQ(next[1].time_s, 17.0 + 8 / 10.0);
+}
+
+TEST(ParticipantTest, GivesUpThenAborts) {
+  SimulatedParticipant p(Trial("human",
+                               "    snags:\n      - {at: {path_fraction: 0.5}, release: never, "
+                               "response: assist_then_abort, give_up_after_s: 30}\n"));
+  p.OnEvent(PromptAt(10.0, PromptKind::kSnagAssistOrAbort));
+  p.Poll(100.0);
+  p.OnEvent(Ack(13.0, Request::kSnagAssist));
+  auto a = p.Poll(1000.0);
+  ASSERT_EQ(a.size(), 1u);
+  EXPECT_EQ(a[0].situation, "cannot_resolve");
+  EXPECT_DOUBLE_EQ(a[0].time_s, 13.0 + 30.0 + 6 / 10.0);
+  p.OnEvent(PromptAt(43.6, PromptKind::kSnagFollowUp));
+  a = p.Poll(1000.0);
+  ASSERT_EQ(a.size(), 1u);
+  EXPECT_EQ(a[0].situation, "abort");
+  EXPECT_DOUBLE_EQ(a[0].time_s, 43.6 + 1.5 + 0.5);
+}
+
+TEST(ParticipantTest, PainAtWaypointUntilMinimum) {
+  SimulatedParticipant p(Trial(
+      "pain", "    pain: [{at_waypoint: LELB, gentler_requests: 0, finally: until_minimum}]\n"));
+  p.OnEvent(E(10.0, EventType::kWaypointReached, 0, 0, 1));
+  EXPECT_TRUE(p.pending().empty());
+  p.OnEvent(E(20.0, EventType::kWaypointReached, 0, 0, 2));
+  auto a = p.Poll(100.0);
+  ASSERT_EQ(a.size(), 1u);
+  EXPECT_EQ(a[0].situation, "pain");
+  EXPECT_DOUBLE_EQ(a[0].time_s, 20.0 + SimulatedParticipant::kPainSendDelayS + 0.8);
+  p.OnEvent(PromptAt(21.0, PromptKind::kPainGentlerOrAbort));
+  p.OnEvent(PromptAt(25.0, PromptKind::kSpeedCheck));  // supersedes: one reply pending
+  a = p.Poll(100.0);
+  ASSERT_EQ(a.size(), 1u);
+  EXPECT_EQ(a[0].situation, "more_gentle");
+  for (double t : {30.0, 35.0}) {
+    p.OnEvent(PromptAt(t, PromptKind::kSpeedCheck));
+    a = p.Poll(100.0);
+    ASSERT_EQ(a.size(), 1u);
+    EXPECT_EQ(a[0].situation, "more_gentle");
+  }
+  p.OnEvent(E(40.0, EventType::kAbortStarted, U(AbortReason::kMinimumSpeed)));
+  p.OnEvent(E(60.0, EventType::kStateChanged, U(ControllerState::kAborted)));
+  p.OnEvent(PromptAt(61.0, PromptKind::kSpeedCheck));
+  EXPECT_TRUE(p.Poll(1000.0).empty());
+}
+
+TEST(ParticipantTest, PainOnThePathThenGentlerOnceThenFine) {
+  SimulatedParticipant p(Trial(
+      "pain", "    pain: [{at: {segment: LELB, segment_fraction: 0.5}, gentler_requests: 1}]\n"));
+  p.OnProgress(10.0, 0.4);
+  EXPECT_TRUE(p.pending().empty());
+  p.OnProgress(11.0, 0.5);  // LELB segment midpoint: (1 + 0.5) / 3 = 0.5
+  auto a = p.Poll(100.0);
+  ASSERT_EQ(a.size(), 1u);
+  EXPECT_EQ(a[0].situation, "pain");
+  p.OnProgress(12.0, 0.6);  // reported once only
+  EXPECT_TRUE(p.pending().empty());
+  p.OnEvent(PromptAt(13.0, PromptKind::kPainGentlerOrAbort));
+  EXPECT_EQ(p.Poll(100.0).at(0).situation, "more_gentle");
+  p.OnEvent(PromptAt(16.0, PromptKind::kSpeedCheck));
+  EXPECT_EQ(p.Poll(100.0).at(0).situation, "speed_ok");
+}
+
+TEST(ParticipantTest, BaselineEmergencyStopAfterToleranceTime) {
+  SimulatedParticipant p(Trial("baseline",
+                               "    snags:\n"
+                               "      - {at: {path_fraction: 0.2}, release: person}\n"
+                               "      - {at: {path_fraction: 0.6}, release: never}\n",
+                               ", force_tolerance_n: 45, tolerance_time_s: 2"));
+  // The first snag is tugged free by hand, fixing_time_s after it starts holding.
+  p.SetHoldingSnag(5.0, 0);
+  auto a = p.Poll(100.0);
+  ASSERT_EQ(a.size(), 1u);
+  EXPECT_EQ(a[0].kind, Kind::kFreeSnag);
+  EXPECT_DOUBLE_EQ(a[0].time_s, 8.0);
+  p.SetHoldingSnag(20.0, 1);
+  EXPECT_TRUE(p.pending().empty());  // release: never
+  // Above the tolerance for 1.9 s, then below: no stop.
+  for (double t = 10.0; t < 11.95; t += 0.1) p.OnForce(t, 50.0);
+  p.OnForce(12.0, 40.0);
+  EXPECT_TRUE(p.pending().empty());
+  for (int k = 0; k <= 20; ++k) p.OnForce(30.0 + 0.1 * k, 50.0);
+  a = p.Poll(100.0);
+  ASSERT_EQ(a.size(), 1u);
+  EXPECT_EQ(a[0].kind, Kind::kPressEmergencyStop);
+  EXPECT_NEAR(a[0].time_s, 32.0, 1e-9);
+  EXPECT_TRUE(p.emergency_stop_pressed());
+}
+
+TEST(ParticipantTest, NoEmergencyStopOutsideTheBaseline) {
+  SimulatedParticipant p(Trial("human", "", ", force_tolerance_n: 45, tolerance_time_s: 1"));
+  for (int k = 0; k <= 50; ++k) p.OnForce(0.1 * k, 80.0);
+  EXPECT_TRUE(p.pending().empty());
+}
+
+TEST(ParticipantTest, TyposAreSeededAndKeepTheLetters) {
+  const TrialSpec t = Trial("human", "    phrases: {snag_fixed: the fabric is free now}\n",
+                            ", typo_probability: 1");
+  SimulatedParticipant a(t), b(t);
+  const std::string ta = a.Type("snag_fixed");
+  EXPECT_EQ(ta, b.Type("snag_fixed"));  // same seed, same text
+  EXPECT_NE(ta, "the fabric is free now");
+  std::string sorted_typed = ta, sorted_phrase = "the fabric is free now";
+  std::sort(sorted_typed.begin(), sorted_typed.end());
+  std::sort(sorted_phrase.begin(), sorted_phrase.end());
+  EXPECT_EQ(sorted_typed, sorted_phrase);
+  SimulatedParticipant clean(Trial("human", "    phrases: {snag_fixed: the fabric is free now}\n"));
+  EXPECT_EQ(clean.Type("snag_fixed"), "the fabric is free now");
+}
+
+}  // namespace
+}  // namespace rad::scenarios
