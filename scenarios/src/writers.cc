@@ -559,4 +559,35 @@ bool AllPass(const std::vector<ComparisonRow>& rows) {
   return std::all_of(rows.begin(), rows.end(), [](const ComparisonRow& r) { return r.pass; });
 }
 
+TrialSummary WriteTrialOutputs(const std::filesystem::path& dir, const TrialSet& set,
+                               const TrialSpec& trial, const TrialRecord& record) {
+  const std::filesystem::path out = dir / set.name / trial.id;
+  const LogContext context{trial.controller.force.potential_snag_n,
+                           trial.controller.force.hazardous_n};
+  WriteFileAtomic(out / "events.log", FormatEventsLog(record.events, record.chat, context));
+  WriteFileAtomic(out / "events.jsonl", FormatEventsJsonl(record.events, record.chat));
+  WriteFileAtomic(out / "timeseries.csv",
+                  FormatTimeseriesCsv(record.samples, static_cast<int>(trial.snags.size())));
+  WriteFileAtomic(out / "scenario.resolved.yaml", EmitYaml(ResolvedTrialYaml(set, trial)));
+  TrialSummary summary = SummarizeTrial(trial.id, trial.mode, record.events, record.samples);
+  WriteFileAtomic(out / "summary.json", TrialSummaryJson(summary).dump(2) + "\n");
+  return summary;
+}
+
+std::vector<ComparisonRow> WriteRunOutputs(const std::filesystem::path& dir,
+                                           const std::vector<SetSummary>& sets,
+                                           const FirstSnagEvents& first_snag,
+                                           const std::string& reference_path) {
+  const std::vector<Table> tables = BuildTables(sets, first_snag);
+  WriteFileAtomic(dir / "tables.md", "# Tables\n\n" + FormatTablesMarkdown(tables));
+  WriteFileAtomic(dir / "tables.csv", FormatTablesCsv(tables));
+  WriteFileAtomic(dir / "tables.tex", FormatTablesTex(tables));
+  WriteFileAtomic(dir / "summary.json", RunSummaryJson(sets).dump(2) + "\n");
+  if (reference_path.empty()) return {};
+  const std::vector<ComparisonRow> rows =
+      Compare(FiguresJson(sets, first_snag), LoadYamlFile(reference_path), reference_path);
+  WriteFileAtomic(dir / "comparison.md", FormatComparison(rows));
+  return rows;
+}
+
 }  // namespace rad::scenarios

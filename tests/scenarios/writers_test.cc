@@ -187,3 +187,66 @@ TEST(WritersTest, ComparisonBandsAndRanges) {
 
 }  // namespace
 }  // namespace rad::scenarios
+
+namespace rad::scenarios {
+namespace {
+
+std::string ReadAll(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+TEST(WritersTest, TrialAndRunOutputsAreCompleteAndRepeatable) {
+  const TrialSet set = ParseTrialSet(
+      "set: human_intervention\n"
+      "trials:\n"
+      "  - id: t1\n"
+      "    seed: 1\n"
+      "    snags: [{at: {path_fraction: 0.3}, breakaway_n: 20}, {at: {path_fraction: 0.5}}]\n",
+      "h.yaml");
+  TrialRecord record;
+  record.events = HumanTrial().events;
+  record.samples = HumanSamples();
+  record.chat = {{12.4, "robot", "will you help?"}};
+  const std::string ref = std::string(RAD_SOURCE_DIR) + "/results/reference/paper.yaml";
+  std::vector<std::string> contents[2];
+  for (int run = 0; run < 2; ++run) {
+    const std::filesystem::path dir =
+        std::filesystem::path(RAD_BINARY_DIR) / "tests" / ("writers_run_" + std::to_string(run));
+    std::filesystem::remove_all(dir);
+    const TrialSummary t = WriteTrialOutputs(dir, set, set.trials[0], record);
+    EXPECT_EQ(t.snags, 3);
+    const SetSummary s = AggregateSet(set.name, TableKind::kHumanIntervention, {t});
+    const auto rows = WriteRunOutputs(dir, {s}, FindFirstAssistedSnag("t1", record.events), ref);
+    EXPECT_FALSE(rows.empty());
+    EXPECT_FALSE(AllPass(rows));  // one trial is not the paper's twelve
+    const std::filesystem::path trial_dir = dir / "human_intervention" / "t1";
+    for (const char* f : {"events.log", "events.jsonl", "timeseries.csv", "scenario.resolved.yaml",
+                          "summary.json"}) {
+      EXPECT_TRUE(std::filesystem::exists(trial_dir / f)) << f;
+      contents[run].push_back(ReadAll(trial_dir / f));
+    }
+    for (const char* f :
+         {"tables.md", "tables.csv", "tables.tex", "summary.json", "comparison.md"}) {
+      EXPECT_TRUE(std::filesystem::exists(dir / f)) << f;
+      contents[run].push_back(ReadAll(dir / f));
+    }
+    // The resolved scenario loads again; the summaries carry the computed figures.
+    EXPECT_EQ(LoadTrialSet((trial_dir / "scenario.resolved.yaml").string()).trials[0].snags.size(),
+              2u);
+    const auto trial_json = nlohmann::json::parse(ReadAll(trial_dir / "summary.json"));
+    EXPECT_EQ(trial_json["escalated_snags"], 2);
+    const auto run_json = nlohmann::json::parse(ReadAll(dir / "summary.json"));
+    EXPECT_EQ(run_json["human_intervention"]["snags"], 3);
+    EXPECT_TRUE(ReadAll(dir / "comparison.md")
+                    .find("| human_intervention.snags | 3 | 75 | "
+                          "exact | FAIL |") != std::string::npos);
+    std::filesystem::remove_all(dir);
+  }
+  EXPECT_EQ(contents[0], contents[1]);
+}
+
+}  // namespace
+}  // namespace rad::scenarios

@@ -12,6 +12,7 @@
 
 #include "rad/controller/events.h"
 #include "rad/scenarios/metrics.h"
+#include "rad/scenarios/scenario.h"
 
 namespace rad::scenarios {
 
@@ -74,5 +75,25 @@ std::vector<ComparisonRow> Compare(const nlohmann::json& figures, const YAML::No
                                    const std::string& reference_file);
 std::string FormatComparison(const std::vector<ComparisonRow>& rows);
 bool AllPass(const std::vector<ComparisonRow>& rows);
+
+// What a replay of one trial logged, as the runner hands it over.
+struct TrialRecord {
+  std::vector<Event> events;        // in time order
+  std::vector<ChatLine> chat;       // in time order
+  std::vector<TimeSample> samples;  // in time order
+};
+
+// Writes DIR/SET/TRIAL/{events.log, events.jsonl, timeseries.csv, scenario.resolved.yaml,
+// summary.json} and returns the trial's figures.
+TrialSummary WriteTrialOutputs(const std::filesystem::path& dir, const TrialSet& set,
+                               const TrialSpec& trial, const TrialRecord& record);
+
+// Writes DIR/{tables.md, tables.csv, tables.tex, summary.json} and, when `reference_path` is not
+// empty, DIR/comparison.md. Returns the comparison rows (empty without a reference).
+// @throws ConfigError for a malformed reference.
+std::vector<ComparisonRow> WriteRunOutputs(const std::filesystem::path& dir,
+                                           const std::vector<SetSummary>& sets,
+                                           const FirstSnagEvents& first_snag,
+                                           const std::string& reference_path);
 
 }  // namespace rad::scenarios
