@@ -49,4 +49,4 @@ postures:
     shoulder_internal_rotation_deg: 0
     elbow_flexion_deg: 20
     forearm_pronation_deg: 0
-    wrist_flexion_deg: 45
+    wrist_flexion_deg: 35

@@ -54,11 +54,11 @@ sleeve:
   ring_sides: 8
   ring_radius_m: 0.075
   thread_radius_m: 0.006
-  ring_mass_kg: 0.012
+  ring_mass_kg: 0.03
   bunched_spacing_m: 0.012
   min_spacing_m: 0.005
   max_spacing_m: 0.09
-  bend_stiffness_nm_per_rad: 0.3
+  bend_stiffness_nm_per_rad: 0.1
   bend_damping_nms_per_rad: 0.004
   slide_stiffness_n_per_m: 30
   slide_damping_ns_per_m: 0.3

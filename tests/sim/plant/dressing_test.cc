@@ -56,6 +56,26 @@ TEST_F(Dressing, NoSnagStaysInTheNormalBandAllTheWayToTheShoulder) {
   EXPECT_GT(r.peak_n, 1.0);
 }
 
+class DressingEveryPosture : public MujocoTest,
+                             public ::testing::WithParamInterface<const char*> {};
+
+TEST_P(DressingEveryPosture, NoSnagStaysInTheNormalBand) {
+  SimConfig c = DefaultConfig();
+  c.person.posture = GetParam();
+  SimBackend sim(c);
+  sim.Configure();
+  sim.Start();
+  PathDriver drv = MakeDressingDriver(sim, kSpeed);
+  const DriveResult r = Drive(&sim, &drv, 11.0);
+  std::printf("%s: peak %.2f N, progress %.3f\n", GetParam(), r.peak_n, r.final_progress);
+  EXPECT_LT(r.peak_n, 15.0);
+  EXPECT_GT(r.final_progress, 0.97);
+}
+
+INSTANTIATE_TEST_SUITE_P(Postures, DressingEveryPosture,
+                         ::testing::Values("shoulder_adduction_internal_rotation", "elbow_flexion",
+                                           "forearm_pronation", "wrist_flexion"));
+
 TEST_F(Dressing, SevereSnagEscalatesWhileTheRobotPushesAndDropsWhenItRetracts) {
   SimConfig c = DefaultConfig();
   c.snags = {CaughtOnForearm(1500.0, 0.02, SnagRelease::kNever)};
@@ -87,7 +107,7 @@ TEST_F(Dressing, SevereSnagEscalatesWhileTheRobotPushesAndDropsWhenItRetracts) {
 
 TEST_F(Dressing, LightSnagPeaksInThePotentialBand) {
   SimConfig c = DefaultConfig();
-  c.snags = {CaughtOnForearm(60.0, 0.0, SnagRelease::kNever)};
+  c.snags = {CaughtOnForearm(45.0, 0.0, SnagRelease::kNever)};
   SimBackend sim(c);
   sim.Configure();
   sim.Start();

@@ -137,3 +137,47 @@ TEST_F(Scene, UnknownPostureAndBadModelPathAreConfigErrors) {
 
 }  // namespace
 }  // namespace rad::sim::testing
+
+namespace rad::sim::testing {
+namespace {
+
+// models/scene/layout.yaml documents the layout for the controller side: it must match the model.
+TEST_F(Scene, LayoutFileMatchesTheAssembledScene) {
+  const std::string path = kModels + "/scene/layout.yaml";
+  YamlMap root(LoadYamlFile(path), path);
+  SimConfig c = DefaultConfig();
+  const auto shoulder = root.Doubles("person_shoulder_in_base_m", {}, 3);
+  const auto cuff = root.Doubles("cuff_offset_m", {}, 3);
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_DOUBLE_EQ(shoulder[i], c.person.shoulder_in_base_m[i]);
+    EXPECT_DOUBLE_EQ(cuff[i], c.cuff_offset_m[i]);
+  }
+  EXPECT_DOUBLE_EQ(root.Double("person_facing_yaw_rad", 0.0), c.person.facing_yaw_rad);
+  (void)root.Double("floor_z_m", 0.0);
+  YamlMap postures = root.Map("postures");
+  const PostureLibrary lib = LoadPostureLibrary(kModels + "/" + c.person.postures_file);
+  for (const auto& [name, posture] : lib) {
+    YamlMap p = postures.Map(name);
+    c.person.posture = name;
+    ScenePlacement place;
+    ModelPtr m;
+    AssembleScene(c, posture, &place, &m);
+    DataPtr d(mj_makeData(m.get()));
+    mj_kinematics(m.get(), d.get());
+    const Keypoints k = ReadKeypoints(m.get(), d.get());
+    const std::pair<const char*, Eigen::Vector3d> points[4] = {
+        {"hand_m", k.hand}, {"wrist_m", k.wrist}, {"elbow_m", k.elbow}, {"shoulder_m", k.shoulder}};
+    for (const auto& [key, truth] : points) {
+      const auto v = p.Doubles(key, {}, 3);
+      EXPECT_LT((Eigen::Vector3d(v[0], v[1], v[2]) - truth).norm(), 1e-3) << name << " " << key;
+    }
+    const auto q = p.Doubles("start_q_rad", {}, 7);
+    for (int j = 0; j < 7; ++j) EXPECT_NEAR(q[j], place.robot_q[j], 1e-3) << name;
+    p.Finish();
+  }
+  postures.Finish();
+  root.Finish();
+}
+
+}  // namespace
+}  // namespace rad::sim::testing

@@ -11,6 +11,8 @@
 #include <array>
 #include <cmath>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "rad/controller/arm_types.h"
 #include "rad/sim/scene_builder.h"
@@ -72,26 +74,30 @@ inline Eigen::Matrix<double, 6, 7> DhJacobian(const std::array<double, 7>& q) {
   return j;
 }
 
-// Cartesian impedance with nullspace posture hold; only reads ArmState.
+// Cartesian impedance with nullspace posture hold; only reads ArmState. The reference runs
+// along a polyline of waypoints at constant speed, then holds at the last one.
 class PathDriver {
  public:
-  PathDriver(const Eigen::Vector3d& start, const Eigen::Vector3d& goal,
-             const Eigen::Matrix3d& orientation, double speed_m_per_s, const JointVector& q_rest)
-      : start_(start), goal_(goal), r_(orientation), speed_(speed_m_per_s), q_rest_(q_rest) {}
+  PathDriver(std::vector<Eigen::Vector3d> waypoints, const Eigen::Matrix3d& orientation,
+             double speed_m_per_s, const JointVector& q_rest)
+      : points_(std::move(waypoints)), r_(orientation), speed_(speed_m_per_s), q_rest_(q_rest) {}
 
   double stiffness_n_per_m = 600.0;
   double rotational_stiffness = 30.0;
 
-  // Position of the reference at `t` (moves from start toward goal, then holds).
   Eigen::Vector3d Reference(double t) const {
-    const double len = (goal_ - start_).norm();
-    const double s = std::clamp(speed_ * (t - t0_), 0.0, len);
-    return start_ + (goal_ - start_).normalized() * s;
+    double s = std::max(0.0, speed_ * (t - t0_));
+    for (std::size_t i = 1; i < points_.size(); ++i) {
+      const double len = (points_[i] - points_[i - 1]).norm();
+      if (s <= len && len > 0) return points_[i - 1] + (points_[i] - points_[i - 1]) * (s / len);
+      s -= len;
+    }
+    return points_.back();
   }
+  // A new straight leg from `from` to `to`, starting at time `t`.
   void Restart(double t, const Eigen::Vector3d& from, const Eigen::Vector3d& to) {
     t0_ = t;
-    start_ = from;
-    goal_ = to;
+    points_ = {from, to};
   }
 
   ArmCommand Command(const ArmState& s) const {
@@ -126,7 +132,7 @@ class PathDriver {
   }
 
  private:
-  Eigen::Vector3d start_, goal_;
+  std::vector<Eigen::Vector3d> points_;
   Eigen::Matrix3d r_;
   double speed_;
   JointVector q_rest_;
@@ -137,7 +143,7 @@ inline double ForceNorm(const Wrench& w) {
   return std::sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]);
 }
 
-// The dressing path of a configured backend: hand to shoulder plus the cuff offset.
+// The dressing path of a configured backend: hand, wrist, elbow, shoulder plus the cuff offset.
 inline PathDriver MakeDressingDriver(const SimBackend& sim, double speed) {
   const Keypoints& k = sim.StartKeypoints();
   const auto& o = sim.config().cuff_offset_m;
@@ -145,7 +151,7 @@ inline PathDriver MakeDressingDriver(const SimBackend& sim, double speed) {
   ArmState s;
   JointVector q{};
   for (int i = 0; i < 7; ++i) q[i] = sim.placement().robot_q[i];
-  return PathDriver(k.hand + off, k.shoulder + off,
+  return PathDriver({k.hand + off, k.wrist + off, k.elbow + off, k.shoulder + off},
                     GripperDownOrientation((k.shoulder - k.hand).normalized()), speed, q);
 }
 

@@ -87,11 +87,11 @@ struct SleeveConfig {
   int ring_sides = 8;              // capsules per ring
   double ring_radius_m = 0.075;    // opening of ~0.47 m circumference
   double thread_radius_m = 0.006;  // capsule radius
-  double ring_mass_kg = 0.012;
+  double ring_mass_kg = 0.05;
   double bunched_spacing_m = 0.012;  // spacing at start (gathered on the hand)
   double min_spacing_m = 0.005;
   double max_spacing_m = 0.09;  // fabric length between rings when pulled taut
-  double bend_stiffness_nm_per_rad = 0.3;
+  double bend_stiffness_nm_per_rad = 0.05;
   double bend_damping_nms_per_rad = 0.004;
   double slide_stiffness_n_per_m = 30.0;  // gathers the fabric back toward the bunched spacing
   double slide_damping_ns_per_m = 0.3;
