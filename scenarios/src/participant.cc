@@ -222,13 +222,13 @@ void SimulatedParticipant::OnEvent(const Event& e) {
   }
 }
 
-void SimulatedParticipant::OnProgress(double time_s, double path_ordinal) {
+void SimulatedParticipant::OnProgress(double time_s, double path_share) {
   if (finished_) return;
   for (std::size_t i = 0; i < trial_.pain.size(); ++i) {
     const PainSpec& p = trial_.pain[i];
     if (pain_done_[i] || p.at_waypoint >= 0) continue;
-    const double at = p.where.Ordinal();
-    if (path_ordinal >= at && last_progress_ < at + 1e-12) {
+    const double at = p.where.PathShare(segment_lengths_m_);
+    if (path_share >= at && last_progress_ < at + 1e-12) {
       pain_done_[i] = true;
       current_pain_ = static_cast<int>(i);
       gentler_left_ = p.gentler_requests;
@@ -236,7 +236,7 @@ void SimulatedParticipant::OnProgress(double time_s, double path_ordinal) {
       break;
     }
   }
-  last_progress_ = std::max(last_progress_, path_ordinal);
+  last_progress_ = std::max(last_progress_, path_share);
 }
 
 void SimulatedParticipant::OnForce(double time_s, double force_n) {

@@ -416,6 +416,15 @@ double PathLocation::Ordinal() const {
   return path_fraction;
 }
 
+double PathLocation::PathShare(const std::array<double, 3>& lengths) const {
+  if (segment < 1) return path_fraction;
+  const double total = lengths[0] + lengths[1] + lengths[2];
+  if (!(total > 0.0)) return Ordinal();
+  double before = 0.0;
+  for (int i = 0; i < segment - 1; ++i) before += lengths[i];
+  return (before + segment_fraction * lengths[segment - 1]) / total;
+}
+
 const std::vector<std::string>& PhraseKeys() {
   static const std::vector<std::string> keys{
       "start", "garment_ready", "snag_assist", "snag_fixed", "cannot_resolve", "try_autonomous",

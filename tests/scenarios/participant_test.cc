@@ -184,3 +184,30 @@ TEST(ParticipantTest, TyposAreSeededAndKeepTheLetters) {
 
 }  // namespace
 }  // namespace rad::scenarios
+
+namespace rad::scenarios {
+namespace {
+
+TEST(ParticipantTest, PainOnASegmentFollowsTheSegmentLengths) {
+  PathLocation on_elbow_segment;
+  on_elbow_segment.segment = 2;  // LWRS -> LELB
+  on_elbow_segment.segment_fraction = 0.5;
+  // Segments of 0.1, 0.3 and 0.2 m: halfway along the second is (0.1 + 0.15) / 0.6 of the path.
+  EXPECT_NEAR(on_elbow_segment.PathShare({0.1, 0.3, 0.2}), 0.25 / 0.6, 1e-12);
+  EXPECT_NEAR(on_elbow_segment.PathShare({1.0, 1.0, 1.0}), on_elbow_segment.Ordinal(), 1e-12);
+  PathLocation by_fraction;
+  by_fraction.path_fraction = 0.3;
+  EXPECT_DOUBLE_EQ(by_fraction.PathShare({0.1, 0.3, 0.2}), 0.3);
+
+  SimulatedParticipant p(Trial(
+      "pain", "    pain: [{at: {segment: LELB, segment_fraction: 0.5}, finally: speed_ok}]\n"));
+  p.SetSegmentLengths({0.1, 0.3, 0.2});
+  p.OnProgress(10.0, 0.41);  // below 0.4167
+  EXPECT_TRUE(p.pending().empty());
+  p.OnProgress(10.5, 0.42);
+  ASSERT_EQ(p.pending().size(), 1u);
+  EXPECT_EQ(p.pending()[0].situation, "pain");
+}
+
+}  // namespace
+}  // namespace rad::scenarios

@@ -5,6 +5,7 @@
 // the text into requests, so language understanding is part of every replay.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -44,8 +45,11 @@ class SimulatedParticipant {
   // handled. In modes that never ask (autonomous, baseline) a snag with release: person is
   // freed by the participant's own hands fixing_time_s after it starts holding.
   void SetHoldingSnag(double time_s, int scheduled_index);
-  // Path progress on PathLocation::Ordinal()'s scale [0, 1], for pain reports placed on the path.
-  void OnProgress(double time_s, double path_ordinal);
+  // Lengths of the segments ending at LWRS, LELB and LSHO [m], so that pain reports placed on a
+  // segment meet the progress reported below; equal thirds until set.
+  void SetSegmentLengths(const std::array<double, 3>& lengths_m) { segment_lengths_m_ = lengths_m; }
+  // Path progress as a share of the path length [0, 1] (PathLocation::PathShare's scale).
+  void OnProgress(double time_s, double path_share);
   // The force the participant feels [N]; drives the baseline emergency stop.
   void OnForce(double time_s, double force_n);
 
@@ -82,6 +86,7 @@ class SimulatedParticipant {
   bool estop_pressed_ = false;
   double above_since_s_ = -1.0;
   double last_progress_ = 0.0;
+  std::array<double, 3> segment_lengths_m_{1.0, 1.0, 1.0};
 };
 
 }  // namespace rad::scenarios

@@ -5,6 +5,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <array>
 #include <cstdint>
 #include <map>
 #include <string>
@@ -54,6 +55,10 @@ struct PathLocation {
   double segment_fraction = 0.5;  // [0, 1] along that segment
   // A single number in [0, 1] for ordering: segments count as thirds of the path.
   [[nodiscard]] double Ordinal() const;
+  // Share of the path length [0, 1] given the lengths of the segments ending at LWRS, LELB and
+  // LSHO [m] (a simulator's hand-to-shoulder progress is measured this way).
+  // @pre the lengths are >= 0 and not all zero.
+  [[nodiscard]] double PathShare(const std::array<double, 3>& segment_lengths_m) const;
 };
 
 struct SnagSpec {
