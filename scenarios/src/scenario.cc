@@ -333,6 +333,11 @@ void ValidateTrial(const TrialSpec& t, YamlMap& m) {
       throw m.ErrorAt(snags[i]["response"], "a " + std::string(ToString(t.mode)) +
                                                 " trial never asks about a snag: drop 'response'");
     }
+    if (s.breakaway_n > 0.0 && s.breakaway_n <= t.controller.force.potential_snag_n) {
+      throw m.ErrorAt(snags[i]["breakaway_n"],
+                      "breakaway_n must exceed the potential threshold (controller "
+                      "force.potential_snag_n) or the snag is never detected");
+    }
     if (asks && s.response == SnagResponse::kAssist && s.release == ReleaseRule::kNever &&
         s.breakaway_n <= 0.0) {
       throw m.ErrorAt(snags[i],

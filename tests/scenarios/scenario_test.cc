@@ -123,6 +123,7 @@ TEST(ScenarioTest, RangeAndCrossFieldRules) {
             std::string::npos);
   EXPECT_NE(with("stiffness_n_per_m: 300", "stiffness_n_per_m: 0").find("stiffness"),
             std::string::npos);
+  EXPECT_NE(with("breakaway_n: 22", "breakaway_n: 14").find("never detected"), std::string::npos);
   EXPECT_EQ(with("stiffness_n_per_m: 300", "stiffness_n_per_m: 310"), "");
 }
 
