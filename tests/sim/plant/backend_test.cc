@@ -189,3 +189,41 @@ TEST_F(Backend, ConfigureReportsAnUnreachableLayout) {
 
 }  // namespace
 }  // namespace rad::sim::testing
+
+namespace rad::sim::testing {
+namespace {
+
+TEST_F(Backend, PersonMotionIsSeenOnlyThroughThePoseStream) {
+  SimConfig c = DefaultConfig();
+  c.pose_sensor.noise_std_m = 0.0;
+  c.pose_sensor.dropout_probability = 0.0;
+  c.motions = {PersonMotionConfig{"elbow_flexion", 0.5, 0.2, 0.4}};  // a sudden flexion
+  SimBackend sim(c);
+  sim.Configure();
+  sim.Start();
+  PathDriver hold = MakeDressingDriver(sim, 0.0);
+  const Eigen::Vector3d wrist0 = sim.TrueKeypoints().wrist;
+  ArmState s;
+  double seen_at = -1.0, moved_at = -1.0;
+  for (int k = 0; k < 1500; ++k) {
+    sim.Read(&s);
+    sim.Write(hold.Command(s));
+    const double t = sim.time_s();
+    if (moved_at < 0 && (sim.TrueKeypoints().wrist - wrist0).norm() > 0.02) moved_at = t;
+    const PersonPose p = sim.pose_source().Latest(t);
+    if (seen_at < 0 && p.valid && (p.wrist - wrist0).norm() > 0.02) seen_at = t;
+  }
+  ASSERT_GT(moved_at, 0.5) << "wrist moved " << (sim.TrueKeypoints().wrist - wrist0).norm();
+  ASSERT_GT(seen_at, 0.0);
+  // The camera reports it a latency (plus up to one frame) later.
+  EXPECT_GE(seen_at - moved_at, c.pose_sensor.latency_s - 1e-3);
+  EXPECT_LE(seen_at - moved_at, c.pose_sensor.latency_s + 1.0 / c.pose_sensor.rate_hz + 2e-3);
+  // A free flexion of 0.4 rad would swing the wrist by forearm * 0.4 = 0.10 m; the sleeve held
+  // by the robot around the hand resists part of it.
+  const double moved = (sim.TrueKeypoints().wrist - wrist0).norm();
+  EXPECT_GT(moved, 0.04);
+  EXPECT_LT(moved, c.person.forearm_length_m * 0.4 + 0.01);
+}
+
+}  // namespace
+}  // namespace rad::sim::testing

@@ -83,10 +83,15 @@ TEST_F(Dressing, SevereSnagEscalatesWhileTheRobotPushesAndDropsWhenItRetracts) {
   sim.Configure();
   sim.Start();
   PathDriver drv = MakeDressingDriver(sim, kSpeed);
-  double t_cross = -1.0;
+  double t_cross = -1.0, after_half_s = 0.0, after_1_s = 0.0;
   const DriveResult push = Drive(&sim, &drv, 8.0, [&](const ArmState& s) {
-    if (t_cross < 0 && ForceNorm(s.O_F_ext_hat_K) > 35.0) t_cross = s.time_s;
+    const double f = ForceNorm(s.O_F_ext_hat_K);
+    if (t_cross < 0 && f > 35.0) t_cross = s.time_s;
+    if (t_cross > 0 && std::abs(s.time_s - t_cross - 0.5) < 5e-4) after_half_s = f;
+    if (t_cross > 0 && std::abs(s.time_s - t_cross - 1.0) < 5e-4) after_1_s = f;
   });
+  std::printf("severe: %.1f N 0.5 s after the 35 N crossing, %.1f N after 1 s\n", after_half_s,
+              after_1_s);
   std::printf("severe: peak %.2f N (crossed 35 N at %.2f s), tension %.1f N\n", push.peak_n,
               t_cross, sim.Snag(0).peak_tension_n);
   EXPECT_TRUE(sim.Snag(0).active);
