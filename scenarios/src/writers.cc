@@ -236,7 +236,8 @@ std::string FormatEventsLog(const std::vector<Event>& events, const std::vector<
   return out;
 }
 
-std::string FormatEventsJsonl(const std::vector<Event>& events, const std::vector<ChatLine>& chat) {
+std::string FormatEventsJsonl(const std::vector<Event>& events, const std::vector<ChatLine>& chat,
+                              const LogContext& context) {
   std::string out;
   Merge(
       events, chat,
@@ -249,7 +250,7 @@ std::string FormatEventsJsonl(const std::vector<Event>& events, const std::vecto
                          {"force_n", e.force_n},
                          {"value", e.value},
                          {"value2", e.value2},
-                         {"text", Describe(e, LogContext{})}};
+                         {"text", Describe(e, context)}};
         out += j.dump() + "\n";
       },
       [&](const ChatLine& c) {
@@ -565,7 +566,7 @@ TrialSummary WriteTrialOutputs(const std::filesystem::path& dir, const TrialSet&
   const LogContext context{trial.controller.force.potential_snag_n,
                            trial.controller.force.hazardous_n};
   WriteFileAtomic(out / "events.log", FormatEventsLog(record.events, record.chat, context));
-  WriteFileAtomic(out / "events.jsonl", FormatEventsJsonl(record.events, record.chat));
+  WriteFileAtomic(out / "events.jsonl", FormatEventsJsonl(record.events, record.chat, context));
   WriteFileAtomic(out / "timeseries.csv",
                   FormatTimeseriesCsv(record.samples, static_cast<int>(trial.snags.size())));
   WriteFileAtomic(out / "scenario.resolved.yaml", EmitYaml(ResolvedTrialYaml(set, trial)));

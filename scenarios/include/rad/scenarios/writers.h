@@ -37,7 +37,8 @@ struct LogContext {
 std::string FormatEventsLog(const std::vector<Event>& events, const std::vector<ChatLine>& chat,
                             const LogContext& context = {});
 // One JSON object per line: events decoded, chat lines as type "chat".
-std::string FormatEventsJsonl(const std::vector<Event>& events, const std::vector<ChatLine>& chat);
+std::string FormatEventsJsonl(const std::vector<Event>& events, const std::vector<ChatLine>& chat,
+                              const LogContext& context = {});
 // Header with units; one snag tension column per scheduled snag (`num_snags`).
 std::string FormatTimeseriesCsv(const std::vector<TimeSample>& samples, int num_snags);
 
