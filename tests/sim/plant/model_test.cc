@@ -181,3 +181,40 @@ TEST_F(Scene, LayoutFileMatchesTheAssembledScene) {
 
 }  // namespace
 }  // namespace rad::sim::testing
+
+namespace rad::sim::testing {
+namespace {
+
+// What `rad scene export` writes is a standalone file MuJoCo's own tools can load and run.
+TEST_F(Scene, ExportedFileLoadsOnItsOwnAndRunsFromItsKeyframe) {
+  SimConfig c = DefaultConfig();
+  ScenePlacement place;
+  ModelPtr m;
+  const std::string xml = AssembleScene(c, ResolvePosture(c), &place, &m);
+  const std::string path = std::string(RAD_BINARY_DIR) + "/tests/sim_plant_export_test.xml";
+  {
+    std::ofstream out(path);
+    out << xml;
+  }
+  char error[1000] = "";
+  ModelPtr loaded(mj_loadXML(path.c_str(), nullptr, error, sizeof(error)));
+  ASSERT_TRUE(loaded) << error;
+  EXPECT_EQ(loaded->nv, m->nv);
+  ASSERT_EQ(loaded->nkey, 1);
+  DataPtr d(mj_makeData(loaded.get()));
+  mj_resetDataKeyframe(loaded.get(), d.get(), 0);
+  for (int k = 0; k < 200; ++k) mj_step(loaded.get(), d.get());
+  for (int i = 0; i < loaded->nq; ++i) ASSERT_TRUE(std::isfinite(d->qpos[i]));
+  int sleeve_bodies = 0;
+  for (int b = 0; b < loaded->nbody; ++b) {
+    sleeve_bodies += std::string(mj_id2name(loaded.get(), mjOBJ_BODY, b)
+                                     ? mj_id2name(loaded.get(), mjOBJ_BODY, b)
+                                     : "")
+                         .rfind("sleeve", 0) == 0;
+  }
+  EXPECT_EQ(sleeve_bodies, c.sleeve.rings);
+  std::remove(path.c_str());
+}
+
+}  // namespace
+}  // namespace rad::sim::testing
