@@ -7,13 +7,17 @@ target_link_libraries(rad_scenarios
   PUBLIC rad::controller yaml-cpp nlohmann_json::nlohmann_json
   PRIVATE rad_warnings)
 
+if(TARGET rad::sim AND TARGET rad::dialogue AND TARGET rad::render)
+  add_subdirectory(runner)
+endif()
+
 # The `rad` program (build/bin/rad). Each command group lives in app/<group>_command.cc.
 file(GLOB rad_app_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*.cc)
 add_executable(rad ${rad_app_sources})
 target_link_libraries(rad PRIVATE rad::controller CLI11::CLI11 nlohmann_json::nlohmann_json rad_warnings)
-foreach(lib rad::dialogue rad::sim rad::render rad::scenarios rad::hw)
+foreach(lib rad::dialogue rad::sim rad::render rad::scenarios rad::runner rad::hw)
   if(TARGET ${lib})
     target_link_libraries(rad PRIVATE ${lib})
   endif()
 endforeach()
-target_compile_definitions(rad PRIVATE RAD_MODELS_DIR="${RAD_MODELS_DIR}")
+target_compile_definitions(rad PRIVATE RAD_MODELS_DIR="${RAD_MODELS_DIR}" RAD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -48,9 +48,11 @@ DressingController::DressingController(const ControllerConfig& config,
 void DressingController::Reset(const ArmState& state) {
   q_ = ToVector(state.q);
   dq_ = ToVector(state.dq);
+  gripper_grasped_ = state.gripper_grasped;
   kinematics_.ForwardAndJacobian(q_, &tip_, &jacobian_);
   motion_.Reset(tip_.translation());
-  dressing_orientation_ = Eigen::Quaterniond(kinematics_.Forward(q_home_).rotation());
+  // The garment is held as it was handed over: the orientation at the start is kept throughout.
+  dressing_orientation_ = Eigen::Quaterniond(tip_.rotation());
   target_.orientation = dressing_orientation_;
   target_.position = tip_.translation();
   impedance_.Reset(ImpedanceMode::kTrajectory);
@@ -420,7 +422,8 @@ void DressingController::HandleRequest(Request r) {
     switch (r) {
       case Request::kStartDressing:
         if (state_ == ControllerState::kIdle) {
-          gripper_ = GripperAction::kOpen;
+          // Open for the garment, unless the gripper already holds it (nothing to drop).
+          if (!gripper_grasped_) gripper_ = GripperAction::kOpen;
           EnterState(ControllerState::kAwaitGarment);
           Prompt(PromptKind::kPlaceGarment);
         } else {
@@ -705,6 +708,7 @@ ArmCommand DressingController::Tick(const ArmState& state, const PersonPose& pos
   last_time_ = now_;
   q_ = ToVector(state.q);
   dq_ = ToVector(state.dq);
+  gripper_grasped_ = state.gripper_grasped;
   if (!q_.allFinite()) q_ = ToVector(config_.motion.q_home);  // never feed NaN to kinematics
   if (!dq_.allFinite()) dq_.setZero();
   kinematics_.ForwardAndJacobian(q_, &tip_, &jacobian_);

@@ -1,5 +1,5 @@
-// rad run | paper | validate | chat: the scenario runner on the command line. Only `validate`
-// is registered until the simulator can be plugged in.
+// rad run | paper | validate: the scenario runner on the command line.
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <string>
@@ -7,6 +7,7 @@
 
 #include "commands.h"
 #include "rad/common/config_error.h"
+#include "rad/runner/batch.h"
 #include "rad/scenarios/scenario.h"
 
 namespace rad::app {
@@ -30,9 +31,131 @@ int RunValidate(const std::vector<std::string>& files) {
   return code;
 }
 
+struct RunArgs {
+  std::vector<std::string> files;
+  std::string out = "results/run";
+  int jobs = 1;
+  std::string trial;
+  long long seed = -1;
+  std::string render = "none";
+  std::string camera = "side";
+  std::string quality = "fast";
+  int max_trials = -1;
+  bool quiet = false;
+};
+
+void AddCommonOptions(CLI::App* cmd, RunArgs* a) {
+  cmd->add_option("--out", a->out, "Output folder")->capture_default_str();
+  cmd->add_option("--jobs", a->jobs, "Trials run at once, one simulation per thread")
+      ->check(CLI::Range(1, 64))
+      ->capture_default_str();
+  cmd->add_option("--render", a->render,
+                  "none, stills (PNG at key events) or video (MP4 per trial)")
+      ->check(CLI::IsMember({"none", "stills", "video"}))
+      ->capture_default_str();
+  cmd->add_option("--camera", a->camera, "Render camera: side, front or arm")
+      ->capture_default_str();
+  cmd->add_option("--quality", a->quality, "Render quality: fast or paper")
+      ->check(CLI::IsMember({"fast", "paper"}))
+      ->capture_default_str();
+  cmd->add_option("--max-trials", a->max_trials, "Run only the first N trials of each set")
+      ->check(CLI::PositiveNumber);
+  cmd->add_flag("--quiet", a->quiet, "No progress display");
+}
+
+// Runs the sets and writes every output; 0 when everything ran (and, with a reference, every
+// figure is within it), 1 when a figure is outside the reference or a trial failed.
+int RunAndReport(const std::vector<std::string>& files, const RunArgs& a,
+                 const std::string& reference) {
+  std::vector<scenarios::TrialSet> sets;
+  for (const auto& f : files) sets.push_back(scenarios::LoadTrialSet(f));  // ConfigError: exit 2
+  if (!a.trial.empty()) {
+    bool found = false;
+    for (const auto& s : sets) {
+      for (const auto& t : s.trials) found = found || t.id == a.trial;
+    }
+    if (!found) {
+      std::cerr << "rad: no trial '" << a.trial << "' in the given scenario files\n";
+      return 2;
+    }
+  }
+  runner::BatchOptions options;
+  options.run.models_dir = RAD_MODELS_DIR;
+  options.run.out_dir = a.out;
+  options.run.render = runner::ParseRenderMode(a.render);
+  options.run.camera = a.camera;
+  options.run.quality = a.quality;
+  options.run.seed_override = a.seed;
+  options.jobs = a.jobs;
+  options.only_trial = a.trial;
+  options.max_trials_per_set = a.max_trials;
+  options.progress = !a.quiet;
+  const auto models = runner::SharedModels::Load(RAD_MODELS_DIR);
+  const auto results = runner::RunSets(sets, *models, options);
+  int failures = 0;
+  for (const auto& s : results) {
+    for (std::size_t i = 0; i < s.results.size(); ++i) {
+      const auto& r = s.results[i];
+      if (!r.error.empty()) {
+        std::cerr << "rad: " << s.set->name << "/" << s.trials[i]->id << " failed: " << r.error
+                  << "\n";
+        ++failures;
+      } else if (r.mujoco_warnings > 0) {
+        std::cerr << "rad: " << s.set->name << "/" << s.trials[i]->id << ": " << r.mujoco_warnings
+                  << " MuJoCo warnings\n";
+      }
+    }
+  }
+  const auto rows = runner::WriteRun(results, a.out, reference);
+  std::cout << "results in " << std::filesystem::path(a.out).string()
+            << "/ (tables.md, summary.json" << (reference.empty() ? "" : ", comparison.md")
+            << ", one folder per set and trial)\n";
+  for (const auto& s : results) {
+    std::cout << "  " << s.set->name << ": " << s.results.size() << " trials\n";
+  }
+  if (!reference.empty()) {
+    int pass = 0;
+    for (const auto& r : rows) pass += r.pass ? 1 : 0;
+    std::cout << "comparison with the paper: " << pass << " of " << rows.size()
+              << " figures within the reference\n";
+    if (pass != static_cast<int>(rows.size())) return 1;
+  }
+  return failures > 0 ? 1 : 0;
+}
+
 }  // namespace
 
 void AddRunCommands(CLI::App& app, Handler* handler) {
+  auto run_args = std::make_shared<RunArgs>();
+  CLI::App* run = app.add_subcommand("run", "Replay a scenario's trials headlessly");
+  run->add_option("scenario", run_args->files, "Scenario file (YAML)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  run->add_option("--trial", run_args->trial, "Run only this trial id");
+  run->add_option("--seed", run_args->seed, "Replace every trial's seed")
+      ->check(CLI::NonNegativeNumber);
+  AddCommonOptions(run, run_args.get());
+  run->callback([run_args, handler] {
+    *handler = [run_args] { return RunAndReport(run_args->files, *run_args, ""); };
+  });
+
+  auto paper_args = std::make_shared<RunArgs>();
+  paper_args->out = "results/paper";
+  CLI::App* paper = app.add_subcommand(
+      "paper", "Replay the paper's four trial sets and compare the tables with the published ones");
+  AddCommonOptions(paper, paper_args.get());
+  paper->callback([paper_args, handler] {
+    *handler = [paper_args] {
+      const std::string dir = std::string(RAD_SOURCE_DIR) + "/scenarios/paper/";
+      std::vector<std::string> files;
+      for (const char* name : {"human_intervention", "autonomous_recovery", "pain", "baseline"}) {
+        files.push_back(dir + name + ".yaml");
+      }
+      return RunAndReport(files, *paper_args,
+                          std::string(RAD_SOURCE_DIR) + "/results/reference/paper.yaml");
+    };
+  });
+
   auto files = std::make_shared<std::vector<std::string>>();
   CLI::App* validate =
       app.add_subcommand("validate", "Check scenario files; errors name file:line:column");

@@ -145,6 +145,7 @@ class DressingController {
   bool compliant_ = false;
   GripperAction gripper_ = GripperAction::kNone;
   GripperAction gripper_sent_ = GripperAction::kNone;
+  bool gripper_grasped_ = false;  // as the backend last reported
 
   // Measured and reference poses.
   Vector7d q_ = Vector7d::Zero();

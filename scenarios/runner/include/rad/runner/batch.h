@@ -1,0 +1,39 @@
+// Runs trial sets on N threads (one simulation each), with progress on a terminal, and turns the
+// logged trials into the run's tables, summary and comparison with the paper.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "rad/runner/trial_runner.h"
+#include "rad/scenarios/metrics.h"
+
+namespace rad::runner {
+
+struct BatchOptions {
+  RunOptions run;
+  int jobs = 1;                 // worker threads
+  std::string only_trial;       // run just this trial id (empty: all)
+  int max_trials_per_set = -1;  // > 0: the first N trials of each set (a quick subset)
+  bool progress = true;         // print progress on stderr when it is a terminal
+};
+
+struct SetResult {
+  const scenarios::TrialSet* set = nullptr;
+  std::vector<const scenarios::TrialSpec*> trials;  // the ones run, in file order
+  std::vector<TrialResult> results;                 // same order
+  scenarios::SetSummary summary;
+};
+
+// Runs every selected trial of `sets`. Results are in file order whatever the thread count, and
+// every output file is byte-identical for any `jobs`.
+std::vector<SetResult> RunSets(const std::vector<scenarios::TrialSet>& sets,
+                               const SharedModels& models, const BatchOptions& options);
+
+// Writes the run-level outputs (tables, summary.json, comparison.md when `reference` is set)
+// and returns the comparison rows.
+std::vector<scenarios::ComparisonRow> WriteRun(const std::vector<SetResult>& sets,
+                                               const std::filesystem::path& out_dir,
+                                               const std::string& reference);
+
+}  // namespace rad::runner

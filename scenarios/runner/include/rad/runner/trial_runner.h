@@ -1,0 +1,62 @@
+// Replays one trial of a scenario: the simulated Panda and person (rad::sim), the dressing
+// controller (rad::controller), the chatbot (rad::dialogue) and the simulated participant, who
+// types text that the chatbot has to understand. Everything the trial logged comes back as a
+// TrialRecord; the tables are computed from it afterwards, never from the scenario.
+#pragma once
+
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <string>
+
+#include "rad/controller/kinematics.h"
+#include "rad/dialogue/intent_classifier.h"
+#include "rad/dialogue/training_data.h"
+#include "rad/scenarios/scenario.h"
+#include "rad/scenarios/writers.h"
+#include "rad/sim/sim_config.h"
+
+namespace rad::runner {
+
+enum class RenderMode : std::uint8_t { kNone, kStills, kVideo };
+RenderMode ParseRenderMode(const std::string& name);  // none | stills | video; throws otherwise
+
+struct RunOptions {
+  std::string models_dir;         // the models folder (robot, person, dialogue)
+  std::filesystem::path out_dir;  // results go to out_dir/SET/TRIAL/
+  RenderMode render = RenderMode::kNone;
+  std::string camera = "side";    // render camera preset
+  std::string quality = "fast";   // render quality preset
+  double sample_period_s = 0.01;  // time-series sampling [s]
+  double abort_grace_s = 60.0;    // after the time limit: time allowed for the abort [s]
+  long long seed_override = -1;   // >= 0: replaces every trial's seed
+};
+
+// Shared, read-only across threads: the robot model and the trained chatbot.
+struct SharedModels {
+  PandaKinematics kinematics;
+  dialogue::DialogueData dialogue;
+  dialogue::IntentClassifier classifier;
+  // @throws ConfigError when a model file is missing or malformed.
+  static std::shared_ptr<const SharedModels> Load(const std::string& models_dir);
+};
+
+// The simulator configuration for `trial`: the shipped scene, the set's `sim:` overrides, the
+// trial's posture, seed and snags. @throws ConfigError.
+sim::SimConfig BuildSimConfig(const scenarios::TrialSet& set, const scenarios::TrialSpec& trial,
+                              const std::string& models_dir);
+
+struct TrialResult {
+  scenarios::TrialRecord record;
+  scenarios::TrialSummary summary;
+  std::string error;         // non-empty when the trial could not run (the run goes on)
+  double wall_time_s = 0.0;  // [s]
+  int mujoco_warnings = 0;
+};
+
+// Runs one trial to its end (or its time limit, then a safe abort) and writes its outputs under
+// out_dir/SET/TRIAL/. Never throws: a failure is reported in TrialResult::error.
+TrialResult RunTrial(const scenarios::TrialSet& set, const scenarios::TrialSpec& trial,
+                     const SharedModels& models, const RunOptions& options);
+
+}  // namespace rad::runner

@@ -1,0 +1,101 @@
+#include "rad/runner/batch.h"
+
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <mutex>
+#include <thread>
+
+namespace rad::runner {
+
+namespace {
+
+class Progress {
+ public:
+  Progress(int total, bool enabled) : total_(total), enabled_(enabled && isatty(2) != 0) {}
+  void Done(const std::string& label) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    ++done_;
+    if (!enabled_) return;
+    const double elapsed =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    const double eta = done_ > 0 ? elapsed / done_ * (total_ - done_) : 0.0;
+    std::fprintf(stderr, "\r[%d/%d] %-40s elapsed %5.0f s, about %4.0f s left   ", done_, total_,
+                 label.c_str(), elapsed, eta);
+    if (done_ == total_) std::fprintf(stderr, "\n");
+    std::fflush(stderr);
+  }
+
+ private:
+  int total_;
+  bool enabled_;
+  int done_ = 0;
+  std::mutex mutex_;
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+};
+
+}  // namespace
+
+std::vector<SetResult> RunSets(const std::vector<scenarios::TrialSet>& sets,
+                               const SharedModels& models, const BatchOptions& options) {
+  std::vector<SetResult> out(sets.size());
+  struct Job {
+    std::size_t set;
+    std::size_t slot;
+  };
+  std::vector<Job> jobs;
+  for (std::size_t s = 0; s < sets.size(); ++s) {
+    out[s].set = &sets[s];
+    int taken = 0;
+    for (const auto& t : sets[s].trials) {
+      if (!options.only_trial.empty() && t.id != options.only_trial) continue;
+      if (options.max_trials_per_set > 0 && taken >= options.max_trials_per_set) break;
+      out[s].trials.push_back(&t);
+      ++taken;
+    }
+    out[s].results.resize(out[s].trials.size());
+    for (std::size_t i = 0; i < out[s].trials.size(); ++i) jobs.push_back({s, i});
+  }
+  Progress progress(static_cast<int>(jobs.size()), options.progress);
+  std::atomic<std::size_t> next{0};
+  auto worker = [&] {
+    for (std::size_t j = next++; j < jobs.size(); j = next++) {
+      const Job& job = jobs[j];
+      const auto* trial = out[job.set].trials[job.slot];
+      out[job.set].results[job.slot] = RunTrial(sets[job.set], *trial, models, options.run);
+      progress.Done(sets[job.set].name + "/" + trial->id);
+    }
+  };
+  const int n = std::max(1, std::min<int>(options.jobs, static_cast<int>(jobs.size())));
+  std::vector<std::thread> threads;
+  for (int i = 1; i < n; ++i) threads.emplace_back(worker);
+  worker();
+  for (auto& t : threads) t.join();
+
+  for (auto& s : out) {
+    std::vector<scenarios::TrialSummary> summaries;
+    for (const auto& r : s.results) summaries.push_back(r.summary);
+    const auto mode = s.trials.empty() ? scenarios::StrategyMode::kHuman : s.trials[0]->mode;
+    s.summary = scenarios::AggregateSet(s.set->name, scenarios::TableKindFor(mode), summaries);
+  }
+  return out;
+}
+
+std::vector<scenarios::ComparisonRow> WriteRun(const std::vector<SetResult>& sets,
+                                               const std::filesystem::path& out_dir,
+                                               const std::string& reference) {
+  std::vector<scenarios::SetSummary> summaries;
+  scenarios::FirstSnagEvents first;
+  for (const auto& s : sets) {
+    summaries.push_back(s.summary);
+    if (first.found || s.summary.kind != scenarios::TableKind::kHumanIntervention) continue;
+    for (std::size_t i = 0; i < s.trials.size() && !first.found; ++i) {
+      first = scenarios::FindFirstAssistedSnag(s.trials[i]->id, s.results[i].record.events);
+    }
+  }
+  return scenarios::WriteRunOutputs(out_dir, summaries, first, reference);
+}
+
+}  // namespace rad::runner

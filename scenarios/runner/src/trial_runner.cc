@@ -1,0 +1,331 @@
+#include "rad/runner/trial_runner.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <optional>
+#include <stdexcept>
+
+#include "rad/common/config_error.h"
+#include "rad/controller/dressing_controller.h"
+#include "rad/dialogue/dialogue_manager.h"
+#include "rad/render/camera_preset.h"
+#include "rad/render/clip_recorder.h"
+#include "rad/render/hud.h"
+#include "rad/render/offscreen_renderer.h"
+#include "rad/render/png_writer.h"
+#include "rad/scenarios/participant.h"
+#include "rad/sim/sim_backend.h"
+
+namespace rad::runner {
+
+namespace fs = std::filesystem;
+using scenarios::ParticipantAction;
+using scenarios::ReleaseRule;
+using scenarios::SnagSpec;
+using scenarios::TrialSet;
+using scenarios::TrialSpec;
+
+RenderMode ParseRenderMode(const std::string& name) {
+  if (name == "none") return RenderMode::kNone;
+  if (name == "stills") return RenderMode::kStills;
+  if (name == "video") return RenderMode::kVideo;
+  throw std::invalid_argument("--render must be none, stills or video, not '" + name + "'");
+}
+
+std::shared_ptr<const SharedModels> SharedModels::Load(const std::string& models_dir) {
+  auto data = dialogue::LoadDialogueData(models_dir + "/dialogue");
+  auto classifier = dialogue::IntentClassifier::Train(data.nlu, data.config);
+  return std::make_shared<const SharedModels>(
+      SharedModels{PandaKinematics::FromUrdfFile(models_dir + "/panda.urdf"), std::move(data),
+                   std::move(classifier)});
+}
+
+namespace {
+
+// Lengths of the path segments ending at LWRS, LELB and LSHO, from the person's dimensions [m]:
+// the hand keypoint sits mid-hand, so the first segment is half a hand.
+std::array<double, 3> SegmentLengths(const sim::SimConfig& c) {
+  return {c.person.hand_length_m / 2.0, c.person.forearm_length_m, c.person.upper_arm_length_m};
+}
+
+sim::SnagConfig ToSimSnag(const SnagSpec& spec, int index, const std::array<double, 3>& lengths,
+                          const scenarios::ParticipantSpec& participant) {
+  sim::SnagConfig s;
+  s.name = "snag" + std::to_string(index);
+  s.ring = 1;  // next to the held opening: the fabric pulls on the gripper directly
+  s.trigger_time_s = -1.0;
+  const double share = spec.where.PathShare(lengths);
+  s.trigger_progress = share;
+  s.fixing_time_s = spec.fixing_time_s >= 0.0 ? spec.fixing_time_s : participant.fixing_time_s;
+  if (spec.kind == scenarios::SnagKind::kDirectForce) {
+    s.kind = sim::SnagKind::kDirectForce;
+    const double d = std::max(spec.duration_s, 0.01);
+    s.profile_s_n = {{0.0, 0.0}, {0.2 * d, spec.force_n}, {0.8 * d, spec.force_n}, {d, 0.0}};
+    s.release = sim::SnagRelease::kNever;
+    return s;
+  }
+  s.kind = sim::SnagKind::kFabricCaught;
+  const double hand_forearm = (lengths[0] + lengths[1]) / (lengths[0] + lengths[1] + lengths[2]);
+  s.anchor = spec.anchor == scenarios::SnagAnchor::kRobot ? sim::SnagAnchor::kRobot
+             : share < hand_forearm                       ? sim::SnagAnchor::kForearm
+                                                          : sim::SnagAnchor::kUpperArm;
+  s.stiffness_n_per_m = spec.stiffness_n_per_m;
+  s.slack_m = spec.slack_m;
+  switch (spec.release) {
+    case ReleaseRule::kPerson:
+      s.release = sim::SnagRelease::kPersonHelp;  // freed by the runner when the person does it
+      break;
+    case ReleaseRule::kRetract:
+      s.release = sim::SnagRelease::kRetraction;
+      if (spec.retract_distance_m > 0.0) s.retract_distance_m = spec.retract_distance_m;
+      s.release_probability = spec.release_probability > 0.0 ? spec.release_probability : 1.0;
+      break;
+    case ReleaseRule::kNever:
+      s.release = sim::SnagRelease::kNever;
+      break;
+  }
+  return s;
+}
+
+// Deep merge: mappings key by key, anything else replaced.
+YAML::Node Merge(const YAML::Node& base, const YAML::Node& over) {
+  if (!over.IsDefined() || over.IsNull()) return YAML::Clone(base);
+  if (!base.IsMap() || !over.IsMap()) return YAML::Clone(over);
+  YAML::Node out = YAML::Clone(base);
+  for (const auto& kv : over) {
+    const std::string key = kv.first.Scalar();
+    out[key] = Merge(base[key], kv.second);
+  }
+  return out;
+}
+
+}  // namespace
+
+sim::SimConfig BuildSimConfig(const TrialSet& set, const TrialSpec& trial,
+                              const std::string& models_dir) {
+  const std::string shipped = models_dir + "/scene/sim.yaml";
+  YAML::Node node = Merge(LoadYamlFile(shipped), set.sim);
+  sim::SimConfig c =
+      sim::SimConfigFromString(scenarios::EmitYaml(node), set.source_file + " (sim)", models_dir);
+  c.seed = trial.seed;
+  c.person.posture = trial.participant.posture;
+  c.cuff_offset_m = trial.controller.motion.cuff_offset_m;
+  const auto lengths = SegmentLengths(c);
+  c.snags.clear();
+  for (std::size_t i = 0; i < trial.snags.size(); ++i) {
+    c.snags.push_back(ToSimSnag(trial.snags[i], static_cast<int>(i), lengths, trial.participant));
+  }
+  const double amp = trial.participant.arm_motion_amplitude_m / c.person.upper_arm_length_m;
+  if (trial.participant.arm_motion == "drift" && amp != 0.0) {
+    c.motions.push_back({"shoulder_abduction", 5.0, 30.0, amp});  // slow: a drift [rad]
+  } else if (trial.participant.arm_motion == "sway" && amp != 0.0) {
+    c.motions.push_back({"shoulder_horizontal_flexion", 4.0, 2.0, amp});
+    c.motions.push_back({"shoulder_horizontal_flexion", 12.0, 2.0, -amp});
+  }
+  c.models_dir = models_dir;
+  return c;
+}
+
+namespace {
+
+// Key events that deserve a still.
+bool StillWorthy(const Event& e) {
+  switch (e.type) {
+    case EventType::kSnagEscalated:
+    case EventType::kComplianceOn:
+    case EventType::kRecoveryAttempt:
+    case EventType::kAbortStarted:
+    case EventType::kSafePoseReached:
+    case EventType::kHomeReached:
+    case EventType::kEmergencyStop:
+    case EventType::kWaypointReached:
+      return true;
+    case EventType::kStateChanged:
+      return IsTerminal(static_cast<ControllerState>(e.a));
+    default:
+      return false;
+  }
+}
+
+class Renders {
+ public:
+  Renders(const RunOptions& o, const sim::SimBackend& sim, const fs::path& dir)
+      : mode_(o.render), dir_(dir) {
+    if (mode_ == RenderMode::kNone) return;
+    const auto presets = render::LoadCameraPresets(render::DefaultCameraFile());
+    camera_ = render::FindCamera(presets, o.camera);
+    render::RenderOptions ro;
+    ro.quality = render::ParseRenderQuality(o.quality);
+    ro.log = [](const std::string&) {};  // logged once by the program, not per trial
+    if (mode_ == RenderMode::kVideo) {
+      render::ClipOptions co;
+      co.render = ro;
+      co.camera = camera_;
+      fs::create_directories(dir_);
+      clip_ = std::make_unique<render::ClipRecorder>(*sim.model(), (dir_ / "video.mp4").string(),
+                                                     co, sim.time_s());
+    } else {
+      renderer_ = std::make_unique<render::OffscreenRenderer>(*sim.model(), ro);
+    }
+  }
+  void Frame(const sim::SimBackend& sim, const render::HudInfo& hud) {
+    if (clip_) clip_->Capture(*sim.data(), &hud);
+  }
+  void Still(const sim::SimBackend& sim, const render::HudInfo& hud, const Event& e) {
+    if (!renderer_) return;
+    const int n = ++stills_;
+    char name[96];
+    std::snprintf(name, sizeof(name), "still_%03d_%07.3fs_%s.png", n, e.time_s,
+                  std::string(ToString(e.type)).c_str());
+    fs::create_directories(dir_ / "stills");
+    render::WritePng(renderer_->Render(*sim.data(), camera_, &hud),
+                     (dir_ / "stills" / name).string());
+  }
+  void Finish() {
+    if (clip_) clip_->Finish();
+  }
+
+ private:
+  RenderMode mode_;
+  fs::path dir_;
+  render::CameraPreset camera_;
+  std::unique_ptr<render::ClipRecorder> clip_;
+  std::unique_ptr<render::OffscreenRenderer> renderer_;
+  int stills_ = 0;
+};
+
+}  // namespace
+
+TrialResult RunTrial(const TrialSet& set, const TrialSpec& trial_in, const SharedModels& models,
+                     const RunOptions& options) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  TrialResult result;
+  TrialSpec trial = trial_in;
+  if (options.seed_override >= 0) trial.seed = static_cast<std::uint64_t>(options.seed_override);
+  const fs::path trial_dir = options.out_dir / set.name / trial.id;
+  try {
+    sim::SimBackend sim(BuildSimConfig(set, trial, options.models_dir));
+    sim.Configure();
+    sim.Start();
+    DressingController controller(trial.controller, models.kinematics);
+    RequestQueue queue;
+    dialogue::DialogueManager chat(models.classifier, models.dialogue.domain, &queue);
+    scenarios::SimulatedParticipant person(trial);
+    person.SetSegmentLengths(SegmentLengths(sim.config()));
+    Renders renders(options, sim, trial_dir);
+
+    auto& record = result.record;
+    ArmState state;
+    sim.Read(&state);
+    controller.Reset(state);
+    person.Start(state.time_s);
+
+    const int num_snags = sim.SnagCount();
+    std::vector<bool> was_active(num_snags, false);
+    std::string last_chat;
+    double next_sample = 0.0;
+    const double dt = sim.ControlPeriod();
+    const double limit = trial.time_limit_s;
+    bool limit_hit = false;
+    bool finished = false;
+
+    auto say_robot = [&](double t, const std::vector<std::string>& lines) {
+      for (const auto& line : lines) {
+        record.chat.push_back({t, "robot", line});
+        last_chat = "robot: " + line;
+      }
+    };
+
+    while (!finished) {
+      sim.Read(&state);
+      const double t = state.time_s;
+      const PersonPose pose = sim.pose_source().Latest(t);
+      const ArmCommand command = controller.Tick(state, pose, &queue);
+      const auto& telemetry = controller.telemetry();
+      render::HudInfo hud{t, telemetry.force_n, std::string(ToString(telemetry.state)), last_chat};
+      for (const Event& e : controller.events()) {
+        record.events.push_back(e);
+        say_robot(e.time_s, chat.OnEvent(e));
+        person.OnEvent(e);
+        if (StillWorthy(e)) renders.Still(sim, hud, e);
+      }
+      controller.ClearEvents();
+
+      // The world's side of the snags: who holds the fabric, light snags slipping free.
+      for (int i = 0; i < num_snags; ++i) {
+        const sim::SnagStatus& st = sim.Snag(i);
+        if (st.active && !was_active[i]) person.SetHoldingSnag(t, i);
+        if (!st.active && was_active[i]) person.SetHoldingSnag(t, -1);
+        was_active[i] = st.active;
+        const double breakaway = trial.snags[i].breakaway_n;
+        if (st.active && breakaway > 0.0 && st.tension_n >= breakaway) sim.ReleaseSnag(i);
+      }
+      person.OnProgress(t, sim.PathProgress());
+      person.OnForce(t, telemetry.force_n);
+      for (const ParticipantAction& a : person.Poll(t)) {
+        switch (a.kind) {
+          case ParticipantAction::Kind::kSay: {
+            record.chat.push_back({t, "participant", a.text});
+            last_chat = "you: " + a.text;
+            const dialogue::Turn turn = chat.OnUserText(t, a.text);
+            if (!turn.reply.empty()) say_robot(t, {turn.reply});
+            break;
+          }
+          case ParticipantAction::Kind::kFreeSnag:
+            if (a.snag >= 0 && a.snag < num_snags) sim.ReleaseSnag(a.snag);
+            break;
+          case ParticipantAction::Kind::kPressEmergencyStop:
+            sim.PressEmergencyStop();
+            break;
+        }
+      }
+
+      if (t + 1e-9 >= next_sample) {
+        scenarios::TimeSample s;
+        s.time_s = t;
+        const Wrench& w = state.O_F_ext_hat_K;
+        s.force_xyz_n = {w[0], w[1], w[2]};
+        s.force_n = telemetry.force_n;
+        s.ee_speed_mps = telemetry.ee_speed_mps;
+        s.speed_factor = telemetry.speed_factor;
+        s.state = telemetry.state;
+        s.waypoint = telemetry.last_waypoint;
+        s.snag_tensions_n.resize(num_snags);
+        for (int i = 0; i < num_snags; ++i) s.snag_tensions_n[i] = sim.Snag(i).tension_n;
+        record.samples.push_back(std::move(s));
+        next_sample += options.sample_period_s;
+      }
+      renders.Frame(sim, hud);
+
+      if (command.motion_finished) {
+        finished = true;
+        break;
+      }
+      if (!limit_hit && t >= limit) {
+        limit_hit = true;  // out of time: end it the safe way
+        queue.Push(Request::kAbort);
+      }
+      if (limit_hit && t >= limit + options.abort_grace_s) {
+        queue.Push(Request::kEmergencyStop);
+      }
+      const BackendStatus status = sim.Write(command);
+      if (status == BackendStatus::kFault) {
+        throw std::runtime_error("simulator fault at t = " + std::to_string(t) +
+                                 " s: " + sim.LastError());
+      }
+      (void)dt;
+    }
+    renders.Finish();
+    sim.Stop();
+    result.mujoco_warnings = sim.WarningCount();
+    result.summary = scenarios::WriteTrialOutputs(options.out_dir, set, trial, record);
+  } catch (const std::exception& e) {
+    result.error = e.what();
+  }
+  result.wall_time_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  return result;
+}
+
+}  // namespace rad::runner
