@@ -119,10 +119,12 @@ void SimBackend::Configure() {
   m->eq_active[weld_] = config_.gripper.start_grasped ? 1 : 0;
   mj_forward(m, d);
   start_keypoints_ = TrueKeypoints();
-  path_origin_ = start_keypoints_.hand;
-  path_dir_ = start_keypoints_.shoulder - start_keypoints_.hand;
-  path_length_m_ = std::max(1e-6, path_dir_.norm());
-  path_dir_ /= path_length_m_;
+  path_ = {start_keypoints_.hand, start_keypoints_.wrist, start_keypoints_.elbow,
+           start_keypoints_.shoulder};
+  path_arc_m_[0] = 0.0;
+  for (int i = 1; i < 4; ++i)
+    path_arc_m_[i] = path_arc_m_[i - 1] + (path_[i] - path_[i - 1]).norm();
+  path_length_m_ = std::max(1e-6, path_arc_m_[3]);
 
   // Settle: arm braked at its start pose while the sleeve drops onto the hand.
   for (int j = 0; j < 7; ++j) brake_q_[j] = d->qpos[arm_qpos_[j]];
@@ -225,7 +227,25 @@ Eigen::Vector3d SimBackend::RingPosition(int ring) const {
 }
 
 double SimBackend::PathProgress() const {
-  return (TcpPosition() - path_origin_).dot(path_dir_) / path_length_m_;
+  const Eigen::Vector3d p =
+      TcpPosition() -
+      Eigen::Vector3d(config_.cuff_offset_m[0], config_.cuff_offset_m[1], config_.cuff_offset_m[2]);
+  double best_dist = 1e300;
+  double best_arc = 0.0;
+  for (int i = 0; i < 3; ++i) {
+    const Eigen::Vector3d d = path_[i + 1] - path_[i];
+    const double len = d.norm();
+    if (len < 1e-9) continue;
+    double t = (p - path_[i]).dot(d) / len;
+    if (i > 0) t = std::max(t, 0.0);  // only the end segments extend beyond the path
+    if (i < 2) t = std::min(t, len);
+    const double dist = (p - path_[i] - d * (t / len)).norm();
+    if (dist < best_dist) {
+      best_dist = dist;
+      best_arc = path_arc_m_[i] + t;
+    }
+  }
+  return best_arc / path_length_m_;
 }
 
 // Generalised gravity force on one hinge: axis . ((c - p) x M g) over the subtree it carries.

@@ -75,7 +75,9 @@ class SimBackend final : public ArmBackend {
   [[nodiscard]] Eigen::Vector3d TcpPosition() const;
   [[nodiscard]] Eigen::Vector3d CuffPosition() const;
   [[nodiscard]] Eigen::Vector3d RingPosition(int ring) const;
-  // Share of the hand->shoulder distance the TCP has covered (0 at the hand, 1 at the shoulder).
+  // Share of the dressing path the TCP has covered: the TCP minus the cuff offset projected on
+  // the start polyline hand -> wrist -> elbow -> shoulder, as arc length over its length (0 at
+  // the hand, 1 at the shoulder; below 0 or above 1 beyond the ends).
   [[nodiscard]] double PathProgress() const;
   [[nodiscard]] const Keypoints& StartKeypoints() const { return start_keypoints_; }
   [[nodiscard]] double time_s() const;
@@ -149,8 +151,8 @@ class SimBackend final : public ArmBackend {
   JointVector tau_ext_{};
   JointVector brake_q_{};
   Keypoints start_keypoints_{};
-  Eigen::Vector3d path_origin_ = Eigen::Vector3d::Zero();
-  Eigen::Vector3d path_dir_ = Eigen::Vector3d::UnitX();
+  std::array<Eigen::Vector3d, 4> path_{};  // start keypoints hand, wrist, elbow, shoulder
+  std::array<double, 4> path_arc_m_{};     // arc length at each keypoint [m]
   double path_length_m_ = 1.0;
   double start_time_s_ = 0.0;
   int steps_per_tick_ = 1;
