@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   rad::app::AddSceneCommands(app, &handler);
   rad::app::AddRunCommands(app, &handler);
   rad::app::AddHwCommands(app, &handler);
+  rad::app::AddChatCommands(app, &handler);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
