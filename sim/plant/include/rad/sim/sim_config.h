@@ -114,7 +114,7 @@ struct SnagConfig {
   int ring = 3;  // sleeve ring the snag acts on (1 .. rings-1)
   // When it starts: at a time, or when the held ring has travelled this share of the path.
   double trigger_time_s = -1.0;   // < 0: not by time
-  double trigger_progress = 0.4;  // share of hand->shoulder distance; < 0: not by progress
+  double trigger_progress = 0.4;  // arc-length share of the path (PathProgress); < 0: off
   // fabric_caught
   SnagAnchor anchor = SnagAnchor::kForearm;  // what the fabric is caught on
   double stiffness_n_per_m = 1500.0;
