@@ -1,0 +1,45 @@
+# rad::hw: the real-time loop, the fault-injecting backend, the dry run, and (where libfranka is
+# installed) the libfranka backend. Nothing here is needed by the controller or the simulator.
+set(RAD_WITH_FRANKA AUTO CACHE STRING "Build the libfranka backend: AUTO (when found), ON, OFF")
+set_property(CACHE RAD_WITH_FRANKA PROPERTY STRINGS AUTO ON OFF)
+
+find_package(Threads REQUIRED)
+
+add_library(rad_hw
+  src/realtime_loop.cc
+  src/lossy_backend.cc
+  src/franka_config.cc
+  src/fixed_pose.cc
+  src/dry_run.cc)
+add_library(rad::hw ALIAS rad_hw)
+target_include_directories(rad_hw PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(rad_hw
+  PUBLIC rad::controller Threads::Threads
+  PRIVATE nlohmann_json::nlohmann_json rad_warnings)
+# The shipped robot settings and pose, as the default of `rad hw`.
+target_compile_definitions(rad_hw PUBLIC RAD_HW_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/config")
+
+set(rad_franka_found FALSE)
+if(NOT RAD_WITH_FRANKA STREQUAL "OFF")
+  find_package(Franka 0.9 QUIET)
+  if(Franka_FOUND)
+    set(rad_franka_found TRUE)
+  elseif(RAD_WITH_FRANKA STREQUAL "ON")
+    message(FATAL_ERROR
+      "rad: RAD_WITH_FRANKA=ON but libfranka (0.9 or later) was not found. libfranka is not "
+      "packaged in Debian: build and install it from https://github.com/frankaemika/libfranka, then "
+      "pass -DCMAKE_PREFIX_PATH=<its install prefix>, or configure with -DRAD_WITH_FRANKA=AUTO.")
+  endif()
+endif()
+
+if(rad_franka_found)
+  # The backend is part of rad_hw itself, so everything that links rad::hw gets it.
+  target_sources(rad_hw PRIVATE franka/src/franka_backend.cc)
+  target_include_directories(rad_hw PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/franka/include)
+  target_link_libraries(rad_hw PRIVATE Franka::Franka)
+  target_compile_definitions(rad_hw PUBLIC RAD_HW_WITH_FRANKA=1)
+  message(STATUS "rad: libfranka ${Franka_VERSION} found: building the libfranka backend")
+else()
+  message(STATUS "rad: building without libfranka (RAD_WITH_FRANKA=${RAD_WITH_FRANKA}); "
+                 "`rad hw --robot` is unavailable, `rad hw --dry-run` works")
+endif()

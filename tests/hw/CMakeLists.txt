@@ -1,0 +1,11 @@
+rad_add_test(hw_test
+  SOURCES realtime_loop_test.cc lossy_backend_test.cc dry_run_test.cc latency_histogram_test.cc
+  LIBS rad::hw)
+target_include_directories(hw_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/controller)
+
+# The 10 s wall-clock run: labelled so that noisy or quick test runs can skip it (-LE realtime).
+rad_add_test(hw_realtime_test
+  SOURCES realtime_hold_test.cc
+  LIBS rad::hw
+  LABELS realtime)
+target_include_directories(hw_realtime_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/controller)

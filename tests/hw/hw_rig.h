@@ -1,0 +1,63 @@
+// Shared pieces of the hw tests: a controller started on the FakeArm, and an event recorder.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "controller_rig.h"
+#include "fake_arm.h"
+#include "rad/hw/fixed_pose.h"
+#include "rad/hw/realtime_loop.h"
+
+namespace rad::hw::testing {
+
+using rad::testing::FakeArm;
+using rad::testing::FastConfig;
+using rad::testing::TestKinematics;
+using rad::testing::TestPose;
+
+// A controller, its fake arm and the dialogue's request queue, with dressing already requested.
+struct Session {
+  explicit Session(const ControllerConfig& config = FastConfig())
+      : arm(config.motion.q_home), controller(config, TestKinematics()), pose(TestPose(0.0)) {
+    ArmState s;
+    arm.Read(&s);
+    controller.Reset(s);
+    requests.Push(Request::kStartDressing);
+    requests.Push(Request::kGarmentReady);
+  }
+  FakeArm arm;
+  DressingController controller;
+  FixedPoseSource pose;
+  RequestQueue requests;
+};
+
+// Quick loops for tests: real-time scheduling when granted, a short drain period, and an
+// overrun rule only a stall of a quarter second trips (this machine is shared: one late wake-up
+// of 20 ms happens). Tests of the overrun stop set the rule they test.
+inline LoopOptions TestLoopOptions(double max_duration_s) {
+  LoopOptions o;
+  o.max_duration_s = max_duration_s;
+  o.drain_period_s = 0.001;
+  o.overrun_limit = kMaxOverrunLimit;
+  o.overrun_window_s = 0.01;
+  return o;
+}
+
+inline int CountType(const std::vector<Event>& events, EventType t) {
+  int n = 0;
+  for (const Event& e : events) n += e.type == t ? 1 : 0;
+  return n;
+}
+
+// True when the log ends with the controller entering kEmergencyStopped.
+inline bool EndsInEmergencyStop(const std::vector<Event>& events) {
+  for (auto it = events.rbegin(); it != events.rend(); ++it) {
+    if (it->type == EventType::kStateChanged) {
+      return it->a == static_cast<std::uint8_t>(ControllerState::kEmergencyStopped);
+    }
+  }
+  return false;
+}
+
+}  // namespace rad::hw::testing
