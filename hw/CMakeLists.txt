@@ -10,7 +10,8 @@ add_library(rad_hw
   src/lossy_backend.cc
   src/franka_config.cc
   src/fixed_pose.cc
-  src/dry_run.cc)
+  src/dry_run.cc
+  src/hil.cc)
 add_library(rad::hw ALIAS rad_hw)
 target_include_directories(rad_hw PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(rad_hw
