@@ -10,3 +10,11 @@ rad_add_test(hw_realtime_test
   LIBS rad::hw
   LABELS realtime)
 target_include_directories(hw_realtime_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/controller)
+
+# The same hold with the MuJoCo plant, where it is built.
+if(TARGET rad::sim)
+  rad_add_test(hw_hil_sim_test
+    SOURCES hil_sim_test.cc
+    LIBS rad::hw rad::sim
+    LABELS realtime)
+endif()
