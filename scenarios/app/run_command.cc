@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "commands.h"
+#include "plots.h"
 #include "rad/common/config_error.h"
 #include "rad/runner/batch.h"
 #include "rad/scenarios/scenario.h"
@@ -112,6 +113,10 @@ int RunAndReport(const std::vector<std::string>& files, const RunArgs& a,
             << ", one folder per set and trial)\n";
   for (const auto& s : results) {
     std::cout << "  " << s.set->name << ": " << s.results.size() << " trials\n";
+  }
+  if (!reference.empty()) {  // rad paper: plots of representative trials into DIR/plots/
+    WritePlots(RepresentativeTrials(results, a.out), RAD_SOURCE_DIR "/scripts/plot_trial.py",
+               a.jobs);
   }
   if (!reference.empty()) {
     int pass = 0;
