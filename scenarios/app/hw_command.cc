@@ -105,7 +105,7 @@ int RunDryRun(const HwArgs& a) {
 #if defined(RAD_HW_WITH_FRANKA)
 
 std::atomic<bool> g_interrupted{false};
-extern "C" void OnInterrupt(int) { g_interrupted.store(true); }
+void OnHwInterrupt(int) { g_interrupted.store(true); }
 
 // Lines typed by the person, read on their own thread so the session never waits on stdin.
 class TerminalInput {
@@ -180,7 +180,7 @@ int RunSession(const HwArgs& a) {
   robot.Read(&state);
   controller.Reset(state);
 
-  std::signal(SIGINT, OnInterrupt);
+  std::signal(SIGINT, OnHwInterrupt);
   std::ofstream events(out / "events.jsonl");
   std::ofstream transcript(out / "chat.txt");
   TerminalInput input_lines;

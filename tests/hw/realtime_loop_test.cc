@@ -144,8 +144,8 @@ TEST(RealtimeLoop, ReflexStopEndsTheRunWithTheControllerStopped) {
 TEST(RealtimeLoop, StalledBackendTripsTheOverrunBurstStop) {
   Session s;
   FaultPlan plan;
-  plan.stall_from_s = 0.1;
-  plan.stall_per_read_s = 0.004;  // each tick then runs 4 periods long
+  plan.stall_from_s = 0.0;
+  plan.stall_per_read_s = 0.004;  // every tick runs 4 periods long: 4 missed deadlines each
   LossyBackend lossy(&s.arm, plan);
   LoopOptions o = TestLoopOptions(5.0);
   o.overrun_limit = 10;  // the default rule: 10 missed deadlines within 100 ms
@@ -153,7 +153,8 @@ TEST(RealtimeLoop, StalledBackendTripsTheOverrunBurstStop) {
   const Recorded r = RunLoop(s, &lossy, o);
   EXPECT_EQ(r.stats.stop_reason, StopReason::kOverrunBurst);
   EXPECT_GE(r.stats.missed_deadlines, 10u);
-  EXPECT_LT(s.arm.time_s(), 0.2);  // stopped within a few stalled ticks, not at the time limit
+  EXPECT_GE(r.stats.exec_max_us, 3500.0);  // the stall was inside the backend call
+  EXPECT_LE(r.stats.ticks, 5u);            // three stalled ticks make the burst
   EXPECT_EQ(r.stats.final_state, ControllerState::kEmergencyStopped);
   EXPECT_EQ(CountType(r.events, EventType::kEmergencyStop), 1);
   EXPECT_TRUE(EndsInEmergencyStop(r.events));

@@ -29,6 +29,13 @@ RobotMode ToMode(franka::RobotMode m) {
   }
 }
 
+// libfranka's message without its closing full stop, so that ours can follow it.
+std::string What(const std::exception& e) {
+  std::string s = e.what();
+  while (!s.empty() && (s.back() == '.' || s.back() == ' ')) s.pop_back();
+  return s;
+}
+
 }  // namespace
 
 struct FrankaBackend::Impl {
@@ -80,8 +87,8 @@ struct FrankaBackend::Impl {
     if (kinematics == nullptr) return;
     const Vector7d q = ToVector(rs.q);
     const Eigen::Vector3d urdf = kinematics->Forward(q).translation();
-    const Eigen::Vector3d robot(rs.O_T_EE[12], rs.O_T_EE[13], rs.O_T_EE[14]);
-    const double d = (urdf - robot).norm();
+    const Eigen::Vector3d reported(rs.O_T_EE[12], rs.O_T_EE[13], rs.O_T_EE[14]);
+    const double d = (urdf - reported).norm();
     if (d > options.model_check_tolerance_m) {
       throw BackendError("FrankaBackend: the URDF tool centre point is " + std::to_string(d) +
                          " m from the robot's end effector (O_T_EE). Set the hand as end "
@@ -122,7 +129,7 @@ struct FrankaBackend::Impl {
             gripper->move(g.open_width_m, g.open_speed_mps);
           }
         } catch (const franka::Exception& e) {
-          SetError(std::string("franka::Gripper failed: ") + e.what() +
+          SetError(std::string("franka::Gripper failed: ") + What(e) +
                    ". Check the hand's connection and that nothing blocks the fingers");
           gripper_failed.store(true);
         }
@@ -132,7 +139,7 @@ struct FrankaBackend::Impl {
         gripper_width_m.store(gs.width);
         gripper_grasped.store(gs.is_grasped);
       } catch (const franka::Exception& e) {
-        SetError(std::string("franka::Gripper state unreadable: ") + e.what());
+        SetError(std::string("franka::Gripper state unreadable: ") + What(e));
         gripper_failed.store(true);
       }
       std::this_thread::sleep_for(std::chrono::milliseconds(20));
@@ -164,16 +171,16 @@ void FrankaBackend::Configure() {
     m.model = std::make_unique<franka::Model>(m.robot->loadModel());
     if (m.options.gripper.enabled) m.gripper = std::make_unique<franka::Gripper>(ip);
   } catch (const franka::NetworkException& e) {
-    throw BackendError("FrankaBackend: cannot reach the Panda at " + ip + ": " + e.what() +
+    throw BackendError("FrankaBackend: cannot reach the Panda at " + ip + ": " + What(e) +
                        ". Check the cable to the control box, that FCI is activated in Desk, the "
                        "brakes are open, and `ping " +
                        ip + "`");
   } catch (const franka::IncompatibleVersionException& e) {
     throw BackendError(std::string("FrankaBackend: this libfranka does not match the robot's "
                                    "system version: ") +
-                       e.what() + ". Build rad against the libfranka release the robot supports");
+                       What(e) + ". Build rad against the libfranka release the robot supports");
   } catch (const franka::Exception& e) {
-    throw BackendError(std::string("FrankaBackend: connecting failed: ") + e.what());
+    throw BackendError(std::string("FrankaBackend: connecting failed: ") + What(e));
   }
 }
 
@@ -202,10 +209,10 @@ void FrankaBackend::Start() {
     m.latched.time_s = 0.0;
     m.command = ArmCommand{};
   } catch (const franka::ControlException& e) {
-    throw BackendError(std::string("FrankaBackend: error recovery failed: ") + e.what() +
+    throw BackendError(std::string("FrankaBackend: error recovery failed: ") + What(e) +
                        ". Release the user stop, clear errors in Desk, and try again");
   } catch (const franka::Exception& e) {
-    throw BackendError(std::string("FrankaBackend: start failed: ") + e.what());
+    throw BackendError(std::string("FrankaBackend: start failed: ") + What(e));
   }
   if (m.gripper && !m.gripper_thread.joinable()) {
     m.gripper_failed.store(false);
@@ -278,22 +285,22 @@ BackendStatus FrankaBackend::RunControl(PeriodCallback* callback) noexcept {
     } catch (const franka::Exception&) {
     }
     m.latched.robot_mode = mode;
-    m.SetError(std::string("the robot aborted the motion: ") + e.what() +
+    m.SetError(std::string("the robot aborted the motion: ") + What(e) +
                (mode == RobotMode::kCommunicationLost
                     ? ". Control packets were lost: use a direct cable, a real-time kernel and "
                       "the performance CPU governor"
                     : ". Check the thresholds (rad hw --dry-run) and the robot's surroundings"));
     return BackendStatus::kStopped;
   } catch (const franka::NetworkException& e) {
-    m.SetError("lost the connection to the Panda at " + ip + ": " + e.what());
+    m.SetError("lost the connection to the Panda at " + ip + ": " + What(e));
   } catch (const franka::RealtimeException& e) {
-    m.SetError(std::string("libfranka could not get real-time priority: ") + e.what() +
+    m.SetError(std::string("libfranka could not get real-time priority: ") + What(e) +
                ". Run on a PREEMPT_RT kernel with an rtprio limit, or set enforce_realtime: false "
                "(not for sessions with a person)");
   } catch (const franka::Exception& e) {
-    m.SetError(std::string("libfranka error during control: ") + e.what());
+    m.SetError(std::string("libfranka error during control: ") + What(e));
   } catch (const std::exception& e) {
-    m.SetError(std::string("control loop error: ") + e.what());
+    m.SetError(std::string("control loop error: ") + What(e));
   }
   m.latched.robot_mode = RobotMode::kIdle;
   return BackendStatus::kFault;
@@ -306,7 +313,7 @@ void FrankaBackend::Stop() noexcept {
     try {
       m.robot->stop();
     } catch (const std::exception& e) {
-      m.SetError(std::string("stopping the robot failed: ") + e.what());
+      m.SetError(std::string("stopping the robot failed: ") + What(e));
     }
   }
 }
