@@ -13,7 +13,7 @@ defaults:
     posture: neutral
     arm_motion: still
     reaction_delay_s: 2.0
-    typing_speed_cps: 6.0
+    typing_speed_cps: 12.0
     typo_probability: 0.0
     fixing_time_s: 0.9
     force_tolerance_n: 45.0
@@ -53,9 +53,9 @@ trials:
       - {at: {path_fraction: 0.663}, kind: fabric_caught, anchor: robot, stiffness_n_per_m: 800, slack_m: 0.005, release: person}
       - {at: {path_fraction: 0.718}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 800, slack_m: 0.005, release: person}
       - {at: {path_fraction: 0.749}, kind: fabric_caught, anchor: robot, stiffness_n_per_m: 900, slack_m: 0.005, release: person}
-      - {at: {path_fraction: 0.802}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 900, slack_m: 0.005, release: person}
-      - {at: {path_fraction: 0.846}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 900, slack_m: 0.005, release: person}
-      - {at: {path_fraction: 0.872}, kind: fabric_caught, anchor: robot, stiffness_n_per_m: 800, slack_m: 0.005, release: never}
+      - {at: {path_fraction: 0.78}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 900, slack_m: 0.005, release: person}
+      - {at: {path_fraction: 0.78}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 900, slack_m: 0.005, release: person}
+      - {at: {path_fraction: 0.78}, kind: fabric_caught, anchor: robot, stiffness_n_per_m: 800, slack_m: 0.005, release: never}
   - id: trial_02
     seed: 4002
     snags:
@@ -75,9 +75,9 @@ trials:
       - {at: {path_fraction: 0.647}, kind: fabric_caught, anchor: robot, stiffness_n_per_m: 900, slack_m: 0.005, release: person}
       - {at: {path_fraction: 0.703}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 700, slack_m: 0.005, release: person}
       - {at: {path_fraction: 0.736}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 800, slack_m: 0.005, release: person}
-      - {at: {path_fraction: 0.787}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 900, slack_m: 0.005, release: person}
-      - {at: {path_fraction: 0.839}, kind: fabric_caught, anchor: robot, stiffness_n_per_m: 700, slack_m: 0.005, release: person}
-      - {at: {path_fraction: 0.878}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 900, slack_m: 0.005, release: never}
+      - {at: {path_fraction: 0.78}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 900, slack_m: 0.005, release: person}
+      - {at: {path_fraction: 0.78}, kind: fabric_caught, anchor: robot, stiffness_n_per_m: 700, slack_m: 0.005, release: person}
+      - {at: {path_fraction: 0.78}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 900, slack_m: 0.005, release: never}
   - id: trial_03
     seed: 4003
     snags:
@@ -99,6 +99,6 @@ trials:
       - {at: {path_fraction: 0.67}, kind: fabric_caught, anchor: robot, stiffness_n_per_m: 900, slack_m: 0.005, release: person}
       - {at: {path_fraction: 0.722}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 700, slack_m: 0.005, release: person}
       - {at: {path_fraction: 0.76}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 700, slack_m: 0.005, release: person}
-      - {at: {path_fraction: 0.793}, kind: fabric_caught, anchor: robot, stiffness_n_per_m: 800, slack_m: 0.005, release: person}
-      - {at: {path_fraction: 0.844}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 800, slack_m: 0.005, release: person}
-      - {at: {path_fraction: 0.884}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 700, slack_m: 0.005, release: never}
+      - {at: {path_fraction: 0.78}, kind: fabric_caught, anchor: robot, stiffness_n_per_m: 800, slack_m: 0.005, release: person}
+      - {at: {path_fraction: 0.78}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 800, slack_m: 0.005, release: person}
+      - {at: {path_fraction: 0.78}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 700, slack_m: 0.005, release: never}

@@ -11,7 +11,7 @@ defaults:
     posture: neutral
     arm_motion: still
     reaction_delay_s: 2.0
-    typing_speed_cps: 6.0
+    typing_speed_cps: 12.0
     typo_probability: 0.0
     fixing_time_s: 3.0
   phrases:

@@ -67,7 +67,9 @@ sim::SnagConfig ToSimSnag(const SnagSpec& spec, int index, const std::array<doub
   }
   s.kind = sim::SnagKind::kFabricCaught;
   const double hand_forearm = (lengths[0] + lengths[1]) / (lengths[0] + lengths[1] + lengths[2]);
-  s.anchor = spec.anchor == scenarios::SnagAnchor::kRobot ? sim::SnagAnchor::kRobot
+  // Caught on the robot's frame: its fixed structure (the world in the scene), so that tension
+  // builds with the gripper's travel; caught on the limb: the segment under that part of the path.
+  s.anchor = spec.anchor == scenarios::SnagAnchor::kRobot ? sim::SnagAnchor::kWorld
              : share < hand_forearm                       ? sim::SnagAnchor::kForearm
                                                           : sim::SnagAnchor::kUpperArm;
   s.stiffness_n_per_m = spec.stiffness_n_per_m;
@@ -222,7 +224,7 @@ TrialResult RunTrial(const TrialSet& set, const TrialSpec& trial_in, const Share
     person.Start(state.time_s);
 
     const int num_snags = sim.SnagCount();
-    std::vector<bool> was_active(num_snags, false);
+    int holding_snag = -1;
     std::string last_chat;
     double next_sample = 0.0;
     const double dt = sim.ControlPeriod();
@@ -252,14 +254,25 @@ TrialResult RunTrial(const TrialSet& set, const TrialSpec& trial_in, const Share
       }
       controller.ClearEvents();
 
-      // The world's side of the snags: who holds the fabric, light snags slipping free.
+      // The world's side of the snags. The one holding the fabric (the one the person frees when
+      // asked) is the tightest snag that cannot slip free by itself, else the tightest light one;
+      // light snags slip free at their breakaway tension.
+      int holding = -1;
+      double holding_score = 0.0;
       for (int i = 0; i < num_snags; ++i) {
         const sim::SnagStatus& st = sim.Snag(i);
-        if (st.active && !was_active[i]) person.SetHoldingSnag(t, i);
-        if (!st.active && was_active[i]) person.SetHoldingSnag(t, -1);
-        was_active[i] = st.active;
+        if (!st.active || st.tension_n <= 0.0) continue;
+        const double score = st.tension_n + (trial.snags[i].breakaway_n > 0.0 ? 0.0 : 1e6);
+        if (score > holding_score) {
+          holding = i;
+          holding_score = score;
+        }
         const double breakaway = trial.snags[i].breakaway_n;
-        if (st.active && breakaway > 0.0 && st.tension_n >= breakaway) sim.ReleaseSnag(i);
+        if (breakaway > 0.0 && st.tension_n >= breakaway) sim.ReleaseSnag(i);
+      }
+      if (holding != holding_snag) {
+        holding_snag = holding;
+        person.SetHoldingSnag(t, holding);
       }
       person.OnProgress(t, sim.PathProgress());
       person.OnForce(t, telemetry.force_n);
