@@ -18,3 +18,7 @@ if(TARGET rad::sim)
     LIBS rad::hw rad::sim
     LABELS realtime)
 endif()
+
+# Its own binary: it replaces operator new to count the control thread's allocations.
+rad_add_test(hw_alloc_test SOURCES loop_alloc_test.cc LIBS rad::hw)
+target_include_directories(hw_alloc_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/controller)

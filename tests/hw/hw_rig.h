@@ -16,15 +16,18 @@ using rad::testing::FastConfig;
 using rad::testing::TestKinematics;
 using rad::testing::TestPose;
 
-// A controller, its fake arm and the dialogue's request queue, with dressing already requested.
+// A controller, its fake arm and the dialogue's request queue; dressing already requested unless
+// `request_start` is false.
 struct Session {
-  explicit Session(const ControllerConfig& config = FastConfig())
+  explicit Session(const ControllerConfig& config = FastConfig(), bool request_start = true)
       : arm(config.motion.q_home), controller(config, TestKinematics()), pose(TestPose(0.0)) {
     ArmState s;
     arm.Read(&s);
     controller.Reset(s);
-    requests.Push(Request::kStartDressing);
-    requests.Push(Request::kGarmentReady);
+    if (request_start) {
+      requests.Push(Request::kStartDressing);
+      requests.Push(Request::kGarmentReady);
+    }
   }
   FakeArm arm;
   DressingController controller;

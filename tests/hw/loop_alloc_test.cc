@@ -1,0 +1,75 @@
+// Real-time discipline of the loop itself: after the first tick, the control thread allocates
+// nothing, through a dressing run with state changes, events and requests arriving from the
+// non-real-time side. Allocations are counted per thread, so the drain side may allocate freely.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <chrono>
+#include <cstdlib>
+#include <new>
+
+#include "hw_rig.h"
+
+namespace {
+thread_local bool t_counting = false;  // set on the control thread after its first tick
+std::atomic<long> g_control_allocations{0};
+}  // namespace
+
+// Replaced for the whole test binary; counting costs a thread-local test.
+void* operator new(std::size_t size) {
+  if (t_counting) g_control_allocations.fetch_add(1, std::memory_order_relaxed);
+  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+
+namespace rad::hw::testing {
+namespace {
+
+class StartCounting final : public TickObserver {
+ public:
+  void AfterTick(const ArmState&, const ArmCommand&) noexcept override {
+    t_counting = true;
+    ++ticks;
+  }
+  std::atomic<int> ticks{0};
+};
+
+TEST(LoopAllocations, CounterSeesThisThread) {
+  const long before = g_control_allocations.load();
+  t_counting = true;
+  int* p = new int(1);
+  asm volatile("" : : "g"(p) : "memory");
+  delete p;
+  t_counting = false;
+  EXPECT_EQ(g_control_allocations.load() - before, 1);
+}
+
+TEST(LoopAllocations, ControlThreadAllocatesNothingAfterItsFirstTick) {
+  Session s(FastConfig(), /*request_start=*/false);  // the requests come from the drain side
+  StartCounting observer;
+  RealtimeLoop loop(&s.arm, &s.controller, &s.pose, &s.requests, TestLoopOptions(0.8));
+  loop.set_observer(&observer);
+  g_control_allocations.store(0);
+  int sent = 0;
+  std::uint64_t events = 0;
+  const LoopStats stats =
+      loop.Run([&](const Event&) { ++events; },
+               [&] {
+                 // From the dialogue's side: start, hand over, pause, resume.
+                 const int t = observer.ticks.load();
+                 const Request script[] = {Request::kStartDressing, Request::kGarmentReady,
+                                           Request::kPause, Request::kResume};
+                 if (sent < 4 && t > 50 + 150 * sent) {
+                   s.requests.Push(script[sent++]);
+                 }
+               });
+  EXPECT_EQ(sent, 4);
+  EXPECT_GT(stats.ticks, 100u);
+  EXPECT_GE(events, 6u);  // state changes and requests made it through
+  EXPECT_EQ(g_control_allocations.load(), 0);
+}
+
+}  // namespace
+}  // namespace rad::hw::testing
