@@ -341,6 +341,7 @@ void RealtimeLoop::ApplyRealtimeSettings() noexcept {
 
 void RealtimeLoop::ControlThreadMain() noexcept {
   ApplyRealtimeSettings();
+  settings_applied_.store(true, std::memory_order_release);
   PrefaultStack();
   if (auto* clocked = dynamic_cast<ClockedBackend*>(backend_)) {
     BackendClockDriver(clocked);
@@ -356,6 +357,27 @@ void RealtimeLoop::Drain(const std::function<void(const Event&)>& on_event) {
     ++delivered_;
     if (on_event) on_event(e);
   }
+}
+
+std::vector<std::string> RealtimeLoop::Warnings() const {
+  std::vector<std::string> w;
+  if (options_.request_realtime && !sched_fifo_) {
+    w.push_back("SCHED_FIFO refused (" + ErrnoText(sched_errno_) +
+                "): the control thread runs at normal priority, timing is best effort; "
+                "grant CAP_SYS_NICE or an rtprio limit (/etc/security/limits.conf)");
+  }
+  if (options_.request_realtime && !memory_locked_) {
+    w.push_back("mlockall refused (" + ErrnoText(mlock_errno_) +
+                "): pages may fault inside the loop; raise the memlock limit (ulimit -l)");
+  }
+  if (options_.cpu >= 0 && affinity_errno_ != 0) {
+    w.push_back("CPU pinning to " + std::to_string(options_.cpu) + " refused (" +
+                ErrnoText(affinity_errno_) + ")");
+  }
+  if (!options_.request_realtime) {
+    w.push_back("real-time scheduling not requested: timing is best effort");
+  }
+  return w;
 }
 
 LoopStats RealtimeLoop::Run(const std::function<void(const Event&)>& on_event,
@@ -376,6 +398,7 @@ LoopStats RealtimeLoop::Run(const std::function<void(const Event&)>& on_event,
   sched_fifo_ = memory_locked_ = false;
   stop_requested_.store(false);
   control_done_.store(false);
+  settings_applied_.store(false);
   const bool clocked = dynamic_cast<ClockedBackend*>(backend_) != nullptr;
 
   if (options_.request_realtime) {
@@ -387,7 +410,13 @@ LoopStats RealtimeLoop::Run(const std::function<void(const Event&)>& on_event,
   std::exception_ptr error;
   try {
     const auto pause = std::chrono::duration<double>(options_.drain_period_s);
+    bool warned = !options_.print_warnings;
     while (!control_done_.load(std::memory_order_acquire)) {
+      if (!warned && settings_applied_.load(std::memory_order_acquire)) {
+        // The control thread wrote these before the flag and does not touch them again.
+        for (const std::string& w : Warnings()) std::cerr << "rad hw: warning: " << w << "\n";
+        warned = true;
+      }
       Drain(on_event);
       if (on_idle) on_idle();
       std::this_thread::sleep_for(pause);
@@ -424,22 +453,7 @@ LoopStats RealtimeLoop::Run(const std::function<void(const Event&)>& on_event,
   s.fifo_priority = sched_fifo_ ? options_.fifo_priority : 0;
   s.memory_locked = memory_locked_;
   s.cpu = options_.cpu >= 0 && affinity_errno_ == 0 ? options_.cpu : -1;
-  if (options_.request_realtime && !sched_fifo_) {
-    s.warnings.push_back("SCHED_FIFO refused (" + ErrnoText(sched_errno_) +
-                         "): the control thread ran at normal priority, timing is best effort; "
-                         "grant CAP_SYS_NICE or an rtprio limit (/etc/security/limits.conf)");
-  }
-  if (options_.request_realtime && !memory_locked_) {
-    s.warnings.push_back("mlockall refused (" + ErrnoText(mlock_errno_) +
-                         "): pages may fault inside the loop; raise the memlock limit (ulimit -l)");
-  }
-  if (options_.cpu >= 0 && affinity_errno_ != 0) {
-    s.warnings.push_back("CPU pinning to " + std::to_string(options_.cpu) + " refused (" +
-                         ErrnoText(affinity_errno_) + ")");
-  }
-  if (!options_.request_realtime) {
-    s.warnings.push_back("real-time scheduling not requested: timing is best effort");
-  }
+  s.warnings = Warnings();
   s.stop_reason = stop_reason_;
   std::string message(message_.data());
   switch (stop_reason_) {

@@ -333,6 +333,21 @@ TEST(RealtimeLoop, ObserverSeesEveryCompletedTick) {
   EXPECT_GE(observer.last_time_s, 0.0);
 }
 
+TEST(RealtimeLoop, WithoutRealtimeSchedulingItRunsAndSaysSo) {
+  Session s;
+  LoopOptions o = TestLoopOptions(0.1);
+  o.request_realtime = false;
+  o.print_warnings = false;
+  RealtimeLoop loop(&s.arm, &s.controller, &s.pose, &s.requests, o);
+  const LoopStats stats = loop.Run();
+  EXPECT_FALSE(stats.sched_fifo);
+  EXPECT_FALSE(stats.memory_locked);
+  ASSERT_EQ(stats.warnings.size(), 1u);
+  EXPECT_NE(stats.warnings[0].find("best effort"), std::string::npos);
+  EXPECT_EQ(stats.stop_reason, StopReason::kDurationElapsed);
+  EXPECT_GT(stats.ticks, 0u);
+}
+
 TEST(RealtimeLoop, LatencyJsonHoldsTheFigures) {
   Session s;
   RealtimeLoop loop(&s.arm, &s.controller, &s.pose, &s.requests, TestLoopOptions(0.1));

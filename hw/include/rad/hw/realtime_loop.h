@@ -40,6 +40,7 @@ struct LoopOptions {
   double overrun_window_s = 0.1;  // [s]
   double max_duration_s = 0.0;    // end after this much wall time; 0 runs until the end [s]
   double drain_period_s = 0.002;  // the non-real-time side polls the event queue this often [s]
+  bool print_warnings = true;     // print refused real-time settings to stderr as the run starts
 };
 inline constexpr int kMaxOverrunLimit = 256;
 
@@ -171,6 +172,7 @@ class RealtimeLoop final : private PeriodCallback {
   void SetMessage(const char* text) noexcept;
   void ApplyRealtimeSettings() noexcept;
   void Drain(const std::function<void(const Event&)>& on_event);
+  [[nodiscard]] std::vector<std::string> Warnings() const;
 
   ArmBackend* backend_;
   DressingController* controller_;
@@ -184,6 +186,7 @@ class RealtimeLoop final : private PeriodCallback {
   std::atomic<bool> stop_requested_{false};
   std::atomic<bool> running_{false};
   std::atomic<bool> control_done_{false};
+  std::atomic<bool> settings_applied_{false};  // the control thread has tried SCHED_FIFO
 
   // Control thread only (read by Run after the thread is joined).
   RequestQueue safety_requests_;  // the loop's own emergency stop; producer and consumer: RT
