@@ -13,3 +13,10 @@ if(TARGET rad)
             -DBAD=${CMAKE_CURRENT_SOURCE_DIR}/data/bad_scenario.yaml
             -P ${CMAKE_CURRENT_SOURCE_DIR}/validate_cli.cmake)
 endif()
+if(TARGET rad::runner)
+  add_subdirectory(runner)
+endif()
+
+if(TARGET rad::runner)
+  add_subdirectory(faults)
+endif()

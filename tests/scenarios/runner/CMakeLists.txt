@@ -1,0 +1,27 @@
+# The scenario runner end to end through the `rad` program: a short trial set's figures against
+# its logs, determinism across thread counts and reruns, input errors, `rad chat` on piped stdin,
+# and renders (label render). About a minute on a 2-core machine.
+if(NOT TARGET rad)
+  return()
+endif()
+
+function(rad_runner_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  rad_add_test(${name} SOURCES ${ARG_SOURCES}
+    LIBS nlohmann_json::nlohmann_json ${ARG_LIBS} LABELS runner ${ARG_LABELS})
+  target_compile_definitions(${name} PRIVATE
+    RAD_EXE="$<TARGET_FILE:rad>"
+    RAD_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+    RAD_TEST_SCRATCH="${PROJECT_BINARY_DIR}/tests/runner_scratch")
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  add_dependencies(${name} rad)
+endfunction()
+
+rad_runner_test(runner_end_to_end_test SOURCES end_to_end_test.cc)
+rad_runner_test(runner_determinism_test SOURCES determinism_test.cc)
+rad_runner_test(runner_cli_errors_test SOURCES cli_errors_test.cc)
+rad_runner_test(runner_chat_test SOURCES chat_test.cc)
+find_package(ZLIB)
+if(ZLIB_FOUND)
+  rad_runner_test(runner_render_test SOURCES render_test.cc LIBS ZLIB::ZLIB LABELS render)
+endif()
