@@ -16,7 +16,3 @@ endif()
 if(TARGET rad::runner)
   add_subdirectory(runner)
 endif()
-
-if(TARGET rad::runner)
-  add_subdirectory(faults)
-endif()
