@@ -22,3 +22,31 @@ endif()
 # Its own binary: it replaces operator new to count the control thread's allocations.
 rad_add_test(hw_alloc_test SOURCES loop_alloc_test.cc LIBS rad::hw)
 target_include_directories(hw_alloc_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/controller)
+
+# The command line: `rad hw --dry-run` passes on the paper's scenario (exit 0), refuses bad
+# thresholds and an unreachable person (exit 2), and a build without libfranka says so for a
+# session (exit 2).
+if(TARGET rad)
+  set(rad_hw_scenario ${PROJECT_SOURCE_DIR}/scenarios/paper/human_intervention.yaml)
+  function(rad_hw_cli_test name code text)
+    add_test(NAME ${name}
+      COMMAND ${CMAKE_COMMAND} -DEXPECT_CODE=${code} -DEXPECT_TEXT=${text}
+              -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake -- $<TARGET_FILE:rad> ${ARGN})
+  endfunction()
+  rad_hw_cli_test(hw_cli_dry_run_passes 0 "Dry run passed"
+    hw --dry-run --scenario ${rad_hw_scenario})
+  rad_hw_cli_test(hw_cli_dry_run_bad_thresholds 2
+    "\\[FAIL\\] reflex force above the hazardous threshold"
+    hw --dry-run --scenario ${rad_hw_scenario} --trial trial_01
+    --robot-config ${CMAKE_CURRENT_SOURCE_DIR}/data/reflex_below_hazard.yaml)
+  rad_hw_cli_test(hw_cli_dry_run_unreachable 2
+    "\\[FAIL\\] reachability: [0-9]+ of [0-9]+ points unreachable"
+    hw --dry-run --scenario ${rad_hw_scenario} --trial trial_01
+    --pose ${CMAKE_CURRENT_SOURCE_DIR}/data/far_pose.yaml)
+  rad_hw_cli_test(hw_cli_needs_a_scenario 2 "give --scenario" hw --dry-run)
+  get_target_property(rad_hw_defs rad_hw INTERFACE_COMPILE_DEFINITIONS)
+  if(NOT "RAD_HW_WITH_FRANKA=1" IN_LIST rad_hw_defs)
+    rad_hw_cli_test(hw_cli_session_needs_libfranka 2 "this build of rad has no libfranka"
+      hw --robot 172.16.0.2 --scenario ${rad_hw_scenario})
+  endif()
+endif()
