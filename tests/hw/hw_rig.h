@@ -47,6 +47,19 @@ inline LoopOptions TestLoopOptions(double max_duration_s) {
   return o;
 }
 
+// Ends a run once the backend's clock passes `time_s` [s], whatever the wall clock did meanwhile.
+class StopAtBackendTime final : public TickObserver {
+ public:
+  StopAtBackendTime(RealtimeLoop* loop, double time_s) : loop_(loop), time_s_(time_s) {}
+  void AfterTick(const ArmState& state, const ArmCommand&) noexcept override {
+    if (state.time_s >= time_s_) loop_->RequestStop();
+  }
+
+ private:
+  RealtimeLoop* loop_;
+  double time_s_;
+};
+
 inline int CountType(const std::vector<Event>& events, EventType t) {
   int n = 0;
   for (const Event& e : events) n += e.type == t ? 1 : 0;

@@ -27,12 +27,15 @@ void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 namespace rad::hw::testing {
 namespace {
 
+// Starts counting after the first tick; stops the run after 700 ticks (through the safe stop,
+// whose emergency-stop tick is counted too).
 class StartCounting final : public TickObserver {
  public:
   void AfterTick(const ArmState&, const ArmCommand&) noexcept override {
     t_counting = true;
-    ++ticks;
+    if (++ticks >= 700) loop->RequestStop();
   }
+  RealtimeLoop* loop = nullptr;
   std::atomic<int> ticks{0};
 };
 
@@ -49,7 +52,8 @@ TEST(LoopAllocations, CounterSeesThisThread) {
 TEST(LoopAllocations, ControlThreadAllocatesNothingAfterItsFirstTick) {
   Session s(FastConfig(), /*request_start=*/false);  // the requests come from the drain side
   StartCounting observer;
-  RealtimeLoop loop(&s.arm, &s.controller, &s.pose, &s.requests, TestLoopOptions(0.8));
+  RealtimeLoop loop(&s.arm, &s.controller, &s.pose, &s.requests, TestLoopOptions(30.0));
+  observer.loop = &loop;
   loop.set_observer(&observer);
   g_control_allocations.store(0);
   int sent = 0;
@@ -66,6 +70,7 @@ TEST(LoopAllocations, ControlThreadAllocatesNothingAfterItsFirstTick) {
                  }
                });
   EXPECT_EQ(sent, 4);
+  EXPECT_EQ(stats.stop_reason, StopReason::kStopRequested);
   EXPECT_GT(stats.ticks, 100u);
   EXPECT_GE(events, 6u);  // state changes and requests made it through
   EXPECT_EQ(g_control_allocations.load(), 0);

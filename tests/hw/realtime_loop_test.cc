@@ -116,10 +116,16 @@ TEST(RealtimeLoop, NineteenLostPacketsInARowAreRiddenOut) {
   plan.bursts.push_back({0.1, 19});
   plan.bursts.push_back({0.3, 19});
   LossyBackend lossy(&s.arm, plan);
-  const Recorded r = RunLoop(s, &lossy, TestLoopOptions(0.6));
-  EXPECT_EQ(r.stats.stop_reason, StopReason::kDurationElapsed) << r.stats.stop_message;
+  RealtimeLoop loop(&lossy, &s.controller, &s.pose, &s.requests, TestLoopOptions(30.0));
+  StopAtBackendTime stop(&loop, 0.4);  // past both bursts, however slow the machine is
+  loop.set_observer(&stop);
+  Recorded r;
+  r.stats = loop.Run([&](const Event& e) { r.events.push_back(e); });
+  std::cout << "  " << Summary(r.stats) << "\n";
+  EXPECT_EQ(r.stats.stop_reason, StopReason::kStopRequested) << r.stats.stop_message;
   EXPECT_EQ(lossy.mode(), RobotMode::kMove);
   EXPECT_EQ(lossy.lost_total(), 38u);
+  EXPECT_EQ(lossy.longest_loss_run(), 19);
   EXPECT_EQ(CountType(r.events, EventType::kRobotStopped), 0);
   ExpectLogIntact(r);
 }
