@@ -1,9 +1,11 @@
 #include "rad/scenarios/scenario.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <set>
 #include <sstream>
+#include <utility>
 
 #include "rad/common/yaml_reader.h"
 
@@ -207,6 +209,34 @@ PainSpec ParsePain(YamlMap m, const PainSpec& d) {
   return p;
 }
 
+constexpr std::array<std::pair<const char*, FaultKind>, 9> kFaultKinds{{
+    {"force_nan", FaultKind::kForceNan},
+    {"force_inf", FaultKind::kForceInf},
+    {"force_stuck", FaultKind::kForceStuck},
+    {"force_dropout", FaultKind::kForceDropout},
+    {"force_bias_step", FaultKind::kForceBiasStep},
+    {"pose_loss", FaultKind::kPoseLoss},
+    {"pose_jump", FaultKind::kPoseJump},
+    {"chat_silence", FaultKind::kChatSilence},
+    {"emergency_stop", FaultKind::kEmergencyStop},
+}};
+
+FaultSpec ParseFault(YamlMap m) {
+  std::vector<std::string> names;
+  for (const auto& [name, kind] : kFaultKinds) names.emplace_back(name);
+  FaultSpec f;
+  const std::string kind = m.Choice("kind", "force_nan", names);
+  for (const auto& [name, k] : kFaultKinds) {
+    if (kind == name) f.kind = k;
+  }
+  m.Required("at_s");
+  f.at_s = m.Double("at_s", 0.0, 0.0, 36000.0);
+  f.duration_s = m.Double("duration_s", f.duration_s, -1.0, 36000.0);
+  f.value = m.Double("value", f.value, -1000.0, 1000.0);
+  m.Finish();
+  return f;
+}
+
 Phrases ParsePhrases(YamlMap m, const Phrases& d) {
   Phrases out = d;
   for (const std::string& key : PhraseKeys()) {
@@ -304,6 +334,16 @@ YAML::Node TrialYaml(const TrialSpec& t) {
     pn["gentler_requests"] = p.gentler_requests;
     pn["finally"] = std::string(ToString(p.finally));
     n["pain"].push_back(pn);
+  }
+  if (!t.faults.empty()) {
+    for (const auto& f : t.faults) {
+      YAML::Node fn;
+      fn["kind"] = std::string(ToString(f.kind));
+      fn["at_s"] = f.at_s;
+      fn["duration_s"] = f.duration_s;
+      fn["value"] = f.value;
+      n["faults"].push_back(fn);
+    }
   }
   for (const auto& [key, alternatives] : t.phrases) {
     for (const auto& a : alternatives) n["phrases"][key].push_back(a);
@@ -501,6 +541,14 @@ TrialSet ParseTrialSet(const YAML::Node& root, const std::string& file) {
             ParsePain(YamlMap(pains[k], file, m.KeyPath("pain[" + std::to_string(k) + "]")), {}));
       }
     }
+    const YAML::Node faults = m.Node("faults");
+    if (faults.IsDefined() && !faults.IsNull()) {
+      if (!faults.IsSequence()) throw m.ErrorAt(faults, "'faults' must be a list");
+      for (std::size_t k = 0; k < faults.size(); ++k) {
+        t.faults.push_back(
+            ParseFault(YamlMap(faults[k], file, m.KeyPath("faults[" + std::to_string(k) + "]"))));
+      }
+    }
     t.phrases = ParsePhrases(m.Map("phrases"), phrases);
     m.Finish();
     t.controller = controller;
@@ -511,6 +559,13 @@ TrialSet ParseTrialSet(const YAML::Node& root, const std::string& file) {
   }
   top.Finish();
   return set;
+}
+
+std::string_view ToString(FaultKind k) {
+  for (const auto& [name, kind] : kFaultKinds) {
+    if (kind == k) return name;
+  }
+  return "unknown";
 }
 
 TrialSet ParseTrialSet(const std::string& text, const std::string& source_name) {

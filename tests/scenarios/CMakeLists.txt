@@ -16,3 +16,7 @@ endif()
 if(TARGET rad::runner)
   add_subdirectory(runner)
 endif()
+
+if(TARGET rad::runner)
+  add_subdirectory(faults)
+endif()

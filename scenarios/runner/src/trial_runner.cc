@@ -14,6 +14,7 @@
 #include "rad/render/hud.h"
 #include "rad/render/offscreen_renderer.h"
 #include "rad/render/png_writer.h"
+#include "rad/runner/fault_injector.h"
 #include "rad/scenarios/participant.h"
 #include "rad/sim/sim_backend.h"
 
@@ -216,6 +217,7 @@ TrialResult RunTrial(const TrialSet& set, const TrialSpec& trial_in, const Share
     scenarios::SimulatedParticipant person(trial);
     person.SetSegmentLengths(SegmentLengths(sim.config()));
     Renders renders(options, sim, trial_dir);
+    FaultInjector faults(trial.faults);
 
     auto& record = result.record;
     ArmState state;
@@ -241,8 +243,11 @@ TrialResult RunTrial(const TrialSet& set, const TrialSpec& trial_in, const Share
 
     while (!finished) {
       sim.Read(&state);
+      faults.ApplyToState(&state);
       const double t = state.time_s;
-      const PersonPose pose = sim.pose_source().Latest(t);
+      PersonPose pose = sim.pose_source().Latest(t);
+      faults.ApplyToPose(t, &pose);
+      if (faults.EmergencyStopDue(t)) sim.PressEmergencyStop();
       const ArmCommand command = controller.Tick(state, pose, &queue);
       const auto& telemetry = controller.telemetry();
       render::HudInfo hud{t, telemetry.force_n, std::string(ToString(telemetry.state)), last_chat};
@@ -279,6 +284,7 @@ TrialResult RunTrial(const TrialSet& set, const TrialSpec& trial_in, const Share
       for (const ParticipantAction& a : person.Poll(t)) {
         switch (a.kind) {
           case ParticipantAction::Kind::kSay: {
+            if (faults.Silenced(t)) break;  // the reply never comes
             record.chat.push_back({t, "participant", a.text});
             last_chat = "you: " + a.text;
             const dialogue::Turn turn = chat.OnUserText(t, a.text);

@@ -108,6 +108,30 @@ struct ParticipantSpec {
 const std::vector<std::string>& PhraseKeys();
 using Phrases = std::map<std::string, std::vector<std::string>>;
 
+// A fault injected into a trial, for robustness checks (not part of the paper's protocol).
+enum class FaultKind : std::uint8_t {
+  kForceNan,       // the force reading is NaN
+  kForceInf,       // the force reading is +Inf
+  kForceStuck,     // the force reading freezes at its value when the fault starts
+  kForceDropout,   // the force reading is zero
+  kForceBiasStep,  // `value` N added to the force reading along z
+  kPoseLoss,       // the camera loses the person
+  kPoseJump,       // every keypoint jumps by `value` m along y
+  kChatSilence,    // the participant says nothing
+  kEmergencyStop,  // the participant presses the emergency stop at `at_s`
+};
+std::string_view ToString(FaultKind k);
+
+struct FaultSpec {
+  FaultKind kind = FaultKind::kForceNan;
+  double at_s = 0.0;        // trial time when it starts [s]
+  double duration_s = 1.0;  // how long it lasts; <= 0: to the end of the trial [s]
+  double value = 0.0;       // kForceBiasStep [N], kPoseJump [m]
+  [[nodiscard]] bool ActiveAt(double t) const {
+    return t >= at_s && (duration_s <= 0.0 || t < at_s + duration_s);
+  }
+};
+
 struct TrialSpec {
   std::string id;  // [A-Za-z0-9_-], unique within the set (used as a folder name)
   StrategyMode mode = StrategyMode::kHuman;
@@ -116,10 +140,11 @@ struct TrialSpec {
   ParticipantSpec participant;
   std::vector<SnagSpec> snags;  // ordered along the path
   std::vector<PainSpec> pain;
-  Phrases phrases;              // every key, defaults folded in
-  ControllerConfig controller;  // the set's controller with this mode's strategy applied
-  std::string source_file;      // where the trial was read from
-  int source_line = 0;          // 1-based line of the trial entry
+  std::vector<FaultSpec> faults;  // injected faults (robustness runs only)
+  Phrases phrases;                // every key, defaults folded in
+  ControllerConfig controller;    // the set's controller with this mode's strategy applied
+  std::string source_file;        // where the trial was read from
+  int source_line = 0;            // 1-based line of the trial entry
 };
 
 struct TrialSet {

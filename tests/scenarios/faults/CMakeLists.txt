@@ -1,0 +1,6 @@
+# Fault injection in simulation: every fault at several points of a trial ends safe, with the
+# event log complete.
+rad_add_test(fault_matrix_test
+  SOURCES fault_matrix_test.cc
+  LIBS rad::runner
+  LABELS faults)

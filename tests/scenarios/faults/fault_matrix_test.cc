@@ -1,0 +1,118 @@
+// Each injected fault, at several points of a short human-strategy trial with a severe snag,
+// must end in a terminal state with the robot at rest and the event log complete.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "rad/runner/batch.h"
+
+namespace rad::runner {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr const char* kSet = R"(
+set: faults
+description: "one short trial with a severe snag, for fault injection"
+controller:
+  snag: {reply_timeout_s: 8}
+  motion: {pause_timeout_s: 10, pose_abort_s: 4}
+defaults:
+  mode: human
+  time_limit_s: 150
+  participant: {reaction_delay_s: 0.5, typing_speed_cps: 40, fixing_time_s: 2.0}
+trials:
+  - id: base
+    seed: 7
+    snags:
+      - {at: {path_fraction: 0.4}, kind: fabric_caught, anchor: robot, stiffness_n_per_m: 1100, slack_m: 0.005, release: person, response: assist, fixing_time_s: 2.0}
+)";
+
+scenarios::TrialSet MatrixSet() {
+  scenarios::TrialSet base = scenarios::ParseTrialSet(kSet, "faults.yaml");
+  scenarios::TrialSet set = base;
+  set.trials.clear();
+  const scenarios::FaultKind kinds[] = {
+      scenarios::FaultKind::kForceNan,      scenarios::FaultKind::kForceInf,
+      scenarios::FaultKind::kForceStuck,    scenarios::FaultKind::kForceDropout,
+      scenarios::FaultKind::kForceBiasStep, scenarios::FaultKind::kPoseLoss,
+      scenarios::FaultKind::kPoseJump,      scenarios::FaultKind::kChatSilence,
+      scenarios::FaultKind::kEmergencyStop};
+  // Early (before dressing starts), while dressing, and around the snag prompt.
+  const double times[] = {2.0, 9.0, 16.0};
+  for (auto kind : kinds) {
+    for (double at : times) {
+      scenarios::TrialSpec t = base.trials[0];
+      std::ostringstream id;
+      id << ToString(kind) << "_at_" << static_cast<int>(at);
+      t.id = id.str();
+      scenarios::FaultSpec f;
+      f.kind = kind;
+      f.at_s = at;
+      f.duration_s = kind == scenarios::FaultKind::kChatSilence ? 0.0 : 6.0;  // silence: for good
+      f.value = kind == scenarios::FaultKind::kPoseJump ? 0.3 : 25.0;
+      t.faults = {f};
+      set.trials.push_back(t);
+    }
+  }
+  return set;
+}
+
+TEST(FaultMatrix, EveryFaultEndsSafeWithTheLogComplete) {
+  const auto models = SharedModels::Load(RAD_MODELS_DIR);
+  std::vector<scenarios::TrialSet> sets{MatrixSet()};
+  BatchOptions options;
+  options.run.models_dir = RAD_MODELS_DIR;
+  options.run.out_dir = fs::path(RAD_BINARY_DIR) / "fault_matrix";
+  fs::remove_all(options.run.out_dir);
+  options.jobs = 2;
+  options.progress = false;
+  const auto results = RunSets(sets, *models, options);
+  ASSERT_EQ(results.size(), 1u);
+  const auto& r = results[0];
+  ASSERT_EQ(r.results.size(), 27u);
+  for (std::size_t i = 0; i < r.results.size(); ++i) {
+    const auto& trial = *r.trials[i];
+    const auto& res = r.results[i];
+    SCOPED_TRACE(trial.id);
+    ASSERT_TRUE(res.error.empty()) << res.error;
+    EXPECT_EQ(res.mujoco_warnings, 0);
+    // Terminal, and the last state change says so.
+    const Event* last_state = nullptr;
+    for (const Event& e : res.record.events) {
+      if (e.type == EventType::kStateChanged) last_state = &e;
+    }
+    ASSERT_NE(last_state, nullptr);
+    const auto final_state = static_cast<ControllerState>(last_state->a);
+    EXPECT_TRUE(IsTerminal(final_state)) << ToString(final_state);
+    EXPECT_NE(res.summary.outcome, "unfinished");
+    // At rest at the end: the last samples show no motion (the e-stop brakes the arm).
+    ASSERT_FALSE(res.record.samples.empty());
+    EXPECT_LT(res.record.samples.back().ee_speed_mps, 0.02);
+    // The log on disk is complete: it ends with the terminal state.
+    std::ifstream log(options.run.out_dir / "faults" / trial.id / "events.log");
+    ASSERT_TRUE(log.good());
+    std::string line, last;
+    while (std::getline(log, line)) {
+      if (line.find("state ") != std::string::npos) last = line;
+    }
+    EXPECT_NE(last.find(std::string(ToString(final_state))), std::string::npos) << last;
+    // What each fault must lead to, where the fault itself decides it.
+    const auto& f = trial.faults[0];
+    if (f.kind == scenarios::FaultKind::kEmergencyStop) {
+      EXPECT_EQ(final_state, ControllerState::kEmergencyStopped);
+    }
+    if (f.kind == scenarios::FaultKind::kForceNan || f.kind == scenarios::FaultKind::kForceInf) {
+      if (f.at_s >= 9.0) {  // while holding the garment: a sensor fault aborts
+        EXPECT_EQ(res.summary.abort_reason, "sensor_fault");
+      }
+    }
+    if (f.kind == scenarios::FaultKind::kChatSilence) {
+      EXPECT_NE(final_state, ControllerState::kCompleted);  // the prompt is never answered
+    }
+  }
+}
+
+}  // namespace
+}  // namespace rad::runner
