@@ -10,7 +10,7 @@ events.jsonl and scenario.resolved.yaml) and draws, against trial time:
   - vertical markers for snag detected, 35 N crossed, compliance on, recovery attempt, timeout,
     abort, safe pose, home, emergency stop, and the waypoints;
   - the conversation (robot and participant), in a lower panel (by default for pain trials and
-    short conversations; --chat always|never to choose).
+    `rad chat` sessions; --chat always|never to choose).
 
 Usage: plot_trial.py TRIAL_DIR [-o OUT.png] [--pdf] [--title TEXT] [--chat auto|always|never]
 Writes OUT.png (default TRIAL_DIR/plot.png) and, with --pdf, OUT.pdf beside it.
@@ -205,7 +205,7 @@ def draw(trial_dir, out_png, pdf, title, chat_mode):
     marks = [e for e in events if e["type"] in MARKERS]
     waypoints = [e for e in events if e["type"] == "waypoint_reached"]
     if chat_mode == "auto":
-        show_chat = bool(chat) and (mode == "pain" or len(chat) <= 24)
+        show_chat = bool(chat) and (mode == "pain" or set_name == "chat")
     else:
         show_chat = chat_mode == "always" and bool(chat)
 
@@ -364,7 +364,7 @@ def main(argv):
     p.add_argument("--pdf", action="store_true", help="also write a PDF beside the PNG")
     p.add_argument("--title", default="", help="figure title (default SET / TRIAL (mode))")
     p.add_argument("--chat", choices=["auto", "always", "never"], default="auto",
-                   help="conversation panel: auto (pain trials, short conversations)")
+                   help="conversation panel: auto (pain trials and rad chat sessions)")
     args = p.parse_args(argv)
     if not os.path.isdir(args.trial_dir):
         print(f"plot_trial.py: {args.trial_dir}: no such folder", file=sys.stderr)
