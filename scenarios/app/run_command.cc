@@ -9,6 +9,10 @@
 #include "plots.h"
 #include "rad/common/config_error.h"
 #include "rad/runner/batch.h"
+#ifdef RAD_RUNNER_WITH_HW
+#include "rad/hw/realtime_loop.h"
+#include "rad/runner/realtime_trial.h"
+#endif
 #include "rad/scenarios/scenario.h"
 
 namespace rad::app {
@@ -43,6 +47,8 @@ struct RunArgs {
   std::string quality = "fast";
   int max_trials = -1;
   bool quiet = false;
+  bool realtime = false;
+  int overrun_limit = 10;
 };
 
 void AddCommonOptions(CLI::App* cmd, RunArgs* a) {
@@ -62,6 +68,41 @@ void AddCommonOptions(CLI::App* cmd, RunArgs* a) {
   cmd->add_option("--max-trials", a->max_trials, "Run only the first N trials of each set")
       ->check(CLI::PositiveNumber);
   cmd->add_flag("--quiet", a->quiet, "No progress display");
+}
+
+// Hardware-in-the-loop: each selected trial in turn, paced by the wall clock through the real
+// robot's loop; latency.json lands next to each trial's outputs.
+int RunRealtime(const std::vector<scenarios::TrialSet>& sets, const runner::SharedModels& models,
+                const runner::BatchOptions& options) {
+#ifdef RAD_RUNNER_WITH_HW
+  int failures = 0;
+  for (const auto& set : sets) {
+    int taken = 0;
+    for (const auto& trial : set.trials) {
+      if (!options.only_trial.empty() && trial.id != options.only_trial) continue;
+      if (options.max_trials_per_set > 0 && taken++ >= options.max_trials_per_set) break;
+      std::cerr << "rad: " << set.name << "/" << trial.id << " in real time (up to "
+                << trial.time_limit_s << " s)...\n";
+      const auto r = runner::RunTrialRealtime(set, trial, models, options.run);
+      if (!r.error.empty()) {
+        std::cerr << "rad: " << set.name << "/" << trial.id << " failed: " << r.error << "\n";
+        ++failures;
+        continue;
+      }
+      const auto dir = options.run.out_dir / set.name / trial.id;
+      std::cout << set.name << "/" << trial.id << ": " << r.summary.outcome << " after "
+                << r.summary.duration_s << " s; outputs and latency.json in " << dir.string()
+                << "\n";
+    }
+  }
+  return failures > 0 ? 1 : 0;
+#else
+  (void)sets;
+  (void)models;
+  (void)options;
+  std::cerr << "rad: --realtime needs the hw library, which this build does not have\n";
+  return 2;
+#endif
 }
 
 // Runs the sets and writes every output; 0 when everything ran (and, with a reference, every
@@ -87,11 +128,13 @@ int RunAndReport(const std::vector<std::string>& files, const RunArgs& a,
   options.run.camera = a.camera;
   options.run.quality = a.quality;
   options.run.seed_override = a.seed;
+  options.run.overrun_limit = a.overrun_limit;
   options.jobs = a.jobs;
   options.only_trial = a.trial;
   options.max_trials_per_set = a.max_trials;
   options.progress = !a.quiet;
   const auto models = runner::SharedModels::Load(RAD_MODELS_DIR);
+  if (a.realtime) return RunRealtime(sets, *models, options);
   const auto results = runner::RunSets(sets, *models, options);
   int failures = 0;
   for (const auto& s : results) {
@@ -137,6 +180,14 @@ void AddRunCommands(CLI::App& app, Handler* handler) {
       ->required()
       ->check(CLI::ExistingFile);
   run->add_option("--trial", run_args->trial, "Run only this trial id");
+  run->add_flag("--realtime", run_args->realtime,
+                "Hardware-in-the-loop: pace the simulator by the wall clock through the robot's "
+                "1 kHz loop (one trial at a time; writes latency.json)");
+  run->add_option("--overrun-limit", run_args->overrun_limit,
+                  "With --realtime: missed deadlines within 0.1 s that stop the run safely (the "
+                  "robot's rule is 10; a shared machine may need more)")
+      ->check(CLI::Range(1, 256))
+      ->capture_default_str();
   run->add_option("--seed", run_args->seed, "Replace every trial's seed")
       ->check(CLI::NonNegativeNumber);
   AddCommonOptions(run, run_args.get());

@@ -30,6 +30,8 @@ struct RunOptions {
   double sample_period_s = 0.01;  // time-series sampling [s]
   double abort_grace_s = 60.0;    // after the time limit: time allowed for the abort [s]
   long long seed_override = -1;   // >= 0: replaces every trial's seed
+  // Real-time mode: missed deadlines within 0.1 s that stop the run (the robot's rule: 10).
+  int overrun_limit = 10;  // [count]
 };
 
 // Shared, read-only across threads: the robot model and the trained chatbot.
