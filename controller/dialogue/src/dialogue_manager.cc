@@ -28,11 +28,6 @@ constexpr std::array<std::string_view, 47> kResponses = {
     "utter_completed", "utter_emergency_stop", "utter_request_not_now", "utter_grasping",
     "utter_snag_cleared", "utter_assist_go_ahead"};
 
-constexpr std::array<std::string_view, kNumRequests> kRequestNames = {
-    "start_dressing", "garment_ready", "snag_assist",   "snag_fixed",  "cannot_resolve",
-    "try_autonomous", "abort",         "more_gentle",   "report_pain", "pause",
-    "resume",         "speed_ok",      "emergency_stop"};
-
 constexpr std::array<std::string_view, kNumRequests> kAckResponses = {
     "utter_ack_start",      "utter_ack_garment_ready",  "utter_ack_snag_assist",
     "utter_ack_snag_fixed", "utter_ack_cannot_resolve", "utter_ack_try_autonomous",
@@ -121,28 +116,10 @@ std::string Replace(std::string text, const std::map<std::string, std::string>& 
 
 std::span<const std::string_view> RequiredResponses() { return kResponses; }
 
-std::string_view RequestName(Request r) {
-  const auto i = static_cast<std::size_t>(r);
-  return i < kRequestNames.size() ? kRequestNames[i] : "unknown";
-}
+std::string_view RequestName(Request r) { return rad::ToString(r); }
 
 std::string_view ContextName(std::optional<PromptKind> p) {
-  if (!p) return "none";
-  switch (*p) {
-    case PromptKind::kPlaceGarment:
-      return "place_garment";
-    case PromptKind::kSnagAssistOrAbort:
-      return "snag_assist_or_abort";
-    case PromptKind::kSnagFollowUp:
-      return "snag_follow_up";
-    case PromptKind::kPainGentlerOrAbort:
-      return "pain_gentler_or_abort";
-    case PromptKind::kSpeedCheck:
-      return "speed_check";
-    case PromptKind::kPaused:
-      return "paused";
-  }
-  return "unknown";
+  return p ? rad::ToString(*p) : std::string_view("none");
 }
 
 bool DialogueManager::IsMoving(ControllerState s) {
