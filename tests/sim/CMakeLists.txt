@@ -1,4 +1,4 @@
-foreach(part plant render)
+foreach(part plant render closed_loop)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
     add_subdirectory(${part})
   endif()
