@@ -31,66 +31,66 @@ trials:
   - id: trial_01
     seed: 2001
     snags:
-      - {at: {path_fraction: 0.123}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 1100, slack_m: 0.005, release: retract, retract_distance_m: 0.04}
-      - {at: {path_fraction: 0.332}, kind: fabric_caught, anchor: robot, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 17.32}
-      - {at: {path_fraction: 0.494}, kind: fabric_caught, anchor: robot, stiffness_n_per_m: 900, slack_m: 0.005, release: retract, retract_distance_m: 0.04}
-      - {at: {path_fraction: 0.688}, kind: fabric_caught, anchor: robot, stiffness_n_per_m: 900, slack_m: 0.005, release: retract, release_probability: 0.5}
+      - {at: {path_fraction: 0.08}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 1100, slack_m: 0.005, release: retract, retract_distance_m: 0.04}
+      - {at: {path_fraction: 0.27}, kind: fabric_caught, anchor: robot, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 17.32}
+      - {at: {path_fraction: 0.42}, kind: fabric_caught, anchor: robot, stiffness_n_per_m: 900, slack_m: 0.005, release: retract, retract_distance_m: 0.04}
+      - {at: {path_fraction: 0.61}, kind: fabric_caught, anchor: robot, stiffness_n_per_m: 900, slack_m: 0.005, release: retract, release_probability: 0.5}
       - {at: {path_fraction: 0.8}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 16.04}
   - id: trial_02
     seed: 2002
     snags:
-      - {at: {path_fraction: 0.18}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 16.52}
-      - {at: {path_fraction: 0.433}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 900, slack_m: 0.005, release: retract, release_probability: 0.5}
-      - {at: {path_fraction: 0.603}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 1100, slack_m: 0.005, release: retract, retract_distance_m: 0.04}
-      - {at: {path_fraction: 0.769}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 1100, slack_m: 0.005, release: retract, retract_distance_m: 0.04}
+      - {at: {path_fraction: 0.08}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 16.52}
+      - {at: {path_fraction: 0.23}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 900, slack_m: 0.005, release: retract, release_probability: 0.5}
+      - {at: {path_fraction: 0.42}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 1100, slack_m: 0.005, release: retract, retract_distance_m: 0.04}
+      - {at: {path_fraction: 0.61}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 1100, slack_m: 0.005, release: retract, retract_distance_m: 0.04}
   - id: trial_03
     seed: 2003
     snags:
-      - {at: {path_fraction: 0.208}, kind: fabric_caught, anchor: robot, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 16.27}
-      - {at: {path_fraction: 0.332}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 900, slack_m: 0.005, release: retract, retract_distance_m: 0.04}
-      - {at: {path_fraction: 0.626}, kind: fabric_caught, anchor: robot, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 16.63}
-      - {at: {path_fraction: 0.78}, kind: fabric_caught, anchor: robot, stiffness_n_per_m: 1100, slack_m: 0.005, release: never}
+      - {at: {path_fraction: 0.08}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 900, slack_m: 0.005, release: retract, retract_distance_m: 0.04}
+      - {at: {path_fraction: 0.27}, kind: fabric_caught, anchor: robot, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 16.27}
+      - {at: {path_fraction: 0.42}, kind: fabric_caught, anchor: robot, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 16.63}
+      - {at: {path_fraction: 0.57}, kind: fabric_caught, anchor: robot, stiffness_n_per_m: 1100, slack_m: 0.005, release: never}
   - id: trial_04
     seed: 2004
     snags:
-      - {at: {path_fraction: 0.156}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 16.73}
-      - {at: {path_fraction: 0.277}, kind: fabric_caught, anchor: robot, stiffness_n_per_m: 1100, slack_m: 0.005, release: retract, retract_distance_m: 0.04}
-      - {at: {path_fraction: 0.488}, kind: fabric_caught, anchor: robot, stiffness_n_per_m: 1100, slack_m: 0.005, release: retract, retract_distance_m: 0.04}
-      - {at: {path_fraction: 0.705}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 900, slack_m: 0.005, release: retract, retract_distance_m: 0.04}
-      - {at: {path_fraction: 0.844}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 16.52}
+      - {at: {path_fraction: 0.08}, kind: fabric_caught, anchor: robot, stiffness_n_per_m: 1100, slack_m: 0.005, release: retract, retract_distance_m: 0.04}
+      - {at: {path_fraction: 0.27}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 16.73}
+      - {at: {path_fraction: 0.42}, kind: fabric_caught, anchor: robot, stiffness_n_per_m: 1100, slack_m: 0.005, release: retract, retract_distance_m: 0.04}
+      - {at: {path_fraction: 0.61}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 900, slack_m: 0.005, release: retract, retract_distance_m: 0.04}
+      - {at: {path_fraction: 0.8}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 16.52}
   - id: trial_05
     seed: 2005
     snags:
-      - {at: {path_fraction: 0.111}, kind: fabric_caught, anchor: robot, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 17.48}
-      - {at: {path_fraction: 0.327}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 1100, slack_m: 0.005, release: retract, retract_distance_m: 0.04}
-      - {at: {path_fraction: 0.58}, kind: fabric_caught, anchor: robot, stiffness_n_per_m: 900, slack_m: 0.005, release: retract, retract_distance_m: 0.04}
-      - {at: {path_fraction: 0.78}, kind: fabric_caught, anchor: robot, stiffness_n_per_m: 1100, slack_m: 0.005, release: retract, retract_distance_m: 0.04}
+      - {at: {path_fraction: 0.08}, kind: fabric_caught, anchor: robot, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 17.48}
+      - {at: {path_fraction: 0.23}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 1100, slack_m: 0.005, release: retract, retract_distance_m: 0.04}
+      - {at: {path_fraction: 0.42}, kind: fabric_caught, anchor: robot, stiffness_n_per_m: 900, slack_m: 0.005, release: retract, retract_distance_m: 0.04}
+      - {at: {path_fraction: 0.61}, kind: fabric_caught, anchor: robot, stiffness_n_per_m: 1100, slack_m: 0.005, release: retract, retract_distance_m: 0.04}
   - id: trial_06
     seed: 2006
     snags:
-      - {at: {path_fraction: 0.145}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 16.49}
-      - {at: {path_fraction: 0.371}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 17.07}
-      - {at: {path_fraction: 0.572}, kind: fabric_caught, anchor: robot, stiffness_n_per_m: 900, slack_m: 0.005, release: retract, retract_distance_m: 0.04}
-      - {at: {path_fraction: 0.78}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 1100, slack_m: 0.005, release: never}
+      - {at: {path_fraction: 0.08}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 16.49}
+      - {at: {path_fraction: 0.23}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 17.07}
+      - {at: {path_fraction: 0.38}, kind: fabric_caught, anchor: robot, stiffness_n_per_m: 900, slack_m: 0.005, release: retract, retract_distance_m: 0.04}
+      - {at: {path_fraction: 0.57}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 1100, slack_m: 0.005, release: never}
   - id: trial_07
     seed: 2007
     snags:
-      - {at: {path_fraction: 0.138}, kind: fabric_caught, anchor: robot, stiffness_n_per_m: 1100, slack_m: 0.005, release: retract, retract_distance_m: 0.04}
-      - {at: {path_fraction: 0.305}, kind: fabric_caught, anchor: robot, stiffness_n_per_m: 1100, slack_m: 0.005, release: retract, retract_distance_m: 0.04}
-      - {at: {path_fraction: 0.486}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 17.29}
-      - {at: {path_fraction: 0.641}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 1100, slack_m: 0.005, release: retract, retract_distance_m: 0.04}
-      - {at: {path_fraction: 0.802}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 17.35}
+      - {at: {path_fraction: 0.08}, kind: fabric_caught, anchor: robot, stiffness_n_per_m: 1100, slack_m: 0.005, release: retract, retract_distance_m: 0.04}
+      - {at: {path_fraction: 0.27}, kind: fabric_caught, anchor: robot, stiffness_n_per_m: 1100, slack_m: 0.005, release: retract, retract_distance_m: 0.04}
+      - {at: {path_fraction: 0.46}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 1100, slack_m: 0.005, release: retract, retract_distance_m: 0.04}
+      - {at: {path_fraction: 0.65}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 17.29}
+      - {at: {path_fraction: 0.8}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 17.35}
   - id: trial_08
     seed: 2008
     snags:
-      - {at: {path_fraction: 0.132}, kind: fabric_caught, anchor: robot, stiffness_n_per_m: 900, slack_m: 0.005, release: retract, retract_distance_m: 0.04}
-      - {at: {path_fraction: 0.383}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 16.09}
-      - {at: {path_fraction: 0.647}, kind: fabric_caught, anchor: robot, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 17.46}
-      - {at: {path_fraction: 0.78}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 900, slack_m: 0.005, release: retract, release_probability: 0.5}
+      - {at: {path_fraction: 0.08}, kind: fabric_caught, anchor: robot, stiffness_n_per_m: 900, slack_m: 0.005, release: retract, retract_distance_m: 0.04}
+      - {at: {path_fraction: 0.27}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 16.09}
+      - {at: {path_fraction: 0.42}, kind: fabric_caught, anchor: robot, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 17.46}
+      - {at: {path_fraction: 0.57}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 900, slack_m: 0.005, release: retract, release_probability: 0.5}
   - id: trial_09
     seed: 2009
     snags:
-      - {at: {path_fraction: 0.211}, kind: fabric_caught, anchor: robot, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 16.79}
-      - {at: {path_fraction: 0.418}, kind: fabric_caught, anchor: robot, stiffness_n_per_m: 1100, slack_m: 0.005, release: retract, retract_distance_m: 0.04}
-      - {at: {path_fraction: 0.573}, kind: fabric_caught, anchor: robot, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 17.21}
-      - {at: {path_fraction: 0.78}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 1100, slack_m: 0.005, release: never}
+      - {at: {path_fraction: 0.08}, kind: fabric_caught, anchor: robot, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 16.79}
+      - {at: {path_fraction: 0.23}, kind: fabric_caught, anchor: robot, stiffness_n_per_m: 1100, slack_m: 0.005, release: retract, retract_distance_m: 0.04}
+      - {at: {path_fraction: 0.42}, kind: fabric_caught, anchor: robot, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 17.21}
+      - {at: {path_fraction: 0.57}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 1100, slack_m: 0.005, release: never}

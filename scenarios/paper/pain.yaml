@@ -40,7 +40,9 @@ trials:
       - {at: {segment: LSHO, segment_fraction: 0.1}, gentler_requests: 0, finally: until_minimum}
   - id: trial_03
     seed: 3003
-    # pain before LELB, one gentler step, fine; again at LSHO, one more step, fine; dressing completes
+    # pain before LELB, one gentler step, fine; again nearing LSHO, one more step, fine; dressing completes.
+    # The second report comes on the last stretch to the shoulder, not in the 1 s pause at LSHO:
+    # typing it takes about 1.4 s (16 characters at 12/s), and the dressing finishes when that pause ends.
     pain:
       - {at: {segment: LELB, segment_fraction: 0.6}, gentler_requests: 1, finally: speed_ok}
-      - {at_waypoint: LSHO, gentler_requests: 1, finally: speed_ok}
+      - {at: {segment: LSHO, segment_fraction: 0.8}, gentler_requests: 1, finally: speed_ok}

@@ -88,7 +88,8 @@ TEST(PaperScenariosTest, Pain) {
   EXPECT_EQ(set.trials[1].pain[0].finally, PainFinally::kUntilMinimum);
   ASSERT_EQ(set.trials[2].pain.size(), 2u);
   EXPECT_LT(set.trials[2].pain[0].where.Ordinal(), 2.0 / 3.0);  // before LELB
-  EXPECT_EQ(set.trials[2].pain[1].at_waypoint, WaypointIndex("LSHO"));
+  // on the last stretch to LSHO: the 1 s pause at LSHO is shorter than typing the report
+  EXPECT_GT(set.trials[2].pain[1].where.Ordinal(), 2.0 / 3.0);
   EXPECT_EQ(set.trials[2].pain[1].finally, PainFinally::kSpeedOk);
 }
 
