@@ -37,9 +37,9 @@ responses:
   utter_ack_more_gentle:
   - text: "Of course, I'll go more slowly."
   utter_ack_report_pain:
-  - text: "I'm sorry. I'm stopping right now."
+  - text: "I'm sorry to hear that."
   utter_ack_pause:
-  - text: "Stopping."
+  - text: "Okay, one moment."
   utter_ack_resume:
   - text: "Okay, picking up where we were."
   utter_ack_speed_ok:
