@@ -39,12 +39,14 @@ elapsed=$(( $(date +%s) - start ))
 if [ "$code" -eq 0 ] || [ "$code" -eq 1 ]; then
   echo
   echo "run-paper: replay finished in ${elapsed} s; outputs in $out/:"
-  echo "  $out/tables.md (.csv, .tex)   the paper's Tables 2, 4, 5, 6 and 7, computed from the logs"
-  echo "  $out/comparison.md            every figure beside the paper's, with its rule and pass/fail"
-  echo "  $out/summary.json             the same figures, machine-readable"
-  echo "  $out/plots/                   one plot per representative trial (scripts/plot_trial.py)"
-  echo "  $out/SET/TRIAL/               events.log, events.jsonl, timeseries.csv,"
-  echo "                                scenario.resolved.yaml, summary.json (and renders)"
+  w=$(( ${#out} + 24 ))
+  row() { printf "  %-${w}s %s\n" "$1" "$2"; }
+  row "$out/tables.md (.csv, .tex)" "the paper's Tables 2, 4, 5, 6 and 7, computed from the logs"
+  row "$out/comparison.md" "every figure beside the paper's, with its rule and pass/fail"
+  row "$out/summary.json" "the same figures, machine-readable"
+  row "$out/plots/" "one plot per representative trial (scripts/plot_trial.py)"
+  row "$out/SET/TRIAL/" "events.log, events.jsonl, timeseries.csv, scenario.resolved.yaml,"
+  row "" "summary.json (and stills/ or video.mp4 with --render)"
 fi
 case "$code" in
   0) echo "run-paper: every figure is within the paper's reference (exit 0)" ;;

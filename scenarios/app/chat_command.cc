@@ -335,10 +335,10 @@ void PrintHelp(Console& out, const scenarios::TrialSpec& trial) {
   out.Text("    \"abort\", \"stop\"                      end the dressing safely");
   out.Text("  Commands: help, status, quit (ends safely with an abort). Ctrl-D: the same as quit;");
   out.Text("  Ctrl-C once: abort, twice: emergency stop.");
-  char buf[160];
+  char buf[200];
   std::snprintf(buf, sizeof buf,
-                "  A question left unanswered for %.0f s makes the robot abort; a pause nobody "
-                "ends, after %.0f s.",
+                "  A snag or pain question left unanswered for %.0f s makes the robot abort; a "
+                "pause nobody ends, after %.0f s.",
                 trial.controller.snag.reply_timeout_s, trial.controller.motion.pause_timeout_s);
   out.Text(buf);
 }

@@ -66,6 +66,16 @@ TEST(Chat, EndOfInputAbortsSafely) {
   EXPECT_NE(t.find("session over: aborted"), std::string::npos) << t;
 }
 
+TEST(Chat, SilentPersonGetsTheControllersReplyTimeout) {
+  // The last line is due long after the snag prompt: the controller gives up on the reply first.
+  const auto r = RunRad("chat", "let's get dressed\nit's in\n@900 I'll free it\n");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("aborting (no_reply)"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("hazardous: stopping"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("you: I'll free it"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("session over: aborted"), std::string::npos) << r.output;
+}
+
 TEST(Chat, QuitAbortsAndUnknownTrialIsAnError) {
   const auto quit = RunRad("chat --posture elbow_flexion", "let's get dressed\nquit\n");
   ASSERT_EQ(quit.exit_code, 0) << quit.output;
