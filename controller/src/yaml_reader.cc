@@ -1,6 +1,7 @@
 #include "rad/common/yaml_reader.h"
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -18,12 +19,51 @@ std::string Describe(const YAML::Node& n) {
   return "'" + n.Scalar() + "'";
 }
 
+// Length of the UTF-8 sequence starting at text[i], or 0 when it is malformed (overlong forms,
+// surrogates and code points above U+10FFFF included).
+std::size_t Utf8Length(const std::string& text, std::size_t i) {
+  const auto b = [&](std::size_t k) { return static_cast<unsigned char>(text[i + k]); };
+  const unsigned char c = b(0);
+  if (c < 0x80) return 1;
+  if (c < 0xC2 || c > 0xF4) return 0;  // continuation byte, overlong lead or beyond U+10FFFF
+  const std::size_t n = c <= 0xDF ? 2 : (c <= 0xEF ? 3 : 4);
+  if (i + n > text.size()) return 0;
+  for (std::size_t k = 1; k < n; ++k) {
+    if ((b(k) & 0xC0) != 0x80) return 0;
+  }
+  if (c == 0xE0 && b(1) < 0xA0) return 0;  // overlong
+  if (c == 0xED && b(1) > 0x9F) return 0;  // surrogate
+  if (c == 0xF0 && b(1) < 0x90) return 0;  // overlong
+  if (c == 0xF4 && b(1) > 0x8F) return 0;  // above U+10FFFF
+  return n;
+}
+
+// YAML text is printable UTF-8 (tab and line breaks allowed): anything else is binary data.
+void CheckText(const std::string& text, const std::string& source_name) {
+  int line = 1;
+  int column = 1;
+  for (std::size_t i = 0; i < text.size();) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    const std::size_t n = Utf8Length(text, i);
+    if (n == 0 || (c < 0x20 && c != '\t' && c != '\n' && c != '\r') || c == 0x7F) {
+      throw ConfigError(source_name, line, column,
+                        "binary data, not a YAML text file (byte " + std::to_string(c) +
+                            " is not printable UTF-8)");
+    }
+    if (c == '\n') {
+      ++line;
+      column = 1;
+    } else {
+      ++column;
+    }
+    i += n;
+  }
+}
+
 }  // namespace
 
 YAML::Node LoadYamlString(const std::string& text, const std::string& source_name) {
-  if (text.find('\0') != std::string::npos) {
-    throw ConfigError(source_name, 0, 0, "binary data, not a YAML text file");
-  }
+  CheckText(text, source_name);
   try {
     YAML::Node node = YAML::Load(text);
     if (!node.IsDefined() || node.IsNull()) {
@@ -36,6 +76,10 @@ YAML::Node LoadYamlString(const std::string& text, const std::string& source_nam
 }
 
 YAML::Node LoadYamlFile(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) {
+    throw ConfigError(path, 0, 0, "is a folder, not a file");
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) throw ConfigError(path, 0, 0, "cannot open the file (does it exist, is it readable?)");
   std::ostringstream text;

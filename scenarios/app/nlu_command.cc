@@ -1,5 +1,8 @@
 // rad nlu parse | evaluate: the intent classifier on the command line, in the manner of
 // `rasa shell nlu` and `rasa test nlu`.
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -43,12 +46,19 @@ int RunEvaluate(const NluOptions& o) {
   const dialogue::EvaluationReport report = dialogue::Evaluate(model, test);
   std::cout << dialogue::FormatReport(report);
   if (!o.json_file.empty()) {
-    std::ofstream out(o.json_file);
-    if (!out) {
-      std::cerr << "rad nlu evaluate: cannot write " << o.json_file << "\n";
+    // Written beside the target and renamed over it, so a failed write leaves no partial file.
+    const std::string partial = o.json_file + ".partial";
+    std::ofstream out(partial);
+    const bool written =
+        out && (out << dialogue::ToJson(report).dump(2) << "\n") && (out.close(), !out.fail());
+    std::error_code ec;
+    if (written) std::filesystem::rename(partial, o.json_file, ec);
+    if (!written || ec) {
+      const std::string why = ec ? ec.message() : std::strerror(errno);
+      std::filesystem::remove(partial, ec);
+      std::cerr << "rad nlu evaluate: cannot write " << o.json_file << ": " << why << "\n";
       return 2;
     }
-    out << dialogue::ToJson(report).dump(2) << "\n";
   }
   return 0;
 }

@@ -1,5 +1,8 @@
 // rad scene export: writes the assembled dressing scene as one MJCF file, so that the exact
 // simulated world can be opened in mujoco-simulate or timed with mujoco-testspeed.
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -28,9 +31,16 @@ int RunExport(const SceneOptions& o) {
     sim::ScenePlacement placement;
     sim::ModelPtr model;
     const std::string xml = sim::AssembleScene(config, posture, &placement, &model);
-    std::ofstream out(o.out_file, std::ios::binary);
-    if (!out || !(out << xml)) {
-      std::cerr << "rad scene export: cannot write " << o.out_file << "\n";
+    // Written beside the target and renamed over it, so a failed write leaves no partial file.
+    const std::string partial = o.out_file + ".partial";
+    std::ofstream out(partial, std::ios::binary);
+    const bool written = out && (out << xml) && (out.close(), !out.fail());
+    std::error_code ec;
+    if (written) std::filesystem::rename(partial, o.out_file, ec);
+    if (!written || ec) {
+      const std::string why = ec ? ec.message() : std::strerror(errno);
+      std::filesystem::remove(partial, ec);
+      std::cerr << "rad scene export: cannot write " << o.out_file << ": " << why << "\n";
       return 2;
     }
     std::cout << "wrote " << o.out_file << " (posture '" << posture.name << "', " << model->nbody

@@ -1,0 +1,10 @@
+# Bad input for every rad command, one CTest test per group of cases in bad_input.sh.
+if(NOT TARGET rad)
+  return()
+endif()
+foreach(c validate run paper scene_export nlu_data nlu_stream usage hw)
+  add_test(NAME cli_bad_input_${c}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bad_input.sh $<TARGET_FILE:rad>
+                   ${PROJECT_BINARY_DIR}/test_scratch/cli ${c})
+  set_tests_properties(cli_bad_input_${c} PROPERTIES LABELS cli TIMEOUT 300)
+endforeach()
