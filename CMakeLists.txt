@@ -13,12 +13,22 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 option(RAD_BUILD_TESTS "Build the unit, closed-loop and error-path tests" ON)
 option(RAD_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(RAD_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(RAD_FUZZ "Build the libFuzzer programs in tests/fuzz/ (clang only)" OFF)
 
 # Absolute path of the shipped models, compiled into the programs as the default data folder.
 set(RAD_MODELS_DIR ${PROJECT_SOURCE_DIR}/models)
 
 if(RAD_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(RAD_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "RAD_FUZZ needs clang: configure with CC=clang CXX=clang++")
+  endif()
+  # Coverage feedback and sanitizers in every library; the fuzz programs add libFuzzer's main.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

@@ -1,25 +1,49 @@
 #!/usr/bin/env bash
 # Sets up the machine, builds rad and runs every test. Exits non-zero on any failure.
-#   ./scripts/test.sh              the whole suite (Release build in build/)
-#   ./scripts/test.sh --sanitize   the same under AddressSanitizer + UBSan (build-asan/)
+#   ./scripts/test.sh                     the whole suite (Release build in build/)
+#   ./scripts/test.sh --sanitize          the same under AddressSanitizer + UBSan (build-asan/)
+#   ./scripts/test.sh --sanitize --subset under the sanitizers, only the controller, dialogue,
+#                                         scenarios (without the runner), fuzz-corpus and CLI tests
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
 sanitize=0
+subset=0
 for arg in "$@"; do
   case "$arg" in
     --sanitize) sanitize=1 ;;
-    -h|--help) sed -n '2,4p' "$0"; exit 0 ;;
+    --subset) subset=1 ;;
+    -h|--help) sed -n '2,6p' "$0"; exit 0 ;;
     *) echo "test.sh: unknown option '$arg' (try --help)" >&2; exit 2 ;;
   esac
 done
+if [ "$subset" -eq 1 ] && [ "$sanitize" -eq 0 ]; then
+  echo "test.sh: --subset goes with --sanitize" >&2
+  exit 2
+fi
 
 ./scripts/setup.sh
+ctest_args=(--output-on-failure -j "$(nproc)" --timeout 600)
 if [ "$sanitize" -eq 1 ]; then
   export BUILD_DIR=build-asan
+  # A leak at exit is a finding too; UBSan stops at the first report with a stack.
+  export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=0}
+  export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
+  if [ "$subset" -eq 1 ]; then
+    # Only the pure-logic tests and the command line: the simulation tests are the slow part.
+    cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Release -DRAD_SANITIZE=ON \
+      -DRAD_BUILD_BENCHMARKS=OFF >/dev/null
+    cmake --build build-asan -j "${RAD_BUILD_JOBS:-$(nproc)}" \
+      --target rad controller_test dialogue_test scenarios_test fuzz_corpus_test
+    # Test programs outside the subset are not built; CTest lists them as *_NOT_BUILT.
+    for dir in controller scenarios fuzz cli; do
+      ctest --test-dir "build-asan/tests/$dir" "${ctest_args[@]}" -E '_NOT_BUILT$'
+    done
+    exit 0
+  fi
   ./scripts/build.sh -DRAD_SANITIZE=ON -DRAD_BUILD_BENCHMARKS=OFF
 else
   ./scripts/build.sh
 fi
 cd "${BUILD_DIR:-build}"
-ctest --output-on-failure -j "$(nproc)" --timeout 600
+ctest "${ctest_args[@]}"

@@ -1,0 +1,1 @@
+motion: {dressing_speed: 0.05}

@@ -1,0 +1,6 @@
+nlu:
+- intent: affirm
+  examples: |
+    - Ã( bad utf8
+    -
+    - bell

@@ -1,0 +1,5 @@
+set: bad
+trials:
+  - id: a
+    seed: 1
+    colour: blue

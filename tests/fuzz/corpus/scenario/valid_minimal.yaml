@@ -1,0 +1,4 @@
+set: minimal
+trials:
+  - id: only
+    seed: 7
