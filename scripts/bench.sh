@@ -10,7 +10,8 @@ mkdir -p results/bench
 out=results/bench/latest.json
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-for b in build/bench/*; do
+build_dir=${BUILD_DIR:-build}
+for b in "$build_dir"/bench/*; do
   [ -x "$b" ] || continue
   name=$(basename "$b")
   echo "== $name" >&2
@@ -22,7 +23,10 @@ import json, pathlib, sys
 runs = []
 context = None
 for f in sorted(pathlib.Path(sys.argv[1]).glob("*.json")):
-    d = json.loads(f.read_text())
+    text = f.read_text().strip()
+    if not text:  # a program whose benchmarks the filter left out writes nothing
+        continue
+    d = json.loads(text)
     context = context or d.get("context")
     runs += d.get("benchmarks", [])
 pathlib.Path(sys.argv[2]).write_text(json.dumps({"context": context, "benchmarks": runs}, indent=1))
