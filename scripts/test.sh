@@ -35,9 +35,11 @@ if [ "$sanitize" -eq 1 ]; then
       -DRAD_BUILD_BENCHMARKS=OFF >/dev/null
     cmake --build build-asan -j "${RAD_BUILD_JOBS:-$(nproc)}" \
       --target rad controller_test dialogue_test scenarios_test fuzz_corpus_test
-    # Test programs outside the subset are not built; CTest lists them as *_NOT_BUILT.
+    # Test programs outside the subset are not built; CTest lists them as *_NOT_BUILT. The
+    # 1,000-trace property test takes most of 10 min under the sanitizers: it runs in the normal
+    # suite, and the same code is covered here by the transition table and the 100,000-tick test.
     for dir in controller scenarios fuzz cli; do
-      ctest --test-dir "build-asan/tests/$dir" "${ctest_args[@]}" -E '_NOT_BUILT$'
+      ctest --test-dir "build-asan/tests/$dir" "${ctest_args[@]}" -E '_NOT_BUILT$|StrategyProperty'
     done
     exit 0
   fi

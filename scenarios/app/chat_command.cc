@@ -27,6 +27,7 @@
 #include "commands.h"
 #include "rad/controller/dressing_controller.h"
 #include "rad/dialogue/dialogue_manager.h"
+#include "rad/dialogue/text.h"
 #include "rad/runner/trial_runner.h"
 #include "rad/scenarios/metrics.h"
 #include "rad/scenarios/scenario.h"
@@ -447,6 +448,11 @@ int RunChat(const ChatArgs& args) {
   auto handle_text = [&](double t, const std::string& raw) {
     const std::string text = Trim(raw);
     if (text.empty()) return;
+    // Too long, not UTF-8 or with control characters: refused on its own, the session goes on.
+    if (const std::string why = dialogue::CheckUserText(text); !why.empty()) {
+      out.Line(t, Console::Style::kWarn, "", "that line was not sent to the robot: " + why);
+      return;
+    }
     const std::string cmd = Lower(text);
     if (cmd == "help" || cmd == "?") {
       PrintHelp(out, trial);

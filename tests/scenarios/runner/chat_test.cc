@@ -54,6 +54,17 @@ TEST(Chat, ScriptedConversationDressesTheArm) {
   EXPECT_EQ(ReadJson(dir / "summary.json")["outcome"], "completed");
 }
 
+TEST(Chat, BadLinesAreRefusedOneByOneAndTheSessionGoesOn) {
+  const auto r =
+      RunRad("chat", std::string("let's get dressed\n") + "\xff\xfe not utf-8\n" + "\x1b[2J\n" +
+                         std::string(3000, 'a') + "\n" + "it's in the gripper\nquit\n");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::string& t = r.output;
+  EXPECT_EQ(Count(t, "that line was not sent to the robot"), 3u) << t;
+  EXPECT_EQ(t.find("\x1b[2J"), std::string::npos);  // never echoed raw to the terminal
+  EXPECT_NE(t.find("(understood: garment_ready"), std::string::npos) << t;
+}
+
 TEST(Chat, EndOfInputAbortsSafely) {
   const auto r = RunRad("chat", "let's get dressed\nhelp\nit's in\n");
   ASSERT_EQ(r.exit_code, 0) << r.output;
