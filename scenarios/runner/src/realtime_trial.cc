@@ -167,6 +167,8 @@ TrialResult RunTrialRealtime(const scenarios::TrialSet& set, const scenarios::Tr
     sim.Stop();
     result.mujoco_warnings = sim.WarningCount();
     result.summary = scenarios::WriteTrialOutputs(options.out_dir, set, trial, record);
+    scenarios::WriteFileAtomic(options.out_dir / set.name / trial.id / "dialogue.jsonl",
+                               FormatDialogueJsonl(chat.log()));
     hw::WriteLatencyJson(stats, (options.out_dir / set.name / trial.id / "latency.json").string());
   } catch (const std::exception& e) {
     result.error = e.what();

@@ -200,6 +200,25 @@ class Renders {
 
 }  // namespace
 
+std::string FormatDialogueJsonl(const std::vector<dialogue::Turn>& turns) {
+  std::string out;
+  for (const auto& t : turns) {
+    nlohmann::json j;
+    j["time_s"] = t.time_s;
+    j["speaker"] = t.speaker == dialogue::Turn::Speaker::kPerson ? "participant" : "robot";
+    j["text"] = t.text;
+    j["intent"] = t.intent;
+    j["confidence"] = t.confidence;
+    j["context"] = t.context;
+    j["response"] = t.response;
+    j["reply"] = t.reply;
+    j["request"] = t.request ? std::string(ToString(*t.request)) : std::string();
+    j["queued"] = t.queued;
+    out += j.dump() + "\n";
+  }
+  return out;
+}
+
 TrialResult RunTrial(const TrialSet& set, const TrialSpec& trial_in, const SharedModels& models,
                      const RunOptions& options) {
   const auto wall_start = std::chrono::steady_clock::now();
@@ -339,6 +358,7 @@ TrialResult RunTrial(const TrialSet& set, const TrialSpec& trial_in, const Share
     sim.Stop();
     result.mujoco_warnings = sim.WarningCount();
     result.summary = scenarios::WriteTrialOutputs(options.out_dir, set, trial, record);
+    scenarios::WriteFileAtomic(trial_dir / "dialogue.jsonl", FormatDialogueJsonl(chat.log()));
   } catch (const std::exception& e) {
     result.error = e.what();
   }

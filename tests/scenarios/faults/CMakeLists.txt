@@ -4,3 +4,7 @@ rad_add_test(fault_matrix_test
   SOURCES fault_matrix_test.cc
   LIBS rad::runner
   LABELS faults)
+
+rad_add_test(dialogue_log_test
+  SOURCES dialogue_log_test.cc
+  LIBS rad::runner)

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "rad/controller/kinematics.h"
+#include "rad/dialogue/dialogue_manager.h"
 #include "rad/dialogue/intent_classifier.h"
 #include "rad/dialogue/training_data.h"
 #include "rad/scenarios/scenario.h"
@@ -55,6 +56,10 @@ struct TrialResult {
   double wall_time_s = 0.0;  // [s]
   int mujoco_warnings = 0;
 };
+
+// Every turn of the conversation, one JSON object per line (time, speaker, text, intent,
+// confidence, context, reply, the request it caused): written as dialogue.jsonl beside the logs.
+std::string FormatDialogueJsonl(const std::vector<dialogue::Turn>& turns);
 
 // Runs one trial to its end (or its time limit, then a safe abort) and writes its outputs under
 // out_dir/SET/TRIAL/. Never throws: a failure is reported in TrialResult::error.
