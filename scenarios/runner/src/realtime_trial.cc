@@ -108,9 +108,7 @@ TrialResult RunTrialRealtime(const scenarios::TrialSet& set, const scenarios::Tr
     RequestQueue queue;
     dialogue::DialogueManager chat(models.classifier, models.dialogue.domain, &queue);
     scenarios::SimulatedParticipant person(trial);
-    person.SetSegmentLengths({sim.config().person.hand_length_m / 2.0,
-                              sim.config().person.forearm_length_m,
-                              sim.config().person.upper_arm_length_m});
+    person.SetSegmentLengths(SegmentLengths(sim.config()));
     ArmState state;
     sim.Read(&state);
     controller.Reset(state);

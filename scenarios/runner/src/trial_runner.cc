@@ -44,12 +44,6 @@ std::shared_ptr<const SharedModels> SharedModels::Load(const std::string& models
 
 namespace {
 
-// Lengths of the path segments ending at LWRS, LELB and LSHO, from the person's dimensions [m]:
-// the hand keypoint sits mid-hand, so the first segment is half a hand.
-std::array<double, 3> SegmentLengths(const sim::SimConfig& c) {
-  return {c.person.hand_length_m / 2.0, c.person.forearm_length_m, c.person.upper_arm_length_m};
-}
-
 sim::SnagConfig ToSimSnag(const SnagSpec& spec, int index, const std::array<double, 3>& lengths,
                           const scenarios::ParticipantSpec& participant) {
   sim::SnagConfig s;
@@ -104,6 +98,10 @@ YAML::Node Merge(const YAML::Node& base, const YAML::Node& over) {
 }
 
 }  // namespace
+
+std::array<double, 3> SegmentLengths(const sim::SimConfig& c) {
+  return {c.person.hand_length_m / 2.0, c.person.forearm_length_m, c.person.upper_arm_length_m};
+}
 
 sim::SimConfig BuildSimConfig(const TrialSet& set, const TrialSpec& trial,
                               const std::string& models_dir) {

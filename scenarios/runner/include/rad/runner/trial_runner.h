@@ -4,6 +4,7 @@
 // TrialRecord; the tables are computed from it afterwards, never from the scenario.
 #pragma once
 
+#include <array>
 #include <filesystem>
 #include <functional>
 #include <memory>
@@ -48,6 +49,10 @@ struct SharedModels {
 // trial's posture, seed and snags. @throws ConfigError.
 sim::SimConfig BuildSimConfig(const scenarios::TrialSet& set, const scenarios::TrialSpec& trial,
                               const std::string& models_dir);
+
+// Lengths of the path segments ending at LWRS, LELB and LSHO, from the person's dimensions [m]:
+// the hand keypoint sits mid-hand, so the first segment is half a hand.
+std::array<double, 3> SegmentLengths(const sim::SimConfig& config);
 
 struct TrialResult {
   scenarios::TrialRecord record;
