@@ -623,18 +623,7 @@ int RunChat(const ChatArgs& args) {
       }
     }
     if (!args.out.empty() && t + 1e-9 >= next_sample) {
-      scenarios::TimeSample s;
-      s.time_s = t;
-      const Wrench& w = state.O_F_ext_hat_K;
-      s.force_xyz_n = {w[0], w[1], w[2]};
-      s.force_n = tm.force_n;
-      s.ee_speed_mps = tm.ee_speed_mps;
-      s.speed_factor = tm.speed_factor;
-      s.state = tm.state;
-      s.waypoint = tm.last_waypoint;
-      s.snag_tensions_n.resize(num_snags);
-      for (int i = 0; i < num_snags; ++i) s.snag_tensions_n[i] = sim.Snag(i).tension_n;
-      record.samples.push_back(std::move(s));
+      record.samples.push_back(runner::Sample(state, tm, sim));
       next_sample += kSampleS;
     }
     if (chunk_start) out.Refresh();

@@ -198,6 +198,22 @@ class Renders {
 
 }  // namespace
 
+scenarios::TimeSample Sample(const ArmState& state, const ControllerTelemetry& telemetry,
+                             const sim::SimBackend& sim) {
+  scenarios::TimeSample s;
+  s.time_s = state.time_s;
+  const Wrench& w = state.O_F_ext_hat_K;
+  s.force_xyz_n = {w[0], w[1], w[2]};
+  s.force_n = telemetry.force_n;
+  s.ee_speed_mps = telemetry.ee_speed_mps;
+  s.speed_factor = telemetry.speed_factor;
+  s.state = telemetry.state;
+  s.waypoint = telemetry.last_waypoint;
+  s.snag_tensions_n.resize(sim.SnagCount());
+  for (int i = 0; i < sim.SnagCount(); ++i) s.snag_tensions_n[i] = sim.Snag(i).tension_n;
+  return s;
+}
+
 std::string FormatDialogueJsonl(const std::vector<dialogue::Turn>& turns) {
   std::string out;
   for (const auto& t : turns) {
@@ -318,18 +334,7 @@ TrialResult RunTrial(const TrialSet& set, const TrialSpec& trial_in, const Share
       }
 
       if (t + 1e-9 >= next_sample) {
-        scenarios::TimeSample s;
-        s.time_s = t;
-        const Wrench& w = state.O_F_ext_hat_K;
-        s.force_xyz_n = {w[0], w[1], w[2]};
-        s.force_n = telemetry.force_n;
-        s.ee_speed_mps = telemetry.ee_speed_mps;
-        s.speed_factor = telemetry.speed_factor;
-        s.state = telemetry.state;
-        s.waypoint = telemetry.last_waypoint;
-        s.snag_tensions_n.resize(num_snags);
-        for (int i = 0; i < num_snags; ++i) s.snag_tensions_n[i] = sim.Snag(i).tension_n;
-        record.samples.push_back(std::move(s));
+        record.samples.push_back(Sample(state, telemetry, sim));
         next_sample += options.sample_period_s;
       }
       renders.Frame(sim, hud);

@@ -10,12 +10,14 @@
 #include <memory>
 #include <string>
 
+#include "rad/controller/dressing_controller.h"
 #include "rad/controller/kinematics.h"
 #include "rad/dialogue/dialogue_manager.h"
 #include "rad/dialogue/intent_classifier.h"
 #include "rad/dialogue/training_data.h"
 #include "rad/scenarios/scenario.h"
 #include "rad/scenarios/writers.h"
+#include "rad/sim/sim_backend.h"
 #include "rad/sim/sim_config.h"
 
 namespace rad::runner {
@@ -53,6 +55,10 @@ sim::SimConfig BuildSimConfig(const scenarios::TrialSet& set, const scenarios::T
 // Lengths of the path segments ending at LWRS, LELB and LSHO, from the person's dimensions [m]:
 // the hand keypoint sits mid-hand, so the first segment is half a hand.
 std::array<double, 3> SegmentLengths(const sim::SimConfig& config);
+
+// One time-series sample: the force the controller read, its telemetry, each snag's tension.
+scenarios::TimeSample Sample(const ArmState& state, const ControllerTelemetry& telemetry,
+                             const sim::SimBackend& sim);
 
 struct TrialResult {
   scenarios::TrialRecord record;
