@@ -1,5 +1,6 @@
 #include "rad/controller/impedance_controller.h"
 
+#include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
@@ -12,8 +13,6 @@ namespace {
 
 using Vector6d = Eigen::Matrix<double, 6, 1>;
 using Matrix6d = Eigen::Matrix<double, 6, 6>;
-using Matrix7d = Eigen::Matrix<double, kNumJoints, kNumJoints>;
-using Matrix76d = Eigen::Matrix<double, kNumJoints, 6>;
 
 // The first tick after Reset has no previous time stamp: assume one 1 kHz period [s].
 constexpr double kFirstTickDtS = 0.001;
@@ -47,10 +46,10 @@ Eigen::Vector3d OrientationError(const Eigen::Quaterniond& reference,
   return delta.vec() * (angle / sin_half);
 }
 
-// (J^+)^T = (J J^T)^+ J. Exact Moore-Penrose away from singularities, so the nullspace torque
-// then produces no task-space force; near one, small singular values are damped smoothly.
-Eigen::Matrix<double, 6, kNumJoints> TransposedPseudoInverse(const Matrix67d& jacobian) {
-  const Matrix6d jjt = jacobian * jacobian.transpose();
+// (J J^T)^+ with the singular values of J below the band damped smoothly: exact Moore-Penrose
+// above it, so the nullspace torque then produces no task-space force. The slow path (a 6x6
+// eigen-decomposition), taken only near a singularity.
+Matrix6d DampedInverseNearSingularity(const Matrix6d& jjt) {
   const Eigen::SelfAdjointEigenSolver<Matrix6d> eigen(jjt);
   Vector6d inverse;
   for (int i = 0; i < 6; ++i) {
@@ -65,7 +64,25 @@ Eigen::Matrix<double, 6, kNumJoints> TransposedPseudoInverse(const Matrix67d& ja
     inverse[i] = denominator > 0.0 ? 1.0 / denominator : 0.0;
   }
   const Matrix6d& u = eigen.eigenvectors();
-  return u * inverse.asDiagonal() * u.transpose() * jacobian;
+  return u * inverse.asDiagonal() * u.transpose();
+}
+
+// (I - J^T (J^+)^T) posture, without forming the 7x7 projector. A Cholesky inverse of J J^T
+// gives the exact answer whenever its Frobenius norm proves every singular value of J clears
+// the damping band (sigma_min^2 >= 1 / ||(J J^T)^-1||_F); only otherwise is the eigen path
+// needed. Same result as always taking that path, at a fraction of the cost per tick.
+Vector7d ProjectOntoNullspace(const Matrix67d& jacobian, const Vector7d& posture) {
+  const Matrix6d jjt = jacobian * jacobian.transpose();
+  const Vector6d task = jacobian * posture;
+  const Eigen::LLT<Matrix6d> cholesky(jjt);
+  if (cholesky.info() == Eigen::Success) {
+    const Matrix6d inverse = cholesky.solve(Matrix6d::Identity());
+    // Written so that a NaN norm fails the test and falls through to the slow path.
+    if (inverse.norm() * kDampingBand * kDampingBand <= 1.0) {
+      return posture - jacobian.transpose() * (inverse * task);
+    }
+  }
+  return posture - jacobian.transpose() * (DampedInverseNearSingularity(jjt) * task);
 }
 
 void CheckConfig(const ImpedanceConfig& c) {
@@ -142,10 +159,7 @@ Vector7d CartesianImpedanceController::Law(double time_s, const Vector7d& q, con
 
   const Vector7d posture = config_.nullspace_stiffness_nm_per_rad * (q_nullspace - q) -
                            config_.nullspace_damping_nms_per_rad * dq;
-  const Matrix7d projector =
-      Matrix7d::Identity() - jacobian.transpose() * TransposedPseudoInverse(jacobian);
-
-  return jacobian.transpose() * wrench + projector * posture + coriolis;
+  return jacobian.transpose() * wrench + ProjectOntoNullspace(jacobian, posture) + coriolis;
 }
 
 JointVector CartesianImpedanceController::Compute(double time_s, const Vector7d& q,

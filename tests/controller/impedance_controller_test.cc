@@ -4,6 +4,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/QR>
+#include <Eigen/SVD>
 #include <atomic>
 #include <cmath>
 #include <cstdlib>
@@ -158,6 +159,62 @@ TEST(ImpedanceLawTest, NullspaceTermIsProjectedPostureAndExertsNoTaskForce) {
     ASSERT_LT(force.cwiseAbs().maxCoeff(), 1e-9) << "seed " << seed;
     ASSERT_GT(nullspace.norm(), 1e-3) << "the posture term should not vanish here";
   }
+}
+
+// The damped nullspace torque of the controller's documentation, built from an SVD of J: each
+// singular value sigma below 0.02 gets damping 0.02^2 (1 - (sigma / 0.02)^2) added to sigma^2.
+Vector7d ReferenceDampedNullspace(const Matrix67d& jacobian, const Vector7d& posture) {
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(Eigen::MatrixXd(jacobian), Eigen::ComputeFullU);
+  const Eigen::VectorXd sigma = svd.singularValues();  // 6 values
+  Eigen::VectorXd inverse(6);
+  for (int i = 0; i < 6; ++i) {
+    const double r = sigma[i] / 0.02;
+    const double damping_sq = r < 1.0 ? 0.02 * 0.02 * (1.0 - r * r) : 0.0;
+    inverse[i] = 1.0 / (sigma[i] * sigma[i] + damping_sq);
+  }
+  const Eigen::MatrixXd u = svd.matrixU();
+  const Eigen::VectorXd task = u * inverse.asDiagonal() * u.transpose() * (jacobian * posture);
+  return posture - jacobian.transpose() * task;
+}
+
+// From the ready pose straight into the stretched-out arm (q = 0, several singular values at
+// zero): far, inside the band and exactly singular. The fast and slow paths of the controller
+// must agree with the reference all the way, so the switch between them is invisible.
+TEST(ImpedanceLawTest, NullspaceTermIsDampedSmoothlyIntoASingularity) {
+  ImpedanceConfig config;
+  config.nullspace_stiffness_nm_per_rad = 10.0;
+  config.nullspace_damping_nms_per_rad = 0.0;
+  const CartesianImpedanceController with_ns(config);
+  const CartesianImpedanceController without_ns(NoNullspace());
+  Vector7d ready;
+  ready << 0, -kPi / 4, 0, -3 * kPi / 4, 0, kPi / 2, kPi / 4;
+  const Vector7d q_ns = NearReady(7);
+  const Vector7d zero = Vector7d::Zero();
+  int damped = 0, exact = 0;
+  Vector7d previous = Vector7d::Zero();
+  for (int n = 0; n <= 400; ++n) {
+    const double t = n / 400.0;
+    const Arm arm = ArmAt((1.0 - t) * ready);
+    const CartesianTarget target = Displaced(arm.tip, {0, 0, 0}, 0.0, {0, 0, 1});
+    const Vector7d nullspace =
+        with_ns.Law(0.0, arm.q, zero, arm.tip, arm.jacobian, zero, target, q_ns) -
+        without_ns.Law(0.0, arm.q, zero, arm.tip, arm.jacobian, zero, target, q_ns);
+    const Vector7d expected = ReferenceDampedNullspace(arm.jacobian, 10.0 * (q_ns - arm.q));
+    ASSERT_TRUE(nullspace.allFinite()) << "t " << t;
+    ASSERT_LT((nullspace - expected).cwiseAbs().maxCoeff(), 1e-8 * (1.0 + expected.norm()))
+        << "t " << t;
+    const double sigma_min =
+        Eigen::JacobiSVD<Eigen::MatrixXd>(Eigen::MatrixXd(arm.jacobian)).singularValues()[5];
+    (sigma_min < 0.02 ? damped : exact) += 1;
+    // Bounded even at the singularity: the posture torque is 10 N m/rad times at most ~5 rad.
+    ASSERT_LT(nullspace.norm(), 200.0) << "t " << t;
+    if (n > 0) {
+      ASSERT_LT((nullspace - previous).norm(), 5.0) << "a jump at t " << t;
+    }
+    previous = nullspace;
+  }
+  EXPECT_GT(damped, 0) << "the sweep should reach the damping band";
+  EXPECT_GT(exact, 0);
 }
 
 // With J = [I 0], the first six torques are the task wrench itself.
