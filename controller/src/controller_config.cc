@@ -63,6 +63,7 @@ ControllerConfig ParseControllerConfig(YamlMap& map) {
     f.hysteresis_n = m.Double("hysteresis_n", f.hysteresis_n, 0.0, 50.0);
     f.lowpass_cutoff_hz = m.Double("lowpass_cutoff_hz", f.lowpass_cutoff_hz, 0.0, 500.0);
     f.max_invalid_samples = m.Int("max_invalid_samples", f.max_invalid_samples, 0, 1000);
+    f.max_frozen_samples = m.Int("max_frozen_samples", f.max_frozen_samples, 0, 1000000);
     m.Finish();
   }
   {
@@ -183,6 +184,7 @@ YAML::Node ToYaml(const ControllerConfig& c) {
   n["force"]["hysteresis_n"] = c.force.hysteresis_n;
   n["force"]["lowpass_cutoff_hz"] = c.force.lowpass_cutoff_hz;
   n["force"]["max_invalid_samples"] = c.force.max_invalid_samples;
+  n["force"]["max_frozen_samples"] = c.force.max_frozen_samples;
   auto stiff = [](const StiffnessSet& s) {
     YAML::Node m;
     m["translational_n_per_m"] = s.translational_n_per_m;

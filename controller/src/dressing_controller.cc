@@ -729,7 +729,7 @@ ArmCommand DressingController::Tick(const ArmState& state, const PersonPose& pos
   const bool was_faulted = force_.faulted();
   const ForceMonitor::Sample sample = force_.Update(state.O_F_ext_hat_K, dt_);
   if (force_.faulted() && !was_faulted) {
-    Emit(EventType::kSensorFault, 0);
+    Emit(EventType::kSensorFault, force_.frozen() ? 2 : 0);
     if (config_.snag.strategy != SnagStrategy::kNone) StartAbort(AbortReason::kSensorFault);
   }
   HandleForce(sample);

@@ -97,7 +97,14 @@ std::string Describe(const Event& e, const LogContext& c) {
     case EventType::kEmergencyStop:
       return Printf("EMERGENCY STOP | force %.4f N", e.force_n);
     case EventType::kSensorFault:
-      return e.a == 0 ? "sensor fault: force reading invalid" : "sensor fault: person pose lost";
+      switch (e.a) {
+        case 0:
+          return "sensor fault: force reading invalid";
+        case 1:
+          return "sensor fault: person pose lost";
+        default:
+          return "sensor fault: force reading frozen";
+      }
     case EventType::kRobotStopped:
       return Printf("the robot stopped itself (mode %d)", e.a);
   }

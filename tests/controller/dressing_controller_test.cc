@@ -349,6 +349,25 @@ TEST(DressingController, InvalidForceReadingsAreHeldThenFaultAndAbort) {
   EXPECT_EQ(rig.controller().state(), ControllerState::kAborted);
 }
 
+TEST(DressingController, AFrozenForceReadingIsASensorFaultAndAborts) {
+  ControllerConfig cfg = FastConfig();
+  Rig rig(cfg);
+  rig.Begin();
+  ASSERT_TRUE(rig.RunUntilState(ControllerState::kDressing, 30.0));
+  // The stream freezes at a plausible 4 N: the first frozen reading is still a change.
+  rig.arm().InjectSensorValue(true, 4.0);
+  for (int i = 0; i <= cfg.force.max_frozen_samples; ++i) rig.Tick();
+  EXPECT_EQ(rig.controller().state(), ControllerState::kDressing);
+  EXPECT_EQ(rig.Count(EventType::kSensorFault), 0);
+  rig.Tick();
+  EXPECT_EQ(rig.controller().state(), ControllerState::kAbortOpening);
+  ASSERT_NE(rig.First(EventType::kSensorFault), nullptr);
+  EXPECT_EQ(rig.First(EventType::kSensorFault)->a, 2);
+  EXPECT_EQ(rig.First(EventType::kAbortStarted)->a, uint8_t(AbortReason::kSensorFault));
+  ASSERT_TRUE(rig.RunToEnd(60.0));
+  EXPECT_EQ(rig.controller().state(), ControllerState::kAborted);
+}
+
 TEST(DressingController, LostPoseHoldsTheMotionAndAbortsWhenLostTooLong) {
   ControllerConfig cfg = FastConfig();
   cfg.motion.pose_abort_s = 3.0;

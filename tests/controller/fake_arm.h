@@ -35,8 +35,13 @@ class FakeArm final : public ArmBackend {
     s->O_T_EE = ToTransform(tip);
     const Eigen::Vector3d f = force_ ? force_(time_s_, tip.translation()) : Eigen::Vector3d::Zero();
     last_force_ = f;
-    // The sensor reports what a person or a snag applies; override_ lets a test inject NaN.
-    for (int i = 0; i < 3; ++i) s->O_F_ext_hat_K[i] = sensor_override_ ? override_value_ : f[i];
+    // The sensor reports what a person or a snag applies, with a micro-newton dither standing in
+    // for a live sensor's noise (an exact repeat is a frozen stream); override_ injects a value.
+    ++reads_;
+    for (int i = 0; i < 3; ++i) {
+      const double dither_n = 1e-6 * static_cast<double>((reads_ + i) % 3 - 1);
+      s->O_F_ext_hat_K[i] = sensor_override_ ? override_value_ : f[i] + dither_n;
+    }
     s->coriolis = {};
     s->gripper_width_m = gripper_open_ ? 0.08 : 0.0;
     s->gripper_grasped = !gripper_open_;
@@ -83,6 +88,7 @@ class FakeArm final : public ArmBackend {
   ForceScript force_;
   Eigen::Vector3d last_force_ = Eigen::Vector3d::Zero();
   bool sensor_override_ = false;
+  long reads_ = 0;
   double override_value_ = 0.0;
   bool gripper_open_ = true;
   RobotMode mode_ = RobotMode::kMove;

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <numbers>
 
@@ -77,6 +78,45 @@ TEST(ForceMonitor, InvalidReadingsHoldTheLastValueThenFault) {
   m.Update({std::numeric_limits<double>::infinity(), 0, 0, 0, 0, 0}, 1e-3);
   EXPECT_TRUE(m.faulted());
   m.Update(Fz(1.0), 1e-3);
+  EXPECT_FALSE(m.faulted());
+}
+
+TEST(ForceMonitor, ABitIdenticalRunOfReadingsIsAFrozenSensor) {
+  ForceMonitorConfig c;
+  c.max_frozen_samples = 5;
+  ForceMonitor m(c);
+  m.Update(Fz(3.0), 1e-3);
+  for (int i = 0; i < 5; ++i) {
+    m.Update(Fz(3.0), 1e-3);
+    EXPECT_FALSE(m.faulted()) << i;
+  }
+  m.Update(Fz(3.0), 1e-3);  // the sixth repeat
+  EXPECT_TRUE(m.frozen());
+  EXPECT_TRUE(m.faulted());
+  EXPECT_FALSE(m.invalid());
+  m.Update(Fz(3.0 + 1e-9), 1e-3);  // any change at all is a live reading again
+  EXPECT_FALSE(m.faulted());
+  // A zeroed stream is a frozen one too.
+  for (int i = 0; i < 7; ++i) m.Update(Fz(0.0), 1e-3);
+  EXPECT_TRUE(m.frozen());
+  m.Reset();
+  EXPECT_FALSE(m.faulted());
+}
+
+TEST(ForceMonitor, NoisyReadingsNeverLookFrozenAndZeroDisablesTheCheck) {
+  ForceMonitor live;                       // the default: 200 repeats
+  std::uint64_t x = 88172645463325252ull;  // xorshift: a noise of +-0.5 mN around 10 N
+  for (int i = 0; i < 100000; ++i) {
+    x ^= x << 13;
+    x ^= x >> 7;
+    x ^= x << 17;
+    live.Update(Fz(10.0 + 1e-3 * (static_cast<double>(x % 1000) / 1000.0 - 0.5)), 1e-3);
+    ASSERT_FALSE(live.faulted()) << i;
+  }
+  ForceMonitorConfig off;
+  off.max_frozen_samples = 0;
+  ForceMonitor m(off);
+  for (int i = 0; i < 100000; ++i) m.Update(Fz(10.0), 1e-3);
   EXPECT_FALSE(m.faulted());
 }
 

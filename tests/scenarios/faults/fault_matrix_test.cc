@@ -2,6 +2,7 @@
 // must end in a terminal state with the robot at rest and the event log complete.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 
@@ -106,6 +107,16 @@ TEST(FaultMatrix, EveryFaultEndsSafeWithTheLogComplete) {
     if (f.kind == scenarios::FaultKind::kForceNan || f.kind == scenarios::FaultKind::kForceInf) {
       if (f.at_s >= 9.0) {  // while holding the garment: a sensor fault aborts
         EXPECT_EQ(res.summary.abort_reason, "sensor_fault");
+      }
+    }
+    if (f.kind == scenarios::FaultKind::kForceStuck ||
+        f.kind == scenarios::FaultKind::kForceDropout) {
+      if (f.at_s >= 9.0) {  // a frozen or zeroed reading for 6 s: detected, then a safe abort
+        EXPECT_EQ(res.summary.abort_reason, "sensor_fault");
+        const bool reported = std::any_of(
+            res.record.events.begin(), res.record.events.end(),
+            [](const Event& e) { return e.type == EventType::kSensorFault && e.a == 2; });
+        EXPECT_TRUE(reported) << "no frozen-reading fault in the log";
       }
     }
     if (f.kind == scenarios::FaultKind::kChatSilence) {

@@ -104,7 +104,7 @@ enum class EventType : std::uint8_t {
   kSafePoseReached,
   kHomeReached,
   kEmergencyStop,
-  kSensorFault,   // a: 0 force invalid, 1 pose lost
+  kSensorFault,   // a: 0 force invalid (NaN/Inf), 1 pose lost, 2 force reading frozen
   kRobotStopped,  // the backend reported a stop; a: RobotMode
 };
 std::string_view ToString(EventType t);

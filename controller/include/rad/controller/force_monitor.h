@@ -2,6 +2,8 @@
 // (15-35 N), hazardous (> 35 N), with hysteresis so that noise near a threshold does not chatter.
 #pragma once
 
+#include <array>
+
 #include "rad/controller/arm_types.h"
 #include "rad/controller/events.h"
 
@@ -13,6 +15,10 @@ struct ForceMonitorConfig {
   double hysteresis_n = 0.5;       // a band is left only this far below its edge [N]
   double lowpass_cutoff_hz = 0.0;  // first-order filter on the magnitude; 0 disables it [Hz]
   int max_invalid_samples = 10;    // consecutive NaN/Inf readings tolerated before a fault
+  // Consecutive bit-identical force readings tolerated before a fault; 0 disables the check. A
+  // live estimate (the Panda's, or the simulated one) carries noise and never repeats exactly,
+  // so a long exact repeat means a frozen or zeroed stream, blind to any snag [samples].
+  int max_frozen_samples = 200;
 };
 
 class ForceMonitor {
@@ -33,7 +39,12 @@ class ForceMonitor {
   [[nodiscard]] ForceBand band() const { return band_; }
   [[nodiscard]] double force_n() const { return filtered_n_; }
   // True once more than `max_invalid_samples` consecutive readings were invalid.
-  [[nodiscard]] bool faulted() const { return invalid_run_ > config_.max_invalid_samples; }
+  [[nodiscard]] bool invalid() const { return invalid_run_ > config_.max_invalid_samples; }
+  // True once more than `max_frozen_samples` consecutive readings repeated the one before.
+  [[nodiscard]] bool frozen() const {
+    return config_.max_frozen_samples > 0 && frozen_run_ > config_.max_frozen_samples;
+  }
+  [[nodiscard]] bool faulted() const { return invalid() || frozen(); }
   [[nodiscard]] const ForceMonitorConfig& config() const { return config_; }
   // The band of a magnitude given the band it is in now (the hysteresis rule).
   [[nodiscard]] ForceBand Classify(double force_n, ForceBand current) const;
@@ -44,6 +55,8 @@ class ForceMonitor {
   double filtered_n_ = 0.0;
   bool primed_ = false;
   int invalid_run_ = 0;
+  int frozen_run_ = 0;
+  std::array<double, 3> last_raw_{};  // the previous finite force reading [N]
 };
 
 }  // namespace rad
