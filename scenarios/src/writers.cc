@@ -505,7 +505,11 @@ std::vector<ComparisonRow> Compare(const nlohmann::json& figures, const YAML::No
           if (ours->is_string()) {
             row.pass = ours->get<std::string>() == paper.Scalar();
           } else if (ours->is_number()) {
-            row.pass = std::abs(ours->get<double>() - paper.as<double>()) < 1e-9;
+            double figure = 0.0;
+            if (!paper.IsScalar() || !YAML::convert<double>::decode(paper, figure)) {
+              throw m.ErrorAt(paper, "'" + path + ".paper' must be a number, as ours is");
+            }
+            row.pass = std::abs(ours->get<double>() - figure) < 1e-9;
           }
         } else {
           auto inside = [&](const nlohmann::json& v) {

@@ -15,6 +15,7 @@
 #include "rad/controller/controller_config.h"
 #include "rad/dialogue/training_data.h"
 #include "rad/scenarios/scenario.h"
+#include "rad/sim/sim_config.h"
 
 namespace rad::fuzz {
 namespace {
@@ -66,6 +67,15 @@ TEST(FuzzCorpus, ValidSeedsLoad) {
       map.Finish();
     }) << p;
   }
+  for (const fs::path& p : Seeds("sim_config")) {
+    if (!IsValidSeed(p)) continue;
+    const std::string text = Read(p);
+    if (text.find("postures:") == 0) {
+      EXPECT_NO_THROW(sim::PostureLibraryFromString(text, p.string())) << p;
+    } else {
+      EXPECT_NO_THROW(sim::SimConfigFromString(text, p.string(), RAD_MODELS_DIR)) << p;
+    }
+  }
   const dialogue::Domain domain = dialogue::LoadDomainFile(RAD_MODELS_DIR "/dialogue/domain.yml");
   for (const fs::path& p : Seeds("nlu_data")) {
     if (IsValidSeed(p)) {
@@ -79,6 +89,7 @@ TEST(FuzzCorpus, Scenario) { Replay("scenario", FuzzScenario); }
 TEST(FuzzCorpus, ControllerConfig) { Replay("controller_config", FuzzControllerConfig); }
 TEST(FuzzCorpus, NluData) { Replay("nlu_data", FuzzNluData); }
 TEST(FuzzCorpus, NluParse) { Replay("nlu_parse", FuzzNluParse); }
+TEST(FuzzCorpus, SimConfig) { Replay("sim_config", FuzzSimConfig); }
 
 }  // namespace
 }  // namespace rad::fuzz

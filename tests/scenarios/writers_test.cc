@@ -183,6 +183,15 @@ TEST(WritersTest, ComparisonBandsAndRanges) {
   } catch (const ConfigError& e) {
     EXPECT_EQ(std::string(e.what()).rfind("bad.yaml:2:", 0), 0u) << e.what();
   }
+  // A word where ours is a number is an error at its line, not an uncaught conversion.
+  const YAML::Node word =
+      LoadYamlString("human_intervention:\n  snags: {paper: many}\n", "word.yaml");
+  try {
+    Compare(figures, word, "word.yaml");
+    FAIL() << "a non-numeric paper figure must be rejected";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("word.yaml:2:", 0), 0u) << e.what();
+  }
 }
 
 }  // namespace

@@ -195,7 +195,8 @@ PostureLibrary ReadPostures(const YAML::Node& doc, const std::string& file) {
   if (!list.IsMap()) throw root.ErrorAt(list, "'postures' must map names to postures");
   PostureLibrary lib;
   for (const auto& kv : list) {
-    const std::string name = kv.first.as<std::string>();
+    if (!kv.first.IsScalar()) throw root.ErrorAt(kv.first, "a posture's name must be a plain word");
+    const std::string name = kv.first.Scalar();
     YamlMap m(kv.second, file, "postures." + name);
     Posture p;
     p.name = name;

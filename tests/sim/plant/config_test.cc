@@ -105,6 +105,13 @@ TEST(PostureLibrary, RejectsUnknownKeyAndMissingNeutral) {
   EXPECT_THROW(
       (void)PostureLibraryFromString("postures:\n  odd:\n    elbow_flexion_deg: 3\n", "p.yaml"),
       ConfigError);
+  // A list as a posture's name (found by fuzz_sim_config) is a ConfigError at its line.
+  try {
+    (void)PostureLibraryFromString("postures:\n  ? [neutral, raised]\n  : {}\n", "p.yaml");
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.line(), 2) << e.what();
+  }
 }
 
 }  // namespace

@@ -1,0 +1,3 @@
+postures:
+  ? [neutral, raised]
+  : {shoulder_abduction_deg: 10}

@@ -1,0 +1,1 @@
+physics: {timestep_s: 0.001, substeps: 3}
