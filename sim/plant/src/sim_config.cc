@@ -267,7 +267,10 @@ SnagConfig SnagFromYaml(YamlMap& m) {
   const double n = std::sqrt(c.direction[0] * c.direction[0] + c.direction[1] * c.direction[1] +
                              c.direction[2] * c.direction[2]);
   if (n < 1e-6) throw m.ErrorAt(m.Node("direction"), "'direction' must not be zero");
-  for (double& x : c.direction) x /= n;
+  // Already unit (as written back by SimConfigToYaml): kept as is, so a round trip is exact.
+  if (std::abs(n - 1.0) > 1e-12) {
+    for (double& x : c.direction) x /= n;
+  }
   if (c.kind == SnagKind::kDirectForce && c.profile_s_n.empty()) {
     throw m.ErrorAt(m.node(), "a direct_force snag needs 'profile_s_n'");
   }
