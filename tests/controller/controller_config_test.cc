@@ -49,9 +49,10 @@ TEST(ControllerConfig, RoundTripsThroughYaml) {
 }
 
 TEST(ControllerConfig, BadValuesNameFileAndLine) {
-  EXPECT_NE(ErrorOf("snag:\n  strategy: human\nforce:\n  potential_snag_n: 40\n")
-                .find("ctl.yaml:4:3: force thresholds must satisfy 0 < potential_snag_n < hazardous_n"),
-            std::string::npos);
+  EXPECT_NE(
+      ErrorOf("snag:\n  strategy: human\nforce:\n  potential_snag_n: 40\n")
+          .find("ctl.yaml:4:3: force thresholds must satisfy 0 < potential_snag_n < hazardous_n"),
+      std::string::npos);
   EXPECT_NE(ErrorOf("force:\n  potental_snag_n: 10\n")
                 .find("ctl.yaml:2:3: unknown key 'force.potental_snag_n'"),
             std::string::npos);

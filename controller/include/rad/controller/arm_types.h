@@ -3,6 +3,7 @@
 #pragma once
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
 
 namespace rad {
@@ -14,7 +15,7 @@ using Wrench = std::array<double, 6>;
 // Column-major 4x4 homogeneous transform, as in libfranka.
 using Transform = std::array<double, 16>;
 // Column-major 6x7 matrix, as libfranka's Model::zeroJacobian returns.
-using Jacobian = std::array<double, 6 * kNumJoints>;
+using Jacobian = std::array<double, std::size_t{6} * kNumJoints>;
 
 // What the robot is doing, independent of the controller (libfranka's RobotMode, reduced).
 enum class RobotMode : std::uint8_t {

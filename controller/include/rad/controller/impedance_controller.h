@@ -18,18 +18,18 @@
 namespace rad {
 
 struct StiffnessSet {
-  double translational_n_per_m = 600.0;   // K for x, y, z [N/m]
-  double rotational_nm_per_rad = 30.0;    // K for rotations [N m/rad]
+  double translational_n_per_m = 600.0;  // K for x, y, z [N/m]
+  double rotational_nm_per_rad = 30.0;   // K for rotations [N m/rad]
 };
 
 struct ImpedanceConfig {
-  StiffnessSet trajectory{600.0, 30.0};   // stiff enough to track the path under sleeve drag
-  StiffnessSet compliance{5.0, 10.0};     // near-zero translation: a person can move the garment
-  double damping_ratio = 1.0;             // zeta, dimensionless
-  double nullspace_stiffness_nm_per_rad = 10.0;  // K_ns [N m/rad]
+  StiffnessSet trajectory{600.0, 30.0};  // stiff enough to track the path under sleeve drag
+  StiffnessSet compliance{5.0, 10.0};    // near-zero translation: a person can move the garment
+  double damping_ratio = 1.0;            // zeta, dimensionless
+  double nullspace_stiffness_nm_per_rad = 10.0;                     // K_ns [N m/rad]
   double nullspace_damping_nms_per_rad = 2.0 * 3.1622776601683795;  // D_ns [N m s/rad]
-  double blend_time_s = 0.2;              // stiffness blend on a mode switch [s]
-  double torque_rate_limit_nm_per_s = 1000.0;  // Panda's limit on d(tau)/dt [N m/s]
+  double blend_time_s = 0.2;                                 // stiffness blend on a mode switch [s]
+  double torque_rate_limit_nm_per_s = 1000.0;                // Panda's limit on d(tau)/dt [N m/s]
   JointVector torque_limits_nm{87, 87, 87, 87, 12, 12, 12};  // Panda's |tau| limits [N m]
 };
 
@@ -37,7 +37,7 @@ enum class ImpedanceMode : std::uint8_t { kTrajectory = 0, kCompliance = 1 };
 
 // The reference the controller pulls the end effector toward.
 struct CartesianTarget {
-  Eigen::Vector3d position = Eigen::Vector3d::Zero();           // [m], base frame
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();  // [m], base frame
   Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();
 };
 
