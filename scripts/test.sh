@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Sets up the machine, builds rad and runs every test. Exits non-zero on any failure.
 #   ./scripts/test.sh                     the whole suite (Release build in build/)
-#   ./scripts/test.sh --sanitize          the same under AddressSanitizer + UBSan (build-asan/)
+#   ./scripts/test.sh --sanitize          the same under AddressSanitizer + UBSan (build-asan/),
+#                                         but for the two wall-clock timing runs
 #   ./scripts/test.sh --sanitize --subset under the sanitizers, only the controller, dialogue,
 #                                         scenarios (without the runner), fuzz-corpus and CLI tests
 set -euo pipefail
@@ -13,7 +14,7 @@ for arg in "$@"; do
   case "$arg" in
     --sanitize) sanitize=1 ;;
     --subset) subset=1 ;;
-    -h|--help) sed -n '2,6p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,7p' "$0"; exit 0 ;;
     *) echo "test.sh: unknown option '$arg' (try --help)" >&2; exit 2 ;;
   esac
 done
@@ -29,6 +30,8 @@ if [ "$sanitize" -eq 1 ]; then
   # A leak at exit is a finding too; UBSan stops at the first report with a stack.
   export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=0}
   export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
+  # Leaks inside Mesa's OSMesa only (see the file); every other leak still fails the test.
+  export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$PWD/tests/sanitizers/lsan.supp:print_suppressions=0}
   if [ "$subset" -eq 1 ]; then
     # Only the pure-logic tests and the command line: the simulation tests are the slow part.
     cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Release -DRAD_SANITIZE=ON \
@@ -44,6 +47,9 @@ if [ "$sanitize" -eq 1 ]; then
     exit 0
   fi
   ./scripts/build.sh -DRAD_SANITIZE=ON -DRAD_BUILD_BENCHMARKS=OFF
+  # The two 10 s wall-clock runs (label realtime) measure timing, which the instrumentation
+  # changes; they run in the normal suite.
+  ctest_args+=(-LE realtime)
 else
   ./scripts/build.sh
 fi

@@ -41,7 +41,9 @@ Final Simulate(const mjModel& model, OffscreenRenderer* renderer) {
 }
 
 bool SameBits(const std::vector<mjtNum>& a, const std::vector<mjtNum>& b) {
-  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(mjtNum)) == 0;
+  // memcmp must not see the null data() of an empty vector (a model without actuator states).
+  return a.size() == b.size() &&
+         (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(mjtNum)) == 0);
 }
 
 TEST(DeterminismTest, RenderingEveryFrameLeavesTheStateBitwiseUnchanged) {
