@@ -24,7 +24,10 @@ if [ "$subset" -eq 1 ] && [ "$sanitize" -eq 0 ]; then
 fi
 
 ./scripts/setup.sh
-ctest_args=(--output-on-failure -j "$(nproc)" --timeout 600)
+# Per-test limit [s]: the instrumented 1,000-trace property test takes about 8 min here.
+timeout_s=600
+[ "$sanitize" -eq 0 ] || timeout_s=1800
+ctest_args=(--output-on-failure -j "$(nproc)" --timeout "$timeout_s")
 if [ "$sanitize" -eq 1 ]; then
   export BUILD_DIR=build-asan
   # A leak at exit is a finding too; UBSan stops at the first report with a stack.
