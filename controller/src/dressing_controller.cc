@@ -414,10 +414,9 @@ void DressingController::HandleRequest(Request r) {
     } else {
       acted = false;
     }
-  } else if (IsTerminal(state_)) {
-    acted = false;
-  } else if (baseline && r != Request::kStartDressing && r != Request::kGarmentReady) {
-    acted = false;  // no strategy: the robot keeps going whatever the person says
+  } else if (IsTerminal(state_) ||
+             (baseline && r != Request::kStartDressing && r != Request::kGarmentReady)) {
+    acted = false;  // over, or no strategy: the robot keeps going whatever the person says
   } else {
     switch (r) {
       case Request::kStartDressing:
@@ -465,10 +464,8 @@ void DressingController::HandleRequest(Request r) {
         }
         break;
       case Request::kReportPain:
-        if (!config_.pain.enabled) {
-          acted = false;
-        } else if (interruptible || state_ == ControllerState::kUserPaused ||
-                   state_ == ControllerState::kSpeedCheck) {
+        if (config_.pain.enabled && (interruptible || state_ == ControllerState::kUserPaused ||
+                                     state_ == ControllerState::kSpeedCheck)) {
           if (interruptible) paused_from_ = state_;
           HoldHere();
           Emit(EventType::kPaused, static_cast<std::uint8_t>(state_));
@@ -479,12 +476,10 @@ void DressingController::HandleRequest(Request r) {
         }
         break;
       case Request::kMoreGentle:
-        if (!config_.pain.enabled) {
-          acted = false;
-        } else if (state_ == ControllerState::kPainPrompt ||
-                   state_ == ControllerState::kSpeedCheck) {
+        if (config_.pain.enabled &&
+            (state_ == ControllerState::kPainPrompt || state_ == ControllerState::kSpeedCheck)) {
           ReduceSpeed();
-        } else if (interruptible) {
+        } else if (config_.pain.enabled && interruptible) {
           paused_from_ = state_;
           HoldHere();
           Emit(EventType::kPaused, static_cast<std::uint8_t>(state_));

@@ -155,9 +155,12 @@ PandaKinematics PandaKinematics::FromUrdfString(const std::string& urdf,
   for (urdf::LinkConstSharedPtr link = tip; link->name != base_link;) {
     const urdf::JointConstSharedPtr joint = link->parent_joint;
     if (!joint) {
-      throw ConfigError(
-          source_name, LineOfElement(urdf, "link", tip_link), 0,
-          "tip link '" + tip_link + "' does not hang below base link '" + base_link + "'");
+      throw ConfigError(source_name, LineOfElement(urdf, "link", tip_link), 0,
+                        std::string("tip link '")
+                            .append(tip_link)
+                            .append("' does not hang below base link '")
+                            .append(base_link)
+                            .append("'"));
     }
     chain.push_back(joint);
     link = model->getLink(joint->parent_link_name);
@@ -175,9 +178,15 @@ PandaKinematics PandaKinematics::FromUrdfString(const std::string& urdf,
     } else if (joint->type != urdf::Joint::FIXED) {
       throw ConfigError(
           source_name, LineOfElement(urdf, "joint", joint->name), 0,
-          "joint '" + joint->name + "' between '" + base_link + "' and '" + tip_link + "' is " +
-              JointTypeName(joint->type) +
-              "; the arm chain may hold only revolute (with limits) and fixed joints");
+          std::string("joint '")
+              .append(joint->name)
+              .append("' between '")
+              .append(base_link)
+              .append("' and '")
+              .append(tip_link)
+              .append("' is ")
+              .append(JointTypeName(joint->type))
+              .append("; the arm chain may hold only revolute (with limits) and fixed joints"));
     }
   }
   if (revolute != kNumJoints) {

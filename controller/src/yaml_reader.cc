@@ -176,7 +176,7 @@ std::string YamlMap::String(const std::string& key, const std::string& fallback)
 
 std::string YamlMap::Choice(const std::string& key, const std::string& fallback,
                             const std::vector<std::string>& choices) {
-  const std::string v = String(key, fallback);
+  std::string v = String(key, fallback);
   for (const auto& c : choices) {
     if (c == v) return v;
   }

@@ -13,6 +13,7 @@
 #include <atomic>
 #include <cctype>
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <deque>
@@ -89,7 +90,7 @@ std::string Lower(std::string s) {
 }
 
 const char* WaypointName(int i) {
-  static const char* kNames[] = {"your hand", "your wrist", "your elbow", "your shoulder"};
+  static const char* const kNames[] = {"your hand", "your wrist", "your elbow", "your shoulder"};
   return i >= 0 && i < 4 ? kNames[i] : "the next point";
 }
 
@@ -489,8 +490,7 @@ int RunChat(const ChatArgs& args) {
   while (!finished) {
     sim.Read(&state);
     const double t = state.time_s;
-    const bool chunk_start =
-        tick % std::max(1, static_cast<int>(kChunkS / sim.ControlPeriod() + 0.5)) == 0;
+    const bool chunk_start = tick % std::max(1L, std::lround(kChunkS / sim.ControlPeriod())) == 0;
     ++tick;
 
     // The world's side of the snags, as in a replay: light snags slip free at their breakaway.
@@ -537,11 +537,10 @@ int RunChat(const ChatArgs& args) {
       // A person who is freeing the fabric says so once it is free.
       const bool ready = WaitsForPerson(tm.state) && t - waiting_since >= kScriptReactionS &&
                          !(tm.state == ControllerState::kSnagAssisting && any_active);
-      if (!script.empty() && script.front().at_s >= 0.0 && t >= script.front().at_s) {
-        handle_text(t, script.front().text);
-        script.pop_front();
-        waiting_since = t;
-      } else if (ready && !script.empty() && script.front().at_s < 0.0) {
+      // A timed line once its time has come; an untimed one when the robot waits for the person.
+      const bool due =
+          !script.empty() && (script.front().at_s >= 0.0 ? t >= script.front().at_s : ready);
+      if (due) {
         handle_text(t, script.front().text);
         script.pop_front();
         waiting_since = t;

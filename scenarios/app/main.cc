@@ -5,7 +5,9 @@
 
 #include "commands.h"
 
-int main(int argc, char** argv) {
+namespace {
+
+int Run(int argc, char** argv) {
   CLI::App app{"rad: simulation and evaluation harness for robot-assisted dressing"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "rad 0.1.0");
@@ -26,6 +28,20 @@ int main(int argc, char** argv) {
     return handler();
   } catch (const std::exception& e) {
     std::cerr << "rad: error: " << e.what() << "\n";
+    return 2;
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return Run(argc, argv);
+  } catch (const std::exception& e) {  // e.g. out of memory while building the command table
+    std::cerr << "rad: error: " << e.what() << "\n";
+    return 2;
+  } catch (...) {
+    std::cerr << "rad: error: unexpected failure\n";
     return 2;
   }
 }

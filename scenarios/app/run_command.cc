@@ -110,6 +110,7 @@ int RunRealtime(const std::vector<scenarios::TrialSet>& sets, const runner::Shar
 int RunAndReport(const std::vector<std::string>& files, const RunArgs& a,
                  const std::string& reference) {
   std::vector<scenarios::TrialSet> sets;
+  sets.reserve(files.size());
   for (const auto& f : files) sets.push_back(scenarios::LoadTrialSet(f));  // ConfigError: exit 2
   if (!a.trial.empty()) {
     bool found = false;

@@ -25,6 +25,7 @@ E FromName(const std::string& name, const std::array<std::pair<const char*, E>, 
 template <typename E, std::size_t N>
 std::vector<std::string> Names(const std::array<std::pair<const char*, E>, N>& table) {
   std::vector<std::string> out;
+  out.reserve(N);
   for (const auto& [n, e] : table) out.emplace_back(n);
   return out;
 }
@@ -223,6 +224,7 @@ constexpr std::array<std::pair<const char*, FaultKind>, 9> kFaultKinds{{
 
 FaultSpec ParseFault(YamlMap m) {
   std::vector<std::string> names;
+  names.reserve(kFaultKinds.size());
   for (const auto& [name, kind] : kFaultKinds) names.emplace_back(name);
   FaultSpec f;
   const std::string kind = m.Choice("kind", "force_nan", names);

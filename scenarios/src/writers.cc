@@ -529,7 +529,8 @@ std::vector<ComparisonRow> Compare(const nlohmann::json& figures, const YAML::No
         const std::string key = kv.first.Scalar();
         const nlohmann::json* child =
             ours != nullptr && ours->is_object() && ours->contains(key) ? &(*ours)[key] : nullptr;
-        self(self, kv.second, child, path.empty() ? key : path + "." + key);
+        self(self, kv.second, child,
+             path.empty() ? key : std::string(path).append(".").append(key));
       }
     } else if (node.IsSequence()) {
       for (std::size_t i = 0; i < node.size(); ++i) {
@@ -596,7 +597,7 @@ std::vector<ComparisonRow> WriteRunOutputs(const std::filesystem::path& dir,
   WriteFileAtomic(dir / "tables.tex", FormatTablesTex(tables));
   WriteFileAtomic(dir / "summary.json", RunSummaryJson(sets).dump(2) + "\n");
   if (reference_path.empty()) return {};
-  const std::vector<ComparisonRow> rows =
+  std::vector<ComparisonRow> rows =
       Compare(FiguresJson(sets, first_snag), LoadYamlFile(reference_path), reference_path);
   WriteFileAtomic(dir / "comparison.md", FormatComparison(rows));
   return rows;

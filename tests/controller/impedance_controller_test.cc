@@ -165,14 +165,14 @@ TEST(ImpedanceLawTest, NullspaceTermIsProjectedPostureAndExertsNoTaskForce) {
 // singular value sigma below 0.02 gets damping 0.02^2 (1 - (sigma / 0.02)^2) added to sigma^2.
 Vector7d ReferenceDampedNullspace(const Matrix67d& jacobian, const Vector7d& posture) {
   const Eigen::JacobiSVD<Eigen::MatrixXd> svd(Eigen::MatrixXd(jacobian), Eigen::ComputeFullU);
-  const Eigen::VectorXd sigma = svd.singularValues();  // 6 values
+  const Eigen::VectorXd& sigma = svd.singularValues();  // 6 values
   Eigen::VectorXd inverse(6);
   for (int i = 0; i < 6; ++i) {
     const double r = sigma[i] / 0.02;
     const double damping_sq = r < 1.0 ? 0.02 * 0.02 * (1.0 - r * r) : 0.0;
     inverse[i] = 1.0 / (sigma[i] * sigma[i] + damping_sq);
   }
-  const Eigen::MatrixXd u = svd.matrixU();
+  const Eigen::MatrixXd& u = svd.matrixU();
   const Eigen::VectorXd task = u * inverse.asDiagonal() * u.transpose() * (jacobian * posture);
   return posture - jacobian.transpose() * task;
 }

@@ -176,6 +176,7 @@ TEST(StrategyProperty, ThousandRandomTracesNeverAdvanceWhileHazardousAndAlwaysEn
     };
     std::vector<Bump> bumps;
     const int n_bumps = static_cast<int>(u(rng) * 4);
+    bumps.reserve(n_bumps);
     for (int i = 0; i < n_bumps; ++i)
       bumps.push_back({u(rng) * 6.0, 0.2 + u(rng) * 4.0, u(rng) * 60.0});
     rig.arm().SetForce([bumps](double t, const Eigen::Vector3d&) {

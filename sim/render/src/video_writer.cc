@@ -89,7 +89,8 @@ std::string FindProgram(const std::string& program) {
     size_t end = dirs.find(':', start);
     if (end == std::string::npos) end = dirs.size();
     const std::string dir = end > start ? dirs.substr(start, end - start) : ".";
-    const std::string candidate = dir + "/" + program;
+    std::string candidate = dir;
+    candidate.append("/").append(program);
     if (executable(candidate)) return candidate;
     start = end + 1;
   }
@@ -163,6 +164,7 @@ VideoWriter::VideoWriter(const std::string& path, const VideoOptions& options)
                                    "mp4",
                                    temp_path_};
   std::vector<char*> argv;
+  argv.reserve(args.size() + 1);
   for (std::string& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
 

@@ -18,9 +18,7 @@ bool EndsWith(const std::string& text, const std::string& tail) {
          text.compare(text.size() - tail.size(), tail.size(), tail) == 0;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+int Run(int argc, char** argv) {
   CLI::App app{"Render an MJCF model off-screen to a PNG still or an MP4 clip"};
   std::string model_path;
   std::string out;
@@ -94,4 +92,18 @@ int main(int argc, char** argv) {
   mj_deleteData(d);
   mj_deleteModel(m);
   return status;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return Run(argc, argv);
+  } catch (const std::exception& e) {  // e.g. out of memory while setting up the options
+    std::cerr << "rad_render_mjcf: " << e.what() << '\n';
+    return 1;
+  } catch (...) {
+    std::cerr << "rad_render_mjcf: unexpected failure\n";
+    return 1;
+  }
 }

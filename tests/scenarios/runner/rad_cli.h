@@ -79,7 +79,7 @@ inline nlohmann::json ReadJson(const fs::path& p) { return nlohmann::json::parse
 
 // A fresh scratch folder for one test.
 inline fs::path Scratch(const std::string& name) {
-  const fs::path dir = fs::path(RAD_TEST_SCRATCH) / name;
+  fs::path dir = fs::path(RAD_TEST_SCRATCH) / name;
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;

@@ -2,8 +2,11 @@
 // sleeve from the hand to the shoulder (the real dressing controller is tested elsewhere).
 #include <gtest/gtest.h>
 
+#include <array>
+#include <bit>
 #include <cmath>
-#include <cstring>
+#include <cstddef>
+#include <cstdint>
 #include <vector>
 
 #include "dressing_util.h"
@@ -205,13 +208,18 @@ std::vector<ArmState> Record(std::uint64_t seed, double seconds) {
   return out;
 }
 
+// Bit for bit, so that -0.0 against 0.0 or two different NaNs count as a difference.
+template <std::size_t N>
+bool SameBits(const std::array<double, N>& a, const std::array<double, N>& b) {
+  for (std::size_t i = 0; i < N; ++i) {
+    if (std::bit_cast<std::uint64_t>(a[i]) != std::bit_cast<std::uint64_t>(b[i])) return false;
+  }
+  return true;
+}
+
 bool SameBytes(const ArmState& a, const ArmState& b) {
-  return std::memcmp(a.q.data(), b.q.data(), sizeof(a.q)) == 0 &&
-         std::memcmp(a.dq.data(), b.dq.data(), sizeof(a.dq)) == 0 &&
-         std::memcmp(a.tau_J.data(), b.tau_J.data(), sizeof(a.tau_J)) == 0 &&
-         std::memcmp(a.O_F_ext_hat_K.data(), b.O_F_ext_hat_K.data(), sizeof(a.O_F_ext_hat_K)) ==
-             0 &&
-         std::memcmp(a.O_T_EE.data(), b.O_T_EE.data(), sizeof(a.O_T_EE)) == 0;
+  return SameBits(a.q, b.q) && SameBits(a.dq, b.dq) && SameBits(a.tau_J, b.tau_J) &&
+         SameBits(a.O_F_ext_hat_K, b.O_F_ext_hat_K) && SameBits(a.O_T_EE, b.O_T_EE);
 }
 
 TEST_F(Dressing, SameSeedGivesByteIdenticalRuns) {

@@ -65,6 +65,7 @@ TEST(WrenchSensorModel, LowPassHasItsTimeConstantAndShrinksNoise) {
   WrenchSensorModel noisy(c, 9);
   noisy.Reset({}, 9);
   std::vector<double> v;
+  v.reserve(40000);
   for (int k = 0; k < 40000; ++k) v.push_back(noisy.Update({}, 1e-3)[1]);
   const double alpha = 1e-3 / (1e-3 + tau);
   EXPECT_NEAR(Measure(v).std, std::sqrt(alpha / (2 - alpha)), 0.02);

@@ -12,7 +12,7 @@ namespace rad::render {
 namespace {
 
 std::string WriteFile(const std::string& name, const std::string& text) {
-  const std::string path = testing::ScratchDir("camera_" + name) + "/cameras.yaml";
+  std::string path = testing::ScratchDir("camera_" + name) + "/cameras.yaml";
   std::ofstream(path) << text;
   return path;
 }

@@ -2,7 +2,9 @@
 // taken every 1/30 s ends in bitwise the same state.
 #include <gtest/gtest.h>
 
-#include <cstring>
+#include <bit>
+#include <cstddef>
+#include <cstdint>
 #include <vector>
 
 #include "rad/render/frame_clock.h"
@@ -40,10 +42,13 @@ Final Simulate(const mjModel& model, OffscreenRenderer* renderer) {
   return out;
 }
 
+// Bit for bit (an empty vector, as for a model without actuator states, equals another).
 bool SameBits(const std::vector<mjtNum>& a, const std::vector<mjtNum>& b) {
-  // memcmp must not see the null data() of an empty vector (a model without actuator states).
-  return a.size() == b.size() &&
-         (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(mjtNum)) == 0);
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    if (std::bit_cast<std::uint64_t>(a[i]) != std::bit_cast<std::uint64_t>(b[i])) return false;
+  }
+  return true;
 }
 
 TEST(DeterminismTest, RenderingEveryFrameLeavesTheStateBitwiseUnchanged) {
@@ -60,7 +65,7 @@ TEST(DeterminismTest, RenderingEveryFrameLeavesTheStateBitwiseUnchanged) {
   EXPECT_TRUE(SameBits(plain.qvel, rendered.qvel));
   EXPECT_TRUE(SameBits(plain.qacc, rendered.qacc));
   EXPECT_TRUE(SameBits(plain.act, rendered.act));
-  EXPECT_EQ(std::memcmp(&plain.time, &rendered.time, sizeof(mjtNum)), 0);
+  EXPECT_EQ(std::bit_cast<std::uint64_t>(plain.time), std::bit_cast<std::uint64_t>(rendered.time));
   // The scene moved, so the comparison is not between two resting states.
   auto start = testing::MakeData(*model);
   EXPECT_FALSE(SameBits(plain.qpos, std::vector<mjtNum>(start->qpos, start->qpos + model->nq)));

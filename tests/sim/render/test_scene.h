@@ -88,7 +88,7 @@ inline void ExpectNoWarnings(const mjData& d) {
 
 // A fresh scratch folder for this test's files.
 inline std::string ScratchDir(const std::string& name) {
-  const std::string dir = std::string(RAD_BINARY_DIR) + "/test_scratch/render/" + name;
+  std::string dir = std::string(RAD_BINARY_DIR) + "/test_scratch/render/" + name;
   std::string command = "rm -rf '" + dir + "' && mkdir -p '" + dir + "'";
   if (std::system(command.c_str()) != 0) throw std::runtime_error("cannot make " + dir);
   return dir;
