@@ -192,7 +192,7 @@ TrialSummary SummarizeTrial(const std::string& id, StrategyMode mode,
     }
   }
   if (s.last_waypoint >= 0 && s.last_waypoint < 4) {
-    static const char* kNames[] = {"HAND", "LWRS", "LELB", "LSHO"};
+    static const char* const kNames[] = {"HAND", "LWRS", "LELB", "LSHO"};
     s.waypoint_reached = kNames[s.last_waypoint];
   }
   return s;
@@ -379,7 +379,7 @@ nlohmann::json TrialSummaryJson(const TrialSummary& t) {
 
 const std::vector<ColumnDefinition>& ColumnDefinitions() {
   using K = TableKind;
-  static const std::vector<ColumnDefinition> defs{
+  static const std::vector<ColumnDefinition> kDefs{
       {K::kHumanIntervention, "Trials", "trials", "trials run in the set"},
       {K::kHumanIntervention, "Snags", "snags",
        "snag episodes: each starts when the filtered force rises from the normal band above "
@@ -438,7 +438,7 @@ const std::vector<ColumnDefinition>& ColumnDefinitions() {
        "min-max over the escalated snags of each one's peak filtered force"},
       {K::kBaseline, "Outcome", "outcome", "the terminal state, as in the pain table"},
   };
-  return defs;
+  return kDefs;
 }
 
 FirstSnagEvents FindFirstAssistedSnag(const std::string& trial_id,

@@ -473,10 +473,10 @@ double PathLocation::PathShare(const std::array<double, 3>& lengths) const {
 }
 
 const std::vector<std::string>& PhraseKeys() {
-  static const std::vector<std::string> keys{
+  static const std::vector<std::string> kKeys{
       "start", "garment_ready", "snag_assist", "snag_fixed", "cannot_resolve", "try_autonomous",
       "abort", "pain",          "more_gentle", "speed_ok",   "pause",          "resume"};
-  return keys;
+  return kKeys;
 }
 
 TrialSet ParseTrialSet(const YAML::Node& root, const std::string& file) {

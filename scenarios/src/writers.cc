@@ -24,7 +24,7 @@ std::string Printf(const char* format, ...) {
 }
 
 const char* WaypointLabel(int w) {
-  static const char* kNames[] = {"HAND", "LWRS", "LELB", "LSHO"};
+  static const char* const kNames[] = {"HAND", "LWRS", "LELB", "LSHO"};
   return w >= 0 && w < 4 ? kNames[w] : "none";
 }
 

@@ -11,9 +11,9 @@
 namespace {
 
 const rad::dialogue::DialogueData& Data() {
-  static const rad::dialogue::DialogueData data =
+  static const rad::dialogue::DialogueData kData =
       rad::dialogue::LoadDialogueData(std::string(RAD_MODELS_DIR) + "/dialogue");
-  return data;
+  return kData;
 }
 
 // A mix of short, long, typo-laden and unclear messages, cycled through.

@@ -13,8 +13,9 @@
 namespace rad::testing {
 
 inline const PandaKinematics& TestKinematics() {
-  static const PandaKinematics kin = PandaKinematics::FromUrdfFile(RAD_MODELS_DIR "/panda.urdf");
-  return kin;
+  static const PandaKinematics kKinematics =
+      PandaKinematics::FromUrdfFile(RAD_MODELS_DIR "/panda.urdf");
+  return kKinematics;
 }
 
 // The force the environment applies to the end effector [N], from time [s] and EE position [m].

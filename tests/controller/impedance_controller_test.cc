@@ -26,9 +26,9 @@ constexpr double kPi = std::numbers::pi;
 constexpr double kDt = 0.001;  // 1 kHz tick [s]
 
 const PandaKinematics& Panda() {
-  static const PandaKinematics kinematics =
+  static const PandaKinematics kKinematics =
       PandaKinematics::FromUrdfFile(std::string(RAD_MODELS_DIR) + "/panda.urdf");
-  return kinematics;
+  return kKinematics;
 }
 
 // A configuration away from singularities: the ready pose plus a seeded perturbation.

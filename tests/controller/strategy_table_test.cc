@@ -66,7 +66,7 @@ bool DriveTo(Rig& rig, SpringSnag& snag, S target) {
 
 // Expected state one tick after each request; a state absent from a row means "unchanged".
 const std::map<S, std::map<R, S>>& Table() {
-  static const std::map<S, std::map<R, S>> table = {
+  static const std::map<S, std::map<R, S>> kTable = {
       {S::kIdle,
        {{R::kStartDressing, S::kAwaitGarment},
         {R::kGarmentReady, S::kGrasping},
@@ -114,7 +114,7 @@ const std::map<S, std::map<R, S>>& Table() {
         {R::kTryAutonomous, S::kRecoveryCompliance},
         {R::kAbort, S::kAbortOpening}}},
   };
-  return table;
+  return kTable;
 }
 
 TEST(StrategyTable, EveryRequestInEveryWaitingOrMovingState) {

@@ -259,7 +259,10 @@ TEST(RealtimeLoop, BackendClockDriverRunsTheSameTick) {
   const LoopStats stats =
       loop.Run([&](const Event& e) { events.push_back(e); },
                [&] {
-                 if (std::chrono::steady_clock::now() - start > std::chrono::milliseconds(100)) {
+                 // 50 robot periods, counted rather than timed: a starved machine (sanitizers,
+                 // a busy neighbour) runs fewer in a given time. 10 s is only a safety net.
+                 if (arm.calls_ >= 50 ||
+                     std::chrono::steady_clock::now() - start > std::chrono::seconds(10)) {
                    loop.RequestStop();
                  }
                });
@@ -268,7 +271,7 @@ TEST(RealtimeLoop, BackendClockDriverRunsTheSameTick) {
   EXPECT_EQ(stats.stop_reason, StopReason::kStopRequested);
   // Every call ran the tick but the last, which saw the stop request first.
   EXPECT_EQ(static_cast<int>(stats.ticks) + 1, arm.calls_);
-  EXPECT_GT(arm.calls_, 10);
+  EXPECT_GE(arm.calls_, 50);
   EXPECT_EQ(stats.missed_deadlines, 0u);
   EXPECT_EQ(arm.stops_, 1);
   EXPECT_TRUE(arm.command_.motion_finished);  // the emergency stop's command was latched

@@ -9,7 +9,7 @@
 namespace rad::scenarios {
 namespace {
 
-const char* kMinimal = R"(set: demo
+const char* const kMinimal = R"(set: demo
 controller:
   force: {potential_snag_n: 15, hazardous_n: 35}
 sim: {timestep_s: 0.002, anything: [1, 2]}

@@ -326,7 +326,7 @@ std::string BuildSceneXml(const SimConfig& config, const Posture& posture,
 ModelPtr LoadModelFromXml(const std::string& xml, const std::string& source_name) {
   mjVFS vfs;
   mj_defaultVFS(&vfs);
-  const char* kName = "rad_scene.xml";
+  constexpr const char* kName = "rad_scene.xml";
   if (mj_makeEmptyFileVFS(&vfs, kName, static_cast<int>(xml.size())) != 0) {
     throw ConfigError(source_name, 0, 0, "cannot allocate MuJoCo's virtual file");
   }

@@ -11,14 +11,14 @@ namespace rad::dialogue::testing {
 inline std::string DataDir() { return std::string(RAD_MODELS_DIR) + "/dialogue"; }
 
 inline const DialogueData& ShippedData() {
-  static const DialogueData data = LoadDialogueData(DataDir());
-  return data;
+  static const DialogueData kData = LoadDialogueData(DataDir());
+  return kData;
 }
 
 inline const IntentClassifier& ShippedModel() {
-  static const IntentClassifier model =
+  static const IntentClassifier kModel =
       IntentClassifier::Train(ShippedData().nlu, ShippedData().config);
-  return model;
+  return kModel;
 }
 
 }  // namespace rad::dialogue::testing

@@ -274,7 +274,7 @@ void CheckPain(const fs::path& out) {
   const Recomputed r = Recompute(out / "e2e_pain" / "pain_abort");
   ASSERT_EQ(s["trials"].size(), 1u) << s.dump();
   const json& t = s["trials"][0];
-  static const char* kNames[] = {"HAND", "LWRS", "LELB", "LSHO"};
+  static const char* const kNames[] = {"HAND", "LWRS", "LELB", "LSHO"};
   EXPECT_EQ(t["trajectory_hri_pauses"], r.waypoints);
   EXPECT_EQ(t["pain_hri_pauses"], r.pain_prompts);
   EXPECT_EQ(t["speed_check_hri_pauses"], r.speed_prompts);
