@@ -41,8 +41,10 @@ if [ ! -f "$build_dir/compile_commands.json" ]; then
   cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Release >/dev/null
 fi
 # Headers are checked through the sources that include them (HeaderFilterRegex).
-# Sources outside this build (the libfranka backend without libfranka) are listed, not checked.
-mapfile -t sources < <(printf '%s\n' "${files[@]}" | grep -E '\.cc$' | while read -r f; do
+# Sources outside this build (the libfranka backend without libfranka) are listed, not checked;
+# forbidden_include_check.cc is meant not to compile (MuJoCo inside the controller library).
+mapfile -t sources < <(printf '%s\n' "${files[@]}" | grep -E '\.cc$' |
+  grep -v '^tests/controller/forbidden_include_check\.cc$' | while read -r f; do
   if grep -qF "\"file\": \"$PWD/$f\"" "$build_dir/compile_commands.json"; then echo "$f"; else
     echo "lint: $f is not compiled in $build_dir, skipped" >&2; fi; done || true)
 echo "lint: clang-tidy on ${#sources[@]} sources (${build_dir}/compile_commands.json)"

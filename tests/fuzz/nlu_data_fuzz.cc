@@ -14,8 +14,9 @@ namespace {
 constexpr std::size_t kMaxTrainedExamples = 64;
 
 const dialogue::DialogueData& Shipped() {
-  static const dialogue::DialogueData data = dialogue::LoadDialogueData(RAD_MODELS_DIR "/dialogue");
-  return data;
+  static const dialogue::DialogueData kData =
+      dialogue::LoadDialogueData(RAD_MODELS_DIR "/dialogue");
+  return kData;
 }
 
 }  // namespace

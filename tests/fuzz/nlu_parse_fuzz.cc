@@ -13,11 +13,11 @@ namespace rad::fuzz {
 namespace {
 
 const dialogue::IntentClassifier& Model() {
-  static const dialogue::IntentClassifier model = [] {
+  static const dialogue::IntentClassifier kModel = [] {
     const dialogue::DialogueData d = dialogue::LoadDialogueData(RAD_MODELS_DIR "/dialogue");
     return dialogue::IntentClassifier::Train(d.nlu, d.config);
   }();
-  return model;
+  return kModel;
 }
 
 }  // namespace

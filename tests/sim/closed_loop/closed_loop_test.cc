@@ -11,8 +11,9 @@ namespace rad::sim::testing {
 namespace {
 
 const PandaKinematics& Kinematics() {
-  static const PandaKinematics k = PandaKinematics::FromUrdfFile(RAD_MODELS_DIR "/panda.urdf");
-  return k;
+  static const PandaKinematics kKinematics =
+      PandaKinematics::FromUrdfFile(RAD_MODELS_DIR "/panda.urdf");
+  return kKinematics;
 }
 
 // Fabric caught on the robot's fixed frame a third of the way along the path: it never lets go.
