@@ -24,7 +24,7 @@ if [ "$subset" -eq 1 ] && [ "$sanitize" -eq 0 ]; then
 fi
 
 ./scripts/setup.sh
-# Per-test limit [s]: the instrumented 1,000-trace property test takes about 8 min here.
+# Per-test limit [s]: the instrumented 1,000-trace property test takes 5 (idle) to 8 min here.
 timeout_s=600
 [ "$sanitize" -eq 0 ] || timeout_s=1800
 ctest_args=(--output-on-failure -j "$(nproc)" --timeout "$timeout_s")
