@@ -3,7 +3,9 @@
 //   tau = J^T (K e - D J dq) + (I - J^T J^{+T}) (K_ns (q_ns - q) - D_ns dq) + C(q, dq) dq
 //
 // with e = [p_ref - p; orientation error as axis-angle of R_ref R^T] and D = 2 zeta sqrt(K)
-// (unit-mass critical damping per axis). The result is clamped to the Panda's torque limits and
+// (unit-mass critical damping per axis). J^{+T} is the exact pseudo-inverse while every singular
+// value of J is at least 0.02; smaller ones are damped smoothly, so the nullspace torque stays
+// bounded at a singularity. The result is clamped to the Panda's torque limits and
 // to its torque-rate limit (1000 N m/s). Gravity is not included: the robot compensates it.
 // Stiffness changes (trajectory <-> compliance) are blended linearly over `blend_time_s`, so a
 // switch never makes the torque jump.
