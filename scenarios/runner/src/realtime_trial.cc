@@ -98,21 +98,14 @@ TrialResult RunTrialRealtime(const scenarios::TrialSet& set, const scenarios::Tr
                              const SharedModels& models, const RunOptions& options) {
   const auto wall_start = std::chrono::steady_clock::now();
   TrialResult result;
-  scenarios::TrialSpec trial = trial_in;
-  if (options.seed_override >= 0) trial.seed = static_cast<std::uint64_t>(options.seed_override);
   try {
-    sim::SimBackend sim(BuildSimConfig(set, trial, options.models_dir));
-    sim.Configure();
-    sim.Start();
-    DressingController controller(trial.controller, models.kinematics);
-    RequestQueue queue;
-    dialogue::DialogueManager chat(models.classifier, models.dialogue.domain, &queue);
-    scenarios::SimulatedParticipant person(trial);
-    person.SetSegmentLengths(SegmentLengths(sim.config()));
-    ArmState state;
-    sim.Read(&state);
-    controller.Reset(state);
-    person.Start(state.time_s);
+    TrialWorld world(set, trial_in, models, options);
+    const scenarios::TrialSpec& trial = world.trial;
+    sim::SimBackend& sim = world.sim;
+    DressingController& controller = world.controller;
+    dialogue::DialogueManager& chat = world.chat;
+    scenarios::SimulatedParticipant& person = world.person;
+    world.Begin();
     auto observer =
         std::make_unique<WorldObserver>(&sim, &controller, &trial, options.sample_period_s);
     auto& record = result.record;
@@ -159,14 +152,11 @@ TrialResult RunTrialRealtime(const scenarios::TrialSet& set, const scenarios::Tr
     hw::HilOptions hil;
     hil.loop.max_duration_s = trial.time_limit_s + options.abort_grace_s;
     hil.loop.overrun_limit = options.overrun_limit;
-    const hw::LoopStats stats = hw::RunHardwareInTheLoop(
-        &sim, &controller, &sim.pose_source(), &queue, hil, on_event, on_idle, observer.get());
+    const hw::LoopStats stats =
+        hw::RunHardwareInTheLoop(&sim, &controller, &sim.pose_source(), &world.queue, hil, on_event,
+                                 on_idle, observer.get());
     on_idle();
-    sim.Stop();
-    result.mujoco_warnings = sim.WarningCount();
-    result.summary = scenarios::WriteTrialOutputs(options.out_dir, set, trial, record);
-    scenarios::WriteFileAtomic(options.out_dir / set.name / trial.id / "dialogue.jsonl",
-                               FormatDialogueJsonl(chat.log()));
+    world.Finish(set, options, &result);
     hw::WriteLatencyJson(stats, (options.out_dir / set.name / trial.id / "latency.json").string());
   } catch (const std::exception& e) {
     result.error = e.what();

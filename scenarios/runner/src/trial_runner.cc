@@ -233,36 +233,67 @@ std::string FormatDialogueJsonl(const std::vector<dialogue::Turn>& turns) {
   return out;
 }
 
+namespace {
+
+TrialSpec WithSeedOverride(const TrialSpec& trial, const RunOptions& options) {
+  TrialSpec out = trial;
+  if (options.seed_override >= 0) out.seed = static_cast<std::uint64_t>(options.seed_override);
+  return out;
+}
+
+}  // namespace
+
+TrialWorld::TrialWorld(const TrialSet& set, const TrialSpec& trial_in, const SharedModels& models,
+                       const RunOptions& options)
+    : trial(WithSeedOverride(trial_in, options)),
+      sim(BuildSimConfig(set, trial, options.models_dir)),
+      controller(trial.controller, models.kinematics),
+      chat(models.classifier, models.dialogue.domain, &queue),
+      person(trial) {
+  sim.Configure();
+  sim.Start();
+  person.SetSegmentLengths(SegmentLengths(sim.config()));
+}
+
+ArmState TrialWorld::Begin() {
+  ArmState state;
+  sim.Read(&state);
+  controller.Reset(state);
+  person.Start(state.time_s);
+  return state;
+}
+
+void TrialWorld::Finish(const TrialSet& set, const RunOptions& options, TrialResult* result) {
+  sim.Stop();
+  result->mujoco_warnings = sim.WarningCount();
+  result->summary = scenarios::WriteTrialOutputs(options.out_dir, set, trial, result->record);
+  scenarios::WriteFileAtomic(options.out_dir / set.name / trial.id / "dialogue.jsonl",
+                             FormatDialogueJsonl(chat.log()));
+}
+
 TrialResult RunTrial(const TrialSet& set, const TrialSpec& trial_in, const SharedModels& models,
                      const RunOptions& options) {
   const auto wall_start = std::chrono::steady_clock::now();
   TrialResult result;
-  TrialSpec trial = trial_in;
-  if (options.seed_override >= 0) trial.seed = static_cast<std::uint64_t>(options.seed_override);
-  const fs::path trial_dir = options.out_dir / set.name / trial.id;
+  const fs::path trial_dir = options.out_dir / set.name / trial_in.id;
   try {
-    sim::SimBackend sim(BuildSimConfig(set, trial, options.models_dir));
-    sim.Configure();
-    sim.Start();
-    DressingController controller(trial.controller, models.kinematics);
-    RequestQueue queue;
-    dialogue::DialogueManager chat(models.classifier, models.dialogue.domain, &queue);
-    scenarios::SimulatedParticipant person(trial);
-    person.SetSegmentLengths(SegmentLengths(sim.config()));
+    TrialWorld world(set, trial_in, models, options);
+    const TrialSpec& trial = world.trial;
+    sim::SimBackend& sim = world.sim;
+    DressingController& controller = world.controller;
+    RequestQueue& queue = world.queue;
+    dialogue::DialogueManager& chat = world.chat;
+    scenarios::SimulatedParticipant& person = world.person;
     Renders renders(options, sim, trial_dir);
     FaultInjector faults(trial.faults);
 
     auto& record = result.record;
-    ArmState state;
-    sim.Read(&state);
-    controller.Reset(state);
-    person.Start(state.time_s);
+    ArmState state = world.Begin();
 
     const int num_snags = sim.SnagCount();
     int holding_snag = -1;
     std::string last_chat;
     double next_sample = 0.0;
-    const double dt = sim.ControlPeriod();
     const double limit = trial.time_limit_s;
     bool limit_hit = false;
     bool finished = false;
@@ -355,13 +386,9 @@ TrialResult RunTrial(const TrialSet& set, const TrialSpec& trial_in, const Share
         throw std::runtime_error("simulator fault at t = " + std::to_string(t) +
                                  " s: " + sim.LastError());
       }
-      (void)dt;
     }
     renders.Finish();
-    sim.Stop();
-    result.mujoco_warnings = sim.WarningCount();
-    result.summary = scenarios::WriteTrialOutputs(options.out_dir, set, trial, record);
-    scenarios::WriteFileAtomic(trial_dir / "dialogue.jsonl", FormatDialogueJsonl(chat.log()));
+    world.Finish(set, options, &result);
   } catch (const std::exception& e) {
     result.error = e.what();
   }
