@@ -31,12 +31,18 @@ const PandaKinematics& Panda() {
   return kKinematics;
 }
 
+// The Panda's ready pose [rad].
+Vector7d Ready() {
+  Vector7d q;
+  q << 0, -kPi / 4, 0, -3 * kPi / 4, 0, kPi / 2, kPi / 4;
+  return q;
+}
+
 // A configuration away from singularities: the ready pose plus a seeded perturbation.
 Vector7d NearReady(unsigned seed) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> wobble(-0.3, 0.3);
-  Vector7d q;
-  q << 0, -kPi / 4, 0, -3 * kPi / 4, 0, kPi / 2, kPi / 4;
+  Vector7d q = Ready();
   for (int i = 0; i < 7; ++i) q[i] += wobble(rng);
   return q;
 }
@@ -134,20 +140,26 @@ TEST(ImpedanceLawTest, CoriolisIsAddedAsGiven) {
   for (int i = 0; i < 7; ++i) EXPECT_NEAR(with[i] - without[i], coriolis[i], 1e-12) << i;
 }
 
-TEST(ImpedanceLawTest, NullspaceTermIsProjectedPostureAndExertsNoTaskForce) {
+// The nullspace part of the law at `arm`: the law with K_ns [N m/rad] and D_ns [N m s/rad]
+// minus the law without them.
+Vector7d NullspaceTerm(double k_ns, double d_ns, const Arm& arm, const Vector7d& dq,
+                       const CartesianTarget& target, const Vector7d& q_ns) {
   ImpedanceConfig config;
-  config.nullspace_stiffness_nm_per_rad = 10.0;
-  config.nullspace_damping_nms_per_rad = 3.0;
-  const CartesianImpedanceController with_ns(config);
-  const CartesianImpedanceController without_ns(NoNullspace());
+  config.nullspace_stiffness_nm_per_rad = k_ns;
+  config.nullspace_damping_nms_per_rad = d_ns;
+  const Vector7d zero = Vector7d::Zero();
+  return CartesianImpedanceController(config).Law(0.0, arm.q, dq, arm.tip, arm.jacobian, zero,
+                                                  target, q_ns) -
+         CartesianImpedanceController(NoNullspace())
+             .Law(0.0, arm.q, dq, arm.tip, arm.jacobian, zero, target, q_ns);
+}
+
+TEST(ImpedanceLawTest, NullspaceTermIsProjectedPostureAndExertsNoTaskForce) {
   for (unsigned seed = 10; seed < 30; ++seed) {
     const Arm arm = ArmAt(NearReady(seed));
     const CartesianTarget target = Displaced(arm.tip, {0.01, 0.02, 0}, 0.1, {0, 1, 0});
     const Vector7d dq = RandomVector(seed + 100, 0.5), q_ns = NearReady(seed + 200);
-    const Vector7d zero = Vector7d::Zero();
-    const Vector7d nullspace =
-        with_ns.Law(0.0, arm.q, dq, arm.tip, arm.jacobian, zero, target, q_ns) -
-        without_ns.Law(0.0, arm.q, dq, arm.tip, arm.jacobian, zero, target, q_ns);
+    const Vector7d nullspace = NullspaceTerm(10.0, 3.0, arm, dq, target, q_ns);
 
     const Vector7d posture = 10.0 * (q_ns - arm.q) - 3.0 * dq;
     const Vector7d expected = ReferenceProjector(arm.jacobian) * posture;
@@ -181,24 +193,15 @@ Vector7d ReferenceDampedNullspace(const Matrix67d& jacobian, const Vector7d& pos
 // zero): far, inside the band and exactly singular. The fast and slow paths of the controller
 // must agree with the reference all the way, so the switch between them is invisible.
 TEST(ImpedanceLawTest, NullspaceTermIsDampedSmoothlyIntoASingularity) {
-  ImpedanceConfig config;
-  config.nullspace_stiffness_nm_per_rad = 10.0;
-  config.nullspace_damping_nms_per_rad = 0.0;
-  const CartesianImpedanceController with_ns(config);
-  const CartesianImpedanceController without_ns(NoNullspace());
-  Vector7d ready;
-  ready << 0, -kPi / 4, 0, -3 * kPi / 4, 0, kPi / 2, kPi / 4;
   const Vector7d q_ns = NearReady(7);
   const Vector7d zero = Vector7d::Zero();
   int damped = 0, exact = 0;
   Vector7d previous = Vector7d::Zero();
   for (int n = 0; n <= 400; ++n) {
     const double t = n / 400.0;
-    const Arm arm = ArmAt((1.0 - t) * ready);
+    const Arm arm = ArmAt((1.0 - t) * Ready());
     const CartesianTarget target = Displaced(arm.tip, {0, 0, 0}, 0.0, {0, 0, 1});
-    const Vector7d nullspace =
-        with_ns.Law(0.0, arm.q, zero, arm.tip, arm.jacobian, zero, target, q_ns) -
-        without_ns.Law(0.0, arm.q, zero, arm.tip, arm.jacobian, zero, target, q_ns);
+    const Vector7d nullspace = NullspaceTerm(10.0, 0.0, arm, zero, target, q_ns);
     const Vector7d expected = ReferenceDampedNullspace(arm.jacobian, 10.0 * (q_ns - arm.q));
     ASSERT_TRUE(nullspace.allFinite()) << "t " << t;
     ASSERT_LT((nullspace - expected).cwiseAbs().maxCoeff(), 1e-8 * (1.0 + expected.norm()))
