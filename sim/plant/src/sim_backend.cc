@@ -129,8 +129,8 @@ void SimBackend::Configure() {
   // Settle: arm braked at its start pose while the sleeve drops onto the hand.
   for (int j = 0; j < 7; ++j) brake_q_[j] = d->qpos[arm_qpos_[j]];
   estop_ = false;
-  reflex_ = false;
   running_ = false;
+  holding_snag_ = -1;
   configured_ = true;
   const int settle_steps = static_cast<int>(kSettleTimeS / m->opt.timestep);
   mj_step1(m, d);
@@ -151,7 +151,6 @@ void SimBackend::Configure() {
 void SimBackend::Start() {
   if (!configured_) throw BackendError("sim: Start before Configure");
   if (estop_) throw BackendError("sim: release the emergency stop before Start");
-  reflex_ = false;
   running_ = true;
   start_time_s_ = data_->time;
   sensor_.Reset(true_wrench_, config_.seed + 1);
@@ -171,7 +170,7 @@ void SimBackend::Stop() noexcept {
 
 void SimBackend::PressEmergencyStop() {
   if (!configured_) return;
-  if (!estop_ && !reflex_) {
+  if (!estop_) {
     for (int j = 0; j < 7; ++j) brake_q_[j] = data_->qpos[arm_qpos_[j]];
   }
   estop_ = true;
@@ -272,8 +271,8 @@ void SimBackend::ApplyForces(double t_s) {
     for (int j = 0; j < 7; ++j) d->qfrc_applied[arm_dof_[j]] -= GravityTorque(arm_dof_[j]);
   }
   for (int i = 0; i < 6; ++i) d->qfrc_applied[person_dof_[i]] -= GravityTorque(person_dof_[i]);
-  // Brakes: the user stop, a reflex, or an arm not under control.
-  if (estop_ || reflex_ || !running_) {
+  // Brakes: the user stop, or an arm not under control.
+  if (estop_ || !running_) {
     for (int j = 0; j < 7; ++j) {
       const double tau =
           config_.robot.brake_stiffness_nm_per_rad * (brake_q_[j] - d->qpos[arm_qpos_[j]]) -
@@ -284,7 +283,7 @@ void SimBackend::ApplyForces(double t_s) {
   // The person's arm: posture plus the configured drifts and sudden flexions.
   const double t = t_s - start_time_s_;
   for (int i = 0; i < 6; ++i) d->ctrl[person_act_[i]] = 0.0;
-  if (running_ || estop_ || reflex_) {
+  if (running_ || estop_) {
     for (const PersonMotionConfig& mo : config_.motions) {
       for (int i = 0; i < 6; ++i) {
         if (mo.joint == kPersonJoints[i]) {
@@ -294,131 +293,6 @@ void SimBackend::ApplyForces(double t_s) {
     }
   }
   ApplySnagForces(t, m->opt.timestep);
-}
-
-void SimBackend::ApplySnagForces(double t, double dt_s) {
-  const mjModel* m = model_.get();
-  mjData* d = data_.get();
-  for (SnagRuntime& s : snags_) {
-    if (!s.status.active) continue;
-    if (s.config.kind == SnagKind::kDirectForce) {
-      const auto& prof = s.config.profile_s_n;
-      const double tau = t - s.status.trigger_time_s;
-      double f = 0.0;
-      if (tau >= prof.front()[0] && tau <= prof.back()[0]) {
-        for (std::size_t k = 1; k < prof.size(); ++k) {
-          if (tau <= prof[k][0]) {
-            const double w = (tau - prof[k - 1][0]) / (prof[k][0] - prof[k - 1][0]);
-            f = prof[k - 1][1] + w * (prof[k][1] - prof[k - 1][1]);
-            break;
-          }
-        }
-      }
-      s.status.tension_n = std::abs(f);
-      mjtNum force[3] = {f * s.config.direction[0], f * s.config.direction[1],
-                         f * s.config.direction[2]};
-      mjtNum torque[3] = {0, 0, 0};
-      mj_applyFT(m, d, force, torque, d->xpos + 3 * s.ring_body, s.ring_body, d->qfrc_applied);
-      continue;
-    }
-    const Eigen::Vector3d pr = BodyPoint(s.ring_body, s.attach_local);
-    const Eigen::Vector3d pa = BodyPoint(s.anchor_body, s.anchor_local);
-    const Eigen::Vector3d delta = pr - pa;
-    const double length = delta.norm();
-    const double rate = (length - s.last_length_m) / dt_s;
-    s.last_length_m = length;
-    const double stretch = length - s.config.slack_m;
-    double tension = 0.0;
-    if (stretch > 0.0) {
-      tension =
-          std::max(0.0, s.config.stiffness_n_per_m * stretch + s.config.damping_ns_per_m * rate);
-    }
-    s.status.tension_n = tension;
-    if (tension <= 0.0 || length < 1e-9) continue;
-    const Eigen::Vector3d u = delta / length;
-    mjtNum torque[3] = {0, 0, 0};
-    mjtNum on_ring[3] = {-tension * u.x(), -tension * u.y(), -tension * u.z()};
-    mjtNum p_ring[3] = {pr.x(), pr.y(), pr.z()};
-    mj_applyFT(m, d, on_ring, torque, p_ring, s.ring_body, d->qfrc_applied);
-    if (s.anchor_body > 0) {
-      mjtNum on_anchor[3] = {-on_ring[0], -on_ring[1], -on_ring[2]};
-      mjtNum p_anchor[3] = {pa.x(), pa.y(), pa.z()};
-      mj_applyFT(m, d, on_anchor, torque, p_anchor, s.anchor_body, d->qfrc_applied);
-    }
-  }
-}
-
-void SimBackend::ActivateSnag(SnagRuntime* s) {
-  mjModel* m = model_.get();
-  const double t = time_s();
-  s->status.active = true;
-  s->status.trigger_time_s = t;
-  s->help_time_s = 0.0;
-  s->max_progress_taut = -1e9;
-  if (s->config.kind == SnagKind::kFabricCaught) {
-    // Caught where the ring touches the arm now: the anchor takes that point on its body.
-    const Eigen::Vector3d p = BodyPoint(s->ring_body, s->attach_local);
-    const mjData* d = data_.get();
-    const Eigen::Map<const Eigen::Vector3d> x(d->xpos + 3 * s->anchor_body);
-    const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> r(d->xmat +
-                                                                           9 * s->anchor_body);
-    s->anchor_local = r.transpose() * (p - x);
-    s->last_length_m = 0.0;
-    m->site_bodyid[s->site] = s->anchor_body;
-    for (int k = 0; k < 3; ++k) m->site_pos[3 * s->site + k] = s->anchor_local[k];
-  }
-}
-
-void SimBackend::TriggerSnag(int id) {
-  SnagRuntime& s = snags_.at(id);
-  if (!s.status.active && !s.status.released) ActivateSnag(&s);
-}
-
-void SimBackend::ReleaseSnag(int id) {
-  SnagRuntime& s = snags_.at(id);
-  if (s.status.released) return;
-  s.status.active = false;
-  s.status.released = true;
-  s.status.release_time_s = time_s();
-  s.status.tension_n = 0.0;
-}
-
-void SimBackend::UpdateSnags(double dt_s) {
-  const double t = time_s();
-  const double progress = PathProgress();
-  for (std::size_t i = 0; i < snags_.size(); ++i) {
-    SnagRuntime& s = snags_[i];
-    if (s.status.released) continue;
-    if (!s.status.active) {
-      const bool by_time = s.config.trigger_time_s >= 0.0 && t >= s.config.trigger_time_s;
-      const bool by_progress =
-          s.config.trigger_progress >= 0.0 && progress >= s.config.trigger_progress;
-      if (running_ && (by_time || by_progress)) ActivateSnag(&s);
-      continue;
-    }
-    s.status.peak_tension_n = std::max(s.status.peak_tension_n, s.status.tension_n);
-    if (s.config.kind == SnagKind::kDirectForce) {
-      if (t - s.status.trigger_time_s > s.config.profile_s_n.back()[0]) {
-        ReleaseSnag(static_cast<int>(i));
-      }
-      continue;
-    }
-    if (s.config.release == SnagRelease::kPersonHelp && helping_) {
-      s.help_time_s += dt_s;
-      if (s.help_time_s >= s.config.fixing_time_s) ReleaseSnag(static_cast<int>(i));
-      continue;
-    }
-    if (s.config.release == SnagRelease::kRetraction) {
-      if (s.status.tension_n > 0.0) s.max_progress_taut = std::max(s.max_progress_taut, progress);
-      if ((s.max_progress_taut - progress) * path_length_m_ >= s.config.retract_distance_m) {
-        if (rng_.Uniform() < s.config.release_probability) {
-          ReleaseSnag(static_cast<int>(i));
-        } else {
-          s.max_progress_taut = -1e9;  // stays caught: the next retraction draws again
-        }
-      }
-    }
-  }
 }
 
 // tau_ext = constraint forces on the arm's joints without its joint-limit forces (the real
@@ -495,7 +369,6 @@ void SimBackend::FillState() {
   state_.gripper_width_m = 2.0 * d->qpos[finger_qpos_];
   state_.gripper_grasped = m->eq_active[weld_] != 0;
   state_.robot_mode = estop_     ? RobotMode::kUserStopped
-                      : reflex_  ? RobotMode::kReflex
                       : running_ ? RobotMode::kMove
                                  : RobotMode::kIdle;
   state_.control_command_success_rate = 1.0;
@@ -508,7 +381,7 @@ BackendStatus SimBackend::Read(ArmState* state) {
   }
   *state = state_;
   if (!last_error_.empty()) return BackendStatus::kFault;
-  return (estop_ || reflex_ || !running_) ? BackendStatus::kStopped : BackendStatus::kOk;
+  return (estop_ || !running_) ? BackendStatus::kStopped : BackendStatus::kOk;
 }
 
 BackendStatus SimBackend::Write(const ArmCommand& command) {
@@ -519,7 +392,7 @@ BackendStatus SimBackend::Write(const ArmCommand& command) {
   if (!last_error_.empty()) return BackendStatus::kFault;
   mjModel* m = model_.get();
   mjData* d = data_.get();
-  const bool moving = running_ && !estop_ && !reflex_;
+  const bool moving = running_ && !estop_;
   if (moving) {
     for (int j = 0; j < 7; ++j) {
       if (!std::isfinite(command.tau_J_d[j])) {
@@ -575,18 +448,10 @@ BackendStatus SimBackend::Write(const ArmCommand& command) {
   }
   UpdateSnags(ControlPeriod());
   sensor_.Update(true_wrench_, ControlPeriod());
-  if (running_ && config_.force_sensor.reflex_enabled && !estop_ && !reflex_) {
-    const auto& f = sensor_.output();
-    if (std::sqrt(f[0] * f[0] + f[1] * f[1] + f[2] * f[2]) >
-        config_.force_sensor.reflex_threshold_n) {
-      reflex_ = true;
-      for (int j = 0; j < 7; ++j) brake_q_[j] = d->qpos[arm_qpos_[j]];
-    }
-  }
   pose_.Capture(time_s(), TrueKeypoints());
   FillState();
   if (command.motion_finished && running_) Stop();
-  return (estop_ || reflex_ || !running_) ? BackendStatus::kStopped : BackendStatus::kOk;
+  return (estop_ || !running_) ? BackendStatus::kStopped : BackendStatus::kOk;
 }
 
 }  // namespace rad::sim

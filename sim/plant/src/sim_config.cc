@@ -241,6 +241,7 @@ SnagConfig SnagFromYaml(YamlMap& m) {
   c.fixing_time_s = m.Double("fixing_time_s", c.fixing_time_s, 0.0, 1e4);
   c.retract_distance_m = m.Double("retract_distance_m", c.retract_distance_m, 0.0, 2.0);
   c.release_probability = m.Double("release_probability", c.release_probability, 0.0, 1.0);
+  c.breakaway_n = m.Double("breakaway_n", c.breakaway_n, 0.0, 1e4);
   const YAML::Node profile = m.Node("profile_s_n");
   if (profile && !profile.IsNull()) {
     if (!profile.IsSequence()) throw m.ErrorAt(profile, "'profile_s_n' must be a list of [s, N]");
@@ -404,6 +405,7 @@ std::string SimConfigToYaml(const SimConfig& c) {
     out << YAML::Key << "fixing_time_s" << YAML::Value << n.fixing_time_s;
     out << YAML::Key << "retract_distance_m" << YAML::Value << n.retract_distance_m;
     out << YAML::Key << "release_probability" << YAML::Value << n.release_probability;
+    out << YAML::Key << "breakaway_n" << YAML::Value << n.breakaway_n;
     out << YAML::Key << "profile_s_n" << YAML::Value << YAML::BeginSeq;
     for (const auto& pt : n.profile_s_n) {
       out << YAML::Flow << YAML::BeginSeq << pt[0] << pt[1] << YAML::EndSeq;

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstring>
 
+#include "rad/hw/lossy_backend.h"
 #include "sim_test_util.h"
 
 namespace rad::sim::testing {
@@ -134,10 +135,10 @@ TEST_F(Backend, EmergencyStopBrakesTheArm) {
   EXPECT_EQ(sim.Write(drv.Command(s)), BackendStatus::kOk);
 }
 
-TEST_F(Backend, OptionalReflexStopsAboveTheCollisionThreshold) {
+// The simulator has no reflex of its own: the robot's model in front of it (the one every loop
+// of the runner adds when force_sensor.reflex_enabled is set) stops it above the threshold.
+TEST_F(Backend, RobotModelsReflexStopsTheSimulatorAboveTheCollisionThreshold) {
   SimConfig c = DefaultConfig();
-  c.force_sensor.reflex_enabled = true;
-  c.force_sensor.reflex_threshold_n = 10.0;
   SnagConfig tug;
   tug.kind = SnagKind::kDirectForce;
   tug.ring = 1;
@@ -149,19 +150,32 @@ TEST_F(Backend, OptionalReflexStopsAboveTheCollisionThreshold) {
   SimBackend sim(c);
   sim.Configure();
   sim.Start();
+  hw::FaultPlan plan;
+  plan.reflex_force_n = 10.0;
+  hw::LossyBackend robot(&sim, plan);
   PathDriver hold = MakeDressingDriver(sim, 0.0);
   ArmState s;
   BackendStatus status = BackendStatus::kOk;
   int k = 0;
   for (; k < 1500 && status == BackendStatus::kOk; ++k) {
-    sim.Read(&s);
-    status = sim.Write(hold.Command(s));
+    status = robot.Read(&s);
+    if (status == BackendStatus::kOk) status = robot.Write(hold.Command(s));
   }
   EXPECT_EQ(status, BackendStatus::kStopped);
-  sim.Read(&s);
+  EXPECT_EQ(robot.Read(&s), BackendStatus::kStopped);
   EXPECT_EQ(s.robot_mode, RobotMode::kReflex);
   EXPECT_GT(ForceNorm(s.O_F_ext_hat_K), 10.0);
   EXPECT_LT(k, 700);  // fired on the way up to 25 N, before 0.2 s + 0.3 s of ramp
+  // Alone, the simulator keeps pushing through the same tug.
+  SimBackend alone(c);
+  alone.Configure();
+  alone.Start();
+  PathDriver hold_alone = MakeDressingDriver(alone, 0.0);
+  for (k = 0; k < 700; ++k) {
+    alone.Read(&s);
+    ASSERT_EQ(alone.Write(hold_alone.Command(s)), BackendStatus::kOk);
+  }
+  EXPECT_EQ(s.robot_mode, RobotMode::kMove);
 }
 
 TEST_F(Backend, BadCallsFaultInsteadOfThrowing) {

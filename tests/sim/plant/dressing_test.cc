@@ -126,6 +126,38 @@ TEST_F(Dressing, LightSnagPeaksInThePotentialBand) {
   EXPECT_LT(r.peak_n, 35.0);
 }
 
+// Two snags caught on the forearm: the one that cannot slip free holds the fabric even while the
+// light one is tighter; the light one slips free by itself at its breakaway tension.
+TEST_F(Dressing, LightSnagBreaksAwayAndTheOtherHoldsTheFabric) {
+  SimConfig c = DefaultConfig();
+  SnagConfig light = CaughtOnForearm(1500.0, 0.0, SnagRelease::kNever);
+  light.breakaway_n = 12.0;
+  SnagConfig held = CaughtOnForearm(45.0, 0.0, SnagRelease::kNever);
+  c.snags = {light, held};
+  SimBackend sim(c);
+  sim.Configure();
+  sim.Start();
+  EXPECT_EQ(sim.HoldingSnag(), -1);
+  PathDriver drv = MakeDressingDriver(sim, kSpeed);
+  bool held_won = false;  // both taut, the light one tighter: the other one holds
+  Drive(&sim, &drv, 10.0, [&](const ArmState&) {
+    const SnagStatus& a = sim.Snag(0);
+    const SnagStatus& b = sim.Snag(1);
+    if (a.active && a.tension_n > b.tension_n && b.tension_n > 0.0) {
+      EXPECT_EQ(sim.HoldingSnag(), 1);
+      held_won = true;
+    }
+  });
+  EXPECT_TRUE(sim.Snag(0).released);
+  EXPECT_GE(sim.Snag(0).peak_tension_n, 12.0);
+  EXPECT_LT(sim.Snag(0).peak_tension_n, 40.0);  // let go at about its breakaway, not later
+  EXPECT_FALSE(sim.Snag(1).released);
+  EXPECT_TRUE(held_won);
+  if (sim.Snag(1).tension_n > 0.0) {
+    EXPECT_EQ(sim.HoldingSnag(), 1);
+  }
+}
+
 TEST_F(Dressing, SimpleSnagLetsGoAfterRetraction) {
   SimConfig c = DefaultConfig();
   SnagConfig snag = CaughtOnForearm(1500.0, 0.02, SnagRelease::kRetraction);

@@ -44,7 +44,8 @@ class SimBackend final : public ArmBackend {
   // Builds and loads the scene, places robot and sleeve, lets the sleeve settle with the arm
   // braked. @throws BackendError (wrapping ConfigError messages).
   void Configure() override;
-  // Releases the brakes (or recovers from a reflex / released user stop); time restarts at 0.
+  // Releases the brakes (or recovers from a released user stop); time restarts at 0. The robot's
+  // collision reflex is not modelled here: hw::LossyBackend is the robot's model in front of it.
   // @throws BackendError when not configured or while the user stop is pressed.
   void Start() override;
   BackendStatus Read(ArmState* state) override;
@@ -63,6 +64,10 @@ class SimBackend final : public ArmBackend {
   [[nodiscard]] const SnagStatus& Snag(int id) const { return snags_.at(id).status; }
   void TriggerSnag(int id);  // starts it now, whatever its trigger
   void ReleaseSnag(int id);  // frees it now (the person or the scenario did it)
+  // The snag holding the fabric after the last Write, -1 none: the tightest active snag that
+  // cannot slip free by itself (breakaway_n 0), else the tightest light one. A light snag whose
+  // tension reaches its breakaway_n is released in that same Write (after being counted here).
+  [[nodiscard]] int HoldingSnag() const { return holding_snag_; }
   // While true, the person works on fabric_caught snags released by person_help; each is freed
   // after its fixing_time_s of help.
   void SetPersonHelping(bool helping) { helping_ = helping; }
@@ -160,8 +165,8 @@ class SimBackend final : public ArmBackend {
   bool configured_ = false;
   bool running_ = false;
   bool estop_ = false;
-  bool reflex_ = false;
   bool helping_ = false;
+  int holding_snag_ = -1;
   int bad_qacc_warnings_ = 0;
   std::string last_error_;
 };

@@ -45,7 +45,9 @@ struct ForceSensorConfig {
   double noise_std_n = 0.25;                         // white noise per force axis [N]
   double noise_std_nm = 0.02;                        // white noise per torque axis [N m]
   double cutoff_hz = 30.0;                           // first-order low-pass; <= 0 disables it [Hz]
-  bool reflex_enabled = false;       // libfranka-like collision reflex (off: the strategy acts)
+  // The robot's collision reflex, applied by the runner's robot model (hw::LossyBackend's
+  // reflex_force_n) in front of the simulator: off lets the strategy act at its thresholds.
+  bool reflex_enabled = false;
   double reflex_threshold_n = 80.0;  // |F| above this stops the robot (kReflex) [N]
 };
 
@@ -124,6 +126,7 @@ struct SnagConfig {
   double fixing_time_s = 3.0;        // person helping this long frees it
   double retract_distance_m = 0.05;  // retraction this far frees a simple snag ...
   double release_probability = 1.0;  // ... with this probability per retraction
+  double breakaway_n = 0.0;          // slips free by itself at this tension; 0 never [N]
   // direct_force: magnitude profile [s since trigger, N] applied along `direction`
   std::vector<std::array<double, 2>> profile_s_n{};
   std::array<double, 3> direction{0.0, 0.0, -1.0};  // base frame; normalised on load
