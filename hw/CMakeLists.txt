@@ -8,6 +8,7 @@ find_package(Threads REQUIRED)
 add_library(rad_hw
   src/realtime_loop.cc
   src/lossy_backend.cc
+  src/fault_backend.cc
   src/franka_config.cc
   src/fixed_pose.cc
   src/dry_run.cc

@@ -216,6 +216,7 @@ bool RealtimeLoop::StepOnce() noexcept {
     return false;
   }
 
+  if (observer_ != nullptr) observer_->BeforeWrite(state_, command);
   BackendStatus write_status = BackendStatus::kOk;
   try {
     write_status = backend_->Write(command);

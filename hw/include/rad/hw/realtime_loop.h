@@ -98,12 +98,15 @@ void WriteLatencyJson(const LoopStats& stats, const std::string& path);
 // One readable paragraph for terminals and test output.
 std::string Summary(const LoopStats& stats);
 
-// Called on the control thread after every tick (the scenario runner's lockstep hook).
+// Called on the control thread around every tick (the scenario runner's lockstep hooks).
 // Implementations must not block, allocate or do I/O.
 class TickObserver {
  public:
   virtual ~TickObserver() = default;
-  virtual void AfterTick(const ArmState& state, const ArmCommand& command) noexcept = 0;
+  // After the tick and its events, before its command is written (not called when nothing is).
+  virtual void BeforeWrite(const ArmState& /*state*/, const ArmCommand& /*command*/) noexcept {}
+  // After the command was written.
+  virtual void AfterTick(const ArmState& /*state*/, const ArmCommand& /*command*/) noexcept {}
 };
 
 // What a self-clocked backend calls once per control period.
