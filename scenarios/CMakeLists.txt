@@ -7,7 +7,7 @@ target_link_libraries(rad_scenarios
   PUBLIC rad::controller yaml-cpp nlohmann_json::nlohmann_json
   PRIVATE rad_warnings)
 
-if(TARGET rad::sim AND TARGET rad::dialogue AND TARGET rad::render)
+if(TARGET rad::sim AND TARGET rad::dialogue AND TARGET rad::render AND TARGET rad::hw)
   add_subdirectory(runner)
 endif()
 

@@ -5,8 +5,6 @@
 // terminal, the lines are a script: each is sent when the robot next waits for an answer (after a
 // 1 s reaction time), or at a given time with "@SECONDS text"; the run is not paced unless
 // --realtime. The end of input asks for a safe abort.
-#include <poll.h>
-#include <termios.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -25,10 +23,12 @@
 #include <thread>
 #include <vector>
 
+#include "chat_console.h"
 #include "commands.h"
 #include "rad/controller/dressing_controller.h"
 #include "rad/dialogue/dialogue_manager.h"
 #include "rad/dialogue/text.h"
+#include "rad/runner/session.h"
 #include "rad/runner/trial_runner.h"
 #include "rad/scenarios/metrics.h"
 #include "rad/scenarios/scenario.h"
@@ -64,7 +64,6 @@ constexpr double kChunkS = 0.01;          // simulated time advanced between clo
 constexpr double kScriptReactionS = 1.0;  // script mode: from a question to the next line [s]
 constexpr double kSampleS = 0.01;         // time-series sampling for --out [s]
 constexpr double kAbortGraceS = 60.0;     // after the time limit: time for the abort [s]
-constexpr const char* kPrompt = "you> ";
 
 std::atomic<int> g_interrupts{0};
 extern "C" void OnInterrupt(int /*signal*/) { g_interrupts.fetch_add(1); }
@@ -89,83 +88,6 @@ std::string Lower(std::string s) {
   return s;
 }
 
-const char* WaypointName(int i) {
-  static const char* const kNames[] = {"your hand", "your wrist", "your elbow", "your shoulder"};
-  return i >= 0 && i < 4 ? kNames[i] : "the next point";
-}
-
-// What the robot is doing, in the words shown to the person; empty for states not worth a line.
-std::string Describe(ControllerState s, int target_waypoint) {
-  switch (s) {
-    case ControllerState::kIdle:
-      return "waiting at home";
-    case ControllerState::kAwaitGarment:
-      return "gripper open, waiting for the jacket";
-    case ControllerState::kGrasping:
-      return "closing the gripper on the jacket";
-    case ControllerState::kAligning:
-      return "moving to your hand";
-    case ControllerState::kDressing:
-      return std::string("pulling the sleeve toward ") + WaypointName(target_waypoint);
-    case ControllerState::kWaypointPause:
-      return "";
-    case ControllerState::kUserPaused:
-      return "paused, holding still";
-    case ControllerState::kSnagHold:
-      return "stopped: the sleeve is caught";
-    case ControllerState::kSnagPrompt:
-      return "arm soft (compliant), waiting for your answer";
-    case ControllerState::kSnagAssisting:
-      return "arm soft while you free the fabric";
-    case ControllerState::kSnagFollowUp:
-      return "waiting for your choice";
-    case ControllerState::kRecoveryCompliance:
-      return "easing off the tension";
-    case ControllerState::kRetracting:
-      return "backing off along your arm";
-    case ControllerState::kReapproaching:
-      return "trying again on a slightly raised path";
-    case ControllerState::kPainPrompt:
-      return "stopped because it hurts, waiting for your answer";
-    case ControllerState::kSpeedCheck:
-      return "checking the new speed with you";
-    case ControllerState::kFinishing:
-      return "dressing done: letting go of the jacket";
-    case ControllerState::kAbortOpening:
-      return "aborting: opening the gripper";
-    case ControllerState::kAbortSafe:
-      return "aborting: moving away to the safe pose";
-    case ControllerState::kAbortHome:
-      return "going home";
-    case ControllerState::kCompleted:
-      return "finished: at home";
-    case ControllerState::kAborted:
-      return "stopped: at home";
-    case ControllerState::kEmergencyStopped:
-      return "halted by the emergency stop";
-  }
-  return "";
-}
-
-// What the person might type after each question.
-const char* Hint(PromptKind p) {
-  switch (p) {
-    case PromptKind::kPlaceGarment:
-      return "\"it's in the gripper\" once the jacket is in";
-    case PromptKind::kSnagAssistOrAbort:
-      return "\"I'll free it\" to help, or \"abort\"";
-    case PromptKind::kSnagFollowUp:
-      return "\"abort\", or \"try it yourself\"";
-    case PromptKind::kPainGentlerOrAbort:
-      return "\"be gentler\", or \"abort\"";
-    case PromptKind::kSpeedCheck:
-      return "\"that's fine\", \"slower please\", or \"stop\"";
-    case PromptKind::kPaused:
-      return "\"go on\" when you are ready";
-  }
-  return "";
-}
-
 // True while the robot waits for the person (a script's next line goes in then).
 bool WaitsForPerson(ControllerState s) {
   switch (s) {
@@ -183,167 +105,64 @@ bool WaitsForPerson(ControllerState s) {
   }
 }
 
-// The terminal: colours when stdout is one, and a prompt line that survives the robot's output.
-// In interactive mode the terminal is switched to non-canonical input so that a message printed
-// while the person types can be followed by the prompt and what they had typed so far.
-class Console {
+// The person at the console: what they typed, handed to the session when it asks.
+class ConsolePerson final : public runner::Person {
  public:
-  explicit Console(bool interactive) : interactive_(interactive), colour_(isatty(1) != 0) {
-    if (!interactive_) return;
-    if (tcgetattr(0, &saved_) == 0) {
-      termios raw = saved_;
-      raw.c_lflag &= ~static_cast<tcflag_t>(ICANON | ECHO);
-      raw.c_cc[VMIN] = 0;
-      raw.c_cc[VTIME] = 0;
-      raw_ = tcsetattr(0, TCSANOW, &raw) == 0;
+  void Send(const std::string& text) { lines_.push_back(text); }
+  std::vector<scenarios::ParticipantAction> Poll(double time_s) override {
+    std::vector<scenarios::ParticipantAction> out;
+    for (std::string& text : lines_) {
+      scenarios::ParticipantAction a;
+      a.time_s = time_s;
+      a.kind = scenarios::ParticipantAction::Kind::kSay;
+      a.text = std::move(text);
+      out.push_back(std::move(a));
     }
-  }
-  ~Console() { Restore(); }
-  Console(const Console&) = delete;
-  Console& operator=(const Console&) = delete;
-
-  void Restore() {
-    if (raw_) {
-      HidePrompt();
-      tcsetattr(0, TCSANOW, &saved_);
-      raw_ = false;
-    }
-  }
-
-  enum class Style { kPlain, kRobot, kPerson, kNote, kWarn, kBanner };
-
-  void Line(double t, Style style, const std::string& who, const std::string& text) {
-    HidePrompt();
-    char stamp[32];
-    std::snprintf(stamp, sizeof stamp, "[%6.1f s] ", t);
-    std::string line = Colour("2") + stamp + Reset();
-    switch (style) {
-      case Style::kRobot:
-        line += Colour("1;36") + who + Reset() + " " + text;
-        break;
-      case Style::kPerson:
-        line += Colour("1;33") + who + Reset() + " " + text;
-        break;
-      case Style::kNote:
-        line += Colour("2") + "  " + text + Reset();
-        break;
-      case Style::kWarn:
-        line += Colour("1;31") + "  " + text + Reset();
-        break;
-      default:
-        line += text;
-    }
-    std::cout << line << "\n";
-    dirty_ = true;
-  }
-  void Text(const std::string& text, Style style = Style::kPlain) {
-    HidePrompt();
-    std::cout << (style == Style::kBanner ? Colour("1") : "") << text
-              << (style == Style::kBanner ? Reset() : "") << "\n";
-    dirty_ = true;
-  }
-  // Shows the prompt again after output (interactive only).
-  void Refresh() {
-    if (!interactive_ || prompt_shown_ || !dirty_) return;
-    std::cout << Colour("1;33") << kPrompt << Reset() << typed_ << std::flush;
-    prompt_shown_ = true;
-    dirty_ = false;
-  }
-  void Flush() { std::cout << std::flush; }
-
-  // Interactive: reads what is available without waiting; complete lines go to `lines`. Returns
-  // false at the end of input (Ctrl-D on an empty line, or stdin closed).
-  bool Poll(std::deque<std::string>* lines) {
-    pollfd p{0, POLLIN, 0};
-    while (poll(&p, 1, 0) > 0) {
-      char buf[256];
-      const ssize_t n = read(0, buf, sizeof buf);
-      if (n <= 0) return false;
-      for (ssize_t i = 0; i < n; ++i) {
-        const char c = buf[i];
-        if (!raw_) {  // canonical mode (not a real terminal): lines as they come
-          if (c == '\n') {
-            lines->push_back(typed_);
-            typed_.clear();
-          } else {
-            typed_ += c;
-          }
-          continue;
-        }
-        if (c == '\n' || c == '\r') {
-          if (!prompt_shown_) Refresh();
-          std::cout << "\n";
-          prompt_shown_ = false;
-          lines->push_back(typed_);
-          typed_.clear();
-        } else if (c == 4) {  // Ctrl-D
-          if (typed_.empty()) return false;
-        } else if (c == 127 || c == 8) {  // backspace, a whole UTF-8 character
-          while (!typed_.empty() && (static_cast<unsigned char>(typed_.back()) & 0xC0) == 0x80) {
-            typed_.pop_back();
-          }
-          if (!typed_.empty()) {
-            typed_.pop_back();
-            Redraw();
-          }
-        } else if (c == 21) {  // Ctrl-U: clear the line
-          typed_.clear();
-          Redraw();
-        } else if (static_cast<unsigned char>(c) >= 32 || c == '\t') {
-          typed_ += c;
-          if (prompt_shown_) {
-            std::cout << c << std::flush;
-          } else {
-            Redraw();
-          }
-        }
-      }
-    }
-    return true;
+    lines_.clear();
+    return out;
   }
 
  private:
-  std::string Colour(const char* code) const {
-    return colour_ ? std::string("\033[") + code + "m" : "";
-  }
-  std::string Reset() const { return colour_ ? "\033[0m" : ""; }
-  void HidePrompt() {
-    if (!prompt_shown_) return;
-    std::cout << "\r\033[K";
-    prompt_shown_ = false;
-  }
-  void Redraw() {
-    HidePrompt();
-    dirty_ = true;
-    Refresh();
-  }
-
-  bool interactive_;
-  bool colour_;
-  bool raw_ = false;
-  termios saved_{};
-  bool prompt_shown_ = false;
-  bool dirty_ = true;
-  std::string typed_;
+  std::vector<std::string> lines_;
 };
 
-void PrintHelp(Console& out, const scenarios::TrialSpec& trial) {
-  out.Text("  Talk to the robot in plain words; it understands, for example:");
-  out.Text("    \"could you help me with my jacket\"   start");
-  out.Text("    \"it's in the gripper\"                the jacket is in its gripper");
-  out.Text("    \"I'll free it\" / \"it's free now\"     help with a caught sleeve, then say so");
-  out.Text("    \"that hurts\", \"be gentler\"           pain: it stops, then slows down");
-  out.Text("    \"hold on\" / \"go on\"                  pause and resume");
-  out.Text("    \"abort\", \"stop\"                      end the dressing safely");
-  out.Text("  Commands: help, status, quit (ends safely with an abort). Ctrl-D: the same as quit;");
-  out.Text("  Ctrl-C once: abort, twice: emergency stop.");
-  char buf[200];
-  std::snprintf(buf, sizeof buf,
-                "  A snag or pain question left unanswered for %.0f s makes the robot abort; a "
-                "pause nobody ends, after %.0f s.",
-                trial.controller.snag.reply_timeout_s, trial.controller.motion.pause_timeout_s);
-  out.Text(buf);
-}
+// The session's words on the console.
+class ConsoleHooks final : public runner::SessionHooks {
+ public:
+  ConsoleHooks(Console* out, const runner::Session* session, bool echo_person)
+      : out_(out), session_(session), echo_person_(echo_person) {}
+  void OnEvent(const Event& e) override {
+    PrintEvent(*out_, e, session_->controller().telemetry(), session_->trial());
+  }
+  void AfterEvent(const Event& e) override {
+    if (e.type == EventType::kPromptRequested) {
+      out_->Line(e.time_s, Console::Style::kNote, "",
+                 std::string("(you could say: ") + Hint(static_cast<PromptKind>(e.a)) + ")");
+    }
+  }
+  void OnChat(const scenarios::ChatLine& line) override {
+    if (line.speaker == "robot") {
+      out_->Line(line.time_s, Console::Style::kRobot, "robot:", line.text);
+    } else if (echo_person_) {
+      out_->Line(line.time_s, Console::Style::kPerson, "you:", line.text);
+    }
+  }
+  void OnTurn(const dialogue::Turn& turn) override {
+    char understood[160];
+    std::snprintf(understood, sizeof understood, "(understood: %s, %.2f%s%s)", turn.intent.c_str(),
+                  turn.confidence, turn.request ? " -> " : "",
+                  turn.request ? std::string(dialogue::RequestName(*turn.request)).c_str() : "");
+    out_->Line(turn.time_s, Console::Style::kNote, "", understood);
+  }
+  void OnTimeLimit(double time_s) override {
+    out_->Line(time_s, Console::Style::kWarn, "", "the session's time limit is reached");
+  }
+
+ private:
+  Console* out_;
+  const runner::Session* session_;
+  bool echo_person_;
+};
 
 int RunChat(const ChatArgs& args) {
   const bool interactive = isatty(0) != 0;
@@ -393,14 +212,20 @@ int RunChat(const ChatArgs& args) {
   }
 
   const auto models = runner::SharedModels::Load(RAD_MODELS_DIR);
-  sim::SimBackend sim(runner::BuildSimConfig(set, trial, RAD_MODELS_DIR));
-  sim.Configure();
-  sim.Start();
-  DressingController controller(trial.controller, models->kinematics);
-  RequestQueue queue;
-  dialogue::DialogueManager chat(models->classifier, models->dialogue.domain, &queue);
+  runner::RunOptions options;
+  options.models_dir = RAD_MODELS_DIR;
+  options.out_dir = args.out;
+  options.sample_period_s = kSampleS;
+  options.abort_grace_s = kAbortGraceS;
+  auto console_person = std::make_unique<ConsolePerson>();
+  ConsolePerson* person = console_person.get();
+  runner::Session session(set, trial, *models, options, std::move(console_person));
+  sim::SimBackend& sim = session.sim();
+  const DressingController& controller = session.controller();
 
   Console out(interactive);
+  ConsoleHooks hooks(&out, &session, !interactive);
+  session.set_hooks(&hooks);
   out.Text("");
   out.Text("rad chat: a robot helps you into a jacket (simulated Panda, posture " +
                trial.participant.posture + ", " + std::string(scenarios::ToString(trial.mode)) +
@@ -415,10 +240,7 @@ int RunChat(const ChatArgs& args) {
   out.Text("");
 
   std::signal(SIGINT, OnInterrupt);
-  scenarios::TrialRecord record;
-  ArmState state;
-  sim.Read(&state);
-  controller.Reset(state);
+  const ArmState first = session.Begin();
 
   const int num_snags = sim.SnagCount();
   std::vector<bool> was_active(num_snags, false);
@@ -429,22 +251,14 @@ int RunChat(const ChatArgs& args) {
   bool helping = false;
   double waiting_since = 0.0;  // script mode: when the robot started waiting [s]
   ControllerState last_state = ControllerState::kIdle;
-  double next_sample = 0.0;
-  bool limit_hit = false;
-  const double t_start = state.time_s;
+  const double t_start = first.time_s;
   const auto wall_start = std::chrono::steady_clock::now();
 
-  auto robot_says = [&](double t, const std::vector<std::string>& lines) {
-    for (const auto& l : lines) {
-      record.chat.push_back({t, "robot", l});
-      out.Line(t, Console::Style::kRobot, "robot:", l);
-    }
-  };
   auto ask_abort = [&](double t, const std::string& why) {
     if (quitting || IsTerminal(controller.telemetry().state)) return;
     quitting = true;
     out.Line(t, Console::Style::kNote, "", why + ": asking the robot to abort safely");
-    queue.Push(Request::kAbort);
+    session.requests().Push(Request::kAbort);
   };
   auto handle_text = [&](double t, const std::string& raw) {
     const std::string text = Trim(raw);
@@ -474,37 +288,22 @@ int RunChat(const ChatArgs& args) {
       out.Line(t, Console::Style::kNote, "", buf);
       return;
     }
-    if (!interactive) out.Line(t, Console::Style::kPerson, "you:", text);
-    record.chat.push_back({t, "participant", text});
-    const dialogue::Turn turn = chat.OnUserText(t, text);
-    char understood[160];
-    std::snprintf(understood, sizeof understood, "(understood: %s, %.2f%s%s)", turn.intent.c_str(),
-                  turn.confidence, turn.request ? " -> " : "",
-                  turn.request ? std::string(dialogue::RequestName(*turn.request)).c_str() : "");
-    out.Line(t, Console::Style::kNote, "", understood);
-    if (!turn.reply.empty()) robot_says(t, {turn.reply});
+    person->Send(text);  // the session sends it with the next period
   };
 
-  bool finished = false;
-  int tick = 0;
-  while (!finished) {
-    sim.Read(&state);
-    const double t = state.time_s;
-    const bool chunk_start = tick % std::max(1L, std::lround(kChunkS / sim.ControlPeriod())) == 0;
-    ++tick;
-
-    // The world's side of the snags, as in a replay: light snags slip free at their breakaway.
+  const long chunk_ticks = std::max(1L, std::lround(kChunkS / sim.ControlPeriod()));
+  for (long tick = 0;; ++tick) {
+    // Between two periods: the time of the last reading, the controller as it last ticked.
+    const double t = session.state().time_s;
+    const bool chunk_start = tick % chunk_ticks == 0;
     for (int i = 0; i < num_snags; ++i) {
-      const sim::SnagStatus& st = sim.Snag(i);
-      if (!st.active && was_active[i] && helping) {
+      const bool active = sim.Snag(i).active;
+      if (!active && was_active[i] && helping) {
         out.Line(t, Console::Style::kNote, "",
                  "(the fabric is free now: tell the robot, e.g. \"it's free, carry on\")");
       }
-      was_active[i] = st.active;
-      const double breakaway = trial.snags[i].breakaway_n;
-      if (st.active && breakaway > 0.0 && st.tension_n >= breakaway) sim.ReleaseSnag(i);
+      was_active[i] = active;
     }
-
     if (chunk_start) {
       if (paced) {  // keep simulated time at the wall clock's
         std::this_thread::sleep_until(
@@ -530,8 +329,12 @@ int RunChat(const ChatArgs& args) {
         if (!input_open) ask_abort(t, "end of input (Ctrl-D)");
       }
     }
+    const auto& tm = controller.telemetry();
+    if (tm.state != last_state) {
+      waiting_since = t;
+      last_state = tm.state;
+    }
     if (!interactive) {
-      const auto& tm = controller.telemetry();
       bool any_active = false;
       for (int i = 0; i < num_snags; ++i) any_active = any_active || sim.Snag(i).active;
       // A person who is freeing the fabric says so once it is free.
@@ -548,69 +351,6 @@ int RunChat(const ChatArgs& args) {
         ask_abort(t, "end of input");
       }
     }
-
-    const PersonPose pose = sim.pose_source().Latest(t);
-    const ArmCommand command = controller.Tick(state, pose, &queue);
-    const auto& tm = controller.telemetry();
-    for (const Event& e : controller.events()) {
-      record.events.push_back(e);
-      char buf[200];
-      switch (e.type) {
-        case EventType::kStateChanged: {
-          const auto s = static_cast<ControllerState>(e.a);
-          const std::string what = Describe(s, tm.target_waypoint);
-          if (!what.empty()) out.Line(e.time_s, Console::Style::kNote, "", "· " + what);
-          break;
-        }
-        case EventType::kWaypointReached:
-          out.Line(e.time_s, Console::Style::kNote, "",
-                   std::string("· reached ") + WaypointName(e.index));
-          break;
-        case EventType::kSnagStarted:
-          std::snprintf(buf, sizeof buf, "! force %.1f N: above %.0f N, a possible snag", e.force_n,
-                        trial.controller.force.potential_snag_n);
-          out.Line(e.time_s, Console::Style::kWarn, "", buf);
-          break;
-        case EventType::kSnagEscalated:
-          std::snprintf(buf, sizeof buf, "! force %.1f N: above %.0f N, hazardous: stopping",
-                        e.force_n, trial.controller.force.hazardous_n);
-          out.Line(e.time_s, Console::Style::kWarn, "", buf);
-          break;
-        case EventType::kSnagResolved:
-          std::snprintf(buf, sizeof buf, "· force back to normal (%.1f N) after %.1f s", e.force_n,
-                        e.value);
-          out.Line(e.time_s, Console::Style::kNote, "", buf);
-          break;
-        case EventType::kSpeedChanged:
-          std::snprintf(buf, sizeof buf, "· speed %.0f%% -> %.0f%% of the dressing speed",
-                        100.0 * e.value2, 100.0 * e.value);
-          out.Line(e.time_s, Console::Style::kNote, "", buf);
-          break;
-        case EventType::kAbortStarted:
-          out.Line(e.time_s, Console::Style::kWarn, "",
-                   "aborting (" + std::string(ToString(static_cast<AbortReason>(e.a))) + ")");
-          break;
-        case EventType::kSafePoseReached:
-          out.Line(e.time_s, Console::Style::kNote, "", "· at the safe pose, away from you");
-          break;
-        case EventType::kEmergencyStop:
-          out.Line(e.time_s, Console::Style::kWarn, "", "EMERGENCY STOP");
-          break;
-        default:
-          break;
-      }
-      robot_says(e.time_s, chat.OnEvent(e));
-      if (e.type == EventType::kPromptRequested) {
-        out.Line(e.time_s, Console::Style::kNote, "",
-                 std::string("(you could say: ") + Hint(static_cast<PromptKind>(e.a)) + ")");
-      }
-    }
-    controller.ClearEvents();
-    if (tm.state != last_state) {
-      waiting_since = t;
-      last_state = tm.state;
-    }
-
     // The person's hands work on the fabric while the robot waits for them.
     const bool assisting = tm.state == ControllerState::kSnagAssisting;
     if (assisting != helping) {
@@ -621,40 +361,29 @@ int RunChat(const ChatArgs& args) {
                  "(you start working the fabric loose: it takes a few seconds)");
       }
     }
-    if (!args.out.empty() && t + 1e-9 >= next_sample) {
-      record.samples.push_back(runner::Sample(state, tm, sim));
-      next_sample += kSampleS;
-    }
     if (chunk_start) out.Refresh();
-
-    if (command.motion_finished) break;
-    if (!limit_hit && t >= trial.time_limit_s) {
-      limit_hit = true;
-      out.Line(t, Console::Style::kWarn, "", "the session's time limit is reached");
-      queue.Push(Request::kAbort);
-    }
-    if (limit_hit && t >= trial.time_limit_s + kAbortGraceS) queue.Push(Request::kEmergencyStop);
-    if (sim.Write(command) == BackendStatus::kFault) {
-      throw std::runtime_error("simulator fault: " + sim.LastError());
-    }
+    if (!session.Step()) break;
   }
-  sim.Stop();
+  session.End();
   std::signal(SIGINT, SIG_DFL);
   out.Restore();
 
+  const scenarios::TrialRecord& record = session.record();
   const auto summary =
       scenarios::SummarizeTrial(trial.id, trial.mode, record.events, record.samples);
   char buf[240];
   std::snprintf(buf, sizeof buf,
                 "session over: %s after %.1f s (%d snag(s), %d above the hazardous line, "
                 "%zu lines typed)",
-                summary.outcome.c_str(), state.time_s, summary.snags, summary.escalated_snags,
+                summary.outcome.c_str(), session.state().time_s, summary.snags,
+                summary.escalated_snags,
                 static_cast<std::size_t>(std::count_if(
                     record.chat.begin(), record.chat.end(),
                     [](const scenarios::ChatLine& c) { return c.speaker == "participant"; })));
   out.Text(buf, Console::Style::kBanner);
   if (!args.out.empty()) {
-    scenarios::WriteTrialOutputs(args.out, set, trial, record);
+    runner::TrialResult result;
+    session.WriteOutputs(set, &result);
     const fs::path dir = fs::path(args.out) / set.name / trial.id;
     out.Text("logged in " + dir.string() + "/ (plot it: scripts/plot_trial.py " + dir.string() +
              ")");

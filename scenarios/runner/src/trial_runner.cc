@@ -14,14 +14,13 @@
 #include "rad/render/hud.h"
 #include "rad/render/offscreen_renderer.h"
 #include "rad/render/png_writer.h"
-#include "rad/runner/fault_injector.h"
+#include "rad/runner/session.h"
 #include "rad/scenarios/participant.h"
 #include "rad/sim/sim_backend.h"
 
 namespace rad::runner {
 
 namespace fs = std::filesystem;
-using scenarios::ParticipantAction;
 using scenarios::ReleaseRule;
 using scenarios::SnagSpec;
 using scenarios::TrialSet;
@@ -53,6 +52,7 @@ sim::SnagConfig ToSimSnag(const SnagSpec& spec, int index, const std::array<doub
   const double share = spec.where.PathShare(lengths);
   s.trigger_progress = share;
   s.fixing_time_s = spec.fixing_time_s >= 0.0 ? spec.fixing_time_s : participant.fixing_time_s;
+  s.breakaway_n = spec.breakaway_n;
   if (spec.kind == scenarios::SnagKind::kDirectForce) {
     s.kind = sim::SnagKind::kDirectForce;
     const double d = std::max(spec.duration_s, 0.01);
@@ -198,22 +198,6 @@ class Renders {
 
 }  // namespace
 
-scenarios::TimeSample Sample(const ArmState& state, const ControllerTelemetry& telemetry,
-                             const sim::SimBackend& sim) {
-  scenarios::TimeSample s;
-  s.time_s = state.time_s;
-  const Wrench& w = state.O_F_ext_hat_K;
-  s.force_xyz_n = {w[0], w[1], w[2]};
-  s.force_n = telemetry.force_n;
-  s.ee_speed_mps = telemetry.ee_speed_mps;
-  s.speed_factor = telemetry.speed_factor;
-  s.state = telemetry.state;
-  s.waypoint = telemetry.last_waypoint;
-  s.snag_tensions_n.resize(sim.SnagCount());
-  for (int i = 0; i < sim.SnagCount(); ++i) s.snag_tensions_n[i] = sim.Snag(i).tension_n;
-  return s;
-}
-
 std::string FormatDialogueJsonl(const std::vector<dialogue::Turn>& turns) {
   std::string out;
   for (const auto& t : turns) {
@@ -235,160 +219,51 @@ std::string FormatDialogueJsonl(const std::vector<dialogue::Turn>& turns) {
 
 namespace {
 
-TrialSpec WithSeedOverride(const TrialSpec& trial, const RunOptions& options) {
-  TrialSpec out = trial;
-  if (options.seed_override >= 0) out.seed = static_cast<std::uint64_t>(options.seed_override);
-  return out;
-}
+// Stills at key events and the video, beside the recorder; the HUD shows the last line said.
+class RenderHooks final : public SessionHooks {
+ public:
+  RenderHooks(Renders* renders, const Session* session) : renders_(renders), session_(session) {}
+  void OnEvent(const Event& e) override {
+    if (StillWorthy(e)) renders_->Still(session_->sim(), Hud(), e);
+  }
+  void OnChat(const scenarios::ChatLine& line) override {
+    last_chat_ = (line.speaker == "robot" ? "robot: " : "you: ") + line.text;
+  }
+  void BeforeWrite(double /*time_s*/) override { renders_->Frame(session_->sim(), Hud()); }
+
+ private:
+  render::HudInfo Hud() const {
+    const ControllerTelemetry& t = session_->controller().telemetry();
+    return {session_->state().time_s, t.force_n, std::string(ToString(t.state)), last_chat_};
+  }
+  Renders* renders_;
+  const Session* session_;
+  std::string last_chat_;
+};
 
 }  // namespace
 
-TrialWorld::TrialWorld(const TrialSet& set, const TrialSpec& trial_in, const SharedModels& models,
-                       const RunOptions& options)
-    : trial(WithSeedOverride(trial_in, options)),
-      sim(BuildSimConfig(set, trial, options.models_dir)),
-      controller(trial.controller, models.kinematics),
-      chat(models.classifier, models.dialogue.domain, &queue),
-      person(trial) {
-  sim.Configure();
-  sim.Start();
-  person.SetSegmentLengths(SegmentLengths(sim.config()));
-}
-
-ArmState TrialWorld::Begin() {
-  ArmState state;
-  sim.Read(&state);
-  controller.Reset(state);
-  person.Start(state.time_s);
-  return state;
-}
-
-void TrialWorld::Finish(const TrialSet& set, const RunOptions& options, TrialResult* result) {
-  sim.Stop();
-  result->mujoco_warnings = sim.WarningCount();
-  result->summary = scenarios::WriteTrialOutputs(options.out_dir, set, trial, result->record);
-  scenarios::WriteFileAtomic(options.out_dir / set.name / trial.id / "dialogue.jsonl",
-                             FormatDialogueJsonl(chat.log()));
-}
-
-TrialResult RunTrial(const TrialSet& set, const TrialSpec& trial_in, const SharedModels& models,
+TrialResult RunTrial(const TrialSet& set, const TrialSpec& trial, const SharedModels& models,
                      const RunOptions& options) {
   const auto wall_start = std::chrono::steady_clock::now();
   TrialResult result;
-  const fs::path trial_dir = options.out_dir / set.name / trial_in.id;
   try {
-    TrialWorld world(set, trial_in, models, options);
-    const TrialSpec& trial = world.trial;
-    sim::SimBackend& sim = world.sim;
-    DressingController& controller = world.controller;
-    RequestQueue& queue = world.queue;
-    dialogue::DialogueManager& chat = world.chat;
-    scenarios::SimulatedParticipant& person = world.person;
-    Renders renders(options, sim, trial_dir);
-    FaultInjector faults(trial.faults);
-
-    auto& record = result.record;
-    ArmState state = world.Begin();
-
-    const int num_snags = sim.SnagCount();
-    int holding_snag = -1;
-    std::string last_chat;
-    double next_sample = 0.0;
-    const double limit = trial.time_limit_s;
-    bool limit_hit = false;
-    bool finished = false;
-
-    auto say_robot = [&](double t, const std::vector<std::string>& lines) {
-      for (const auto& line : lines) {
-        record.chat.push_back({t, "robot", line});
-        last_chat = "robot: " + line;
-      }
-    };
-
-    while (!finished) {
-      sim.Read(&state);
-      faults.ApplyToState(&state);
-      const double t = state.time_s;
-      PersonPose pose = sim.pose_source().Latest(t);
-      faults.ApplyToPose(t, &pose);
-      if (faults.EmergencyStopDue(t)) sim.PressEmergencyStop();
-      const ArmCommand command = controller.Tick(state, pose, &queue);
-      const auto& telemetry = controller.telemetry();
-      render::HudInfo hud{t, telemetry.force_n, std::string(ToString(telemetry.state)), last_chat};
-      for (const Event& e : controller.events()) {
-        record.events.push_back(e);
-        say_robot(e.time_s, chat.OnEvent(e));
-        person.OnEvent(e);
-        if (StillWorthy(e)) renders.Still(sim, hud, e);
-      }
-      controller.ClearEvents();
-
-      // The world's side of the snags. The one holding the fabric (the one the person frees when
-      // asked) is the tightest snag that cannot slip free by itself, else the tightest light one;
-      // light snags slip free at their breakaway tension.
-      int holding = -1;
-      double holding_score = 0.0;
-      for (int i = 0; i < num_snags; ++i) {
-        const sim::SnagStatus& st = sim.Snag(i);
-        if (!st.active || st.tension_n <= 0.0) continue;
-        const double score = st.tension_n + (trial.snags[i].breakaway_n > 0.0 ? 0.0 : 1e6);
-        if (score > holding_score) {
-          holding = i;
-          holding_score = score;
-        }
-        const double breakaway = trial.snags[i].breakaway_n;
-        if (breakaway > 0.0 && st.tension_n >= breakaway) sim.ReleaseSnag(i);
-      }
-      if (holding != holding_snag) {
-        holding_snag = holding;
-        person.SetHoldingSnag(t, holding);
-      }
-      person.OnProgress(t, sim.PathProgress());
-      person.OnForce(t, telemetry.force_n);
-      for (const ParticipantAction& a : person.Poll(t)) {
-        switch (a.kind) {
-          case ParticipantAction::Kind::kSay: {
-            if (faults.Silenced(t)) break;  // the reply never comes
-            record.chat.push_back({t, "participant", a.text});
-            last_chat = "you: " + a.text;
-            const dialogue::Turn turn = chat.OnUserText(t, a.text);
-            if (!turn.reply.empty()) say_robot(t, {turn.reply});
-            break;
-          }
-          case ParticipantAction::Kind::kFreeSnag:
-            if (a.snag >= 0 && a.snag < num_snags) sim.ReleaseSnag(a.snag);
-            break;
-          case ParticipantAction::Kind::kPressEmergencyStop:
-            sim.PressEmergencyStop();
-            break;
-        }
-      }
-
-      if (t + 1e-9 >= next_sample) {
-        record.samples.push_back(Sample(state, telemetry, sim));
-        next_sample += options.sample_period_s;
-      }
-      renders.Frame(sim, hud);
-
-      if (command.motion_finished) {
-        finished = true;
-        break;
-      }
-      if (!limit_hit && t >= limit) {
-        limit_hit = true;  // out of time: end it the safe way
-        queue.Push(Request::kAbort);
-      }
-      if (limit_hit && t >= limit + options.abort_grace_s) {
-        queue.Push(Request::kEmergencyStop);
-      }
-      const BackendStatus status = sim.Write(command);
-      if (status == BackendStatus::kFault) {
-        throw std::runtime_error("simulator fault at t = " + std::to_string(t) +
-                                 " s: " + sim.LastError());
-      }
+    Session session(set, trial, models, options);
+    // Stills and video need the simulator, so they join the session once it is built.
+    std::unique_ptr<Renders> renders;
+    std::unique_ptr<RenderHooks> hooks;
+    if (options.render != RenderMode::kNone) {
+      renders = std::make_unique<Renders>(options, session.sim(),
+                                          options.out_dir / set.name / session.trial().id);
+      hooks = std::make_unique<RenderHooks>(renders.get(), &session);
+      session.set_hooks(hooks.get());
     }
-    renders.Finish();
-    world.Finish(set, options, &result);
+    session.Begin();
+    while (session.Step()) {
+    }
+    if (renders) renders->Finish();
+    session.End();
+    session.WriteOutputs(set, &result);
   } catch (const std::exception& e) {
     result.error = e.what();
   }

@@ -1,6 +1,6 @@
-// Hardware-in-the-loop replay of one trial: the same controller, chatbot and participant as
-// RunTrial, but the simulator is paced by the wall clock through rad::hw's real-time loop and
-// its real-robot model (lost packets, reflexes), exactly as the arm would run.
+// Hardware-in-the-loop replay of one trial: the same Session as RunTrial, but its control side
+// runs on rad::hw's real-time loop, paced by the wall clock, behind the real robot's model (lost
+// packets, reflexes) and the trial's faults, exactly as the arm would run.
 #pragma once
 
 #include "rad/runner/trial_runner.h"
@@ -8,7 +8,7 @@
 namespace rad::runner {
 
 // Runs one trial at real time and writes its outputs (plus latency.json) under
-// out_dir/SET/TRIAL/. The trial's `faults` are not injected in this mode. Never throws.
+// out_dir/SET/TRIAL/. The trial's `faults` are injected as in RunTrial. Never throws.
 TrialResult RunTrialRealtime(const scenarios::TrialSet& set, const scenarios::TrialSpec& trial,
                              const SharedModels& models, const RunOptions& options);
 

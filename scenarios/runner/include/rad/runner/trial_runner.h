@@ -57,10 +57,6 @@ sim::SimConfig BuildSimConfig(const scenarios::TrialSet& set, const scenarios::T
 // the hand keypoint sits mid-hand, so the first segment is half a hand.
 std::array<double, 3> SegmentLengths(const sim::SimConfig& config);
 
-// One time-series sample: the force the controller read, its telemetry, each snag's tension.
-scenarios::TimeSample Sample(const ArmState& state, const ControllerTelemetry& telemetry,
-                             const sim::SimBackend& sim);
-
 struct TrialResult {
   scenarios::TrialRecord record;
   scenarios::TrialSummary summary;
@@ -72,27 +68,6 @@ struct TrialResult {
 // Every turn of the conversation, one JSON object per line (time, speaker, text, intent,
 // confidence, context, reply, the request it caused): written as dialogue.jsonl beside the logs.
 std::string FormatDialogueJsonl(const std::vector<dialogue::Turn>& turns);
-
-// What one simulated trial runs on, built alike by the batch and the real-time runner: the
-// trial (seed override applied), the started simulator, the controller, the chatbot and the
-// participant. Members are constructed in this order; chat pushes into queue.
-struct TrialWorld {
-  // @throws ConfigError or sim::BackendError when the trial's world cannot be built.
-  TrialWorld(const scenarios::TrialSet& set, const scenarios::TrialSpec& trial_in,
-             const SharedModels& models, const RunOptions& options);
-  // Resets the controller on the first reading and starts the participant's clock there.
-  ArmState Begin();
-  // Stops the simulator and writes the trial's logs, summary and dialogue.jsonl under
-  // out_dir/SET/TRIAL/, filling `result` (its record must be complete).
-  void Finish(const scenarios::TrialSet& set, const RunOptions& options, TrialResult* result);
-
-  scenarios::TrialSpec trial;
-  sim::SimBackend sim;
-  DressingController controller;
-  RequestQueue queue;
-  dialogue::DialogueManager chat;
-  scenarios::SimulatedParticipant person;
-};
 
 // Runs one trial to its end (or its time limit, then a safe abort) and writes its outputs under
 // out_dir/SET/TRIAL/. Never throws: a failure is reported in TrialResult::error.

@@ -1,0 +1,152 @@
+#include "chat_console.h"
+
+#include <cstdio>
+
+namespace rad::app {
+
+const char* WaypointName(int i) {
+  static const char* const kNames[] = {"your hand", "your wrist", "your elbow", "your shoulder"};
+  return i >= 0 && i < 4 ? kNames[i] : "the next point";
+}
+
+// What the robot is doing, in the words shown to the person; empty for states not worth a line.
+std::string Describe(ControllerState s, int target_waypoint) {
+  switch (s) {
+    case ControllerState::kIdle:
+      return "waiting at home";
+    case ControllerState::kAwaitGarment:
+      return "gripper open, waiting for the jacket";
+    case ControllerState::kGrasping:
+      return "closing the gripper on the jacket";
+    case ControllerState::kAligning:
+      return "moving to your hand";
+    case ControllerState::kDressing:
+      return std::string("pulling the sleeve toward ") + WaypointName(target_waypoint);
+    case ControllerState::kWaypointPause:
+      return "";
+    case ControllerState::kUserPaused:
+      return "paused, holding still";
+    case ControllerState::kSnagHold:
+      return "stopped: the sleeve is caught";
+    case ControllerState::kSnagPrompt:
+      return "arm soft (compliant), waiting for your answer";
+    case ControllerState::kSnagAssisting:
+      return "arm soft while you free the fabric";
+    case ControllerState::kSnagFollowUp:
+      return "waiting for your choice";
+    case ControllerState::kRecoveryCompliance:
+      return "easing off the tension";
+    case ControllerState::kRetracting:
+      return "backing off along your arm";
+    case ControllerState::kReapproaching:
+      return "trying again on a slightly raised path";
+    case ControllerState::kPainPrompt:
+      return "stopped because it hurts, waiting for your answer";
+    case ControllerState::kSpeedCheck:
+      return "checking the new speed with you";
+    case ControllerState::kFinishing:
+      return "dressing done: letting go of the jacket";
+    case ControllerState::kAbortOpening:
+      return "aborting: opening the gripper";
+    case ControllerState::kAbortSafe:
+      return "aborting: moving away to the safe pose";
+    case ControllerState::kAbortHome:
+      return "going home";
+    case ControllerState::kCompleted:
+      return "finished: at home";
+    case ControllerState::kAborted:
+      return "stopped: at home";
+    case ControllerState::kEmergencyStopped:
+      return "halted by the emergency stop";
+  }
+  return "";
+}
+
+// What the person might type after each question.
+const char* Hint(PromptKind p) {
+  switch (p) {
+    case PromptKind::kPlaceGarment:
+      return "\"it's in the gripper\" once the jacket is in";
+    case PromptKind::kSnagAssistOrAbort:
+      return "\"I'll free it\" to help, or \"abort\"";
+    case PromptKind::kSnagFollowUp:
+      return "\"abort\", or \"try it yourself\"";
+    case PromptKind::kPainGentlerOrAbort:
+      return "\"be gentler\", or \"abort\"";
+    case PromptKind::kSpeedCheck:
+      return "\"that's fine\", \"slower please\", or \"stop\"";
+    case PromptKind::kPaused:
+      return "\"go on\" when you are ready";
+  }
+  return "";
+}
+
+void PrintHelp(Console& out, const scenarios::TrialSpec& trial) {
+  out.Text("  Talk to the robot in plain words; it understands, for example:");
+  out.Text("    \"could you help me with my jacket\"   start");
+  out.Text("    \"it's in the gripper\"                the jacket is in its gripper");
+  out.Text("    \"I'll free it\" / \"it's free now\"     help with a caught sleeve, then say so");
+  out.Text("    \"that hurts\", \"be gentler\"           pain: it stops, then slows down");
+  out.Text("    \"hold on\" / \"go on\"                  pause and resume");
+  out.Text("    \"abort\", \"stop\"                      end the dressing safely");
+  out.Text("  Commands: help, status, quit (ends safely with an abort). Ctrl-D: the same as quit;");
+  out.Text("  Ctrl-C once: abort, twice: emergency stop.");
+  char buf[200];
+  std::snprintf(buf, sizeof buf,
+                "  A snag or pain question left unanswered for %.0f s makes the robot abort; a "
+                "pause nobody ends, after %.0f s.",
+                trial.controller.snag.reply_timeout_s, trial.controller.motion.pause_timeout_s);
+  out.Text(buf);
+}
+
+// What the controller's events look like on the console; nothing for events not worth a line.
+void PrintEvent(Console& out, const Event& e, const ControllerTelemetry& tm,
+                const scenarios::TrialSpec& trial) {
+  char buf[200];
+  switch (e.type) {
+    case EventType::kStateChanged: {
+      const auto s = static_cast<ControllerState>(e.a);
+      const std::string what = Describe(s, tm.target_waypoint);
+      if (!what.empty()) out.Line(e.time_s, Console::Style::kNote, "", "· " + what);
+      break;
+    }
+    case EventType::kWaypointReached:
+      out.Line(e.time_s, Console::Style::kNote, "",
+               std::string("· reached ") + WaypointName(e.index));
+      break;
+    case EventType::kSnagStarted:
+      std::snprintf(buf, sizeof buf, "! force %.1f N: above %.0f N, a possible snag", e.force_n,
+                    trial.controller.force.potential_snag_n);
+      out.Line(e.time_s, Console::Style::kWarn, "", buf);
+      break;
+    case EventType::kSnagEscalated:
+      std::snprintf(buf, sizeof buf, "! force %.1f N: above %.0f N, hazardous: stopping", e.force_n,
+                    trial.controller.force.hazardous_n);
+      out.Line(e.time_s, Console::Style::kWarn, "", buf);
+      break;
+    case EventType::kSnagResolved:
+      std::snprintf(buf, sizeof buf, "· force back to normal (%.1f N) after %.1f s", e.force_n,
+                    e.value);
+      out.Line(e.time_s, Console::Style::kNote, "", buf);
+      break;
+    case EventType::kSpeedChanged:
+      std::snprintf(buf, sizeof buf, "· speed %.0f%% -> %.0f%% of the dressing speed",
+                    100.0 * e.value2, 100.0 * e.value);
+      out.Line(e.time_s, Console::Style::kNote, "", buf);
+      break;
+    case EventType::kAbortStarted:
+      out.Line(e.time_s, Console::Style::kWarn, "",
+               "aborting (" + std::string(ToString(static_cast<AbortReason>(e.a))) + ")");
+      break;
+    case EventType::kSafePoseReached:
+      out.Line(e.time_s, Console::Style::kNote, "", "· at the safe pose, away from you");
+      break;
+    case EventType::kEmergencyStop:
+      out.Line(e.time_s, Console::Style::kWarn, "", "EMERGENCY STOP");
+      break;
+    default:
+      break;
+  }
+}
+
+}  // namespace rad::app

@@ -1,0 +1,273 @@
+#include "rad/runner/session.h"
+
+#include <stdexcept>
+#include <utility>
+
+#include "rad/common/config_error.h"
+
+namespace rad::runner {
+
+namespace {
+
+using scenarios::FaultKind;
+using scenarios::ParticipantAction;
+
+scenarios::TrialSpec WithSeedOverride(const scenarios::TrialSpec& trial,
+                                      const RunOptions& options) {
+  scenarios::TrialSpec out = trial;
+  if (options.seed_override >= 0) out.seed = static_cast<std::uint64_t>(options.seed_override);
+  return out;
+}
+
+// The trial's simulated participant, fed what the world reports.
+class SimulatedPerson final : public Person {
+ public:
+  SimulatedPerson(const scenarios::TrialSpec& trial, const std::array<double, 3>& lengths)
+      : person_(trial) {
+    person_.SetSegmentLengths(lengths);
+  }
+  void Start(double time_s) override { person_.Start(time_s); }
+  void OnEvent(const Event& e) override { person_.OnEvent(e); }
+  void OnWorld(const WorldReport& r) override {
+    if (r.holding != holding_) {
+      holding_ = r.holding;
+      person_.SetHoldingSnag(r.time_s, holding_);
+    }
+    person_.OnProgress(r.time_s, r.progress);
+    person_.OnForce(r.time_s, r.force_n);
+  }
+  std::vector<ParticipantAction> Poll(double time_s) override { return person_.Poll(time_s); }
+
+ private:
+  scenarios::SimulatedParticipant person_;
+  int holding_ = -1;
+};
+
+// The robot's model behind the simulator: the one given, else the scene's reflex if enabled.
+std::unique_ptr<hw::LossyBackend> RobotModel(sim::SimBackend* sim, const hw::FaultPlan* robot) {
+  if (robot != nullptr) return std::make_unique<hw::LossyBackend>(sim, *robot);
+  const sim::ForceSensorConfig& f = sim->config().force_sensor;
+  if (!f.reflex_enabled) return nullptr;
+  hw::FaultPlan plan;
+  plan.reflex_force_n = f.reflex_threshold_n;
+  return std::make_unique<hw::LossyBackend>(sim, plan);
+}
+
+}  // namespace
+
+std::vector<hw::InjectedFault> BackendFaults(const std::vector<scenarios::FaultSpec>& faults) {
+  using Kind = hw::InjectedFault::Kind;
+  std::vector<hw::InjectedFault> out;
+  for (const scenarios::FaultSpec& f : faults) {
+    Kind kind = Kind::kForceNan;
+    switch (f.kind) {
+      case FaultKind::kForceNan:
+        kind = Kind::kForceNan;
+        break;
+      case FaultKind::kForceInf:
+        kind = Kind::kForceInf;
+        break;
+      case FaultKind::kForceStuck:
+        kind = Kind::kForceStuck;
+        break;
+      case FaultKind::kForceDropout:
+        kind = Kind::kForceDropout;
+        break;
+      case FaultKind::kForceBiasStep:
+        kind = Kind::kForceBiasStep;
+        break;
+      case FaultKind::kPoseLoss:
+        kind = Kind::kPoseLoss;
+        break;
+      case FaultKind::kPoseJump:
+        kind = Kind::kPoseJump;
+        break;
+      case FaultKind::kEmergencyStop:
+        kind = Kind::kEmergencyStop;
+        break;
+      case FaultKind::kChatSilence:
+        continue;  // the person's side: the session swallows the text
+    }
+    out.push_back({kind, f.at_s, f.duration_s, f.value});
+  }
+  return out;
+}
+
+Session::Session(const scenarios::TrialSet& set, const scenarios::TrialSpec& trial,
+                 const SharedModels& models, const RunOptions& options,
+                 std::unique_ptr<Person> person, SessionHooks* hooks, const hw::FaultPlan* robot)
+    : trial_(WithSeedOverride(trial, options)),
+      options_(options),
+      sim_(BuildSimConfig(set, trial_, options.models_dir)),
+      robot_(RobotModel(&sim_, robot)),
+      faults_(robot_ ? static_cast<ArmBackend*>(robot_.get()) : &sim_, &sim_.pose_source(),
+              BackendFaults(trial_.faults), [this] { sim_.PressEmergencyStop(); }),
+      controller_(trial_.controller, models.kinematics),
+      chat_(models.classifier, models.dialogue.domain, &queue_),
+      person_(std::move(person)),
+      hooks_(hooks),
+      reports_(std::make_unique<SpscQueue<WorldReport, 4096>>()),
+      samples_(std::make_unique<SpscQueue<WorldSample, 4096>>()),
+      commands_(std::make_unique<SpscQueue<WorldCommand, 256>>()) {
+  sim_.Configure();
+  sim_.Start();
+  num_snags_ = sim_.SnagCount();
+  if (num_snags_ > kMaxSnags) {
+    throw ConfigError(set.source_file, 0, 0,
+                      "trial '" + trial_.id + "' schedules " + std::to_string(num_snags_) +
+                          " snags; a session takes at most " + std::to_string(kMaxSnags));
+  }
+  if (!person_) person_ = std::make_unique<SimulatedPerson>(trial_, SegmentLengths(sim_.config()));
+}
+
+Session::~Session() = default;
+
+ArmState Session::Begin() {
+  sim_.Read(&state_);
+  controller_.Reset(state_);
+  person_->Start(state_.time_s);
+  return state_;
+}
+
+bool Session::Step() {
+  faults_.Read(&state_);
+  const ArmCommand command =
+      controller_.Tick(state_, faults_.pose_source().Latest(state_.time_s), &queue_);
+  for (const Event& e : controller_.events()) Deliver(e);
+  controller_.ClearEvents();
+  Report(state_);
+  Converse(state_.time_s);
+  ApplyAndSample(state_);
+  if (hooks_ != nullptr) hooks_->BeforeWrite(state_.time_s);
+  if (command.motion_finished) return false;
+  if (faults_.Write(command) == BackendStatus::kFault) {
+    throw std::runtime_error("simulator fault at t = " + std::to_string(state_.time_s) +
+                             " s: " + faults_.LastError());
+  }
+  return true;
+}
+
+void Session::BeforeWrite(const ArmState& state, const ArmCommand& /*command*/) noexcept {
+  Report(state);
+  ApplyAndSample(state);
+}
+
+void Session::Report(const ArmState& state) noexcept {
+  WorldReport r;
+  r.time_s = state.time_s;
+  r.progress = sim_.PathProgress();
+  r.force_n = controller_.telemetry().force_n;
+  r.holding = sim_.HoldingSnag();
+  reports_->Push(r);  // a full queue drops the report, never blocks
+}
+
+void Session::ApplyAndSample(const ArmState& state) noexcept {
+  WorldCommand c;
+  while (commands_->Pop(&c)) {
+    if (c.kind == WorldCommand::Kind::kEmergencyStop) {
+      sim_.PressEmergencyStop();
+    } else if (c.snag >= 0 && c.snag < num_snags_) {
+      sim_.ReleaseSnag(c.snag);
+    }
+  }
+  if (state.time_s + 1e-9 < next_sample_s_) return;
+  next_sample_s_ += options_.sample_period_s;
+  WorldSample w;
+  const ControllerTelemetry& t = controller_.telemetry();
+  w.head.time_s = state.time_s;
+  w.head.force_xyz_n = {state.O_F_ext_hat_K[0], state.O_F_ext_hat_K[1], state.O_F_ext_hat_K[2]};
+  w.head.force_n = t.force_n;
+  w.head.ee_speed_mps = t.ee_speed_mps;
+  w.head.speed_factor = t.speed_factor;
+  w.head.state = t.state;
+  w.head.waypoint = t.last_waypoint;
+  for (int i = 0; i < num_snags_; ++i) w.tensions[i] = sim_.Snag(i).tension_n;
+  samples_->Push(w);  // a full queue drops the sample, never blocks
+}
+
+void Session::RobotSays(double time_s, const std::vector<std::string>& lines) {
+  for (const std::string& line : lines) {
+    record_.chat.push_back({time_s, "robot", line});
+    if (hooks_ != nullptr) hooks_->OnChat(record_.chat.back());
+  }
+}
+
+void Session::Deliver(const Event& e) {
+  record_.events.push_back(e);
+  if (hooks_ != nullptr) hooks_->OnEvent(e);
+  RobotSays(e.time_s, chat_.OnEvent(e));
+  person_->OnEvent(e);
+  if (hooks_ != nullptr) hooks_->AfterEvent(e);
+}
+
+bool Session::Silenced(double time_s) const {
+  for (const scenarios::FaultSpec& f : trial_.faults) {
+    if (f.kind == FaultKind::kChatSilence && f.ActiveAt(time_s)) return true;
+  }
+  return false;
+}
+
+bool Session::Say(double time_s, const std::string& text) {
+  if (Silenced(time_s)) return false;  // the reply never comes
+  record_.chat.push_back({time_s, "participant", text});
+  if (hooks_ != nullptr) hooks_->OnChat(record_.chat.back());
+  const dialogue::Turn turn = chat_.OnUserText(time_s, text);
+  if (hooks_ != nullptr) hooks_->OnTurn(turn);
+  if (!turn.reply.empty()) RobotSays(time_s, {turn.reply});
+  return true;
+}
+
+void Session::Drain() {
+  WorldReport r;
+  while (reports_->Pop(&r)) {
+    now_s_ = r.time_s;
+    person_->OnWorld(r);
+  }
+  WorldSample w;
+  while (samples_->Pop(&w)) {
+    scenarios::TimeSample s = w.head;
+    s.snag_tensions_n.assign(w.tensions.begin(), w.tensions.begin() + num_snags_);
+    record_.samples.push_back(std::move(s));
+  }
+}
+
+void Session::Converse(double time_s) {
+  Drain();
+  const double t = time_s >= 0.0 ? time_s : now_s_;
+  for (const ParticipantAction& a : person_->Poll(t)) {
+    switch (a.kind) {
+      case ParticipantAction::Kind::kSay:
+        Say(t, a.text);
+        break;
+      case ParticipantAction::Kind::kFreeSnag:
+        commands_->Push({WorldCommand::Kind::kReleaseSnag, a.snag});
+        break;
+      case ParticipantAction::Kind::kPressEmergencyStop:
+        commands_->Push({WorldCommand::Kind::kEmergencyStop, -1});
+        break;
+    }
+  }
+  if (!limit_hit_ && t >= trial_.time_limit_s) {
+    limit_hit_ = true;  // out of time: end it the safe way
+    if (hooks_ != nullptr) hooks_->OnTimeLimit(t);
+    queue_.Push(Request::kAbort);
+  }
+  if (limit_hit_ && t >= trial_.time_limit_s + options_.abort_grace_s) {
+    queue_.Push(Request::kEmergencyStop);
+  }
+}
+
+void Session::End() {
+  Drain();
+  faults_.Stop();
+}
+
+void Session::WriteOutputs(const scenarios::TrialSet& set, TrialResult* result) {
+  result->mujoco_warnings = sim_.WarningCount();
+  result->record = record_;
+  result->summary = scenarios::WriteTrialOutputs(options_.out_dir, set, trial_, record_);
+  scenarios::WriteFileAtomic(options_.out_dir / set.name / trial_.id / "dialogue.jsonl",
+                             FormatDialogueJsonl(chat_.log()));
+}
+
+}  // namespace rad::runner
