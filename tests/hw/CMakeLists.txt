@@ -1,6 +1,6 @@
 rad_add_test(hw_test
   SOURCES realtime_loop_test.cc lossy_backend_test.cc dry_run_test.cc latency_histogram_test.cc
-    hil_test.cc
+    hil_test.cc fault_backend_test.cc
   LIBS rad::hw)
 target_include_directories(hw_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/controller)
 
