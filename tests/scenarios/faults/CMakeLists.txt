@@ -8,3 +8,9 @@ rad_add_test(fault_matrix_test
 rad_add_test(dialogue_log_test
   SOURCES dialogue_log_test.cc
   LIBS rad::runner)
+
+# The scene's reflex through the robot's model, in the batch replay.
+rad_add_test(robot_reflex_test
+  SOURCES robot_reflex_test.cc
+  LIBS rad::runner
+  LABELS faults)
