@@ -9,10 +9,7 @@
 #include "plots.h"
 #include "rad/common/config_error.h"
 #include "rad/runner/batch.h"
-#ifdef RAD_RUNNER_WITH_HW
-#include "rad/hw/realtime_loop.h"
 #include "rad/runner/realtime_trial.h"
-#endif
 #include "rad/scenarios/scenario.h"
 
 namespace rad::app {
@@ -74,7 +71,6 @@ void AddCommonOptions(CLI::App* cmd, RunArgs* a) {
 // robot's loop; latency.json lands next to each trial's outputs.
 int RunRealtime(const std::vector<scenarios::TrialSet>& sets, const runner::SharedModels& models,
                 const runner::BatchOptions& options) {
-#ifdef RAD_RUNNER_WITH_HW
   int failures = 0;
   for (const auto& set : sets) {
     int taken = 0;
@@ -96,13 +92,6 @@ int RunRealtime(const std::vector<scenarios::TrialSet>& sets, const runner::Shar
     }
   }
   return failures > 0 ? 1 : 0;
-#else
-  (void)sets;
-  (void)models;
-  (void)options;
-  std::cerr << "rad: --realtime needs the hw library, which this build does not have\n";
-  return 2;
-#endif
 }
 
 // Runs the sets and writes every output; 0 when everything ran (and, with a reference, every

@@ -9,4 +9,3 @@ find_package(Threads REQUIRED)
 target_link_libraries(rad_runner
   PUBLIC rad::scenarios rad::sim rad::dialogue rad::render rad::controller rad::hw
   PRIVATE Threads::Threads rad_warnings)
-target_compile_definitions(rad_runner PUBLIC RAD_RUNNER_WITH_HW)
