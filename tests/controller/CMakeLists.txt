@@ -8,14 +8,17 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/dialogue/CMakeLists.txt)
 endif()
 
 # The controller must not be able to see MuJoCo: a source that includes mujoco.h, compiled with
-# the controller's own flags, has to fail.
-add_library(rad_controller_forbidden_check OBJECT EXCLUDE_FROM_ALL forbidden_include_check.cc)
-target_compile_options(rad_controller_forbidden_check PRIVATE
-  $<TARGET_PROPERTY:rad_controller,COMPILE_OPTIONS>)
-target_link_libraries(rad_controller_forbidden_check PRIVATE rad::controller)
+# the controller's own flags, has to fail on a poisoned name, while a control source with the same
+# flags builds (check_poisoned_include.cmake), so no other build failure can pass the test.
+foreach(check forbidden allowed)
+  add_library(rad_controller_${check}_check OBJECT EXCLUDE_FROM_ALL ${check}_include_check.cc)
+  target_compile_options(rad_controller_${check}_check PRIVATE
+    $<TARGET_PROPERTY:rad_controller,COMPILE_OPTIONS>)
+  target_link_libraries(rad_controller_${check}_check PRIVATE rad::controller)
+endforeach()
 add_test(NAME controller_cannot_include_mujoco
-  COMMAND ${CMAKE_COMMAND} --build ${PROJECT_BINARY_DIR} --target rad_controller_forbidden_check)
-set_tests_properties(controller_cannot_include_mujoco PROPERTIES WILL_FAIL TRUE)
+  COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/check_poisoned_include.cmake)
 
 # And its link interface names no MuJoCo, OSMesa or libfranka library.
 file(GENERATE OUTPUT ${PROJECT_BINARY_DIR}/controller_link_libraries.txt
