@@ -11,8 +11,11 @@
 #include <vector>
 
 #include "fuzz_target.h"
+#include "rad/common/config_error.h"
 #include "rad/common/yaml_reader.h"
 #include "rad/controller/controller_config.h"
+#include "rad/dialogue/intent_classifier.h"
+#include "rad/dialogue/rasa_json.h"
 #include "rad/dialogue/training_data.h"
 #include "rad/scenarios/scenario.h"
 #include "rad/sim/sim_config.h"
@@ -52,36 +55,75 @@ void Replay(const std::string& target, Entry entry) {
   EXPECT_NO_THROW(entry(nullptr, 0));
 }
 
+bool IsBadSeed(const fs::path& p) { return p.filename().string().rfind("bad_", 0) == 0; }
+
+// Loads a seed of `target` the way its users would: @throws ConfigError as documented.
+void Load(const std::string& target, const fs::path& p) {
+  const std::string text = Read(p);
+  if (target == "scenario") {
+    (void)scenarios::ParseTrialSet(text, p.string());
+  } else if (target == "controller_config") {
+    YamlMap map(LoadYamlString(text, p.string()), p.string());
+    ValidateControllerConfig(ParseControllerConfig(map), p.string());
+    map.Finish();
+  } else if (target == "sim_config") {
+    if (text.find("postures:") == 0) {
+      (void)sim::PostureLibraryFromString(text, p.string());
+    } else {
+      (void)sim::SimConfigFromString(text, p.string(), RAD_MODELS_DIR);
+    }
+  } else if (target == "nlu_data") {
+    static const dialogue::Domain kDomain =
+        dialogue::LoadDomainFile(RAD_MODELS_DIR "/dialogue/domain.yml");
+    dialogue::CheckConsistency(dialogue::ParseNlu(text, p.string()), kDomain);
+  }
+}
+
+const std::vector<std::string> kFileTargets = {"scenario", "controller_config", "sim_config",
+                                               "nlu_data"};
+
 // Seeds named valid_* must load, so the corpus keeps reaching past the first error.
 TEST(FuzzCorpus, ValidSeedsLoad) {
-  for (const fs::path& p : Seeds("scenario")) {
-    if (IsValidSeed(p)) {
-      EXPECT_NO_THROW(scenarios::ParseTrialSet(Read(p), p.string())) << p;
+  for (const std::string& target : kFileTargets) {
+    for (const fs::path& p : Seeds(target)) {
+      if (IsValidSeed(p)) {
+        EXPECT_NO_THROW(Load(target, p)) << p;
+      }
     }
   }
-  for (const fs::path& p : Seeds("controller_config")) {
-    if (!IsValidSeed(p)) continue;
-    EXPECT_NO_THROW({
-      YamlMap map(LoadYamlString(Read(p), p.string()), p.string());
-      ValidateControllerConfig(ParseControllerConfig(map), p.string());
-      map.Finish();
-    }) << p;
-  }
-  for (const fs::path& p : Seeds("sim_config")) {
-    if (!IsValidSeed(p)) continue;
-    const std::string text = Read(p);
-    if (text.find("postures:") == 0) {
-      EXPECT_NO_THROW(sim::PostureLibraryFromString(text, p.string())) << p;
-    } else {
-      EXPECT_NO_THROW(sim::SimConfigFromString(text, p.string(), RAD_MODELS_DIR)) << p;
+}
+
+// Seeds named bad_* must raise the documented error: a ConfigError naming the file, with a line
+// and column where the mistake has a place in the text. Passing silently or failing some other
+// way is a regression.
+TEST(FuzzCorpus, BadSeedsRaiseTheirError) {
+  int checked = 0;
+  for (const std::string& target : kFileTargets) {
+    for (const fs::path& p : Seeds(target)) {
+      if (!IsBadSeed(p)) continue;
+      SCOPED_TRACE(p.string());
+      ++checked;
+      try {
+        Load(target, p);
+        ADD_FAILURE() << "loaded without an error";
+      } catch (const ConfigError& e) {
+        EXPECT_EQ(e.file(), p.string());
+        EXPECT_EQ(std::string(e.what()).rfind(p.string() + ":", 0), 0u) << e.what();
+        EXPECT_GT(e.line(), 0) << e.what();
+        EXPECT_GT(e.column(), 0) << e.what();
+      } catch (const std::exception& e) {
+        ADD_FAILURE() << "not a ConfigError: " << e.what();
+      }
     }
   }
-  const dialogue::Domain domain = dialogue::LoadDomainFile(RAD_MODELS_DIR "/dialogue/domain.yml");
-  for (const fs::path& p : Seeds("nlu_data")) {
-    if (IsValidSeed(p)) {
-      EXPECT_NO_THROW(dialogue::CheckConsistency(dialogue::ParseNlu(Read(p), p.string()), domain))
-          << p;
-    }
+  EXPECT_GE(checked, 15);
+  // A bad line for `rad nlu parse` gets an error object, never an intent.
+  const dialogue::DialogueData data = dialogue::LoadDialogueData(RAD_MODELS_DIR "/dialogue");
+  const auto model = dialogue::IntentClassifier::Train(data.nlu, data.config);
+  for (const fs::path& p : Seeds("nlu_parse")) {
+    if (!IsBadSeed(p)) continue;
+    const nlohmann::json j = dialogue::ParseLine(model, Read(p), 1);
+    EXPECT_TRUE(j.contains("error") && !j.contains("intent")) << p << ": " << j.dump();
   }
 }
 
