@@ -1,5 +1,9 @@
 // BM_ControllerTick: one DressingController tick while dressing (target: median <= 2 us,
-// p99.9 <= 10 us, zero allocations). The fake arm runs outside the timed region.
+// p99.9 <= 10 us, zero allocations). A closed-loop dressing against the fake arm is recorded
+// first; the timed loop replays its states into the controller, which then takes exactly the
+// recorded path, so nothing but the tick is timed and no PauseTiming (about 2 us a pair, more
+// than the tick) sits inside the loop. The latency counters come from a second, per-tick timed
+// pass over the same recording.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -11,49 +15,77 @@
 namespace rad::testing {
 namespace {
 
-void BM_ControllerTick(benchmark::State& bench) {
-  ControllerConfig cfg;
+struct TickInput {
+  ArmState state;
+  PersonPose pose;
+};
+
+// The dressing's requests, queued at every restart.
+void QueueDressing(RequestQueue* queue) {
+  queue->Push(Request::kStartDressing);
+  queue->Push(Request::kGarmentReady);
+}
+
+// One whole dressing, to its terminal state, as the controller sees it tick by tick.
+std::vector<TickInput> RecordDressing(const ControllerConfig& cfg) {
   FakeArm arm(cfg.motion.q_home);
   DressingController controller(cfg, TestKinematics());
   RequestQueue queue;
-  ArmState state;
-  arm.Read(&state);
-  controller.Reset(state);
-  queue.Push(Request::kStartDressing);
-  queue.Push(Request::kGarmentReady);
-  std::vector<double> samples_us;
-  samples_us.reserve(1 << 20);
-  for (auto _ : bench) {
-    bench.PauseTiming();
-    arm.Read(&state);
-    const PersonPose pose = TestPose(state.time_s);
-    bench.ResumeTiming();
-    const auto t0 = std::chrono::steady_clock::now();
-    const ArmCommand command = controller.Tick(state, pose, &queue);
-    const auto t1 = std::chrono::steady_clock::now();
-    bench.PauseTiming();
+  std::vector<TickInput> ticks;
+  ticks.reserve(200000);
+  TickInput in;
+  arm.Read(&in.state);
+  controller.Reset(in.state);
+  QueueDressing(&queue);
+  while (!IsTerminal(controller.state()) && ticks.size() < 200000) {
+    arm.Read(&in.state);
+    in.pose = TestPose(in.state.time_s);
+    ticks.push_back(in);
+    arm.Write(controller.Tick(in.state, in.pose, &queue));
     controller.ClearEvents();
-    if (samples_us.size() < samples_us.capacity()) {
-      samples_us.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
-    }
-    arm.Write(command);
-    if (IsTerminal(controller.state())) {  // start a new dressing: keep measuring real work
-      arm.Read(&state);
-      controller.Reset(state);
-      queue.Push(Request::kStartDressing);
-      queue.Push(Request::kGarmentReady);
-    }
-    bench.ResumeTiming();
   }
-  if (!samples_us.empty()) {
-    std::sort(samples_us.begin(), samples_us.end());
-    auto at = [&](double q) {
-      return samples_us[static_cast<std::size_t>(q * (samples_us.size() - 1))];
-    };
-    bench.counters["median_us"] = at(0.5);
-    bench.counters["p99_us"] = at(0.99);
-    bench.counters["p999_us"] = at(0.999);
+  return ticks;
+}
+
+void BM_ControllerTick(benchmark::State& bench) {
+  const ControllerConfig cfg;
+  const std::vector<TickInput> ticks = RecordDressing(cfg);
+  DressingController controller(cfg, TestKinematics());
+  RequestQueue queue;
+  auto restart = [&] {
+    controller.Reset(ticks.front().state);
+    QueueDressing(&queue);
+  };
+  restart();
+  std::size_t i = 0;
+  for (auto _ : bench) {
+    const TickInput& in = ticks[i];
+    benchmark::DoNotOptimize(controller.Tick(in.state, in.pose, &queue));
+    controller.ClearEvents();
+    if (++i == ticks.size()) {  // once per dressing (tens of thousands of ticks)
+      i = 0;
+      restart();
+    }
   }
+  // Latency distribution: each tick of one replayed dressing timed on its own.
+  std::vector<double> samples_us;
+  samples_us.reserve(ticks.size());
+  restart();
+  for (const TickInput& in : ticks) {
+    const auto t0 = std::chrono::steady_clock::now();
+    benchmark::DoNotOptimize(controller.Tick(in.state, in.pose, &queue));
+    const auto t1 = std::chrono::steady_clock::now();
+    controller.ClearEvents();
+    samples_us.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
+  }
+  std::sort(samples_us.begin(), samples_us.end());
+  auto at = [&](double q) {
+    return samples_us[static_cast<std::size_t>(q * static_cast<double>(samples_us.size() - 1))];
+  };
+  bench.counters["median_us"] = at(0.5);
+  bench.counters["p99_us"] = at(0.99);
+  bench.counters["p999_us"] = at(0.999);
+  bench.counters["ticks_per_dressing"] = static_cast<double>(ticks.size());
 }
 BENCHMARK(BM_ControllerTick)->Iterations(200000);
 
