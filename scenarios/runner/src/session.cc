@@ -43,13 +43,13 @@ class SimulatedPerson final : public Person {
   int holding_ = -1;
 };
 
-// The robot's model behind the simulator: the one given, else the scene's reflex if enabled.
+// The robot's model behind the simulator: the one given, with the scene's reflex when enabled
+// and the given model has none; none at all when neither asks for it.
 std::unique_ptr<hw::LossyBackend> RobotModel(sim::SimBackend* sim, const hw::FaultPlan* robot) {
-  if (robot != nullptr) return std::make_unique<hw::LossyBackend>(sim, *robot);
   const sim::ForceSensorConfig& f = sim->config().force_sensor;
-  if (!f.reflex_enabled) return nullptr;
-  hw::FaultPlan plan;
-  plan.reflex_force_n = f.reflex_threshold_n;
+  if (robot == nullptr && !f.reflex_enabled) return nullptr;
+  hw::FaultPlan plan = robot != nullptr ? *robot : hw::FaultPlan{};
+  if (f.reflex_enabled && plan.reflex_force_n <= 0.0) plan.reflex_force_n = f.reflex_threshold_n;
   return std::make_unique<hw::LossyBackend>(sim, plan);
 }
 
