@@ -21,8 +21,8 @@ rad_runner_test(runner_end_to_end_test SOURCES end_to_end_test.cc)
 rad_runner_test(runner_determinism_test SOURCES determinism_test.cc)
 rad_runner_test(runner_cli_errors_test SOURCES cli_errors_test.cc)
 rad_runner_test(runner_chat_test SOURCES chat_test.cc)
-# A second of wall-clock time on the real-time loop (label realtime, like the hw timing tests).
-rad_runner_test(runner_realtime_faults_test SOURCES realtime_faults_test.cc LABELS realtime)
+# Two seconds of wall-clock time on the real-time loop; nothing about timing is asserted.
+rad_runner_test(runner_realtime_faults_test SOURCES realtime_faults_test.cc)
 find_package(ZLIB)
 if(ZLIB_FOUND)
   rad_runner_test(runner_render_test SOURCES render_test.cc LIBS ZLIB::ZLIB LABELS render)
