@@ -1,6 +1,7 @@
 // Hardware-in-the-loop: a stepped backend (the MuJoCo plant) paced by the wall clock through the
 // real robot's failure model, on the same RealtimeLoop the Panda runs on, so timing, queues and
-// logging meet what they meet on the arm. This is what `rad run --realtime` calls.
+// logging meet what they meet on the arm. `rad run --realtime` runs the same chain (plus the
+// trial's faults) through runner::Session, the loop's observer.
 #pragma once
 
 #include <functional>
