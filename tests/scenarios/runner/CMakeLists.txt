@@ -27,3 +27,8 @@ find_package(ZLIB)
 if(ZLIB_FOUND)
   rad_runner_test(runner_render_test SOURCES render_test.cc LIBS ZLIB::ZLIB LABELS render)
 endif()
+
+# The session's control side (the real-time thread's share) allocates nothing; its own binary
+# because it replaces operator new.
+rad_add_test(runner_session_alloc_test SOURCES session_alloc_test.cc LIBS rad::runner
+  LABELS runner)
