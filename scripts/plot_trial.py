@@ -43,6 +43,7 @@ MARKERS = {
     "home_reached": ("home", "#006d2c", "-", 1.5),
     "emergency_stop": ("emergency stop", "#ff00ff", "-", 2.5),
 }
+# A copy of kWaypointNames in controller/include/rad/controller/waypoints.h (index = waypoint).
 WAYPOINT_NAMES = ["HAND", "LWRS", "LELB", "LSHO"]
 
 # Controller states shaded behind the force trace: (label, colour).

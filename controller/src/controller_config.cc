@@ -3,6 +3,8 @@
 #include <string>
 #include <vector>
 
+#include "rad/controller/snag_strategy.h"
+
 namespace rad {
 namespace {
 
@@ -20,13 +22,6 @@ std::vector<double> ToVec(const std::array<double, N>& a) {
   return {a.begin(), a.end()};
 }
 
-SnagStrategy ParseStrategy(const std::string& s) {
-  if (s == "human") return SnagStrategy::kHuman;
-  if (s == "autonomous") return SnagStrategy::kAutonomous;
-  if (s == "hybrid") return SnagStrategy::kHybrid;
-  return SnagStrategy::kNone;
-}
-
 StiffnessSet ParseStiffness(YamlMap map, const StiffnessSet& d) {
   StiffnessSet s;
   s.translational_n_per_m =
@@ -38,20 +33,6 @@ StiffnessSet ParseStiffness(YamlMap map, const StiffnessSet& d) {
 }
 
 }  // namespace
-
-std::string_view ToString(SnagStrategy s) {
-  switch (s) {
-    case SnagStrategy::kHuman:
-      return "human";
-    case SnagStrategy::kAutonomous:
-      return "autonomous";
-    case SnagStrategy::kHybrid:
-      return "hybrid";
-    case SnagStrategy::kNone:
-      return "none";
-  }
-  return "?";
-}
 
 ControllerConfig ParseControllerConfig(YamlMap& map) {
   ControllerConfig c;
@@ -108,8 +89,7 @@ ControllerConfig ParseControllerConfig(YamlMap& map) {
   {
     YamlMap m = map.Map("snag");
     auto& s = c.snag;
-    s.strategy = ParseStrategy(m.Choice("strategy", std::string(ToString(s.strategy)),
-                                        {"human", "autonomous", "hybrid", "none"}));
+    s.strategy = m.Choice("strategy", s.strategy, SnagStrategyNames());
     s.hold_before_compliance_s =
         m.Double("hold_before_compliance_s", s.hold_before_compliance_s, 0.0, 10.0);
     s.reply_timeout_s = m.Double("reply_timeout_s", s.reply_timeout_s, 1.0, 3600.0);
@@ -169,6 +149,7 @@ void ValidateControllerConfig(const ControllerConfig& c, const std::string& file
   if (c.motion.pose_abort_s < c.motion.pose_timeout_s) {
     fail("motion.pose_abort_s must be at least motion.pose_timeout_s");
   }
+  RegisteredSnagStrategy(c.snag.strategy, file);
 }
 
 ControllerConfig LoadControllerConfig(const std::string& path) {
@@ -216,7 +197,7 @@ YAML::Node ToYaml(const ControllerConfig& c) {
   n["motion"]["rest_speed_radps"] = mo.rest_speed_radps;
   n["motion"]["pause_timeout_s"] = mo.pause_timeout_s;
   const auto& s = c.snag;
-  n["snag"]["strategy"] = std::string(ToString(s.strategy));
+  n["snag"]["strategy"] = s.strategy;
   n["snag"]["hold_before_compliance_s"] = s.hold_before_compliance_s;
   n["snag"]["reply_timeout_s"] = s.reply_timeout_s;
   n["snag"]["recovery_compliance_s"] = s.recovery_compliance_s;

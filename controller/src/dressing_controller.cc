@@ -2,13 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 namespace rad {
 namespace {
 
 Eigen::Vector3d V3(const std::array<double, 3>& a) { return {a[0], a[1], a[2]}; }
-
-bool Finite(const Eigen::Vector3d& v) { return v.allFinite(); }
 
 // Unit vector of `v`, or `fallback` when `v` is too short to have a direction.
 Eigen::Vector3d UnitOr(const Eigen::Vector3d& v, const Eigen::Vector3d& fallback) {
@@ -18,31 +17,33 @@ Eigen::Vector3d UnitOr(const Eigen::Vector3d& v, const Eigen::Vector3d& fallback
 
 }  // namespace
 
-const char* WaypointName(int waypoint) {
-  switch (waypoint) {
-    case kHandAlign:
-      return "HAND";
-    case kWrist:
-      return "LWRS";
-    case kElbow:
-      return "LELB";
-    case kShoulder:
-      return "LSHO";
-    default:
-      return "NONE";
-  }
-}
-
 DressingController::DressingController(const ControllerConfig& config,
                                        const PandaKinematics& kinematics)
     : config_(config),
       kinematics_(kinematics),
       force_(config.force),
+      sink_(now_, force_, events_),
       impedance_(config.impedance),
-      motion_(config.motion.max_accel_mps2) {
+      motion_(config.motion.max_accel_mps2),
+      pose_(config.motion),
+      snags_(sink_),
+      strategy_(MakeSnagStrategy(config.snag, "<controller config>")),
+      stops_for_hazards_(strategy_->StopsForHazards()),
+      pose_loss_(config.motion.pose_abort_s, sink_),
+      force_sensor_(force_, sink_, stops_for_hazards_),
+      force_bands_(force_sensor_, snags_, sink_, stops_for_hazards_) {
   ValidateControllerConfig(config_, "<controller config>");
   q_home_ = ToVector(config_.motion.q_home);
   home_position_ = kinematics_.Forward(q_home_).translation();
+  for (Hazard* h : {static_cast<Hazard*>(&pose_loss_), static_cast<Hazard*>(&force_sensor_),
+                    static_cast<Hazard*>(&force_bands_)}) {
+    AddHazard(h);
+  }
+}
+
+void DressingController::AddHazard(Hazard* hazard) {
+  if (num_hazards_ == kMaxHazards) throw std::length_error("DressingController: too many hazards");
+  hazards_[num_hazards_++] = hazard;
 }
 
 void DressingController::Reset(const ArmState& state) {
@@ -66,8 +67,7 @@ void DressingController::Reset(const ArmState& state) {
   speed_factor_ = 1.0;
   target_waypoint_ = kHandAlign;
   last_waypoint_ = -1;
-  snag_ = Snag{};
-  snag_count_ = 0;
+  snags_.Reset();
   abort_reason_ = AbortReason::kNone;
   exit_phase_ = ExitPhase::kOpening;
   exit_is_abort_ = false;
@@ -76,25 +76,9 @@ void DressingController::Reset(const ArmState& state) {
   gripper_sent_ = GripperAction::kNone;
   path_offset_.setZero();
   autonomous_active_ = false;
-  pose_seen_ = false;
-  pose_stamp_s_ = -1.0;
-  pose_lost_since_ = -1.0;
-  pose_fault_reported_ = false;
+  pose_.Reset();
+  for (std::size_t i = 0; i < num_hazards_; ++i) hazards_[i]->Reset();
   telemetry_ = ControllerTelemetry{};
-}
-
-void DressingController::Emit(EventType type, std::uint8_t a, std::uint8_t b, std::int32_t index,
-                              double value, double value2) {
-  Event e;
-  e.time_s = now_;
-  e.type = type;
-  e.a = a;
-  e.b = b;
-  e.index = index;
-  e.force_n = force_.force_n();
-  e.value = value;
-  e.value2 = value2;
-  events_.Push(e);
 }
 
 void DressingController::EnterState(ControllerState next) {
@@ -147,7 +131,7 @@ bool DressingController::AtRest() const {
 
 Eigen::Vector3d DressingController::WaypointPosition(int waypoint) const {
   const Eigen::Vector3d offset = V3(config_.motion.cuff_offset_m);
-  const auto& [hand, wrist, elbow, shoulder] = keypoints_;
+  const auto& [hand, wrist, elbow, shoulder] = pose_.keypoints();
   switch (waypoint) {
     case kHandAlign: {
       const Eigen::Vector3d axis = UnitOr(hand - wrist, Eigen::Vector3d::UnitX());
@@ -175,114 +159,11 @@ bool DressingController::MoveTo(const Eigen::Vector3d& target, double speed) {
   return motion_.Step(target, speed, dt_);
 }
 
-void DressingController::UpdatePose(const PersonPose& pose) {
-  const bool usable = pose.valid && pose.stamp_s >= 0.0 && Finite(pose.hand) &&
-                      Finite(pose.wrist) && Finite(pose.elbow) && Finite(pose.shoulder);
-  if (usable && pose.stamp_s > pose_stamp_s_) {
-    const std::array<Eigen::Vector3d, 4> raw{pose.hand, pose.wrist, pose.elbow, pose.shoulder};
-    if (!pose_seen_) {
-      keypoints_ = raw;
-      pose_seen_ = true;
-      pose_stamp_s_ = pose.stamp_s;
-    } else {
-      double jump = 0.0;
-      for (int i = 0; i < 4; ++i) jump = std::max(jump, (raw[i] - keypoints_[i]).norm());
-      if (jump <= config_.motion.pose_jump_reject_m) {
-        // The path follows the person at a bounded speed, so noise and latency cannot jerk it.
-        const double max_step = config_.motion.pose_follow_speed_mps * dt_;
-        for (int i = 0; i < 4; ++i) {
-          const Eigen::Vector3d d = raw[i] - keypoints_[i];
-          const double n = d.norm();
-          keypoints_[i] += n > max_step ? Eigen::Vector3d(d * (max_step / n)) : d;
-        }
-        pose_stamp_s_ = pose.stamp_s;
-      }
-    }
-  }
-  const bool fresh = pose_seen_ && now_ - pose_stamp_s_ <= config_.motion.pose_timeout_s;
-  if (fresh) {
-    pose_lost_since_ = -1.0;
-    pose_fault_reported_ = false;
-    return;
-  }
-  if (pose_lost_since_ < 0.0) pose_lost_since_ = now_;
-  const bool needs_pose =
-      state_ == ControllerState::kAligning || state_ == ControllerState::kDressing;
-  if (needs_pose && !pose_fault_reported_) {
-    Emit(EventType::kSensorFault, 1);
-    pose_fault_reported_ = true;
-  }
-  if (needs_pose && now_ - pose_lost_since_ > config_.motion.pose_abort_s) {
-    StartAbort(AbortReason::kPoseLost);
-  }
-}
-
-void DressingController::HandleForce(const ForceMonitor::Sample& s) {
-  const double f = s.force_n;
-  if (s.changed) {
-    Emit(EventType::kBandCrossed, static_cast<std::uint8_t>(s.band),
-         static_cast<std::uint8_t>(s.previous));
-  }
-  auto start_snag = [&] { BeginSnag(); };
-  if (!snag_.active && s.previous == ForceBand::kNormal && s.band != ForceBand::kNormal) {
-    start_snag();
-  }
-  if (snag_.active) snag_.peak_n = std::max(snag_.peak_n, f);
-
-  if (s.band == ForceBand::kHazardous && s.previous != ForceBand::kHazardous) {
-    if (!snag_.active) start_snag();
-    EscalateSnag();
-    if (config_.snag.strategy != SnagStrategy::kNone) {
-      switch (state_) {
-        case ControllerState::kAligning:
-        case ControllerState::kDressing:
-        case ControllerState::kWaypointPause:
-        case ControllerState::kUserPaused:
-        case ControllerState::kPainPrompt:
-        case ControllerState::kSpeedCheck:
-        case ControllerState::kRetracting:
-        case ControllerState::kReapproaching:
-          StartSnagResponse();
-          break;
-        default:
-          break;  // already stopped for this snag, leaving, or not holding the garment
-      }
-    }
-  }
-
-  // A snag that never escalated ends when the force is back in the normal band.
-  if (snag_.active && !snag_.escalated && s.band == ForceBand::kNormal) {
-    Emit(EventType::kSnagResolved, 0, 0, snag_.index, now_ - snag_.start_s, snag_.peak_n);
-    snag_.active = false;
-  }
-  // Without a strategy an escalated snag ends the same way (the baseline logs it only).
-  if (snag_.active && snag_.escalated && s.band == ForceBand::kNormal &&
-      config_.snag.strategy == SnagStrategy::kNone) {
-    Emit(EventType::kSnagResolved, 1, 0, snag_.index, now_ - snag_.escalation_s, snag_.peak_n);
-    snag_.active = false;
-  }
-}
-
-void DressingController::BeginSnag() {
-  snag_ = Snag{};
-  snag_.active = true;
-  snag_.index = snag_count_++;
-  snag_.start_s = now_;
-  snag_.peak_n = force_.force_n();
-  Emit(EventType::kSnagStarted, 0, 0, snag_.index);
-}
-
-void DressingController::EscalateSnag() {
-  if (snag_.escalated) return;
-  snag_.escalated = true;
-  snag_.escalation_s = now_;
-  Emit(EventType::kSnagEscalated, 0, 0, snag_.index);
-}
-
 void DressingController::StartSnagResponse() {
-  if (!snag_.active) {
-    BeginSnag();  // hazardous again after the last snag was declared over: a new one
-    EscalateSnag();
+  if (!snags_.current().active) {
+    snags_.Begin(now_,
+                 force_.force_n());  // hazardous again after the last snag was over: a new one
+    snags_.Escalate(now_);
   }
   Emit(EventType::kPaused, static_cast<std::uint8_t>(state_));
   HoldHere();
@@ -293,46 +174,38 @@ void DressingController::StartSnagResponse() {
 
 void DressingController::StartHumanPrompt() {
   autonomous_active_ = false;
-  snag_.human_asked = true;
+  snags_.current().human_asked = true;
   SetCompliance(true);
   Prompt(PromptKind::kSnagAssistOrAbort);
   EnterState(ControllerState::kSnagPrompt);
 }
 
+void DressingController::StartRobotRecovery() {
+  if (!autonomous_active_) {
+    autonomous_active_ = true;
+    recovery_clock_s_ = snags_.current().escalation_s;
+  }
+  SetCompliance(true);
+  EnterState(ControllerState::kRecoveryCompliance);
+  CheckRecoveryTimeout();
+}
+
 void DressingController::StartAutonomousCycle() {
-  ++snag_.attempts;
-  Emit(EventType::kRecoveryAttempt, 0, 0, snag_.attempts);
+  Snag& snag = snags_.current();
+  ++snag.attempts;
+  Emit(EventType::kRecoveryAttempt, 0, 0, snag.attempts);
   SetCompliance(false);
   const Eigen::Vector3d up = Eigen::Vector3d::UnitZ();
-  path_offset_ = up * (config_.snag.adjust_step_m * snag_.attempts);
+  path_offset_ = up * (config_.snag.adjust_step_m * snag.attempts);
   retract_point_ =
       tip_.translation() - PathDirection() * config_.snag.retract_distance_m + path_offset_;
   EnterState(ControllerState::kRetracting);
 }
 
 void DressingController::ResolveEscalatedSnag() {
-  if (!snag_.active) return;
-  Emit(EventType::kSnagResolved, 1, static_cast<std::uint8_t>(std::min(snag_.attempts, 255)),
-       snag_.index, now_ - snag_.escalation_s, snag_.peak_n);
-  snag_.active = false;
+  if (!snags_.current().active) return;
+  snags_.Resolve(now_);
   autonomous_active_ = false;
-}
-
-void DressingController::ResumeDressing() {
-  SetCompliance(false);
-  Emit(EventType::kResumed);
-  switch (paused_from_) {
-    case ControllerState::kAligning:
-    case ControllerState::kDressing:
-    case ControllerState::kWaypointPause:
-      EnterState(paused_from_);
-      break;
-    default:
-      EnterState(target_waypoint_ == kHandAlign ? ControllerState::kAligning
-                                                : ControllerState::kDressing);
-      break;
-  }
-  paused_from_ = ControllerState::kIdle;
 }
 
 void DressingController::StartAbort(AbortReason reason) {
@@ -371,175 +244,11 @@ void DressingController::StartFinish() {
   EnterState(ControllerState::kFinishing);
 }
 
-void DressingController::PauseForUser() {
-  if (state_ == ControllerState::kUserPaused) return;
-  paused_from_ = state_;
-  HoldHere();
-  Emit(EventType::kPaused, static_cast<std::uint8_t>(state_));
-  EnterState(ControllerState::kUserPaused);
-  Prompt(PromptKind::kPaused);
-}
-
-void DressingController::ReduceSpeed() {
-  const double next = speed_factor_ - config_.pain.speed_step;
-  if (next < config_.pain.min_speed_factor - 1e-9) {
-    StartAbort(AbortReason::kMinimumSpeed);
-    return;
-  }
-  Emit(EventType::kSpeedChanged, 0, 0, -1, next, speed_factor_);
-  speed_factor_ = next;
-  EnterState(ControllerState::kSpeedCheck);
-  Prompt(PromptKind::kSpeedCheck);
-}
-
-void DressingController::HandleRequest(Request r) {
-  const ControllerState before = state_;
-  bool acted = true;
-  const bool baseline = config_.snag.strategy == SnagStrategy::kNone && !config_.pain.enabled;
-  const bool in_snag = state_ == ControllerState::kSnagPrompt ||
-                       state_ == ControllerState::kSnagAssisting ||
-                       state_ == ControllerState::kSnagFollowUp;
-  const bool exiting =
-      state_ == ControllerState::kFinishing || state_ == ControllerState::kAbortOpening ||
-      state_ == ControllerState::kAbortSafe || state_ == ControllerState::kAbortHome;
-  // Motion states a pain report or a pause can interrupt.
-  const bool interruptible = state_ == ControllerState::kAligning ||
-                             state_ == ControllerState::kDressing ||
-                             state_ == ControllerState::kWaypointPause;
-
-  if (r == Request::kEmergencyStop) {
-    if (!IsTerminal(state_)) {
-      Emit(EventType::kEmergencyStop);
-      EnterState(ControllerState::kEmergencyStopped);
-    } else {
-      acted = false;
-    }
-  } else if (IsTerminal(state_) ||
-             (baseline && r != Request::kStartDressing && r != Request::kGarmentReady)) {
-    acted = false;  // over, or no strategy: the robot keeps going whatever the person says
-  } else {
-    switch (r) {
-      case Request::kStartDressing:
-        if (state_ == ControllerState::kIdle) {
-          // Open for the garment, unless the gripper already holds it (nothing to drop).
-          if (!gripper_grasped_) gripper_ = GripperAction::kOpen;
-          EnterState(ControllerState::kAwaitGarment);
-          Prompt(PromptKind::kPlaceGarment);
-        } else {
-          acted = false;
-        }
-        break;
-      case Request::kGarmentReady:
-        if (state_ == ControllerState::kIdle || state_ == ControllerState::kAwaitGarment) {
-          gripper_ = GripperAction::kGrasp;
-          Emit(EventType::kGripper, static_cast<std::uint8_t>(GripperAction::kGrasp));
-          EnterState(ControllerState::kGrasping);
-        } else {
-          acted = false;
-        }
-        break;
-      case Request::kAbort:
-        if (exiting) {
-          acted = false;
-        } else {
-          StartAbort(AbortReason::kUserRequest);
-        }
-        break;
-      case Request::kPause:
-        if (IsMoving() || state_ == ControllerState::kWaypointPause) {
-          PauseForUser();
-        } else {
-          acted = false;
-        }
-        break;
-      case Request::kResume:
-        if (state_ == ControllerState::kUserPaused) {
-          Emit(EventType::kResumed);
-          EnterState(paused_from_);
-        } else if (state_ == ControllerState::kSpeedCheck ||
-                   state_ == ControllerState::kPainPrompt) {
-          ResumeDressing();
-        } else {
-          acted = false;
-        }
-        break;
-      case Request::kReportPain:
-        if (config_.pain.enabled && (interruptible || state_ == ControllerState::kUserPaused ||
-                                     state_ == ControllerState::kSpeedCheck)) {
-          if (interruptible) paused_from_ = state_;
-          HoldHere();
-          Emit(EventType::kPaused, static_cast<std::uint8_t>(state_));
-          EnterState(ControllerState::kPainPrompt);
-          Prompt(PromptKind::kPainGentlerOrAbort);
-        } else {
-          acted = false;
-        }
-        break;
-      case Request::kMoreGentle:
-        if (config_.pain.enabled &&
-            (state_ == ControllerState::kPainPrompt || state_ == ControllerState::kSpeedCheck)) {
-          ReduceSpeed();
-        } else if (config_.pain.enabled && interruptible) {
-          paused_from_ = state_;
-          HoldHere();
-          Emit(EventType::kPaused, static_cast<std::uint8_t>(state_));
-          ReduceSpeed();
-        } else {
-          acted = false;
-        }
-        break;
-      case Request::kSpeedOk:
-        if (state_ == ControllerState::kSpeedCheck || state_ == ControllerState::kPainPrompt) {
-          ResumeDressing();
-        } else {
-          acted = false;
-        }
-        break;
-      case Request::kSnagAssist:
-        if (state_ == ControllerState::kSnagPrompt || state_ == ControllerState::kSnagFollowUp) {
-          EnterState(ControllerState::kSnagAssisting);
-        } else {
-          acted = false;
-        }
-        break;
-      case Request::kSnagFixed:
-        if (in_snag) {
-          SetCompliance(false);
-          ResolveEscalatedSnag();
-          ResumeDressing();
-        } else {
-          acted = false;
-        }
-        break;
-      case Request::kCannotResolve:
-        if (state_ == ControllerState::kSnagPrompt || state_ == ControllerState::kSnagAssisting) {
-          EnterState(ControllerState::kSnagFollowUp);
-          Prompt(PromptKind::kSnagFollowUp);
-        } else {
-          acted = false;
-        }
-        break;
-      case Request::kTryAutonomous:
-        if (in_snag) {
-          autonomous_active_ = true;
-          recovery_clock_s_ = now_;  // the person handed over: the recovery clock starts now
-          EnterState(ControllerState::kRecoveryCompliance);
-        } else {
-          acted = false;
-        }
-        break;
-      case Request::kEmergencyStop:
-        break;
-    }
-  }
-  (void)before;
-  Emit(EventType::kRequestReceived, static_cast<std::uint8_t>(r), acted ? 1 : 0);
-}
-
 void DressingController::CheckRecoveryTimeout() {
   if (!autonomous_active_ || now_ - recovery_clock_s_ <= config_.snag.recovery_timeout_s) return;
-  Emit(EventType::kRecoveryTimeout, 0, 0, snag_.index, now_ - snag_.escalation_s);
-  if (config_.snag.strategy == SnagStrategy::kHybrid && !snag_.human_asked) {
+  const Snag& snag = snags_.current();
+  Emit(EventType::kRecoveryTimeout, 0, 0, snag.index, now_ - snag.escalation_s);
+  if (strategy_->AsksPersonOnTimeout(snag)) {
     HoldHere();
     StartHumanPrompt();
     return;
@@ -550,16 +259,14 @@ void DressingController::CheckRecoveryTimeout() {
 bool DressingController::HazardBlocksPath() {
   // Level-triggered as well as edge-triggered: the path never advances into a hazardous force,
   // even when the force was already hazardous as the motion (re)started.
-  if (config_.snag.strategy == SnagStrategy::kNone || force_.band() != ForceBand::kHazardous) {
-    return false;
-  }
+  if (!stops_for_hazards_ || force_.band() != ForceBand::kHazardous) return false;
   StartSnagResponse();
   return true;
 }
 
 void DressingController::StepState() {
   const auto& mo = config_.motion;
-  const bool pose_fresh = pose_seen_ && now_ - pose_stamp_s_ <= mo.pose_timeout_s;
+  const bool pose_fresh = pose_.Fresh(now_);
   switch (state_) {
     case ControllerState::kUserPaused:
       if (TimeInState() > mo.pause_timeout_s) StartAbort(AbortReason::kNoReply);
@@ -579,13 +286,14 @@ void DressingController::StepState() {
     case ControllerState::kAligning:
     case ControllerState::kDressing: {
       if (HazardBlocksPath()) break;
-      if (!pose_seen_) break;  // nowhere to go yet
+      if (!pose_.seen()) break;  // nowhere to go yet
       const bool align = state_ == ControllerState::kAligning;
       const double speed = !pose_fresh ? 0.0
                            : align     ? mo.transit_speed_mps
                                        : mo.dressing_speed_mps * speed_factor_;
       const bool arrived = MoveTo(WaypointPosition(target_waypoint_) + path_offset_, speed);
-      if (snag_.active && snag_.escalated && snag_.attempts > 0 &&
+      const Snag& snag = snags_.current();
+      if (snag.active && snag.escalated && snag.attempts > 0 &&
           force_.band() == ForceBand::kNormal) {
         ResolveEscalatedSnag();  // the retried path went through
       }
@@ -609,25 +317,14 @@ void DressingController::StepState() {
         }
       }
       break;
-    case ControllerState::kSnagHold: {
+    case ControllerState::kSnagHold:
       if (TimeInState() < config_.snag.hold_before_compliance_s) break;
-      const SnagStrategy st = config_.snag.strategy;
-      const bool ask = st == SnagStrategy::kHuman ||
-                       (st == SnagStrategy::kHybrid &&
-                        (snag_.attempts >= config_.snag.hybrid_max_attempts || snag_.human_asked));
-      if (ask) {
+      if (strategy_->AfterHold(snags_.current()) == SnagResponder::kPerson) {
         StartHumanPrompt();
       } else {
-        if (!autonomous_active_) {
-          autonomous_active_ = true;
-          recovery_clock_s_ = snag_.escalation_s;
-        }
-        SetCompliance(true);
-        EnterState(ControllerState::kRecoveryCompliance);
-        CheckRecoveryTimeout();
+        StartRobotRecovery();
       }
       break;
-    }
     case ControllerState::kSnagPrompt:
     case ControllerState::kSnagAssisting:
     case ControllerState::kSnagFollowUp:
@@ -664,33 +361,38 @@ void DressingController::StepState() {
     case ControllerState::kAbortOpening:
     case ControllerState::kAbortSafe:
     case ControllerState::kAbortHome:
-      switch (exit_phase_) {
-        case ExitPhase::kOpening:
-          HoldHere();
-          if (TimeInState() >= config_.gripper.open_time_s) {
-            safe_position_ = motion_.position() + V3(mo.safe_retreat_m);
-            exit_phase_ = ExitPhase::kSafe;
-            if (exit_is_abort_) EnterState(ControllerState::kAbortSafe);
-          }
-          break;
-        case ExitPhase::kSafe:
-          if (MoveTo(safe_position_, mo.transit_speed_mps)) {
-            Emit(EventType::kSafePoseReached);
-            exit_phase_ = ExitPhase::kHome;
-            if (exit_is_abort_) EnterState(ControllerState::kAbortHome);
-          }
-          break;
-        case ExitPhase::kHome:
-          if (MoveTo(home_position_, mo.transit_speed_mps)) {
-            Emit(EventType::kHomeReached);
-            exit_phase_ = ExitPhase::kSettling;
-          }
-          break;
-        case ExitPhase::kSettling:
-          if (AtRest()) {
-            EnterState(exit_is_abort_ ? ControllerState::kAborted : ControllerState::kCompleted);
-          }
-          break;
+      StepExit();
+      break;
+  }
+}
+
+void DressingController::StepExit() {
+  const auto& mo = config_.motion;
+  switch (exit_phase_) {
+    case ExitPhase::kOpening:
+      HoldHere();
+      if (TimeInState() >= config_.gripper.open_time_s) {
+        safe_position_ = motion_.position() + V3(mo.safe_retreat_m);
+        exit_phase_ = ExitPhase::kSafe;
+        if (exit_is_abort_) EnterState(ControllerState::kAbortSafe);
+      }
+      break;
+    case ExitPhase::kSafe:
+      if (MoveTo(safe_position_, mo.transit_speed_mps)) {
+        Emit(EventType::kSafePoseReached);
+        exit_phase_ = ExitPhase::kHome;
+        if (exit_is_abort_) EnterState(ControllerState::kAbortHome);
+      }
+      break;
+    case ExitPhase::kHome:
+      if (MoveTo(home_position_, mo.transit_speed_mps)) {
+        Emit(EventType::kHomeReached);
+        exit_phase_ = ExitPhase::kSettling;
+      }
+      break;
+    case ExitPhase::kSettling:
+      if (AtRest()) {
+        EnterState(exit_is_abort_ ? ControllerState::kAborted : ControllerState::kCompleted);
       }
       break;
   }
@@ -720,14 +422,9 @@ ArmCommand DressingController::Tick(const ArmState& state, const PersonPose& pos
     }
   }
 
-  UpdatePose(pose);
-  const bool was_faulted = force_.faulted();
-  const ForceMonitor::Sample sample = force_.Update(state.O_F_ext_hat_K, dt_);
-  if (force_.faulted() && !was_faulted) {
-    Emit(EventType::kSensorFault, force_.frozen() ? 2 : 0);
-    if (config_.snag.strategy != SnagStrategy::kNone) StartAbort(AbortReason::kSensorFault);
-  }
-  HandleForce(sample);
+  pose_.Update(pose, now_, dt_);
+  const HazardInput in{now_, dt_, state_, last_waypoint_, state.O_F_ext_hat_K, force_, pose_};
+  for (std::size_t i = 0; i < num_hazards_; ++i) hazards_[i]->Check(in, *this);
   if (requests != nullptr) {
     Request r{};
     while (requests->Pop(&r)) HandleRequest(r);
@@ -768,8 +465,8 @@ ArmCommand DressingController::Tick(const ArmState& state, const PersonPose& pos
           ? target_waypoint_
           : -1;
   telemetry_.last_waypoint = last_waypoint_;
-  telemetry_.snag_count = snag_count_;
-  telemetry_.attempt = snag_.active ? snag_.attempts : 0;
+  telemetry_.snag_count = snags_.count();
+  telemetry_.attempt = snags_.current().active ? snags_.current().attempts : 0;
   telemetry_.mode = compliant_ ? ImpedanceMode::kCompliance : ImpedanceMode::kTrajectory;
   telemetry_.ee_position = tip_.translation();
   telemetry_.reference_position = motion_.position();

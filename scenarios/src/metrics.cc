@@ -5,6 +5,8 @@
 #include <map>
 #include <numeric>
 
+#include "rad/controller/waypoints.h"
+
 namespace rad::scenarios {
 namespace {
 
@@ -191,10 +193,7 @@ TrialSummary SummarizeTrial(const std::string& id, StrategyMode mode,
       s.timeout_time_s.Add(r.timeout_after_s);
     }
   }
-  if (s.last_waypoint >= 0 && s.last_waypoint < 4) {
-    static const char* const kNames[] = {"HAND", "LWRS", "LELB", "LSHO"};
-    s.waypoint_reached = kNames[s.last_waypoint];
-  }
+  s.waypoint_reached = WaypointName(s.last_waypoint, "none");
   return s;
 }
 

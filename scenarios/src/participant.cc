@@ -14,10 +14,6 @@ std::uint64_t Next(std::uint64_t* state) {
   return z ^ (z >> 31);
 }
 
-bool AsksAboutSnags(StrategyMode m) {
-  return m == StrategyMode::kHuman || m == StrategyMode::kHybrid || m == StrategyMode::kPain;
-}
-
 bool IsReply(const ParticipantAction& a) {
   return a.kind == ParticipantAction::Kind::kSay && a.situation != "pain";
 }

@@ -8,11 +8,10 @@
 #include <utility>
 
 #include "rad/common/yaml_reader.h"
+#include "rad/controller/snag_strategy.h"
 
 namespace rad::scenarios {
 namespace {
-
-constexpr const char* kWaypointNames[] = {"HAND", "LWRS", "LELB", "LSHO"};
 
 template <typename E, std::size_t N>
 E FromName(const std::string& name, const std::array<std::pair<const char*, E>, N>& table) {
@@ -38,13 +37,33 @@ std::string_view NameOf(E e, const std::array<std::pair<const char*, E>, N>& tab
   return "?";
 }
 
-const std::array<std::pair<const char*, StrategyMode>, 5> kModes{{
-    {"human", StrategyMode::kHuman},
-    {"autonomous", StrategyMode::kAutonomous},
-    {"hybrid", StrategyMode::kHybrid},
-    {"pain", StrategyMode::kPain},
-    {"baseline", StrategyMode::kBaseline},
+// The modes: name, the controller's snag strategy (a registry name) and its pain switch.
+struct ModeRow {
+  const char* name;
+  StrategyMode mode;
+  const char* strategy;
+  bool pain_enabled;
+};
+constexpr std::array<ModeRow, 5> kModeTable{{
+    {"human", StrategyMode::kHuman, "human", true},
+    {"autonomous", StrategyMode::kAutonomous, "autonomous", true},
+    {"hybrid", StrategyMode::kHybrid, "hybrid", true},
+    {"pain", StrategyMode::kPain, "human", true},
+    {"baseline", StrategyMode::kBaseline, "none", false},
 }};
+const ModeRow& RowOf(StrategyMode m) {
+  for (const ModeRow& row : kModeTable) {
+    if (row.mode == m) return row;
+  }
+  return kModeTable[0];
+}
+const std::array<std::pair<const char*, StrategyMode>, 5> kModes = [] {
+  std::array<std::pair<const char*, StrategyMode>, 5> out{};
+  for (std::size_t i = 0; i < kModeTable.size(); ++i) {
+    out[i] = {kModeTable[i].name, kModeTable[i].mode};
+  }
+  return out;
+}();
 const std::array<std::pair<const char*, SnagKind>, 2> kKinds{{
     {"fabric_caught", SnagKind::kFabricCaught},
     {"direct_force", SnagKind::kDirectForce},
@@ -70,7 +89,8 @@ const std::array<std::pair<const char*, PainFinally>, 3> kFinally{{
     {"until_minimum", PainFinally::kUntilMinimum},
 }};
 
-const std::vector<std::string> kSegmentNames{"LWRS", "LELB", "LSHO"};
+// Waypoints a segment ends at: every one but the hand alignment.
+const std::vector<std::string> kSegmentNames{kWaypointNames.begin() + 1, kWaypointNames.end()};
 
 Phrases DefaultPhrases() {
   return {
@@ -364,13 +384,13 @@ void ValidateTrial(const TrialSpec& t, YamlMap& m) {
     }
   }
   const YAML::Node pains = m.node()["pain"];
-  if (t.mode == StrategyMode::kBaseline && !t.pain.empty()) {
-    throw m.ErrorAt(pains, "a baseline trial has no pain strategy: remove its pain reports");
+  if (!PainEnabledFor(t.mode) && !t.pain.empty()) {
+    throw m.ErrorAt(pains, "a " + std::string(ToString(t.mode)) +
+                               " trial has no pain strategy: remove its pain reports");
   }
   for (std::size_t i = 0; i < t.snags.size(); ++i) {
     const SnagSpec& s = t.snags[i];
-    const bool asks = t.mode == StrategyMode::kHuman || t.mode == StrategyMode::kPain ||
-                      t.mode == StrategyMode::kHybrid;
+    const bool asks = AsksAboutSnags(t.mode);
     if (!asks && snags[i]["response"].IsDefined()) {
       throw m.ErrorAt(snags[i]["response"], "a " + std::string(ToString(t.mode)) +
                                                 " trial never asks about a snag: drop 'response'");
@@ -394,7 +414,7 @@ void ValidateTrial(const TrialSpec& t, YamlMap& m) {
   }
   std::set<std::string> needed{"start", "garment_ready"};
   for (const auto& s : t.snags) {
-    if (t.mode == StrategyMode::kAutonomous || t.mode == StrategyMode::kBaseline) break;
+    if (!AsksAboutSnags(t.mode)) break;
     switch (s.response) {
       case SnagResponse::kAssist:
         needed.insert({"snag_assist", "snag_fixed"});
@@ -434,28 +454,13 @@ std::string_view ToString(ReleaseRule r) { return NameOf(r, kReleases); }
 std::string_view ToString(SnagResponse r) { return NameOf(r, kResponses); }
 std::string_view ToString(PainFinally f) { return NameOf(f, kFinally); }
 
-SnagStrategy SnagStrategyFor(StrategyMode m) {
-  switch (m) {
-    case StrategyMode::kHuman:
-    case StrategyMode::kPain:
-      return SnagStrategy::kHuman;
-    case StrategyMode::kAutonomous:
-      return SnagStrategy::kAutonomous;
-    case StrategyMode::kHybrid:
-      return SnagStrategy::kHybrid;
-    case StrategyMode::kBaseline:
-      return SnagStrategy::kNone;
-  }
-  return SnagStrategy::kHuman;
-}
+const char* SnagStrategyFor(StrategyMode m) { return RowOf(m).strategy; }
 
-bool PainEnabledFor(StrategyMode m) { return m != StrategyMode::kBaseline; }
+bool PainEnabledFor(StrategyMode m) { return RowOf(m).pain_enabled; }
 
-int WaypointIndex(std::string_view name) {
-  for (int i = 0; i < 4; ++i) {
-    if (name == kWaypointNames[i]) return i;
-  }
-  return -1;
+bool AsksAboutSnags(StrategyMode m) {
+  const SnagStrategyEntry* entry = FindSnagStrategy(SnagStrategyFor(m));
+  return entry != nullptr && entry->asks_person;
 }
 
 double PathLocation::Ordinal() const {

@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "rad/common/yaml_reader.h"
+#include "rad/controller/waypoints.h"
 
 namespace rad::scenarios {
 namespace {
@@ -23,10 +24,7 @@ std::string Printf(const char* format, ...) {
   return std::string(buffer, static_cast<std::size_t>(std::clamp(n, 0, 511)));
 }
 
-const char* WaypointLabel(int w) {
-  static const char* const kNames[] = {"HAND", "LWRS", "LELB", "LSHO"};
-  return w >= 0 && w < 4 ? kNames[w] : "none";
-}
+const char* WaypointLabel(int w) { return WaypointName(w, "none"); }
 
 std::string Describe(const Event& e, const LogContext& c) {
   switch (e.type) {

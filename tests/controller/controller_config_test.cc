@@ -27,7 +27,7 @@ TEST(ControllerConfig, OverridesASubsetAndKeepsDefaults) {
       Parse("force:\n  potential_snag_n: 12\nsnag:\n  strategy: autonomous\n");
   EXPECT_DOUBLE_EQ(c.force.potential_snag_n, 12.0);
   EXPECT_DOUBLE_EQ(c.force.hazardous_n, 35.0);
-  EXPECT_EQ(c.snag.strategy, SnagStrategy::kAutonomous);
+  EXPECT_EQ(c.snag.strategy, "autonomous");
   EXPECT_DOUBLE_EQ(c.snag.recovery_timeout_s, 40.0);
 }
 
@@ -35,7 +35,7 @@ TEST(ControllerConfig, RoundTripsThroughYaml) {
   ControllerConfig c;
   c.force.hazardous_n = 33.0;
   c.motion.cuff_offset_m = {0.01, -0.02, 0.07};
-  c.snag.strategy = SnagStrategy::kHybrid;
+  c.snag.strategy = "hybrid";
   c.pain.enabled = false;
   YAML::Emitter out;
   out << ToYaml(c);
@@ -45,7 +45,7 @@ TEST(ControllerConfig, RoundTripsThroughYaml) {
   EXPECT_EQ(std::string(out.c_str()), std::string(again.c_str()));
   EXPECT_DOUBLE_EQ(back.force.hazardous_n, 33.0);
   EXPECT_EQ(back.motion.cuff_offset_m[1], -0.02);
-  EXPECT_EQ(back.snag.strategy, SnagStrategy::kHybrid);
+  EXPECT_EQ(back.snag.strategy, "hybrid");
 }
 
 TEST(ControllerConfig, BadValuesNameFileAndLine) {

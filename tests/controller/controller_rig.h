@@ -10,7 +10,7 @@
 namespace rad::testing {
 
 // Fast settings for closed-loop tests: the same logic, shorter waits.
-inline ControllerConfig FastConfig(SnagStrategy strategy = SnagStrategy::kHuman) {
+inline ControllerConfig FastConfig(const std::string& strategy = "human") {
   ControllerConfig c;
   c.snag.strategy = strategy;
   c.motion.waypoint_pause_s = 0.2;

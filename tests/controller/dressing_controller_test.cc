@@ -140,7 +140,7 @@ TEST(DressingController, CannotResolveThenAutonomousRetractFreesTheSnag) {
 }
 
 TEST(DressingController, AutonomousSnagThatNeverClearsAborts40sAfterEscalation) {
-  ControllerConfig cfg = FastConfig(SnagStrategy::kAutonomous);
+  ControllerConfig cfg = FastConfig("autonomous");
   Rig rig(cfg);
   SpringSnag snag = ForearmSnag();
   rig.arm().SetForce([&](double, const Eigen::Vector3d& ee) { return snag.Force(ee); });
@@ -168,7 +168,7 @@ TEST(DressingController, AutonomousSnagThatNeverClearsAborts40sAfterEscalation) 
 }
 
 TEST(DressingController, HybridTriesAutonomouslyThenAsksThePerson) {
-  ControllerConfig cfg = FastConfig(SnagStrategy::kHybrid);
+  ControllerConfig cfg = FastConfig("hybrid");
   Rig rig(cfg);
   SpringSnag snag = ForearmSnag();
   rig.arm().SetForce([&](double, const Eigen::Vector3d& ee) { return snag.Force(ee); });
@@ -297,7 +297,7 @@ TEST(DressingController, RobotSideUserStopIsAnEmergencyStop) {
 }
 
 TEST(DressingController, BaselineKeepsPullingUntilTheEmergencyStop) {
-  ControllerConfig cfg = FastConfig(SnagStrategy::kNone);
+  ControllerConfig cfg = FastConfig("none");
   cfg.pain.enabled = false;
   Rig rig(cfg);
   SpringSnag snag = ForearmSnag();

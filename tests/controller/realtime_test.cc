@@ -38,7 +38,7 @@ TEST(RealTime, CounterSeesAllocations) {
 // 100,000 ticks through dressing, a snag with autonomous recovery, pain, pause and abort,
 // counting only inside DressingController::Tick.
 TEST(RealTime, ControllerTickAllocatesNothingOver100000Ticks) {
-  ControllerConfig cfg = FastConfig(SnagStrategy::kHybrid);
+  ControllerConfig cfg = FastConfig("hybrid");
   FakeArm arm(cfg.motion.q_home);
   DressingController controller(cfg, TestKinematics());
   SpringSnag snag;

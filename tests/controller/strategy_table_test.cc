@@ -2,10 +2,13 @@
 // property test over random force traces and random requests.
 #include <gtest/gtest.h>
 
-#include <map>
+#include <fstream>
+#include <iterator>
 #include <random>
+#include <string>
 
 #include "controller_rig.h"
+#include "rad/controller/request_table.h"
 
 namespace rad::testing {
 namespace {
@@ -64,61 +67,15 @@ bool DriveTo(Rig& rig, SpringSnag& snag, S target) {
   }
 }
 
-// Expected state one tick after each request; a state absent from a row means "unchanged".
-const std::map<S, std::map<R, S>>& Table() {
-  static const std::map<S, std::map<R, S>> kTable = {
-      {S::kIdle,
-       {{R::kStartDressing, S::kAwaitGarment},
-        {R::kGarmentReady, S::kGrasping},
-        {R::kAbort, S::kAborted}}},
-      {S::kAwaitGarment, {{R::kGarmentReady, S::kGrasping}, {R::kAbort, S::kAborted}}},
-      {S::kDressing,
-       {{R::kAbort, S::kAbortOpening},
-        {R::kPause, S::kUserPaused},
-        {R::kReportPain, S::kPainPrompt},
-        {R::kMoreGentle, S::kSpeedCheck}}},
-      {S::kWaypointPause,
-       {{R::kAbort, S::kAbortOpening},
-        {R::kPause, S::kUserPaused},
-        {R::kReportPain, S::kPainPrompt},
-        {R::kMoreGentle, S::kSpeedCheck}}},
-      {S::kUserPaused,
-       {{R::kResume, S::kDressing},
-        {R::kAbort, S::kAbortOpening},
-        {R::kReportPain, S::kPainPrompt}}},
-      {S::kPainPrompt,
-       {{R::kMoreGentle, S::kSpeedCheck},
-        {R::kSpeedOk, S::kDressing},
-        {R::kResume, S::kDressing},
-        {R::kAbort, S::kAbortOpening}}},
-      {S::kSpeedCheck,
-       {{R::kMoreGentle, S::kSpeedCheck},
-        {R::kSpeedOk, S::kDressing},
-        {R::kResume, S::kDressing},
-        {R::kReportPain, S::kPainPrompt},
-        {R::kAbort, S::kAbortOpening}}},
-      {S::kSnagPrompt,
-       {{R::kSnagAssist, S::kSnagAssisting},
-        {R::kSnagFixed, S::kDressing},
-        {R::kCannotResolve, S::kSnagFollowUp},
-        {R::kTryAutonomous, S::kRecoveryCompliance},
-        {R::kAbort, S::kAbortOpening}}},
-      {S::kSnagAssisting,
-       {{R::kSnagFixed, S::kDressing},
-        {R::kCannotResolve, S::kSnagFollowUp},
-        {R::kTryAutonomous, S::kRecoveryCompliance},
-        {R::kAbort, S::kAbortOpening}}},
-      {S::kSnagFollowUp,
-       {{R::kSnagAssist, S::kSnagAssisting},
-        {R::kSnagFixed, S::kDressing},
-        {R::kTryAutonomous, S::kRecoveryCompliance},
-        {R::kAbort, S::kAbortOpening}}},
-  };
-  return kTable;
-}
+// The states DriveTo reaches: every waiting state and the dressing motion.
+constexpr S kDrivable[] = {S::kIdle,          S::kAwaitGarment, S::kDressing,   S::kWaypointPause,
+                           S::kUserPaused,    S::kPainPrompt,   S::kSpeedCheck, S::kSnagPrompt,
+                           S::kSnagAssisting, S::kSnagFollowUp};
 
+// Every request in every drivable state does what kRequestTable says: the row's next state one
+// tick later (a request matching no row leaves the state alone), logged as acted on or not.
 TEST(StrategyTable, EveryRequestInEveryWaitingOrMovingState) {
-  for (const auto& [from, row] : Table()) {
+  for (const S from : kDrivable) {
     for (int ri = 0; ri < kNumRequests; ++ri) {
       const R r = static_cast<R>(ri);
       Rig rig(FastConfig());
@@ -127,30 +84,70 @@ TEST(StrategyTable, EveryRequestInEveryWaitingOrMovingState) {
       ASSERT_TRUE(DriveTo(rig, snag, from)) << ToString(from);
       rig.Send(r);
       rig.Tick();
-      S expected = from;
-      if (r == R::kEmergencyStop) {
-        expected = S::kEmergencyStopped;
-      } else if (auto it = row.find(r); it != row.end()) {
-        expected = it->second;
-      }
+      const RequestRow* row = FindRequestRow(r, from, RequestConditions{});
+      const S expected = row != nullptr ? row->next : from;
       EXPECT_EQ(rig.controller().state(), expected)
           << "from " << ToString(from) << " on " << ToString(r) << " got "
           << ToString(rig.controller().state());
       const Event* received = rig.Last(EventType::kRequestReceived);
       ASSERT_NE(received, nullptr);
       EXPECT_EQ(received->a, uint8_t(r));
-      // Acted on: the state changed, or a further speed reduction re-asked the speed check.
-      const bool acted = expected != from || (from == S::kSpeedCheck && r == R::kMoreGentle);
-      EXPECT_EQ(received->b, acted ? 1 : 0) << ToString(from) << " " << ToString(r);
+      EXPECT_EQ(received->b, row != nullptr ? 1 : 0) << ToString(from) << " " << ToString(r);
     }
   }
+}
+
+// The table's conditions: the baseline hears only start and garment_ready (and the emergency
+// stop), pain off ignores pain requests, and the finishing travel can be paused only while it
+// moves.
+TEST(StrategyTable, ConditionsGateRows) {
+  const RequestConditions baseline{.listening = false, .pain_enabled = false, .moving = true};
+  EXPECT_NE(FindRequestRow(R::kStartDressing, S::kIdle, baseline), nullptr);
+  EXPECT_NE(FindRequestRow(R::kGarmentReady, S::kAwaitGarment, baseline), nullptr);
+  EXPECT_NE(FindRequestRow(R::kEmergencyStop, S::kDressing, baseline), nullptr);
+  EXPECT_EQ(FindRequestRow(R::kAbort, S::kDressing, baseline), nullptr);
+  EXPECT_EQ(FindRequestRow(R::kPause, S::kDressing, baseline), nullptr);
+  const RequestConditions no_pain{.listening = true, .pain_enabled = false, .moving = true};
+  EXPECT_EQ(FindRequestRow(R::kReportPain, S::kDressing, no_pain), nullptr);
+  EXPECT_EQ(FindRequestRow(R::kMoreGentle, S::kDressing, no_pain), nullptr);
+  EXPECT_NE(FindRequestRow(R::kPause, S::kDressing, no_pain), nullptr);
+  EXPECT_NE(FindRequestRow(R::kPause, S::kFinishing, no_pain), nullptr);
+  EXPECT_EQ(FindRequestRow(R::kPause, S::kFinishing, RequestConditions{}), nullptr);
+  for (int i = 0; i < kNumControllerStates; ++i) {
+    const auto s = static_cast<S>(i);
+    for (int ri = 0; ri < kNumRequests; ++ri) {
+      if (IsTerminal(s)) {
+        EXPECT_EQ(FindRequestRow(static_cast<R>(ri), s, RequestConditions{}), nullptr)
+            << ToString(s);
+      }
+    }
+    EXPECT_EQ(FindRequestRow(R::kEmergencyStop, s, baseline) != nullptr, !IsTerminal(s))
+        << ToString(s);
+  }
+}
+
+// controller/README.md's "Requests by state" is kRequestTable rendered: a README drifting from
+// the code fails here (paste the rendering printed below between the markers).
+TEST(StrategyTable, ReadmeTableIsTheRequestTable) {
+  std::ifstream in(std::string(RAD_SOURCE_DIR) + "/controller/README.md");
+  ASSERT_TRUE(in) << "controller/README.md not found";
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string begin = "<!-- request-table:begin -->\n";
+  const std::string end = "<!-- request-table:end -->";
+  const std::size_t a = text.find(begin);
+  const std::size_t b = text.find(end);
+  ASSERT_NE(a, std::string::npos) << "marker " << begin;
+  ASSERT_NE(b, std::string::npos) << "marker " << end;
+  ASSERT_LT(a, b);
+  const std::string section = text.substr(a + begin.size(), b - a - begin.size());
+  EXPECT_EQ(section, RequestTableMarkdown()) << "README section should read:\n"
+                                             << RequestTableMarkdown();
 }
 
 // Random snags, random requests, random modes: the path never advances into a hazardous force
 // (every mode but the baseline), and every run ends in a terminal state, at rest.
 TEST(StrategyProperty, ThousandRandomTracesNeverAdvanceWhileHazardousAndAlwaysEnd) {
-  const SnagStrategy modes[] = {SnagStrategy::kHuman, SnagStrategy::kAutonomous,
-                                SnagStrategy::kHybrid};
+  const char* const modes[] = {"human", "autonomous", "hybrid"};
   int completed = 0;
   int aborted = 0;
   int stopped = 0;
@@ -250,7 +247,7 @@ TEST(StrategyTable, EveryStateIsReachable) {
       {{S::kSnagPrompt, R::kSnagAssist},
        {S::kSnagAssisting, R::kCannotResolve},
        {S::kSnagFollowUp, R::kAbort}});
-  run(FastConfig(SnagStrategy::kAutonomous), true, {});
+  run(FastConfig("autonomous"), true, {});
   run(FastConfig(), false,
       {{S::kDressing, R::kReportPain},
        {S::kPainPrompt, R::kMoreGentle},

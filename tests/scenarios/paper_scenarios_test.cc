@@ -68,7 +68,7 @@ TEST(PaperScenariosTest, AutonomousRecovery) {
   EXPECT_EQ(c.retract, 20);  // simple snags: a retraction frees them
   EXPECT_EQ(c.never, 3);     // complex snags: the recovery times out
   for (const auto& t : set.trials) {
-    EXPECT_EQ(t.controller.snag.strategy, SnagStrategy::kAutonomous);
+    EXPECT_EQ(t.controller.snag.strategy, "autonomous");
     EXPECT_DOUBLE_EQ(t.controller.snag.recovery_timeout_s, 40.0);
   }
 }
@@ -99,7 +99,7 @@ TEST(PaperScenariosTest, Baseline) {
   const int expected[] = {21, 19, 21};
   for (std::size_t i = 0; i < 3; ++i) {
     const TrialSpec& t = set.trials[i];
-    EXPECT_EQ(t.controller.snag.strategy, SnagStrategy::kNone);
+    EXPECT_EQ(t.controller.snag.strategy, "none");
     EXPECT_FALSE(t.controller.pain.enabled);
     EXPECT_EQ(static_cast<int>(t.snags.size()), expected[i]);
     EXPECT_GT(t.participant.force_tolerance_n, t.controller.force.hazardous_n);

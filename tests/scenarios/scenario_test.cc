@@ -49,7 +49,7 @@ TEST(ScenarioTest, LoadsAndResolvesDefaults) {
   const TrialSpec& t1 = set.trials[0];
   EXPECT_EQ(t1.id, "t1");
   EXPECT_EQ(t1.seed, 7u);
-  EXPECT_EQ(t1.controller.snag.strategy, SnagStrategy::kHuman);
+  EXPECT_EQ(t1.controller.snag.strategy, "human");
   EXPECT_TRUE(t1.controller.pain.enabled);
   EXPECT_DOUBLE_EQ(t1.participant.reaction_delay_s, 1.5);
   EXPECT_DOUBLE_EQ(t1.participant.fixing_time_s, 4.0);
@@ -61,7 +61,7 @@ TEST(ScenarioTest, LoadsAndResolvesDefaults) {
   EXPECT_DOUBLE_EQ(t1.snags[1].fixing_time_s, 2.0);
   EXPECT_FALSE(t1.phrases.at("snag_assist").empty());
   const TrialSpec& t2 = set.trials[1];
-  EXPECT_EQ(t2.controller.snag.strategy, SnagStrategy::kNone);
+  EXPECT_EQ(t2.controller.snag.strategy, "none");
   EXPECT_FALSE(t2.controller.pain.enabled);
   EXPECT_DOUBLE_EQ(t2.participant.force_tolerance_n, 45.0);
   EXPECT_DOUBLE_EQ(t2.participant.reaction_delay_s, 1.5);  // from the set's defaults
@@ -74,7 +74,7 @@ TEST(ScenarioTest, ResolvedFormLoadsBackTheSame) {
   const TrialSet again = ParseTrialSet(text, "resolved.yaml");
   EXPECT_EQ(EmitYaml(ToYaml(again)), text);
   ASSERT_EQ(again.trials.size(), 2u);
-  EXPECT_EQ(again.trials[1].controller.snag.strategy, SnagStrategy::kNone);
+  EXPECT_EQ(again.trials[1].controller.snag.strategy, "none");
   const std::string one = EmitYaml(ResolvedTrialYaml(set, set.trials[0]));
   const TrialSet single = ParseTrialSet(one, "one.yaml");
   ASSERT_EQ(single.trials.size(), 1u);

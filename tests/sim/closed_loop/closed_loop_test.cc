@@ -42,7 +42,7 @@ struct LoopRun {
 };
 
 // Runs the controller until `stop` holds or `max_s` of simulated time passed.
-LoopRun Drive(SimConfig config, SnagStrategy strategy, bool pain,
+LoopRun Drive(SimConfig config, const std::string& strategy, bool pain,
               const std::function<bool(const DressingController&, double)>& stop, double max_s) {
   SimBackend sim(std::move(config));
   sim.Configure();
@@ -88,8 +88,7 @@ TEST_F(ClosedLoop, NoSnagDressesToTheShoulderBelowThePotentialBand) {
   SimConfig config = DefaultConfig();
   config.snags.clear();
   const LoopRun run = Drive(
-      config, SnagStrategy::kHuman, true, [](const DressingController&, double) { return false; },
-      90.0);
+      config, "human", true, [](const DressingController&, double) { return false; }, 90.0);
   EXPECT_EQ(run.final_state, ControllerState::kCompleted);
   std::vector<int> reached;
   for (const Event& e : run.events) {
@@ -105,7 +104,7 @@ TEST_F(ClosedLoop, SevereSnagWithTheHumanStrategyPausesInTheCrossingTickAndStays
   SimConfig config = DefaultConfig();
   config.snags = {SevereSnag()};
   const LoopRun run = Drive(
-      config, SnagStrategy::kHuman, true,
+      config, "human", true,
       [](const DressingController& c, double) { return c.state() == ControllerState::kSnagPrompt; },
       90.0);
   ASSERT_TRUE(run.crossed);
@@ -120,7 +119,7 @@ TEST_F(ClosedLoop, TheSameSnagInTheBaselinePassesFortyNewtons) {
   SimConfig config = DefaultConfig();
   config.snags = {SevereSnag()};
   const LoopRun run = Drive(
-      config, SnagStrategy::kNone, false,
+      config, "none", false,
       [](const DressingController& c, double) { return c.telemetry().force_n > 45.0; }, 90.0);
   EXPECT_TRUE(run.crossed);
   EXPECT_GT(run.max_force_n, 40.0);

@@ -14,14 +14,6 @@
 
 namespace rad {
 
-enum class SnagStrategy : std::uint8_t {
-  kHuman = 0,       // pause, ask the person to help or abort
-  kAutonomous = 1,  // pause, brief compliance, retract and retry; give up after a timeout
-  kHybrid = 2,      // autonomous attempts first, then ask the person, then abort
-  kNone = 3,        // baseline: no strategy, only the emergency stop halts the robot
-};
-std::string_view ToString(SnagStrategy s);
-
 struct MotionConfig {
   double dressing_speed_mps = 0.06;  // path speed at speed factor 1 [m/s]
   double transit_speed_mps = 0.12;   // to the hand, the safe pose and home [m/s]
@@ -48,7 +40,8 @@ struct MotionConfig {
 };
 
 struct SnagConfig {
-  SnagStrategy strategy = SnagStrategy::kHuman;
+  // A name from the snag-strategy registry (snag_strategy.h): human, autonomous, hybrid, none.
+  std::string strategy = "human";
   double hold_before_compliance_s = 0.4;  // stopped, stiff, before yielding [s]
   double reply_timeout_s = 60.0;          // no answer from the person this long: abort [s]
   double recovery_compliance_s = 1.0;     // autonomous: yield this long before retracting [s]

@@ -3,6 +3,11 @@
 // state + person pose + queued requests in, torque command + events out. The tick allocates
 // nothing, locks nothing, does no I/O and reads no clock: time comes in through ArmState.
 //
+// Parts: the requests dispatch through kRequestTable (request_table.h), the snag strategy is a
+// SnagStrategy from the registry (snag_strategy.h), the hazard detectors (hazards.h) run as a
+// list each tick, the keypoints go through a PoseFilter and the snag episodes through a
+// SnagTracker; every part emits through one EventSink.
+//
 // Strategies (see controller/README.md for the full transition table):
 //  - force bands: a rise above potential_snag_n starts a snag, above hazardous_n escalates it;
 //  - human: stop, hold stiff for hold_before_compliance_s, yield (compliance) and ask; on
@@ -22,21 +27,27 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <array>
+#include <cstddef>
+#include <memory>
 
 #include "rad/controller/arm_types.h"
 #include "rad/controller/controller_config.h"
+#include "rad/controller/event_sink.h"
 #include "rad/controller/events.h"
 #include "rad/controller/force_monitor.h"
+#include "rad/controller/hazard.h"
+#include "rad/controller/hazards.h"
 #include "rad/controller/impedance_controller.h"
 #include "rad/controller/kinematics.h"
 #include "rad/controller/person_pose.h"
 #include "rad/controller/point_motion.h"
+#include "rad/controller/pose_filter.h"
+#include "rad/controller/request_table.h"
+#include "rad/controller/snag_strategy.h"
+#include "rad/controller/snag_tracker.h"
+#include "rad/controller/waypoints.h"
 
 namespace rad {
-
-// Waypoint indices along the dressing path.
-enum Waypoint : int { kHandAlign = 0, kWrist = 1, kElbow = 2, kShoulder = 3, kNumWaypoints = 4 };
-const char* WaypointName(int waypoint);  // "HAND", "LWRS", "LELB", "LSHO"
 
 // What the controller is doing, for logs, plots and the HUD. Updated every tick.
 struct ControllerTelemetry {
@@ -56,10 +67,14 @@ struct ControllerTelemetry {
   Eigen::Vector3d reference_position = Eigen::Vector3d::Zero();  // [m]
 };
 
-class DressingController {
+class DressingController final : private HazardResponse {
  public:
-  // @pre `kinematics` outlives the controller. @throws ConfigError for an invalid config.
+  // @pre `kinematics` outlives the controller. @throws ConfigError for an invalid config (an
+  // unknown `snag.strategy` included).
   DressingController(const ControllerConfig& config, const PandaKinematics& kinematics);
+  DressingController(const DressingController&) = delete;
+  DressingController& operator=(const DressingController&) = delete;
+  ~DressingController() = default;
 
   // Starts over in kIdle, holding the measured pose of `state`.
   void Reset(const ArmState& state);
@@ -67,6 +82,11 @@ class DressingController {
   // One control period. Pops every queued request, appends events to `events()` (not cleared
   // here: the caller drains them), returns the command. Allocation-free.
   ArmCommand Tick(const ArmState& state, const PersonPose& pose, RequestQueue* requests);
+
+  // Runs `hazard` every tick after the built-in detectors. Call before the first Tick.
+  // @pre `hazard` outlives the controller. @throws std::length_error beyond kMaxHazards.
+  void AddHazard(Hazard* hazard);
+  static constexpr std::size_t kMaxHazards = 8;
 
   [[nodiscard]] const EventBuffer& events() const { return events_; }
   void ClearEvents() { events_.Clear(); }
@@ -77,33 +97,27 @@ class DressingController {
   [[nodiscard]] Eigen::Vector3d WaypointPosition(int waypoint) const;
 
  private:
-  // A snag episode: starts at the first rise above the potential band.
-  struct Snag {
-    bool active = false;
-    bool escalated = false;
-    int index = -1;
-    double start_s = 0.0;
-    double escalation_s = 0.0;
-    double peak_n = 0.0;
-    int attempts = 0;
-    bool human_asked = false;
-  };
   // Where an exit (finish or abort) sequence is.
   enum class ExitPhase : std::uint8_t { kOpening, kSafe, kHome, kSettling };
 
+  // HazardResponse: what a detector may ask.
+  void StopForSnag() override { StartSnagResponse(); }
+  void Abort(AbortReason reason) override { StartAbort(reason); }
+
   void HandleRequest(Request r);
-  void HandleForce(const ForceMonitor::Sample& s);
-  void UpdatePose(const PersonPose& pose);
+  void Act(RequestAction action);
   void StepState();
+  void StepExit();
   void EnterState(ControllerState next);
   void Emit(EventType type, std::uint8_t a = 0, std::uint8_t b = 0, std::int32_t index = -1,
-            double value = 0.0, double value2 = 0.0);
+            double value = 0.0, double value2 = 0.0) {
+    sink_.Emit(type, a, b, index, value, value2);
+  }
   void Prompt(PromptKind kind);
   void SetCompliance(bool on);
   void HoldHere();
-  void BeginSnag();
-  void EscalateSnag();
   void StartSnagResponse();
+  void StartRobotRecovery();
   void StartAutonomousCycle();
   void ResolveEscalatedSnag();
   void ResumeDressing();
@@ -122,23 +136,32 @@ class DressingController {
 
   ControllerConfig config_;
   const PandaKinematics& kinematics_;
+  double now_ = 0.0;  // the tick's time [s]; events are stamped with it
   ForceMonitor force_;
+  EventBuffer events_;
+  EventSink sink_;
   CartesianImpedanceController impedance_;
   PointMotion motion_;
-  EventBuffer events_;
+  PoseFilter pose_;
+  SnagTracker snags_;
+  std::unique_ptr<SnagStrategy> strategy_;
+  bool stops_for_hazards_;  // false for the baseline: hazards are logged only
+  PoseLossHazard pose_loss_;
+  ForceSensorHazard force_sensor_;
+  ForceBandHazard force_bands_;
+  // Run in this order every tick: pose loss, then the force sensor, then the force bands.
+  std::array<Hazard*, kMaxHazards> hazards_{};
+  std::size_t num_hazards_ = 0;
   ControllerTelemetry telemetry_;
 
   ControllerState state_ = ControllerState::kIdle;
   ControllerState paused_from_ = ControllerState::kIdle;  // state to resume after a user pause
-  double now_ = 0.0;
   double last_time_ = -1.0;
   double dt_ = 1e-3;
   double state_since_ = 0.0;
   double speed_factor_ = 1.0;
   int target_waypoint_ = kHandAlign;
   int last_waypoint_ = -1;
-  Snag snag_;
-  int snag_count_ = 0;
   AbortReason abort_reason_ = AbortReason::kNone;
   ExitPhase exit_phase_ = ExitPhase::kOpening;
   bool exit_is_abort_ = false;
@@ -162,13 +185,6 @@ class DressingController {
   Eigen::Vector3d path_offset_ = Eigen::Vector3d::Zero();  // autonomous adjustment [m]
   bool autonomous_active_ = false;                         // the recovery clock runs
   double recovery_clock_s_ = 0.0;                          // when autonomous recovery began [s]
-
-  // Filtered keypoints (hand, wrist, elbow, shoulder) and their freshness.
-  std::array<Eigen::Vector3d, 4> keypoints_{};
-  bool pose_seen_ = false;
-  double pose_stamp_s_ = -1.0;
-  double pose_lost_since_ = -1.0;
-  bool pose_fault_reported_ = false;
 };
 
 }  // namespace rad

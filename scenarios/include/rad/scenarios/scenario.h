@@ -13,14 +13,18 @@
 #include <vector>
 
 #include "rad/controller/controller_config.h"
+#include "rad/controller/waypoints.h"
 
 namespace rad::scenarios {
 
-// Which strategy a trial runs; maps onto SnagStrategy plus the pain switch.
+// Which strategy a trial runs. One table (scenario.cc) maps each mode onto the controller's
+// `snag.strategy` (a name from the snag-strategy registry) and `pain.enabled`.
 enum class StrategyMode : std::uint8_t { kHuman, kAutonomous, kHybrid, kPain, kBaseline };
 std::string_view ToString(StrategyMode m);
-SnagStrategy SnagStrategyFor(StrategyMode m);
+const char* SnagStrategyFor(StrategyMode m);
 bool PainEnabledFor(StrategyMode m);
+// The mode's snag strategy may prompt the person (the registry's `asks_person`).
+bool AsksAboutSnags(StrategyMode m);
 
 enum class SnagKind : std::uint8_t {
   kFabricCaught,  // the sleeve is caught on something: a spring between the fabric and an anchor
@@ -44,8 +48,7 @@ std::string_view ToString(SnagAnchor a);
 std::string_view ToString(ReleaseRule r);
 std::string_view ToString(SnagResponse r);
 
-// Waypoint names along the path: HAND (alignment), LWRS, LELB, LSHO.
-int WaypointIndex(std::string_view name);  // -1 when unknown
+// Waypoint names (HAND, LWRS, LELB, LSHO) and WaypointIndex: rad/controller/waypoints.h.
 
 // Where along the dressing path something happens: either a fraction of the whole path from the
 // hand alignment point (0) to the shoulder (1), or a fraction of the segment ending at a waypoint.
