@@ -9,7 +9,6 @@
 #include <limits>
 #include <optional>
 
-#include "rad/controller/waypoints.h"
 #include "rad_cli.h"
 
 namespace rad::test {
@@ -275,10 +274,11 @@ void CheckPain(const fs::path& out) {
   const Recomputed r = Recompute(out / "e2e_pain" / "pain_abort");
   ASSERT_EQ(s["trials"].size(), 1u) << s.dump();
   const json& t = s["trials"][0];
+  static const char* const kNames[] = {"HAND", "LWRS", "LELB", "LSHO"};
   EXPECT_EQ(t["trajectory_hri_pauses"], r.waypoints);
   EXPECT_EQ(t["pain_hri_pauses"], r.pain_prompts);
   EXPECT_EQ(t["speed_check_hri_pauses"], r.speed_prompts);
-  EXPECT_EQ(t["waypoint_reached"], WaypointName(r.last_waypoint, "none"));
+  EXPECT_EQ(t["waypoint_reached"], r.last_waypoint >= 0 ? kNames[r.last_waypoint] : "none");
   EXPECT_EQ(t["status"], r.status);
   // The protocol: pain on the forearm, one gentler step, then the participant aborts.
   EXPECT_GE(r.pain_prompts, 1);
