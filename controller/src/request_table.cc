@@ -39,7 +39,7 @@ std::string RequestTableMarkdown() {
     if (entries.empty()) continue;
     std::string text;
     for (const auto& [requests, to] : entries) {
-      text += (text.empty() ? "" : "; ") + requests + " → " + to;
+      text.append(text.empty() ? "" : "; ").append(requests).append(" → ").append(to);
     }
     bool grouped = false;
     for (auto& [states, requests] : lines) {
@@ -51,7 +51,9 @@ std::string RequestTableMarkdown() {
     if (!grouped) lines.emplace_back(std::string(ToString(state)), std::move(text));
   }
   std::string out = "| state | request → next state |\n|---|---|\n";
-  for (const auto& [states, requests] : lines) out += "| " + states + " | " + requests + " |\n";
+  for (const auto& [states, requests] : lines) {
+    out.append("| ").append(states).append(" | ").append(requests).append(" |\n");
+  }
   return out;
 }
 
