@@ -83,43 +83,26 @@ void DressingController::Reset(const ArmState& state) {
   telemetry_ = ControllerTelemetry{};
 }
 
-void DressingController::Emit(EventType type, std::uint8_t a, std::uint8_t b, std::int32_t index,
-                              double value, double value2) {
-  Event e;
-  e.time_s = now_;
-  e.type = type;
-  e.a = a;
-  e.b = b;
-  e.index = index;
-  e.force_n = force_.force_n();
-  e.value = value;
-  e.value2 = value2;
-  events_.Push(e);
-}
-
 void DressingController::EnterState(ControllerState next) {
   if (next == state_) return;
-  Emit(EventType::kStateChanged, static_cast<std::uint8_t>(next),
-       static_cast<std::uint8_t>(state_));
+  Emit(ev::StateChanged{next, state_});
   state_ = next;
   state_since_ = now_;
 }
 
-void DressingController::Prompt(PromptKind kind) {
-  Emit(EventType::kPromptRequested, static_cast<std::uint8_t>(kind));
-}
+void DressingController::Prompt(PromptKind kind) { Emit(ev::PromptRequested{kind}); }
 
 void DressingController::SetCompliance(bool on) {
   if (on == compliant_) return;
   compliant_ = on;
   if (on) {
     impedance_.SetMode(ImpedanceMode::kCompliance, now_);
-    Emit(EventType::kComplianceOn);
+    Emit(ev::ComplianceOn{});
   } else {
     // The reference restarts where the arm is, so stiffening again pulls nowhere.
     motion_.Reset(tip_.translation());
     impedance_.SetMode(ImpedanceMode::kTrajectory, now_);
-    Emit(EventType::kComplianceOff);
+    Emit(ev::ComplianceOff{});
   }
 }
 
@@ -209,7 +192,7 @@ void DressingController::UpdatePose(const PersonPose& pose) {
   const bool needs_pose =
       state_ == ControllerState::kAligning || state_ == ControllerState::kDressing;
   if (needs_pose && !pose_fault_reported_) {
-    Emit(EventType::kSensorFault, 1);
+    Emit(ev::SensorFault{SensorFaultKind::kPoseLost});
     pose_fault_reported_ = true;
   }
   if (needs_pose && now_ - pose_lost_since_ > config_.motion.pose_abort_s) {
@@ -220,8 +203,7 @@ void DressingController::UpdatePose(const PersonPose& pose) {
 void DressingController::HandleForce(const ForceMonitor::Sample& s) {
   const double f = s.force_n;
   if (s.changed) {
-    Emit(EventType::kBandCrossed, static_cast<std::uint8_t>(s.band),
-         static_cast<std::uint8_t>(s.previous));
+    Emit(ev::BandCrossed{s.band, s.previous});
   }
   auto start_snag = [&] { BeginSnag(); };
   if (!snag_.active && s.previous == ForceBand::kNormal && s.band != ForceBand::kNormal) {
@@ -252,13 +234,14 @@ void DressingController::HandleForce(const ForceMonitor::Sample& s) {
 
   // A snag that never escalated ends when the force is back in the normal band.
   if (snag_.active && !snag_.escalated && s.band == ForceBand::kNormal) {
-    Emit(EventType::kSnagResolved, 0, 0, snag_.index, now_ - snag_.start_s, snag_.peak_n);
+    Emit(ev::SnagResolved{snag_.index, now_ - snag_.start_s, snag_.attempts, snag_.peak_n, false});
     snag_.active = false;
   }
   // Without a strategy an escalated snag ends the same way (the baseline logs it only).
   if (snag_.active && snag_.escalated && s.band == ForceBand::kNormal &&
       config_.snag.strategy == SnagStrategy::kNone) {
-    Emit(EventType::kSnagResolved, 1, 0, snag_.index, now_ - snag_.escalation_s, snag_.peak_n);
+    Emit(ev::SnagResolved{snag_.index, now_ - snag_.escalation_s, snag_.attempts, snag_.peak_n,
+                          true});
     snag_.active = false;
   }
 }
@@ -269,14 +252,14 @@ void DressingController::BeginSnag() {
   snag_.index = snag_count_++;
   snag_.start_s = now_;
   snag_.peak_n = force_.force_n();
-  Emit(EventType::kSnagStarted, 0, 0, snag_.index);
+  Emit(ev::SnagStarted{snag_.index});
 }
 
 void DressingController::EscalateSnag() {
   if (snag_.escalated) return;
   snag_.escalated = true;
   snag_.escalation_s = now_;
-  Emit(EventType::kSnagEscalated, 0, 0, snag_.index);
+  Emit(ev::SnagEscalated{snag_.index});
 }
 
 void DressingController::StartSnagResponse() {
@@ -284,7 +267,7 @@ void DressingController::StartSnagResponse() {
     BeginSnag();  // hazardous again after the last snag was declared over: a new one
     EscalateSnag();
   }
-  Emit(EventType::kPaused, static_cast<std::uint8_t>(state_));
+  Emit(ev::Paused{state_});
   HoldHere();
   hold_point_ = motion_.position();
   if (compliant_) SetCompliance(false);
@@ -301,7 +284,7 @@ void DressingController::StartHumanPrompt() {
 
 void DressingController::StartAutonomousCycle() {
   ++snag_.attempts;
-  Emit(EventType::kRecoveryAttempt, 0, 0, snag_.attempts);
+  Emit(ev::RecoveryAttempt{snag_.index, snag_.attempts});
   SetCompliance(false);
   const Eigen::Vector3d up = Eigen::Vector3d::UnitZ();
   path_offset_ = up * (config_.snag.adjust_step_m * snag_.attempts);
@@ -312,15 +295,15 @@ void DressingController::StartAutonomousCycle() {
 
 void DressingController::ResolveEscalatedSnag() {
   if (!snag_.active) return;
-  Emit(EventType::kSnagResolved, 1, static_cast<std::uint8_t>(std::min(snag_.attempts, 255)),
-       snag_.index, now_ - snag_.escalation_s, snag_.peak_n);
+  Emit(
+      ev::SnagResolved{snag_.index, now_ - snag_.escalation_s, snag_.attempts, snag_.peak_n, true});
   snag_.active = false;
   autonomous_active_ = false;
 }
 
 void DressingController::ResumeDressing() {
   SetCompliance(false);
-  Emit(EventType::kResumed);
+  Emit(ev::Resumed{});
   switch (paused_from_) {
     case ControllerState::kAligning:
     case ControllerState::kDressing:
@@ -349,7 +332,7 @@ void DressingController::StartAbort(AbortReason reason) {
   }
   abort_reason_ = reason;
   autonomous_active_ = false;
-  Emit(EventType::kAbortStarted, static_cast<std::uint8_t>(reason));
+  Emit(ev::AbortStarted{reason});
   if (compliant_) SetCompliance(false);
   HoldHere();
   if (state_ == ControllerState::kIdle || state_ == ControllerState::kAwaitGarment) {
@@ -359,7 +342,7 @@ void DressingController::StartAbort(AbortReason reason) {
   exit_is_abort_ = true;
   exit_phase_ = ExitPhase::kOpening;
   gripper_ = GripperAction::kOpen;
-  Emit(EventType::kGripper, static_cast<std::uint8_t>(GripperAction::kOpen));
+  Emit(ev::Gripper{GripperAction::kOpen});
   EnterState(ControllerState::kAbortOpening);
 }
 
@@ -367,7 +350,7 @@ void DressingController::StartFinish() {
   exit_is_abort_ = false;
   exit_phase_ = ExitPhase::kOpening;
   gripper_ = GripperAction::kOpen;
-  Emit(EventType::kGripper, static_cast<std::uint8_t>(GripperAction::kOpen));
+  Emit(ev::Gripper{GripperAction::kOpen});
   EnterState(ControllerState::kFinishing);
 }
 
@@ -375,7 +358,7 @@ void DressingController::PauseForUser() {
   if (state_ == ControllerState::kUserPaused) return;
   paused_from_ = state_;
   HoldHere();
-  Emit(EventType::kPaused, static_cast<std::uint8_t>(state_));
+  Emit(ev::Paused{state_});
   EnterState(ControllerState::kUserPaused);
   Prompt(PromptKind::kPaused);
 }
@@ -386,7 +369,7 @@ void DressingController::ReduceSpeed() {
     StartAbort(AbortReason::kMinimumSpeed);
     return;
   }
-  Emit(EventType::kSpeedChanged, 0, 0, -1, next, speed_factor_);
+  Emit(ev::SpeedChanged{next, speed_factor_});
   speed_factor_ = next;
   EnterState(ControllerState::kSpeedCheck);
   Prompt(PromptKind::kSpeedCheck);
@@ -409,7 +392,7 @@ void DressingController::HandleRequest(Request r) {
 
   if (r == Request::kEmergencyStop) {
     if (!IsTerminal(state_)) {
-      Emit(EventType::kEmergencyStop);
+      Emit(ev::EmergencyStop{});
       EnterState(ControllerState::kEmergencyStopped);
     } else {
       acted = false;
@@ -432,7 +415,7 @@ void DressingController::HandleRequest(Request r) {
       case Request::kGarmentReady:
         if (state_ == ControllerState::kIdle || state_ == ControllerState::kAwaitGarment) {
           gripper_ = GripperAction::kGrasp;
-          Emit(EventType::kGripper, static_cast<std::uint8_t>(GripperAction::kGrasp));
+          Emit(ev::Gripper{GripperAction::kGrasp});
           EnterState(ControllerState::kGrasping);
         } else {
           acted = false;
@@ -454,7 +437,7 @@ void DressingController::HandleRequest(Request r) {
         break;
       case Request::kResume:
         if (state_ == ControllerState::kUserPaused) {
-          Emit(EventType::kResumed);
+          Emit(ev::Resumed{});
           EnterState(paused_from_);
         } else if (state_ == ControllerState::kSpeedCheck ||
                    state_ == ControllerState::kPainPrompt) {
@@ -468,7 +451,7 @@ void DressingController::HandleRequest(Request r) {
                                      state_ == ControllerState::kSpeedCheck)) {
           if (interruptible) paused_from_ = state_;
           HoldHere();
-          Emit(EventType::kPaused, static_cast<std::uint8_t>(state_));
+          Emit(ev::Paused{state_});
           EnterState(ControllerState::kPainPrompt);
           Prompt(PromptKind::kPainGentlerOrAbort);
         } else {
@@ -482,7 +465,7 @@ void DressingController::HandleRequest(Request r) {
         } else if (config_.pain.enabled && interruptible) {
           paused_from_ = state_;
           HoldHere();
-          Emit(EventType::kPaused, static_cast<std::uint8_t>(state_));
+          Emit(ev::Paused{state_});
           ReduceSpeed();
         } else {
           acted = false;
@@ -533,12 +516,12 @@ void DressingController::HandleRequest(Request r) {
     }
   }
   (void)before;
-  Emit(EventType::kRequestReceived, static_cast<std::uint8_t>(r), acted ? 1 : 0);
+  Emit(ev::RequestReceived{r, acted});
 }
 
 void DressingController::CheckRecoveryTimeout() {
   if (!autonomous_active_ || now_ - recovery_clock_s_ <= config_.snag.recovery_timeout_s) return;
-  Emit(EventType::kRecoveryTimeout, 0, 0, snag_.index, now_ - snag_.escalation_s);
+  Emit(ev::RecoveryTimeout{snag_.index, now_ - snag_.escalation_s});
   if (config_.snag.strategy == SnagStrategy::kHybrid && !snag_.human_asked) {
     HoldHere();
     StartHumanPrompt();
@@ -594,7 +577,7 @@ void DressingController::StepState() {
       if (arrived && pose_fresh) {
         last_waypoint_ = target_waypoint_;
         path_offset_.setZero();
-        Emit(EventType::kWaypointReached, 0, 0, last_waypoint_);
+        Emit(ev::WaypointReached{last_waypoint_});
         EnterState(ControllerState::kWaypointPause);
       }
       break;
@@ -655,7 +638,7 @@ void DressingController::StepState() {
       if (state_ == ControllerState::kReapproaching &&
           MoveTo(hold_point_ + path_offset_, mo.dressing_speed_mps * speed_factor_)) {
         if (force_.band() == ForceBand::kNormal) ResolveEscalatedSnag();
-        Emit(EventType::kResumed);
+        Emit(ev::Resumed{});
         EnterState(target_waypoint_ == kHandAlign ? ControllerState::kAligning
                                                   : ControllerState::kDressing);
       }
@@ -675,14 +658,14 @@ void DressingController::StepState() {
           break;
         case ExitPhase::kSafe:
           if (MoveTo(safe_position_, mo.transit_speed_mps)) {
-            Emit(EventType::kSafePoseReached);
+            Emit(ev::SafePoseReached{});
             exit_phase_ = ExitPhase::kHome;
             if (exit_is_abort_) EnterState(ControllerState::kAbortHome);
           }
           break;
         case ExitPhase::kHome:
           if (MoveTo(home_position_, mo.transit_speed_mps)) {
-            Emit(EventType::kHomeReached);
+            Emit(ev::HomeReached{});
             exit_phase_ = ExitPhase::kSettling;
           }
           break;
@@ -711,11 +694,11 @@ ArmCommand DressingController::Tick(const ArmState& state, const PersonPose& pos
   // The robot stopped itself: nothing the controller commands moves it any more.
   if (!IsTerminal(state_)) {
     if (state.robot_mode == RobotMode::kUserStopped) {
-      Emit(EventType::kEmergencyStop);
+      Emit(ev::EmergencyStop{});
       EnterState(ControllerState::kEmergencyStopped);
     } else if (state.robot_mode == RobotMode::kReflex ||
                state.robot_mode == RobotMode::kCommunicationLost) {
-      Emit(EventType::kRobotStopped, static_cast<std::uint8_t>(state.robot_mode));
+      Emit(ev::RobotStopped{state.robot_mode});
       EnterState(ControllerState::kEmergencyStopped);
     }
   }
@@ -724,7 +707,8 @@ ArmCommand DressingController::Tick(const ArmState& state, const PersonPose& pos
   const bool was_faulted = force_.faulted();
   const ForceMonitor::Sample sample = force_.Update(state.O_F_ext_hat_K, dt_);
   if (force_.faulted() && !was_faulted) {
-    Emit(EventType::kSensorFault, force_.frozen() ? 2 : 0);
+    Emit(ev::SensorFault{force_.frozen() ? SensorFaultKind::kForceFrozen
+                                         : SensorFaultKind::kForceInvalid});
     if (config_.snag.strategy != SnagStrategy::kNone) StartAbort(AbortReason::kSensorFault);
   }
   HandleForce(sample);

@@ -1,5 +1,8 @@
 #include "rad/controller/events.h"
 
+#include <cmath>
+#include <cstdio>
+
 namespace rad {
 
 std::string_view ToString(Request r) {
@@ -189,6 +192,71 @@ std::string_view ToString(EventType t) {
       return "robot_stopped";
   }
   return "unknown";
+}
+
+std::string_view ToString(SensorFaultKind k) {
+  switch (k) {
+    case SensorFaultKind::kForceInvalid:
+      return "force_invalid";
+    case SensorFaultKind::kPoseLost:
+      return "pose_lost";
+    case SensorFaultKind::kForceFrozen:
+      return "force_frozen";
+  }
+  return "unknown";
+}
+
+std::string_view ToString(GripperAction a) {
+  switch (a) {
+    case GripperAction::kNone:
+      return "none";
+    case GripperAction::kGrasp:
+      return "grasp";
+    case GripperAction::kOpen:
+      return "open";
+  }
+  return "unknown";
+}
+
+std::string_view ToString(RobotMode m) {
+  switch (m) {
+    case RobotMode::kIdle:
+      return "idle";
+    case RobotMode::kMove:
+      return "move";
+    case RobotMode::kReflex:
+      return "reflex";
+    case RobotMode::kUserStopped:
+      return "user_stopped";
+    case RobotMode::kCommunicationLost:
+      return "communication_lost";
+  }
+  return "unknown";
+}
+
+namespace {
+
+template <std::size_t... I>
+EventData MakeData(std::size_t index, std::index_sequence<I...> /*unused*/) {
+  EventData d;
+  ((index == I ? (d.emplace<I>(), true) : false) || ...);
+  return d;
+}
+
+}  // namespace
+
+EventData MakeEventData(EventType t) {
+  return MakeData(static_cast<std::size_t>(t), std::make_index_sequence<kNumEventTypes>{});
+}
+
+// Dividing by the tick count per second (not multiplying by 1e-3) gives the double nearest to
+// the whole millisecond, which prints as written; + 0.0 turns -0 into 0.
+double RoundToTick(double t_s) { return std::round(t_s * kTicksPerSecond) / kTicksPerSecond + 0.0; }
+
+std::string FormatTime(double t_s) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3f", RoundToTick(t_s));
+  return buf;
 }
 
 }  // namespace rad

@@ -27,6 +27,7 @@
 
 #include "commands.h"
 #include "rad/controller/dressing_controller.h"
+#include "rad/controller/event_text.h"
 #include "rad/dialogue/dialogue_manager.h"
 #include "rad/dialogue/text.h"
 #include "rad/runner/trial_runner.h"
@@ -89,11 +90,6 @@ std::string Lower(std::string s) {
   return s;
 }
 
-const char* WaypointName(int i) {
-  static const char* const kNames[] = {"your hand", "your wrist", "your elbow", "your shoulder"};
-  return i >= 0 && i < 4 ? kNames[i] : "the next point";
-}
-
 // What the robot is doing, in the words shown to the person; empty for states not worth a line.
 std::string Describe(ControllerState s, int target_waypoint) {
   switch (s) {
@@ -106,7 +102,7 @@ std::string Describe(ControllerState s, int target_waypoint) {
     case ControllerState::kAligning:
       return "moving to your hand";
     case ControllerState::kDressing:
-      return std::string("pulling the sleeve toward ") + WaypointName(target_waypoint);
+      return std::string("pulling the sleeve toward ") + WaypointForPerson(target_waypoint);
     case ControllerState::kWaypointPause:
       return "";
     case ControllerState::kUserPaused:
@@ -485,6 +481,8 @@ int RunChat(const ChatArgs& args) {
     if (!turn.reply.empty()) robot_says(t, {turn.reply});
   };
 
+  const EventTextContext text_context{trial.controller.force.potential_snag_n,
+                                      trial.controller.force.hazardous_n};
   bool finished = false;
   int tick = 0;
   while (!finished) {
@@ -554,55 +552,16 @@ int RunChat(const ChatArgs& args) {
     const auto& tm = controller.telemetry();
     for (const Event& e : controller.events()) {
       record.events.push_back(e);
-      char buf[200];
-      switch (e.type) {
-        case EventType::kStateChanged: {
-          const auto s = static_cast<ControllerState>(e.a);
-          const std::string what = Describe(s, tm.target_waypoint);
-          if (!what.empty()) out.Line(e.time_s, Console::Style::kNote, "", "· " + what);
-          break;
-        }
-        case EventType::kWaypointReached:
-          out.Line(e.time_s, Console::Style::kNote, "",
-                   std::string("· reached ") + WaypointName(e.index));
-          break;
-        case EventType::kSnagStarted:
-          std::snprintf(buf, sizeof buf, "! force %.1f N: above %.0f N, a possible snag", e.force_n,
-                        trial.controller.force.potential_snag_n);
-          out.Line(e.time_s, Console::Style::kWarn, "", buf);
-          break;
-        case EventType::kSnagEscalated:
-          std::snprintf(buf, sizeof buf, "! force %.1f N: above %.0f N, hazardous: stopping",
-                        e.force_n, trial.controller.force.hazardous_n);
-          out.Line(e.time_s, Console::Style::kWarn, "", buf);
-          break;
-        case EventType::kSnagResolved:
-          std::snprintf(buf, sizeof buf, "· force back to normal (%.1f N) after %.1f s", e.force_n,
-                        e.value);
-          out.Line(e.time_s, Console::Style::kNote, "", buf);
-          break;
-        case EventType::kSpeedChanged:
-          std::snprintf(buf, sizeof buf, "· speed %.0f%% -> %.0f%% of the dressing speed",
-                        100.0 * e.value2, 100.0 * e.value);
-          out.Line(e.time_s, Console::Style::kNote, "", buf);
-          break;
-        case EventType::kAbortStarted:
-          out.Line(e.time_s, Console::Style::kWarn, "",
-                   "aborting (" + std::string(ToString(static_cast<AbortReason>(e.a))) + ")");
-          break;
-        case EventType::kSafePoseReached:
-          out.Line(e.time_s, Console::Style::kNote, "", "· at the safe pose, away from you");
-          break;
-        case EventType::kEmergencyStop:
-          out.Line(e.time_s, Console::Style::kWarn, "", "EMERGENCY STOP");
-          break;
-        default:
-          break;
+      if (const auto* p = e.As<ev::StateChanged>()) {
+        const std::string what = Describe(p->state, tm.target_waypoint);
+        if (!what.empty()) out.Line(e.time_s, Console::Style::kNote, "", "· " + what);
+      } else if (const std::string line = FormatEventForPerson(e, text_context); !line.empty()) {
+        out.Line(e.time_s, IsWarning(e) ? Console::Style::kWarn : Console::Style::kNote, "", line);
       }
       robot_says(e.time_s, chat.OnEvent(e));
-      if (e.type == EventType::kPromptRequested) {
+      if (const auto* p = e.As<ev::PromptRequested>()) {
         out.Line(e.time_s, Console::Style::kNote, "",
-                 std::string("(you could say: ") + Hint(static_cast<PromptKind>(e.a)) + ")");
+                 std::string("(you could say: ") + Hint(p->prompt) + ")");
       }
     }
     controller.ClearEvents();

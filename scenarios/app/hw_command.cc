@@ -23,6 +23,7 @@
 #include "rad/hw/dry_run.h"
 #include "rad/hw/fixed_pose.h"
 #include "rad/hw/franka_config.h"
+#include "rad/scenarios/event_json.h"
 #include "rad/scenarios/scenario.h"
 #if defined(RAD_HW_WITH_FRANKA)
 #include "rad/dialogue/dialogue_manager.h"
@@ -134,13 +135,6 @@ class TerminalInput {
   std::deque<std::string> lines_;
 };
 
-nlohmann::json EventJson(const Event& e) {
-  return {{"time_s", e.time_s}, {"type", std::string(ToString(e.type))},
-          {"a", e.a},           {"b", e.b},
-          {"index", e.index},   {"force_n", e.force_n},
-          {"value", e.value},   {"value2", e.value2}};
-}
-
 int RunSession(const HwArgs& a) {
   const PandaKinematics kin = PandaKinematics::FromUrdfFile(RAD_MODELS_DIR "/panda.urdf");
   const std::vector<Setup> setups = LoadSetups(a);
@@ -193,20 +187,20 @@ int RunSession(const HwArgs& a) {
   hw::RealtimeLoop loop(&robot, &controller, &pose, &requests, input.loop);
   const hw::LoopStats stats = loop.Run(
       [&](const Event& e) {
-        events << EventJson(e).dump() << "\n";
+        events << scenarios::EventToJson(e).dump() << "\n";
         for (const std::string& reply : chat.OnEvent(e)) {
           std::cout << "robot: " << reply << "\n" << std::flush;
-          transcript << "[" << e.time_s << " s] robot: " << reply << "\n";
+          transcript << "[" << FormatTime(e.time_s) << " s] robot: " << reply << "\n";
         }
       },
       [&] {
         if (g_interrupted.load()) loop.RequestStop();
         while (std::optional<std::string> line = input_lines.Next()) {
           const dialogue::Turn turn = chat.OnUserText(now_s(), *line);
-          transcript << "[" << turn.time_s << " s] person: " << *line << "\n";
+          transcript << "[" << FormatTime(turn.time_s) << " s] person: " << *line << "\n";
           if (!turn.reply.empty()) {
             std::cout << "robot: " << turn.reply << "\n" << std::flush;
-            transcript << "[" << turn.time_s << " s] robot: " << turn.reply << "\n";
+            transcript << "[" << FormatTime(turn.time_s) << " s] robot: " << turn.reply << "\n";
           }
         }
       });

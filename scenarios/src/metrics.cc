@@ -70,40 +70,44 @@ TrialSummary SummarizeTrial(const std::string& id, StrategyMode mode,
     if (!recs.empty() && recs.back().end == SnagRecord::End::kOpen) {
       recs.back().peak_force_n = std::max(recs.back().peak_force_n, e.force_n);
     }
-    switch (e.type) {
+    switch (e.type()) {
       case EventType::kSnagStarted: {
         SnagRecord r;
-        r.index = e.index;
+        r.index = e.As<ev::SnagStarted>()->snag;
         r.start_s = e.time_s;
         r.peak_force_n = e.force_n;
         recs.push_back(r);
         break;
       }
       case EventType::kSnagEscalated:
-        if (SnagRecord* r = Find(recs, e.index)) r->escalation_s = e.time_s;
+        if (SnagRecord* r = Find(recs, e.As<ev::SnagEscalated>()->snag)) r->escalation_s = e.time_s;
         break;
-      case EventType::kSnagResolved:
-        if (SnagRecord* r = Find(recs, e.index); r != nullptr && r->end == SnagRecord::End::kOpen) {
+      case EventType::kSnagResolved: {
+        const auto& p = *e.As<ev::SnagResolved>();
+        if (SnagRecord* r = Find(recs, p.snag); r != nullptr && r->end == SnagRecord::End::kOpen) {
           r->end = SnagRecord::End::kResolved;
           r->end_s = e.time_s;
-          r->duration_s = e.value;
-          r->peak_force_n = std::max(r->peak_force_n, e.value2);
+          r->duration_s = p.duration_s;
+          r->peak_force_n = std::max(r->peak_force_n, p.peak_force_n);
           r->resolved_force_n = e.force_n;
         }
         break;
+      }
       case EventType::kRecoveryAttempt:
         ++s.attempts;
         if (!recs.empty()) ++recs.back().attempts;
         break;
-      case EventType::kRecoveryTimeout:
-        if (SnagRecord* r = Find(recs, e.index)) {
+      case EventType::kRecoveryTimeout: {
+        const auto& p = *e.As<ev::RecoveryTimeout>();
+        if (SnagRecord* r = Find(recs, p.snag)) {
           r->timed_out = true;
-          r->timeout_after_s = e.value;
+          r->timeout_after_s = p.since_escalation_s;
         }
         break;
+      }
       case EventType::kAbortStarted:
         ++s.aborts;
-        s.abort_reason = std::string(ToString(static_cast<AbortReason>(e.a)));
+        s.abort_reason = std::string(ToString(e.As<ev::AbortStarted>()->reason));
         if (!recs.empty() && recs.back().end == SnagRecord::End::kOpen) {
           SnagRecord& r = recs.back();
           r.end = SnagRecord::End::kAborted;
@@ -111,18 +115,19 @@ TrialSummary SummarizeTrial(const std::string& id, StrategyMode mode,
           r.duration_s = e.time_s - (r.escalated() ? r.escalation_s : r.start_s);
         }
         break;
-      case EventType::kBandCrossed:
-        if (e.a == static_cast<std::uint8_t>(ForceBand::kHazardous) &&
-            e.b != static_cast<std::uint8_t>(ForceBand::kHazardous)) {
+      case EventType::kBandCrossed: {
+        const auto& p = *e.As<ev::BandCrossed>();
+        if (p.band == ForceBand::kHazardous && p.previous != ForceBand::kHazardous) {
           ++s.hazardous_entries;
         }
         break;
+      }
       case EventType::kWaypointReached:
         ++s.trajectory_pauses;
-        s.last_waypoint = std::max(s.last_waypoint, e.index);
+        s.last_waypoint = std::max(s.last_waypoint, e.As<ev::WaypointReached>()->waypoint);
         break;
       case EventType::kPromptRequested:
-        switch (static_cast<PromptKind>(e.a)) {
+        switch (e.As<ev::PromptRequested>()->prompt) {
           case PromptKind::kPainGentlerOrAbort:
             ++s.pain_pauses;
             break;
@@ -139,11 +144,11 @@ TrialSummary SummarizeTrial(const std::string& id, StrategyMode mode,
       case EventType::kRequestReceived:
         ++s.replies;
         break;
-      case EventType::kStateChanged:
-        if (IsTerminal(static_cast<ControllerState>(e.a))) {
-          s.outcome = OutcomeOf(static_cast<ControllerState>(e.a));
-        }
+      case EventType::kStateChanged: {
+        const ControllerState to = e.As<ev::StateChanged>()->state;
+        if (IsTerminal(to)) s.outcome = OutcomeOf(to);
         break;
+      }
       default:
         break;
     }
@@ -450,24 +455,26 @@ FirstSnagEvents FindFirstAssistedSnag(const std::string& trial_id,
   // acting on it, so "confirmed" may follow "resolved" and "resumed" within the same tick.
   bool paused = false, compliant = false, prompted = false, confirmed = false, resumed = false,
        resolved = false;
-  auto adopt = [&](const Event& e) {
+  auto adopt = [&](const Event& e, int snag) {
     f = FirstSnagEvents{};
     f.trial_id = trial_id;
-    candidate = e.index;
-    f.potential_s = starts[e.index].first;
-    f.potential_force_n = starts[e.index].second;
+    candidate = snag;
+    f.potential_s = starts[snag].first;
+    f.potential_force_n = starts[snag].second;
     f.escalated_s = e.time_s;
     f.escalated_force_n = e.force_n;
     paused = compliant = prompted = confirmed = resumed = resolved = false;
   };
   for (const Event& e : events) {
-    switch (e.type) {
+    switch (e.type()) {
       case EventType::kSnagStarted:
-        starts[e.index] = {e.time_s, e.force_n};
+        starts[e.As<ev::SnagStarted>()->snag] = {e.time_s, e.force_n};
         break;
-      case EventType::kSnagEscalated:
-        if (candidate < 0 || (resolved && e.index != candidate)) adopt(e);
+      case EventType::kSnagEscalated: {
+        const int snag = e.As<ev::SnagEscalated>()->snag;
+        if (candidate < 0 || (resolved && snag != candidate)) adopt(e, snag);
         break;
+      }
       case EventType::kPaused:
         if (candidate >= 0 && !paused) {
           paused = true;
@@ -482,25 +489,28 @@ FirstSnagEvents FindFirstAssistedSnag(const std::string& trial_id,
         break;
       case EventType::kPromptRequested:
         if (candidate >= 0 && paused && !prompted &&
-            static_cast<PromptKind>(e.a) == PromptKind::kSnagAssistOrAbort) {
+            e.As<ev::PromptRequested>()->prompt == PromptKind::kSnagAssistOrAbort) {
           prompted = true;
           f.prompted_s = e.time_s;
         }
         break;
-      case EventType::kRequestReceived:
-        if (candidate >= 0 && prompted && e.b == 1 &&
-            static_cast<Request>(e.a) == Request::kSnagFixed) {
+      case EventType::kRequestReceived: {
+        const auto& p = *e.As<ev::RequestReceived>();
+        if (candidate >= 0 && prompted && p.acted && p.request == Request::kSnagFixed) {
           confirmed = true;
           f.confirmed_s = e.time_s;
         }
         break;
-      case EventType::kSnagResolved:
-        if (candidate >= 0 && e.index == candidate && !resolved) {
+      }
+      case EventType::kSnagResolved: {
+        const auto& p = *e.As<ev::SnagResolved>();
+        if (candidate >= 0 && p.snag == candidate && !resolved) {
           resolved = true;
-          f.recovery_s = e.value;
+          f.recovery_s = p.duration_s;
           f.resolved_force_n = e.force_n;
         }
         break;
+      }
       case EventType::kResumed:
         if (candidate >= 0 && prompted && !resumed) {
           resumed = true;

@@ -172,14 +172,13 @@ void SimulatedParticipant::ReplyToPainPrompt(double t) {
 void SimulatedParticipant::OnEvent(const Event& e) {
   if (finished_) return;
   const double t = e.time_s;
-  switch (e.type) {
+  switch (e.type()) {
     case EventType::kPromptRequested:
-      OnPrompt(t, static_cast<PromptKind>(e.a));
+      OnPrompt(t, e.As<ev::PromptRequested>()->prompt);
       break;
     case EventType::kRequestReceived: {
-      if (e.b == 0 || static_cast<Request>(e.a) != Request::kSnagAssist || current_snag_ < 0) {
-        break;
-      }
+      const auto& p = *e.As<ev::RequestReceived>();
+      if (!p.acted || p.request != Request::kSnagAssist || current_snag_ < 0) break;
       // The robot yields: the participant works on the fabric.
       const SnagSpec& s = trial_.snags[current_snag_];
       const double fixing =
@@ -199,7 +198,7 @@ void SimulatedParticipant::OnEvent(const Event& e) {
     }
     case EventType::kWaypointReached:
       for (std::size_t i = 0; i < trial_.pain.size(); ++i) {
-        if (!pain_done_[i] && trial_.pain[i].at_waypoint == e.index) {
+        if (!pain_done_[i] && trial_.pain[i].at_waypoint == e.As<ev::WaypointReached>()->waypoint) {
           pain_done_[i] = true;
           current_pain_ = static_cast<int>(i);
           gentler_left_ = trial_.pain[i].gentler_requests;
@@ -212,7 +211,7 @@ void SimulatedParticipant::OnEvent(const Event& e) {
       pending_.clear();
       break;
     case EventType::kStateChanged:
-      if (IsTerminal(static_cast<ControllerState>(e.a))) {
+      if (IsTerminal(e.As<ev::StateChanged>()->state)) {
         finished_ = true;
         pending_.clear();
       }

@@ -28,87 +28,61 @@ const char* WaypointLabel(int w) {
   return w >= 0 && w < 4 ? kNames[w] : "none";
 }
 
-std::string Describe(const Event& e, const LogContext& c) {
-  switch (e.type) {
-    case EventType::kStateChanged:
-      return Printf("state %s -> %s",
-                    std::string(ToString(static_cast<ControllerState>(e.b))).c_str(),
-                    std::string(ToString(static_cast<ControllerState>(e.a))).c_str());
-    case EventType::kBandCrossed: {
-      const auto to = static_cast<ForceBand>(e.a);
-      const auto from = static_cast<ForceBand>(e.b);
-      if (to == ForceBand::kHazardous) {
-        return Printf("%.0f N crossed | force %.4f N", c.hazardous_n, e.force_n);
-      }
-      return Printf("force band %s -> %s | force %.4f N", std::string(ToString(from)).c_str(),
-                    std::string(ToString(to)).c_str(), e.force_n);
-    }
-    case EventType::kSnagStarted:
-      return Printf("potential snag %d detected (%.0f N) | force %.4f N", e.index,
-                    c.potential_snag_n, e.force_n);
-    case EventType::kSnagEscalated:
-      return Printf("snag %d escalated above %.0f N | force %.4f N", e.index, c.hazardous_n,
-                    e.force_n);
-    case EventType::kSnagResolved:
-      if (e.a == 0) {
-        return Printf("potential snag %d over after %.4f s, peak %.4f N | force %.4f N", e.index,
-                      e.value, e.value2, e.force_n);
-      }
-      return Printf("snag %d resolved | force %.4f N | recovery duration %.4f s (%d attempts)",
-                    e.index, e.force_n, e.value, e.b);
-    case EventType::kPaused:
-      return Printf("robot paused (was %s)",
-                    std::string(ToString(static_cast<ControllerState>(e.a))).c_str());
-    case EventType::kComplianceOn:
-      return "switched to compliance mode";
-    case EventType::kComplianceOff:
-      return "switched back to trajectory mode";
-    case EventType::kPromptRequested:
-      return Printf("prompt: %s", std::string(ToString(static_cast<PromptKind>(e.a))).c_str());
-    case EventType::kRequestReceived:
-      return Printf("request %s %s", std::string(ToString(static_cast<Request>(e.a))).c_str(),
-                    e.b ? "acted on" : "ignored in this state");
-    case EventType::kRecoveryAttempt:
-      return Printf("recovery attempt %d: retract and retry", e.index);
-    case EventType::kRecoveryTimeout:
-      return Printf("recovery gave up on snag %d, %.4f s after the escalation", e.index, e.value);
-    case EventType::kResumed:
-      return "dressing resumed";
-    case EventType::kSpeedChanged:
-      return Printf("speed factor %.2f -> %.2f", e.value2, e.value);
-    case EventType::kWaypointReached:
-      return Printf("waypoint %s reached", WaypointLabel(e.index));
-    case EventType::kGripper:
-      switch (static_cast<GripperAction>(e.a)) {
-        case GripperAction::kOpen:
-          return "gripper opened";
-        case GripperAction::kGrasp:
-          return "gripper closing on the garment";
-        default:
-          return "gripper unchanged";
-      }
-    case EventType::kAbortStarted:
-      return Printf("abort started (%s)",
-                    std::string(ToString(static_cast<AbortReason>(e.a))).c_str());
-    case EventType::kSafePoseReached:
-      return "safe pose reached";
-    case EventType::kHomeReached:
-      return "home reached";
-    case EventType::kEmergencyStop:
-      return Printf("EMERGENCY STOP | force %.4f N", e.force_n);
-    case EventType::kSensorFault:
-      switch (e.a) {
-        case 0:
-          return "sensor fault: force reading invalid";
-        case 1:
-          return "sensor fault: person pose lost";
-        default:
-          return "sensor fault: force reading frozen";
-      }
-    case EventType::kRobotStopped:
-      return Printf("the robot stopped itself (mode %d)", e.a);
+// events.jsonl's layout before typed events: the payload in untyped a, b, index, value, value2.
+nlohmann::json LegacyEventJson(const Event& e, const std::string& text) {
+  int a = 0, b = 0, index = -1;
+  double value = 0.0, value2 = 0.0;
+  if (const auto* p = e.As<ev::StateChanged>()) {
+    a = static_cast<int>(p->state);
+    b = static_cast<int>(p->previous);
+  } else if (const auto* p = e.As<ev::BandCrossed>()) {
+    a = static_cast<int>(p->band);
+    b = static_cast<int>(p->previous);
+  } else if (const auto* p = e.As<ev::SnagStarted>()) {
+    index = p->snag;
+  } else if (const auto* p = e.As<ev::SnagEscalated>()) {
+    index = p->snag;
+  } else if (const auto* p = e.As<ev::SnagResolved>()) {
+    a = p->escalated ? 1 : 0;
+    b = p->attempts;
+    index = p->snag;
+    value = p->duration_s;
+    value2 = p->peak_force_n;
+  } else if (const auto* p = e.As<ev::Paused>()) {
+    a = static_cast<int>(p->cause);
+  } else if (const auto* p = e.As<ev::PromptRequested>()) {
+    a = static_cast<int>(p->prompt);
+  } else if (const auto* p = e.As<ev::RequestReceived>()) {
+    a = static_cast<int>(p->request);
+    b = p->acted ? 1 : 0;
+  } else if (const auto* p = e.As<ev::RecoveryAttempt>()) {
+    index = p->attempt;
+  } else if (const auto* p = e.As<ev::RecoveryTimeout>()) {
+    index = p->snag;
+    value = p->since_escalation_s;
+  } else if (const auto* p = e.As<ev::SpeedChanged>()) {
+    value = p->speed_factor;
+    value2 = p->previous_speed_factor;
+  } else if (const auto* p = e.As<ev::WaypointReached>()) {
+    index = p->waypoint;
+  } else if (const auto* p = e.As<ev::Gripper>()) {
+    a = static_cast<int>(p->action);
+  } else if (const auto* p = e.As<ev::AbortStarted>()) {
+    a = static_cast<int>(p->reason);
+  } else if (const auto* p = e.As<ev::SensorFault>()) {
+    a = static_cast<int>(p->kind);
+  } else if (const auto* p = e.As<ev::RobotStopped>()) {
+    a = static_cast<int>(p->mode);
   }
-  return "?";
+  return nlohmann::json{{"time_s", e.time_s},
+                        {"type", std::string(ToString(e.type()))},
+                        {"a", a},
+                        {"b", b},
+                        {"index", index},
+                        {"force_n", e.force_n},
+                        {"value", value},
+                        {"value2", value2},
+                        {"text", text}};
 }
 
 // Merges events and chat lines by time; at equal times events come first (the prompt is
@@ -230,11 +204,13 @@ void WriteFileAtomic(const std::filesystem::path& path, const std::string& conte
 }
 
 std::string FormatEventsLog(const std::vector<Event>& events, const std::vector<ChatLine>& chat,
-                            const LogContext& context) {
+                            const EventTextContext& context) {
   std::string out;
   Merge(
       events, chat,
-      [&](const Event& e) { out += Printf("%11.4f s  ", e.time_s) + Describe(e, context) + "\n"; },
+      [&](const Event& e) {
+        out += Printf("%11.4f s  ", e.time_s) + FormatEvent(e, context) + "\n";
+      },
       [&](const ChatLine& c) {
         out += Printf("%11.4f s  ", c.time_s) +
                (c.speaker == "robot" ? "robot says: \"" : "participant types: \"") + c.text +
@@ -244,22 +220,11 @@ std::string FormatEventsLog(const std::vector<Event>& events, const std::vector<
 }
 
 std::string FormatEventsJsonl(const std::vector<Event>& events, const std::vector<ChatLine>& chat,
-                              const LogContext& context) {
+                              const EventTextContext& context) {
   std::string out;
   Merge(
       events, chat,
-      [&](const Event& e) {
-        nlohmann::json j{{"time_s", e.time_s},
-                         {"type", std::string(ToString(e.type))},
-                         {"a", e.a},
-                         {"b", e.b},
-                         {"index", e.index},
-                         {"force_n", e.force_n},
-                         {"value", e.value},
-                         {"value2", e.value2},
-                         {"text", Describe(e, context)}};
-        out += j.dump() + "\n";
-      },
+      [&](const Event& e) { out += LegacyEventJson(e, FormatEvent(e, context)).dump() + "\n"; },
       [&](const ChatLine& c) {
         nlohmann::json j{
             {"time_s", c.time_s}, {"type", "chat"}, {"speaker", c.speaker}, {"text", c.text}};
@@ -575,8 +540,8 @@ bool AllPass(const std::vector<ComparisonRow>& rows) {
 TrialSummary WriteTrialOutputs(const std::filesystem::path& dir, const TrialSet& set,
                                const TrialSpec& trial, const TrialRecord& record) {
   const std::filesystem::path out = dir / set.name / trial.id;
-  const LogContext context{trial.controller.force.potential_snag_n,
-                           trial.controller.force.hazardous_n};
+  const EventTextContext context{trial.controller.force.potential_snag_n,
+                                 trial.controller.force.hazardous_n};
   WriteFileAtomic(out / "events.log", FormatEventsLog(record.events, record.chat, context));
   WriteFileAtomic(out / "events.jsonl", FormatEventsJsonl(record.events, record.chat, context));
   WriteFileAtomic(out / "timeseries.csv",

@@ -75,18 +75,24 @@ class Rig {
 
   [[nodiscard]] int Count(EventType t) const {
     int n = 0;
-    for (const Event& e : events_) n += e.type == t ? 1 : 0;
+    for (const Event& e : events_) n += e.type() == t ? 1 : 0;
     return n;
   }
-  [[nodiscard]] const Event* First(EventType t, int a = -1) const {
+  [[nodiscard]] const Event* First(EventType t) const {
     for (const Event& e : events_) {
-      if (e.type == t && (a < 0 || e.a == a)) return &e;
+      if (e.type() == t) return &e;
+    }
+    return nullptr;
+  }
+  [[nodiscard]] const Event* FirstPrompt(PromptKind k) const {
+    for (const Event& e : events_) {
+      if (const auto* p = e.As<ev::PromptRequested>(); p != nullptr && p->prompt == k) return &e;
     }
     return nullptr;
   }
   [[nodiscard]] const Event* Last(EventType t) const {
     for (auto it = events_.rbegin(); it != events_.rend(); ++it) {
-      if (it->type == t) return &*it;
+      if (it->type() == t) return &*it;
     }
     return nullptr;
   }

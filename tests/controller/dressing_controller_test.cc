@@ -32,7 +32,7 @@ TEST(DressingController, DressesToTheShoulderAndGoesHome) {
   EXPECT_EQ(rig.controller().state(), ControllerState::kCompleted);
   std::vector<int> reached;
   for (const Event& e : rig.events()) {
-    if (e.type == EventType::kWaypointReached) reached.push_back(e.index);
+    if (const auto* p = e.As<ev::WaypointReached>()) reached.push_back(p->waypoint);
   }
   EXPECT_EQ(reached, (std::vector<int>{kHandAlign, kWrist, kElbow, kShoulder}));
   EXPECT_EQ(rig.Count(EventType::kHomeReached), 1);
@@ -56,7 +56,8 @@ TEST(DressingController, HazardousForcePausesWithinOneTick) {
     const auto& t = r.controller().telemetry();
     if (!crossed) {
       for (auto it = r.events().rbegin(); it != r.events().rend() && it->time_s == t.time_s; ++it) {
-        if (it->type == EventType::kBandCrossed && it->a == uint8_t(ForceBand::kHazardous)) {
+        const auto* band = it->As<ev::BandCrossed>();
+        if (band != nullptr && band->band == ForceBand::kHazardous) {
           crossed = true;
           state_at_crossing = t.state;
           ref_speed_at_crossing = t.reference_speed_mps;
@@ -75,8 +76,7 @@ TEST(DressingController, HazardousForcePausesWithinOneTick) {
   EXPECT_EQ(max_ref_drift, 0.0);
   EXPECT_LT(MaxForce(rig), 40.0);
   const Event* esc = rig.First(EventType::kSnagEscalated);
-  const Event* prompt =
-      rig.First(EventType::kPromptRequested, uint8_t(PromptKind::kSnagAssistOrAbort));
+  const Event* prompt = rig.FirstPrompt(PromptKind::kSnagAssistOrAbort);
   ASSERT_NE(esc, nullptr);
   ASSERT_NE(prompt, nullptr);
   EXPECT_NEAR(prompt->time_s - esc->time_s, FastConfig().snag.hold_before_compliance_s, 2e-3);
@@ -100,9 +100,9 @@ TEST(DressingController, HumanAssistConversationResumesAndCompletes) {
   EXPECT_EQ(rig.controller().state(), ControllerState::kDressing);
   const Event* resolved = rig.Last(EventType::kSnagResolved);
   ASSERT_NE(resolved, nullptr);
-  EXPECT_EQ(resolved->a, 1);  // an escalated snag
+  EXPECT_TRUE(resolved->As<ev::SnagResolved>()->escalated);
   const Event* esc = rig.First(EventType::kSnagEscalated);
-  EXPECT_NEAR(resolved->value, resolved->time_s - esc->time_s, 1e-9);
+  EXPECT_NEAR(resolved->As<ev::SnagResolved>()->duration_s, resolved->time_s - esc->time_s, 1e-9);
   EXPECT_NE(rig.First(EventType::kResumed), nullptr);
   ASSERT_TRUE(rig.RunToEnd(60.0));
   EXPECT_EQ(rig.controller().state(), ControllerState::kCompleted);
@@ -127,7 +127,7 @@ TEST(DressingController, CannotResolveThenAutonomousRetractFreesTheSnag) {
   rig.Send(Request::kCannotResolve);
   rig.Tick();
   EXPECT_EQ(rig.controller().state(), ControllerState::kSnagFollowUp);
-  EXPECT_NE(rig.First(EventType::kPromptRequested, uint8_t(PromptKind::kSnagFollowUp)), nullptr);
+  EXPECT_NE(rig.FirstPrompt(PromptKind::kSnagFollowUp), nullptr);
   rig.Send(Request::kTryAutonomous);
   rig.Tick();
   EXPECT_EQ(rig.controller().state(), ControllerState::kRecoveryCompliance);
@@ -136,7 +136,7 @@ TEST(DressingController, CannotResolveThenAutonomousRetractFreesTheSnag) {
   EXPECT_EQ(rig.Count(EventType::kRecoveryAttempt), 1);
   const Event* resolved = rig.Last(EventType::kSnagResolved);
   ASSERT_NE(resolved, nullptr);
-  EXPECT_EQ(resolved->a, 1);
+  EXPECT_TRUE(resolved->As<ev::SnagResolved>()->escalated);
 }
 
 TEST(DressingController, AutonomousSnagThatNeverClearsAborts40sAfterEscalation) {
@@ -154,7 +154,7 @@ TEST(DressingController, AutonomousSnagThatNeverClearsAborts40sAfterEscalation) 
   EXPECT_NEAR(timeout->time_s - esc->time_s, 40.0, 2e-3);
   const Event* abort = rig.First(EventType::kAbortStarted);
   ASSERT_NE(abort, nullptr);
-  EXPECT_EQ(abort->a, uint8_t(AbortReason::kRecoveryTimeout));
+  EXPECT_EQ(abort->As<ev::AbortStarted>()->reason, AbortReason::kRecoveryTimeout);
   EXPECT_GT(rig.Count(EventType::kRecoveryAttempt), 1);
   EXPECT_EQ(rig.Count(EventType::kSnagResolved), 0);
   // Abort order: gripper open, safe pose, home.
@@ -178,7 +178,8 @@ TEST(DressingController, HybridTriesAutonomouslyThenAsksThePerson) {
   rig.Send(Request::kAbort);
   ASSERT_TRUE(rig.RunToEnd(60.0));
   EXPECT_EQ(rig.controller().state(), ControllerState::kAborted);
-  EXPECT_EQ(rig.First(EventType::kAbortStarted)->a, uint8_t(AbortReason::kUserRequest));
+  EXPECT_EQ(rig.First(EventType::kAbortStarted)->As<ev::AbortStarted>()->reason,
+            AbortReason::kUserRequest);
 }
 
 TEST(DressingController, PainSlowsStepByStepAndAbortsBelowTheMinimumSpeed) {
@@ -203,15 +204,17 @@ TEST(DressingController, PainSlowsStepByStepAndAbortsBelowTheMinimumSpeed) {
   rig.Send(Request::kMoreGentle);  // below the 0.5 minimum
   rig.Tick();
   EXPECT_EQ(rig.controller().state(), ControllerState::kAbortOpening);
-  EXPECT_EQ(rig.Last(EventType::kAbortStarted)->a, uint8_t(AbortReason::kMinimumSpeed));
+  EXPECT_EQ(rig.Last(EventType::kAbortStarted)->As<ev::AbortStarted>()->reason,
+            AbortReason::kMinimumSpeed);
   ASSERT_TRUE(rig.RunToEnd(60.0));
   EXPECT_EQ(rig.controller().state(), ControllerState::kAborted);
   int speed_checks = 0;
   int pain_prompts = 0;
   for (const Event& e : rig.events()) {
-    if (e.type != EventType::kPromptRequested) continue;
-    speed_checks += e.a == uint8_t(PromptKind::kSpeedCheck);
-    pain_prompts += e.a == uint8_t(PromptKind::kPainGentlerOrAbort);
+    const auto* p = e.As<ev::PromptRequested>();
+    if (p == nullptr) continue;
+    speed_checks += p->prompt == PromptKind::kSpeedCheck;
+    pain_prompts += p->prompt == PromptKind::kPainGentlerOrAbort;
   }
   EXPECT_EQ(speed_checks, 2);
   EXPECT_EQ(pain_prompts, 1);
@@ -327,7 +330,7 @@ TEST(DressingController, SilentPersonAfterASnagPromptLeadsToASafeAbort) {
   ASSERT_TRUE(rig.RunToEnd(60.0));
   EXPECT_EQ(rig.controller().state(), ControllerState::kAborted);
   const Event* abort = rig.First(EventType::kAbortStarted);
-  EXPECT_EQ(abort->a, uint8_t(AbortReason::kNoReply));
+  EXPECT_EQ(abort->As<ev::AbortStarted>()->reason, AbortReason::kNoReply);
   EXPECT_NEAR(abort->time_s - prompt_time, 5.0, 0.01);
 }
 
@@ -343,7 +346,8 @@ TEST(DressingController, InvalidForceReadingsAreHeldThenFaultAndAbort) {
   EXPECT_TRUE(std::isfinite(rig.controller().telemetry().force_n));
   rig.Tick();
   EXPECT_EQ(rig.controller().state(), ControllerState::kAbortOpening);
-  EXPECT_EQ(rig.First(EventType::kAbortStarted)->a, uint8_t(AbortReason::kSensorFault));
+  EXPECT_EQ(rig.First(EventType::kAbortStarted)->As<ev::AbortStarted>()->reason,
+            AbortReason::kSensorFault);
   rig.arm().InjectSensorValue(true, std::numeric_limits<double>::infinity());
   ASSERT_TRUE(rig.RunToEnd(60.0));
   EXPECT_EQ(rig.controller().state(), ControllerState::kAborted);
@@ -362,8 +366,10 @@ TEST(DressingController, AFrozenForceReadingIsASensorFaultAndAborts) {
   rig.Tick();
   EXPECT_EQ(rig.controller().state(), ControllerState::kAbortOpening);
   ASSERT_NE(rig.First(EventType::kSensorFault), nullptr);
-  EXPECT_EQ(rig.First(EventType::kSensorFault)->a, 2);
-  EXPECT_EQ(rig.First(EventType::kAbortStarted)->a, uint8_t(AbortReason::kSensorFault));
+  EXPECT_EQ(rig.First(EventType::kSensorFault)->As<ev::SensorFault>()->kind,
+            SensorFaultKind::kForceFrozen);
+  EXPECT_EQ(rig.First(EventType::kAbortStarted)->As<ev::AbortStarted>()->reason,
+            AbortReason::kSensorFault);
   ASSERT_TRUE(rig.RunToEnd(60.0));
   EXPECT_EQ(rig.controller().state(), ControllerState::kAborted);
 }
@@ -386,7 +392,8 @@ TEST(DressingController, LostPoseHoldsTheMotionAndAbortsWhenLostTooLong) {
   EXPECT_EQ(rig.controller().telemetry().reference_speed_mps, 0.0);  // braked smoothly, holding
   EXPECT_EQ(rig.Count(EventType::kSensorFault), 1);
   ASSERT_TRUE(rig.RunToEnd(60.0));
-  EXPECT_EQ(rig.First(EventType::kAbortStarted)->a, uint8_t(AbortReason::kPoseLost));
+  EXPECT_EQ(rig.First(EventType::kAbortStarted)->As<ev::AbortStarted>()->reason,
+            AbortReason::kPoseLost);
 }
 
 TEST(DressingController, WaypointsFollowThePersonWhenTheyMove) {

@@ -138,10 +138,11 @@ TEST(StrategyTable, EveryRequestInEveryWaitingOrMovingState) {
           << ToString(rig.controller().state());
       const Event* received = rig.Last(EventType::kRequestReceived);
       ASSERT_NE(received, nullptr);
-      EXPECT_EQ(received->a, uint8_t(r));
+      EXPECT_EQ(received->As<ev::RequestReceived>()->request, r);
       // Acted on: the state changed, or a further speed reduction re-asked the speed check.
       const bool acted = expected != from || (from == S::kSpeedCheck && r == R::kMoreGentle);
-      EXPECT_EQ(received->b, acted ? 1 : 0) << ToString(from) << " " << ToString(r);
+      EXPECT_EQ(received->As<ev::RequestReceived>()->acted, acted)
+          << ToString(from) << " " << ToString(r);
     }
   }
 }

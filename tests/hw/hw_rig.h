@@ -62,15 +62,15 @@ class StopAtBackendTime final : public TickObserver {
 
 inline int CountType(const std::vector<Event>& events, EventType t) {
   int n = 0;
-  for (const Event& e : events) n += e.type == t ? 1 : 0;
+  for (const Event& e : events) n += e.type() == t ? 1 : 0;
   return n;
 }
 
 // True when the log ends with the controller entering kEmergencyStopped.
 inline bool EndsInEmergencyStop(const std::vector<Event>& events) {
   for (auto it = events.rbegin(); it != events.rend(); ++it) {
-    if (it->type == EventType::kStateChanged) {
-      return it->a == static_cast<std::uint8_t>(ControllerState::kEmergencyStopped);
+    if (const auto* p = it->As<ev::StateChanged>()) {
+      return p->state == ControllerState::kEmergencyStopped;
     }
   }
   return false;

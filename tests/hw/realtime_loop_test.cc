@@ -101,8 +101,8 @@ TEST(RealtimeLoop, TwentyLostPacketsInARowStopTheRobot) {
   EXPECT_EQ(r.stats.final_state, ControllerState::kEmergencyStopped);
   ASSERT_EQ(CountType(r.events, EventType::kRobotStopped), 1);
   for (const Event& e : r.events) {
-    if (e.type == EventType::kRobotStopped) {
-      EXPECT_EQ(e.a, static_cast<std::uint8_t>(RobotMode::kCommunicationLost));
+    if (const auto* p = e.As<ev::RobotStopped>()) {
+      EXPECT_EQ(p->mode, RobotMode::kCommunicationLost);
       EXPECT_NEAR(e.time_s, 0.2 + 0.020, 0.003);  // the 20th lost period
     }
   }
@@ -140,8 +140,8 @@ TEST(RealtimeLoop, ReflexStopEndsTheRunWithTheControllerStopped) {
   EXPECT_EQ(r.stats.final_state, ControllerState::kEmergencyStopped);
   ASSERT_EQ(CountType(r.events, EventType::kRobotStopped), 1);
   for (const Event& e : r.events) {
-    if (e.type == EventType::kRobotStopped) {
-      EXPECT_EQ(e.a, static_cast<std::uint8_t>(RobotMode::kReflex));
+    if (const auto* p = e.As<ev::RobotStopped>()) {
+      EXPECT_EQ(p->mode, RobotMode::kReflex);
     }
   }
   ExpectLogIntact(r);

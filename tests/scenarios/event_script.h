@@ -10,33 +10,22 @@
 
 namespace rad::scenarios {
 
-constexpr std::uint8_t U(auto v) { return static_cast<std::uint8_t>(v); }
-
 class Log {
  public:
-  Log& Add(double t, EventType type, std::uint8_t a = 0, std::uint8_t b = 0, int index = -1,
-           double force = 0.0, double value = 0.0, double value2 = 0.0) {
-    Event e;
-    e.time_s = t;
-    e.type = type;
-    e.a = a;
-    e.b = b;
-    e.index = index;
-    e.force_n = force;
-    e.value = value;
-    e.value2 = value2;
-    events.push_back(e);
+  // An event at `t` [s] with the filtered force `force` [N].
+  Log& Add(double t, const EventData& data, double force = 0.0) {
+    events.push_back(Event{t, force, data});
     return *this;
   }
   Log& State(double t, ControllerState to, ControllerState from) {
-    return Add(t, EventType::kStateChanged, U(to), U(from));
+    return Add(t, ev::StateChanged{to, from});
   }
   Log& Reply(double t, Request r, bool acted = true) {
-    return Add(t, EventType::kRequestReceived, U(r), acted ? 1 : 0);
+    return Add(t, ev::RequestReceived{r, acted});
   }
-  Log& Prompt(double t, PromptKind k) { return Add(t, EventType::kPromptRequested, U(k)); }
+  Log& Prompt(double t, PromptKind k) { return Add(t, ev::PromptRequested{k}); }
   Log& Band(double t, ForceBand to, ForceBand from, double f) {
-    return Add(t, EventType::kBandCrossed, U(to), U(from), -1, f);
+    return Add(t, ev::BandCrossed{to, from}, f);
   }
   std::vector<Event> events;
 };
@@ -55,39 +44,38 @@ using FB = ForceBand;
 // in the person's abort.
 inline Log HumanTrial() {
   Log l;
-  l.Add(5.0, EventType::kWaypointReached, 0, 0, 0, 3.0);
+  l.Add(5.0, ev::WaypointReached{0}, 3.0);
   // Snag 0: potential only, 6.0 to 7.5 s; the controller saw a peak of 21.3 N.
-  l.Band(6.0, FB::kPotential, FB::kNormal, 15.2).Add(6.0, EventType::kSnagStarted, 0, 0, 0, 15.2);
+  l.Band(6.0, FB::kPotential, FB::kNormal, 15.2).Add(6.0, ev::SnagStarted{0}, 15.2);
   l.Band(7.5, FB::kNormal, FB::kPotential, 14.0)
-      .Add(7.5, EventType::kSnagResolved, 0, 0, 0, 14.0, 1.5, 21.3);
-  l.Add(9.0, EventType::kWaypointReached, 0, 0, 1, 2.0);
+      .Add(7.5, ev::SnagResolved{0, 1.5, 0, 21.3, false}, 14.0);
+  l.Add(9.0, ev::WaypointReached{1}, 2.0);
   // Snag 1: escalates at 12.0 s, the person frees it, resolved 6.5 s after the escalation.
-  l.Band(10.0, FB::kPotential, FB::kNormal, 15.1).Add(10.0, EventType::kSnagStarted, 0, 0, 1, 15.1);
+  l.Band(10.0, FB::kPotential, FB::kNormal, 15.1).Add(10.0, ev::SnagStarted{1}, 15.1);
   l.Band(12.0, FB::kHazardous, FB::kPotential, 35.2)
-      .Add(12.0, EventType::kSnagEscalated, 0, 0, 1, 35.2)
-      .Add(12.0, EventType::kPaused, U(CS::kDressing), 0, -1, 35.2)
+      .Add(12.0, ev::SnagEscalated{1}, 35.2)
+      .Add(12.0, ev::Paused{CS::kDressing}, 35.2)
       .State(12.0, CS::kSnagHold, CS::kDressing);
-  l.Add(12.4, EventType::kComplianceOn, 0, 0, -1, 34.0)
+  l.Add(12.4, ev::ComplianceOn{}, 34.0)
       .Prompt(12.4, PromptKind::kSnagAssistOrAbort)
       .State(12.4, CS::kSnagPrompt, CS::kSnagHold);
   l.State(15.0, CS::kSnagAssisting, CS::kSnagPrompt).Reply(15.0, Request::kSnagAssist);
-  l.Add(18.5, EventType::kComplianceOff, 0, 0, -1, 2.0)
-      .Add(18.5, EventType::kSnagResolved, 1, 0, 1, 2.0, 6.5, 36.0)
-      .Add(18.5, EventType::kResumed, 0, 0, -1, 2.0)
+  l.Add(18.5, ev::ComplianceOff{}, 2.0)
+      .Add(18.5, ev::SnagResolved{1, 6.5, 0, 36.0, true}, 2.0)
+      .Add(18.5, ev::Resumed{}, 2.0)
       .State(18.5, CS::kDressing, CS::kSnagAssisting)
       .Reply(18.5, Request::kSnagFixed);
   // Snag 2: escalates at 21.0 s; the person tries, gives up, and asks to abort at 53.0 s.
-  l.Add(20.0, EventType::kSnagStarted, 0, 0, 2, 16.0);
-  l.Add(21.0, EventType::kSnagEscalated, 0, 0, 2, 35.1)
-      .Add(21.0, EventType::kPaused, U(CS::kDressing), 0, -1, 35.1);
-  l.Add(21.4, EventType::kComplianceOn).Prompt(21.4, PromptKind::kSnagAssistOrAbort);
+  l.Add(20.0, ev::SnagStarted{2}, 16.0);
+  l.Add(21.0, ev::SnagEscalated{2}, 35.1).Add(21.0, ev::Paused{CS::kDressing}, 35.1);
+  l.Add(21.4, ev::ComplianceOn{}).Prompt(21.4, PromptKind::kSnagAssistOrAbort);
   l.Reply(24.0, Request::kSnagAssist);
   l.Prompt(50.0, PromptKind::kSnagFollowUp).Reply(50.0, Request::kCannotResolve);
-  l.Add(53.0, EventType::kAbortStarted, U(AbortReason::kUserRequest), 0, -1, 33.0)
-      .Add(53.0, EventType::kGripper, U(GripperAction::kOpen))
+  l.Add(53.0, ev::AbortStarted{AbortReason::kUserRequest}, 33.0)
+      .Add(53.0, ev::Gripper{GripperAction::kOpen})
       .State(53.0, CS::kAbortOpening, CS::kSnagFollowUp)
       .Reply(53.0, Request::kAbort);
-  l.Add(56.0, EventType::kSafePoseReached).Add(60.0, EventType::kHomeReached);
+  l.Add(56.0, ev::SafePoseReached{}).Add(60.0, ev::HomeReached{});
   l.State(61.0, CS::kAborted, CS::kAbortHome);
   return l;
 }

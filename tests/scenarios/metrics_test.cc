@@ -43,16 +43,16 @@ TEST(MetricsTest, HumanTrial) {
 
 TEST(MetricsTest, AutonomousTrialCountsAttemptsPerSnag) {
   Log l;
-  l.Add(8.0, EventType::kSnagStarted, 0, 0, 0, 15.0);
-  l.Add(10.0, EventType::kSnagEscalated, 0, 0, 0, 35.3).Add(10.0, EventType::kPaused);
-  l.Add(10.4, EventType::kComplianceOn).State(10.4, CS::kRecoveryCompliance, CS::kSnagHold);
-  l.Add(11.4, EventType::kRecoveryAttempt, 0, 0, 1).Add(11.4, EventType::kComplianceOff);
-  l.Add(20.0, EventType::kSnagResolved, 1, 1, 0, 9.0, 10.0, 35.5);
-  l.Add(30.0, EventType::kSnagStarted, 0, 0, 1, 15.5);
-  l.Add(31.0, EventType::kSnagEscalated, 0, 0, 1, 35.05);
-  for (int k = 1; k <= 3; ++k) l.Add(25.0 + 8.0 * k, EventType::kRecoveryAttempt, 0, 0, k);
-  l.Add(71.01, EventType::kRecoveryTimeout, 0, 0, 1, 35.2, 40.01)
-      .Add(71.01, EventType::kAbortStarted, U(AbortReason::kRecoveryTimeout));
+  l.Add(8.0, ev::SnagStarted{0}, 15.0);
+  l.Add(10.0, ev::SnagEscalated{0}, 35.3).Add(10.0, ev::Paused{});
+  l.Add(10.4, ev::ComplianceOn{}).State(10.4, CS::kRecoveryCompliance, CS::kSnagHold);
+  l.Add(11.4, ev::RecoveryAttempt{.attempt = 1}).Add(11.4, ev::ComplianceOff{});
+  l.Add(20.0, ev::SnagResolved{0, 10.0, 1, 35.5, true}, 9.0);
+  l.Add(30.0, ev::SnagStarted{1}, 15.5);
+  l.Add(31.0, ev::SnagEscalated{1}, 35.05);
+  for (int k = 1; k <= 3; ++k) l.Add(25.0 + 8.0 * k, ev::RecoveryAttempt{.attempt = k});
+  l.Add(71.01, ev::RecoveryTimeout{1, 40.01}, 35.2)
+      .Add(71.01, ev::AbortStarted{AbortReason::kRecoveryTimeout});
   l.State(90.0, CS::kAborted, CS::kAbortHome);
   const TrialSummary s = SummarizeTrial("a", StrategyMode::kAutonomous, l.events, {});
   EXPECT_EQ(s.snags, 2);
@@ -72,20 +72,19 @@ TEST(MetricsTest, AutonomousTrialCountsAttemptsPerSnag) {
 
 TEST(MetricsTest, PainTrialPauses) {
   Log l;
-  for (int w = 0; w <= 2; ++w) l.Add(5.0 * (w + 1), EventType::kWaypointReached, 0, 0, w);
-  l.Add(15.5, EventType::kPaused, U(CS::kWaypointPause))
+  for (int w = 0; w <= 2; ++w) l.Add(5.0 * (w + 1), ev::WaypointReached{w});
+  l.Add(15.5, ev::Paused{CS::kWaypointPause})
       .State(15.5, CS::kPainPrompt, CS::kWaypointPause)
       .Prompt(15.5, PromptKind::kPainGentlerOrAbort)
       .Reply(15.5, Request::kReportPain);
-  l.Add(19.0, EventType::kSpeedChanged, 0, 0, -1, 0.0, 0.75, 1.0)
+  l.Add(19.0, ev::SpeedChanged{0.75, 1.0})
       .State(19.0, CS::kSpeedCheck, CS::kPainPrompt)
       .Prompt(19.0, PromptKind::kSpeedCheck)
       .Reply(19.0, Request::kMoreGentle);
-  l.Add(23.0, EventType::kSpeedChanged, 0, 0, -1, 0.0, 0.5, 0.75)
+  l.Add(23.0, ev::SpeedChanged{0.5, 0.75})
       .Prompt(23.0, PromptKind::kSpeedCheck)
       .Reply(23.0, Request::kMoreGentle);
-  l.Add(27.0, EventType::kAbortStarted, U(AbortReason::kMinimumSpeed))
-      .Reply(27.0, Request::kMoreGentle);
+  l.Add(27.0, ev::AbortStarted{AbortReason::kMinimumSpeed}).Reply(27.0, Request::kMoreGentle);
   l.State(40.0, CS::kAborted, CS::kAbortHome);
   const TrialSummary s = SummarizeTrial("p", StrategyMode::kPain, l.events, {});
   EXPECT_EQ(s.trajectory_pauses, 3);
@@ -108,16 +107,14 @@ TEST(MetricsTest, PainTrialPauses) {
 
 TEST(MetricsTest, BaselineForceRangeAndEmergencyStop) {
   Log l;
-  l.Add(10.0, EventType::kSnagStarted, 0, 0, 0, 15.0)
-      .Add(10.5, EventType::kSnagEscalated, 0, 0, 0, 35.0)
-      .Add(12.0, EventType::kSnagResolved, 1, 0, 0, 14.0, 1.5, 45.0);
-  l.Add(20.0, EventType::kSnagStarted, 0, 0, 1, 15.0)
-      .Add(20.4, EventType::kSnagEscalated, 0, 0, 1, 35.0)
-      .Add(22.0, EventType::kSnagResolved, 1, 0, 1, 14.0, 1.6, 52.0);
-  l.Add(30.0, EventType::kSnagStarted, 0, 0, 2, 15.0)
-      .Add(30.3, EventType::kSnagEscalated, 0, 0, 2, 35.0);
-  l.Add(33.0, EventType::kEmergencyStop, 0, 0, -1, 49.0)
-      .State(33.0, CS::kEmergencyStopped, CS::kDressing);
+  l.Add(10.0, ev::SnagStarted{0}, 15.0)
+      .Add(10.5, ev::SnagEscalated{0}, 35.0)
+      .Add(12.0, ev::SnagResolved{0, 1.5, 0, 45.0, true}, 14.0);
+  l.Add(20.0, ev::SnagStarted{1}, 15.0)
+      .Add(20.4, ev::SnagEscalated{1}, 35.0)
+      .Add(22.0, ev::SnagResolved{1, 1.6, 0, 52.0, true}, 14.0);
+  l.Add(30.0, ev::SnagStarted{2}, 15.0).Add(30.3, ev::SnagEscalated{2}, 35.0);
+  l.Add(33.0, ev::EmergencyStop{}, 49.0).State(33.0, CS::kEmergencyStopped, CS::kDressing);
   const TrialSummary s =
       SummarizeTrial("b", StrategyMode::kBaseline, l.events, {Sample(32.0, 58.3)});
   EXPECT_EQ(s.escalated_snags, 3);
@@ -134,11 +131,11 @@ TEST(MetricsTest, AggregateMergesTrialsWithTheIssueKeys) {
   const Log h = HumanTrial();
   const TrialSummary a = SummarizeTrial("t1", StrategyMode::kHuman, h.events, HumanSamples());
   Log l;
-  l.Add(3.0, EventType::kSnagStarted, 0, 0, 0, 15.3)
-      .Add(3.5, EventType::kSnagResolved, 0, 0, 0, 14.0, 0.5, 16.0)
-      .Add(4.0, EventType::kSnagStarted, 0, 0, 1, 15.0)
-      .Add(5.0, EventType::kSnagEscalated, 0, 0, 1, 35.0)
-      .Add(7.5, EventType::kSnagResolved, 1, 0, 1, 3.0, 2.5, 35.4);
+  l.Add(3.0, ev::SnagStarted{0}, 15.3)
+      .Add(3.5, ev::SnagResolved{0, 0.5, 0, 16.0, false}, 14.0)
+      .Add(4.0, ev::SnagStarted{1}, 15.0)
+      .Add(5.0, ev::SnagEscalated{1}, 35.0)
+      .Add(7.5, ev::SnagResolved{1, 2.5, 0, 35.4, true}, 3.0);
   l.State(50.0, CS::kCompleted, CS::kFinishing);
   const TrialSummary b = SummarizeTrial("t2", StrategyMode::kHuman, l.events, {});
   const SetSummary set = AggregateSet("human_intervention", TableKind::kHumanIntervention, {a, b});
@@ -199,7 +196,8 @@ TEST(MetricsTest, FirstAssistedSnagKeyEvents) {
   // Without the person's confirmation there is no assisted snag to show.
   std::vector<Event> without;
   for (const Event& e : l.events) {
-    if (!(e.type == EventType::kRequestReceived && e.a == U(Request::kSnagFixed))) {
+    const auto* reply = e.As<ev::RequestReceived>();
+    if (reply == nullptr || reply->request != Request::kSnagFixed) {
       without.push_back(e);
     }
   }

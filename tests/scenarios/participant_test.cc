@@ -34,17 +34,9 @@ TrialSpec Trial(const std::string& mode, const std::string& body,
   return ParseTrialSet(text, "p.yaml").trials.at(0);
 }
 
-Event E(double t, EventType type, std::uint8_t a = 0, std::uint8_t b = 0, int index = -1) {
-  Event e;
-  e.time_s = t;
-  e.type = type;
-  e.a = a;
-  e.b = b;
-  e.index = index;
-  return e;
-}
-Event PromptAt(double t, PromptKind k) { return E(t, EventType::kPromptRequested, U(k)); }
-Event Ack(double t, Request r) { return E(t, EventType::kRequestReceived, U(r), 1); }
+Event E(double t, const EventData& data) { return Event{t, 0.0, data}; }
+Event PromptAt(double t, PromptKind k) { return E(t, ev::PromptRequested{k}); }
+Event Ack(double t, Request r) { return E(t, ev::RequestReceived{r, true}); }
 
 TEST(ParticipantTest, AnswersAfterReactionAndTypingThenFreesTheSnag) {
   SimulatedParticipant p(
@@ -94,9 +86,9 @@ TEST(ParticipantTest, GivesUpThenAborts) {
 TEST(ParticipantTest, PainAtWaypointUntilMinimum) {
   SimulatedParticipant p(Trial(
       "pain", "    pain: [{at_waypoint: LELB, gentler_requests: 0, finally: until_minimum}]\n"));
-  p.OnEvent(E(10.0, EventType::kWaypointReached, 0, 0, 1));
+  p.OnEvent(E(10.0, ev::WaypointReached{1}));
   EXPECT_TRUE(p.pending().empty());
-  p.OnEvent(E(20.0, EventType::kWaypointReached, 0, 0, 2));
+  p.OnEvent(E(20.0, ev::WaypointReached{2}));
   auto a = p.Poll(100.0);
   ASSERT_EQ(a.size(), 1u);
   EXPECT_EQ(a[0].situation, "pain");
@@ -112,8 +104,8 @@ TEST(ParticipantTest, PainAtWaypointUntilMinimum) {
     ASSERT_EQ(a.size(), 1u);
     EXPECT_EQ(a[0].situation, "more_gentle");
   }
-  p.OnEvent(E(40.0, EventType::kAbortStarted, U(AbortReason::kMinimumSpeed)));
-  p.OnEvent(E(60.0, EventType::kStateChanged, U(ControllerState::kAborted)));
+  p.OnEvent(E(40.0, ev::AbortStarted{AbortReason::kMinimumSpeed}));
+  p.OnEvent(E(60.0, ev::StateChanged{ControllerState::kAborted, ControllerState::kAbortHome}));
   p.OnEvent(PromptAt(61.0, PromptKind::kSpeedCheck));
   EXPECT_TRUE(p.Poll(1000.0).empty());
 }

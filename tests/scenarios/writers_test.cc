@@ -134,7 +134,7 @@ TEST(WritersTest, TablesCarryComputedFiguresAndDefineEveryColumn) {
 TEST(WritersTest, ComparisonAgainstThePaperReference) {
   // A pain set whose first trial matches the paper's Table 6 row 1; trials 2 and 3 missing.
   Log l;
-  for (int w = 0; w <= 2; ++w) l.Add(5.0 * (w + 1), EventType::kWaypointReached, 0, 0, w);
+  for (int w = 0; w <= 2; ++w) l.Add(5.0 * (w + 1), ev::WaypointReached{w});
   l.Prompt(15.5, PromptKind::kPainGentlerOrAbort)
       .Prompt(19.0, PromptKind::kSpeedCheck)
       .Prompt(23.0, PromptKind::kSpeedCheck)

@@ -250,9 +250,9 @@ std::vector<std::string> DialogueManager::OnEvent(const Event& e) {
     RobotTurn(e.time_s, response, reply);
     replies.push_back(std::move(reply));
   };
-  switch (e.type) {
+  switch (e.type()) {
     case EventType::kStateChanged: {
-      state_ = static_cast<ControllerState>(e.a);
+      state_ = e.As<ev::StateChanged>()->state;
       if (prompt_ && !Awaits(*prompt_, state_)) prompt_.reset();
       if (state_ == ControllerState::kCompleted) say("utter_completed");
       if (state_ == ControllerState::kGrasping) say("utter_grasping");
@@ -260,13 +260,13 @@ std::vector<std::string> DialogueManager::OnEvent(const Event& e) {
       break;
     }
     case EventType::kPromptRequested: {
-      const auto kind = static_cast<PromptKind>(e.a);
+      const PromptKind kind = e.As<ev::PromptRequested>()->prompt;
       prompt_ = kind;
       static constexpr const char* kPromptResponses[] = {
           "utter_prompt_place_garment", "utter_prompt_snag",        "utter_prompt_snag_follow_up",
           "utter_prompt_pain",          "utter_prompt_speed_check", "utter_prompt_paused"};
-      if (e.a < std::size(kPromptResponses)) {
-        say(kPromptResponses[e.a],
+      if (static_cast<std::size_t>(kind) < std::size(kPromptResponses)) {
+        say(kPromptResponses[static_cast<std::size_t>(kind)],
             {{"speed_percent",
               std::to_string(static_cast<int>(std::lround(speed_factor_ * 100.0)))}});
       }
@@ -277,7 +277,8 @@ std::vector<std::string> DialogueManager::OnEvent(const Event& e) {
                                                          : "utter_compliance_on");
       break;
     case EventType::kRecoveryAttempt:
-      say("utter_recovery_attempt", {{"attempt", std::to_string(e.index)}});
+      say("utter_recovery_attempt",
+          {{"attempt", std::to_string(e.As<ev::RecoveryAttempt>()->attempt)}});
       break;
     case EventType::kSnagEscalated:
       snag_escalated_ = true;  // the snag prompt, or the recovery, says what happens next
@@ -297,16 +298,17 @@ std::vector<std::string> DialogueManager::OnEvent(const Event& e) {
       say("utter_resumed");
       break;
     case EventType::kSpeedChanged: {
-      speed_factor_ = e.value;
-      const int percent = static_cast<int>(std::lround(e.value * 100.0));
-      const int before = static_cast<int>(std::lround(e.value2 * 100.0));
+      const auto& p = *e.As<ev::SpeedChanged>();
+      speed_factor_ = p.speed_factor;
+      const int percent = static_cast<int>(std::lround(p.speed_factor * 100.0));
+      const int before = static_cast<int>(std::lround(p.previous_speed_factor * 100.0));
       say("utter_speed_changed", {{"speed_percent", std::to_string(percent)},
                                   {"previous_percent", std::to_string(before)}});
       break;
     }
     case EventType::kAbortStarted: {
       prompt_.reset();
-      switch (static_cast<AbortReason>(e.a)) {
+      switch (e.As<ev::AbortStarted>()->reason) {
         case AbortReason::kMinimumSpeed:
           say("utter_abort_minimum_speed");
           break;
@@ -339,7 +341,7 @@ std::vector<std::string> DialogueManager::OnEvent(const Event& e) {
       say("utter_emergency_stop");
       break;
     case EventType::kRequestReceived:
-      if (e.b == 0) say("utter_request_not_now");
+      if (!e.As<ev::RequestReceived>()->acted) say("utter_request_not_now");
       break;
     default:
       break;  // force bands, waypoints, gripper, pauses: data for logs, not for chat

@@ -132,7 +132,7 @@ namespace {
 
 // Key events that deserve a still.
 bool StillWorthy(const Event& e) {
-  switch (e.type) {
+  switch (e.type()) {
     case EventType::kSnagEscalated:
     case EventType::kComplianceOn:
     case EventType::kRecoveryAttempt:
@@ -143,7 +143,7 @@ bool StillWorthy(const Event& e) {
     case EventType::kWaypointReached:
       return true;
     case EventType::kStateChanged:
-      return IsTerminal(static_cast<ControllerState>(e.a));
+      return IsTerminal(e.As<ev::StateChanged>()->state);
     default:
       return false;
   }
@@ -178,7 +178,7 @@ class Renders {
     const int n = ++stills_;
     char name[96];
     std::snprintf(name, sizeof(name), "still_%03d_%07.3fs_%s.png", n, e.time_s,
-                  std::string(ToString(e.type)).c_str());
+                  std::string(ToString(e.type())).c_str());
     fs::create_directories(dir_ / "stills");
     render::WritePng(renderer_->Render(*sim.data(), camera_, &hud),
                      (dir_ / "stills" / name).string());

@@ -19,26 +19,15 @@ class DialogueTest : public ::testing::Test {
  protected:
   DialogueTest() : dm_(ShippedModel(), ShippedData().domain, &queue_) {}
 
-  std::vector<std::string> Emit(EventType type, std::uint8_t a = 0, std::uint8_t b = 0,
-                                double value = 0.0, double value2 = 0.0, std::int32_t index = -1) {
+  template <class Payload>
+  std::vector<std::string> Emit(const Payload& payload) {
     Event e;
     e.time_s = (t_ += 0.1);
-    e.type = type;
-    e.a = a;
-    e.b = b;
-    e.value = value;
-    e.value2 = value2;
-    e.index = index;
+    e.data = payload;
     return dm_.OnEvent(e);
   }
-  std::vector<std::string> State(S s) {
-    const S prev = dm_.state();
-    return Emit(EventType::kStateChanged, static_cast<std::uint8_t>(s),
-                static_cast<std::uint8_t>(prev));
-  }
-  std::vector<std::string> Prompt(PromptKind p) {
-    return Emit(EventType::kPromptRequested, static_cast<std::uint8_t>(p));
-  }
+  std::vector<std::string> State(S s) { return Emit(ev::StateChanged{s, dm_.state()}); }
+  std::vector<std::string> Prompt(PromptKind p) { return Emit(ev::PromptRequested{p}); }
   Turn Say(const char* text) { return dm_.OnUserText(t_ += 1.0, text); }
   // Requests the controller would pop this tick.
   std::vector<Request> Drain() {
@@ -74,11 +63,11 @@ class DialogueTest : public ::testing::Test {
   }
   // A snag escalates, the arm stops, goes compliant and asks.
   void Snag() {
-    Emit(EventType::kSnagStarted, 0, 0, 0, 0, 1);
-    Emit(EventType::kSnagEscalated, 0, 0, 0, 0, 1);
+    Emit(ev::SnagStarted{1});
+    Emit(ev::SnagEscalated{1});
     State(S::kSnagHold);
-    Emit(EventType::kPaused, static_cast<std::uint8_t>(S::kSnagHold));
-    EXPECT_EQ(Emit(EventType::kComplianceOn).size(), 1u);
+    Emit(ev::Paused{S::kSnagHold});
+    EXPECT_EQ(Emit(ev::ComplianceOn{}).size(), 1u);
     State(S::kSnagPrompt);
     const auto replies = Prompt(PromptKind::kSnagAssistOrAbort);
     ASSERT_EQ(replies.size(), 1u);
@@ -103,19 +92,19 @@ TEST_F(DialogueTest, SnagWithThePersonsHelp) {
   const Turn help = Say("sure, I can help");
   ExpectSent(help, Request::kSnagAssist);
   EXPECT_EQ(help.context, "snag_assist_or_abort");
-  Emit(EventType::kRequestReceived, static_cast<std::uint8_t>(Request::kSnagAssist), 1);
+  Emit(ev::RequestReceived{Request::kSnagAssist, true});
   EXPECT_EQ(State(S::kSnagAssisting).size(), 1u);  // go ahead, tell me when
   EXPECT_FALSE(dm_.context().has_value());
   ExpectSent(Say("done, keep going"), Request::kSnagFixed);
-  Emit(EventType::kComplianceOff);
-  Emit(EventType::kSnagResolved, 0, 0, 3.02);
+  Emit(ev::ComplianceOff{});
+  Emit(ev::SnagResolved{.duration_s = 3.02});
   State(S::kDressing);
-  const auto resumed = Emit(EventType::kResumed);
+  const auto resumed = Emit(ev::Resumed{});
   ASSERT_EQ(resumed.size(), 1u);
   EXPECT_EQ(LastResponse(), "utter_resumed");
-  Emit(EventType::kWaypointReached, 0, 0, 0, 0, 3);
+  Emit(ev::WaypointReached{3});
   State(S::kFinishing);
-  Emit(EventType::kHomeReached);
+  Emit(ev::HomeReached{});
   EXPECT_EQ(State(S::kCompleted).size(), 1u);
   EXPECT_EQ(LastResponse(), "utter_completed");
 }
@@ -131,17 +120,17 @@ TEST_F(DialogueTest, SnagThePersonCannotFixThenAutonomousRecovery) {
   ExpectSent(go, Request::kTryAutonomous);
   EXPECT_EQ(go.context, "snag_follow_up");
   State(S::kRecoveryCompliance);
-  Emit(EventType::kComplianceOn);
+  Emit(ev::ComplianceOn{});
   EXPECT_EQ(LastResponse(), "utter_recovery_compliance");
-  const auto attempt = Emit(EventType::kRecoveryAttempt, 0, 0, 0, 0, 1);
+  const auto attempt = Emit(ev::RecoveryAttempt{.attempt = 1});
   ASSERT_EQ(attempt.size(), 1u);
   EXPECT_NE(attempt[0].find("attempt 1"), std::string::npos) << attempt[0];
   State(S::kRetracting);
   State(S::kReapproaching);
-  Emit(EventType::kSnagResolved, 0, 0, 15.2);
+  Emit(ev::SnagResolved{.duration_s = 15.2});
   EXPECT_EQ(LastResponse(), "utter_recovery_done");
   State(S::kDressing);
-  Emit(EventType::kResumed);
+  Emit(ev::Resumed{});
   EXPECT_EQ(LastResponse(), "utter_resumed");
 }
 
@@ -160,23 +149,22 @@ TEST_F(DialogueTest, RecoveryTimeoutAborts) {
   Snag();
   ExpectSent(Say("you try it"), Request::kTryAutonomous);
   State(S::kRecoveryCompliance);
-  Emit(EventType::kRecoveryTimeout, 0, 0, 40.8);
-  const auto r =
-      Emit(EventType::kAbortStarted, static_cast<std::uint8_t>(AbortReason::kRecoveryTimeout));
+  Emit(ev::RecoveryTimeout{.since_escalation_s = 40.8});
+  const auto r = Emit(ev::AbortStarted{AbortReason::kRecoveryTimeout});
   ASSERT_EQ(r.size(), 1u);
   EXPECT_EQ(LastResponse(), "utter_abort_recovery_timeout");
 }
 
 TEST_F(DialogueTest, PainGentlerTwiceThenMinimumSpeedAbort) {
   StartDressing();
-  Emit(EventType::kWaypointReached, 0, 0, 0, 0, 2);
+  Emit(ev::WaypointReached{2});
   ExpectSent(Say("ouch, that hurts my elbow"), Request::kReportPain);
   State(S::kPainPrompt);
   Prompt(PromptKind::kPainGentlerOrAbort);
   const Turn gentler = Say("yes please, gentler");
   ExpectSent(gentler, Request::kMoreGentle);
   EXPECT_EQ(gentler.context, "pain_gentler_or_abort");
-  auto r = Emit(EventType::kSpeedChanged, 0, 0, 0.75, 1.0);
+  auto r = Emit(ev::SpeedChanged{0.75, 1.0});
   ASSERT_EQ(r.size(), 1u);
   EXPECT_NE(r[0].find("75%"), std::string::npos) << r[0];
   State(S::kSpeedCheck);
@@ -184,19 +172,19 @@ TEST_F(DialogueTest, PainGentlerTwiceThenMinimumSpeedAbort) {
   ASSERT_EQ(r.size(), 1u);
   EXPECT_NE(r[0].find("75%"), std::string::npos) << r[0];
   ExpectSent(Say("no, still too fast"), Request::kMoreGentle);
-  Emit(EventType::kSpeedChanged, 0, 0, 0.5, 0.75);
+  Emit(ev::SpeedChanged{0.5, 0.75});
   EXPECT_DOUBLE_EQ(dm_.speed_factor(), 0.5);
   State(S::kSpeedCheck);
   Prompt(PromptKind::kSpeedCheck);
   ExpectSent(Say("it still hurts"), Request::kMoreGentle);  // pain after a reduction: slower
-  r = Emit(EventType::kAbortStarted, static_cast<std::uint8_t>(AbortReason::kMinimumSpeed));
+  r = Emit(ev::AbortStarted{AbortReason::kMinimumSpeed});
   ASSERT_EQ(r.size(), 1u);
   EXPECT_EQ(LastResponse(), "utter_abort_minimum_speed");
   State(S::kAbortOpening);
   EXPECT_FALSE(dm_.context().has_value());
   State(S::kAbortSafe);
   State(S::kAbortHome);
-  Emit(EventType::kHomeReached);
+  Emit(ev::HomeReached{});
   EXPECT_EQ(LastResponse(), "utter_home_reached");
   State(S::kAborted);
 }
@@ -209,12 +197,12 @@ TEST_F(DialogueTest, SpeedCheckAnswers) {
   ExpectNothingSent(Say("no"));  // gentler or abort? a bare no picks neither
   EXPECT_EQ(dm_.log().back().response, "utter_ask_pain_choice_again");
   ExpectSent(Say("yes"), Request::kMoreGentle);
-  Emit(EventType::kSpeedChanged, 0, 0, 0.75, 1.0);
+  Emit(ev::SpeedChanged{0.75, 1.0});
   State(S::kSpeedCheck);
   Prompt(PromptKind::kSpeedCheck);
   ExpectSent(Say("yes"), Request::kSpeedOk);
   State(S::kDressing);
-  Emit(EventType::kResumed);
+  Emit(ev::Resumed{});
   State(S::kSpeedCheck);
   Prompt(PromptKind::kSpeedCheck);
   ExpectSent(Say("that's much better, thanks"), Request::kSpeedOk);
@@ -226,21 +214,21 @@ TEST_F(DialogueTest, AbortAtThePainPrompt) {
   State(S::kPainPrompt);
   Prompt(PromptKind::kPainGentlerOrAbort);
   ExpectSent(Say("abort please"), Request::kAbort);
-  Emit(EventType::kAbortStarted, static_cast<std::uint8_t>(AbortReason::kUserRequest));
+  Emit(ev::AbortStarted{AbortReason::kUserRequest});
   EXPECT_EQ(LastResponse(), "utter_abort_user");
 }
 
 TEST_F(DialogueTest, PauseAndResume) {
   StartDressing();
   ExpectSent(Say("pause"), Request::kPause);
-  Emit(EventType::kPaused, static_cast<std::uint8_t>(S::kUserPaused));
+  Emit(ev::Paused{S::kUserPaused});
   State(S::kUserPaused);
   const auto r = Prompt(PromptKind::kPaused);
   ASSERT_EQ(r.size(), 1u);
   ExpectNothingSent(Say("ok"));  // a yes answers nothing here
   ExpectSent(Say("resume"), Request::kResume);
   State(S::kDressing);
-  EXPECT_EQ(Emit(EventType::kResumed).size(), 1u);
+  EXPECT_EQ(Emit(ev::Resumed{}).size(), 1u);
 }
 
 TEST_F(DialogueTest, FallbackAsksAgainAndLeavesTheRobotAlone) {
@@ -282,8 +270,7 @@ TEST_F(DialogueTest, FallbackWithACueIsForcedToFallBack) {
   DialogueManager dm(IntentClassifier::Train(ShippedData().nlu, strict), ShippedData().domain,
                      &queue);
   Event e;
-  e.type = EventType::kStateChanged;
-  e.a = static_cast<std::uint8_t>(S::kDressing);
+  e.data = ev::StateChanged{S::kDressing, S::kIdle};
   dm.OnEvent(e);
   const Turn hurt = dm.OnUserText(1.0, "it hurts");
   EXPECT_EQ(hurt.intent, "nlu_fallback");
@@ -292,7 +279,7 @@ TEST_F(DialogueTest, FallbackWithACueIsForcedToFallBack) {
   const Turn calm = dm.OnUserText(2.0, "keep going");
   EXPECT_EQ(calm.intent, "nlu_fallback");
   EXPECT_FALSE(calm.request.has_value());
-  e.a = static_cast<std::uint8_t>(S::kSnagPrompt);
+  e.data = ev::StateChanged{S::kSnagPrompt, S::kDressing};
   dm.OnEvent(e);
   EXPECT_FALSE(dm.OnUserText(3.0, "it hurts").request.has_value());  // not moving
 }
@@ -347,7 +334,7 @@ TEST_F(DialogueTest, EveryTurnIsLogged) {
   EXPECT_EQ(logged.reply, t.reply);
   ASSERT_TRUE(logged.request.has_value());
   EXPECT_EQ(*logged.request, Request::kMoreGentle);
-  Emit(EventType::kSpeedChanged, 0, 0, 0.75, 1.0);
+  Emit(ev::SpeedChanged{0.75, 1.0});
   EXPECT_EQ(dm_.log().back().speaker, Turn::Speaker::kRobot);
   EXPECT_EQ(dm_.log().back().response, "utter_speed_changed");
 }
@@ -362,11 +349,10 @@ TEST_F(DialogueTest, AFullQueueIsReportedNotWaitedOn) {
 TEST_F(DialogueTest, IgnoredRequestsAreExplained) {
   State(S::kDressing);
   ExpectSent(Say("resume"), Request::kResume);
-  const auto r = Emit(EventType::kRequestReceived, static_cast<std::uint8_t>(Request::kResume), 0);
+  const auto r = Emit(ev::RequestReceived{Request::kResume, false});
   ASSERT_EQ(r.size(), 1u);
   EXPECT_EQ(LastResponse(), "utter_request_not_now");
-  EXPECT_TRUE(
-      Emit(EventType::kRequestReceived, static_cast<std::uint8_t>(Request::kResume), 1).empty());
+  EXPECT_TRUE(Emit(ev::RequestReceived{Request::kResume, true}).empty());
 }
 
 TEST_F(DialogueTest, PromptContextEndsWhenTheStateMovesOn) {

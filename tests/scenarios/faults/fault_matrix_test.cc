@@ -82,10 +82,10 @@ TEST(FaultMatrix, EveryFaultEndsSafeWithTheLogComplete) {
     // Terminal, and the last state change says so.
     const Event* last_state = nullptr;
     for (const Event& e : res.record.events) {
-      if (e.type == EventType::kStateChanged) last_state = &e;
+      if (e.type() == EventType::kStateChanged) last_state = &e;
     }
     ASSERT_NE(last_state, nullptr);
-    const auto final_state = static_cast<ControllerState>(last_state->a);
+    const ControllerState final_state = last_state->As<ev::StateChanged>()->state;
     EXPECT_TRUE(IsTerminal(final_state)) << ToString(final_state);
     EXPECT_NE(res.summary.outcome, "unfinished");
     // At rest at the end: the last samples show no motion (the e-stop brakes the arm).
@@ -113,9 +113,11 @@ TEST(FaultMatrix, EveryFaultEndsSafeWithTheLogComplete) {
         f.kind == scenarios::FaultKind::kForceDropout) {
       if (f.at_s >= 9.0) {  // a frozen or zeroed reading for 6 s: detected, then a safe abort
         EXPECT_EQ(res.summary.abort_reason, "sensor_fault");
-        const bool reported = std::any_of(
-            res.record.events.begin(), res.record.events.end(),
-            [](const Event& e) { return e.type == EventType::kSensorFault && e.a == 2; });
+        const bool reported =
+            std::any_of(res.record.events.begin(), res.record.events.end(), [](const Event& e) {
+              const auto* fault = e.As<ev::SensorFault>();
+              return fault != nullptr && fault->kind == SensorFaultKind::kForceFrozen;
+            });
         EXPECT_TRUE(reported) << "no frozen-reading fault in the log";
       }
     }

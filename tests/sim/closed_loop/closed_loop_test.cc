@@ -66,8 +66,8 @@ LoopRun Drive(SimConfig config, SnagStrategy strategy, bool pain,
     run.max_force_n = std::max(run.max_force_n, f);
     for (const Event& e : controller.events()) {
       run.events.push_back(e);
-      if (!run.crossed && e.type == EventType::kBandCrossed &&
-          e.a == static_cast<uint8_t>(ForceBand::kHazardous)) {
+      const auto* band = e.As<ev::BandCrossed>();
+      if (!run.crossed && band != nullptr && band->band == ForceBand::kHazardous) {
         run.crossed = true;
         run.state_at_crossing = controller.state();  // after this very tick
       }
@@ -93,7 +93,7 @@ TEST_F(ClosedLoop, NoSnagDressesToTheShoulderBelowThePotentialBand) {
   EXPECT_EQ(run.final_state, ControllerState::kCompleted);
   std::vector<int> reached;
   for (const Event& e : run.events) {
-    if (e.type == EventType::kWaypointReached) reached.push_back(e.index);
+    if (const auto* p = e.As<ev::WaypointReached>()) reached.push_back(p->waypoint);
   }
   EXPECT_EQ(reached, (std::vector<int>{kHandAlign, kWrist, kElbow, kShoulder}));
   EXPECT_LT(run.max_force_n, 15.0);
@@ -125,7 +125,7 @@ TEST_F(ClosedLoop, TheSameSnagInTheBaselinePassesFortyNewtons) {
   EXPECT_TRUE(run.crossed);
   EXPECT_GT(run.max_force_n, 40.0);
   bool paused = false;
-  for (const Event& e : run.events) paused = paused || e.type == EventType::kPaused;
+  for (const Event& e : run.events) paused = paused || e.type() == EventType::kPaused;
   EXPECT_FALSE(paused);  // nothing stopped the robot
 }
 

@@ -96,8 +96,11 @@ class DressingController {
   void UpdatePose(const PersonPose& pose);
   void StepState();
   void EnterState(ControllerState next);
-  void Emit(EventType type, std::uint8_t a = 0, std::uint8_t b = 0, std::int32_t index = -1,
-            double value = 0.0, double value2 = 0.0);
+  // Every event leaves through here, stamped with the tick's time and filtered force.
+  template <class Payload>
+  void Emit(const Payload& payload) {
+    events_.Push(Event{now_, force_.force_n(), EventData(payload)});
+  }
   void Prompt(PromptKind kind);
   void SetCompliance(bool on);
   void HoldHere();

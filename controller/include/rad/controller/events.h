@@ -6,7 +6,13 @@
 #include <atomic>
 #include <cstddef>
 #include <cstdint>
+#include <string>
 #include <string_view>
+#include <type_traits>
+#include <utility>
+#include <variant>
+
+#include "rad/controller/arm_types.h"
 
 namespace rad {
 
@@ -83,42 +89,301 @@ enum class AbortReason : std::uint8_t {
 };
 std::string_view ToString(AbortReason r);
 
+// A sensor the controller relies on stopped giving usable readings.
+enum class SensorFaultKind : std::uint8_t {
+  kForceInvalid = 0,  // the force reading is NaN or infinite
+  kPoseLost = 1,      // the person's pose is older than the pose timeout
+  kForceFrozen = 2,   // the force reading has not changed for too long
+};
+std::string_view ToString(SensorFaultKind k);
+std::string_view ToString(GripperAction a);
+std::string_view ToString(RobotMode m);
+
+// One enumerator per payload of EventData, in the same order.
 enum class EventType : std::uint8_t {
-  kStateChanged = 0,  // a: new state, b: previous state
-  kBandCrossed,       // a: new band, b: previous band; force_n: filtered magnitude
-  kSnagStarted,       // a potential snag begins (15 N crossed upwards); index: snag number
-  kSnagEscalated,     // the hazardous threshold crossed during a snag; index: snag number
-  kSnagResolved,      // a snag ended with the force back in the normal band; value: duration [s]
-  kPaused,            // the motion stopped (any cause); a: state that caused it
-  kComplianceOn,      // compliance mode entered
-  kComplianceOff,     // trajectory mode back
-  kPromptRequested,   // a: PromptKind
-  kRequestReceived,   // a: Request; b: 1 if acted on, 0 if ignored in this state
-  kRecoveryAttempt,   // autonomous retract-and-retry started; index: attempt number in this snag
-  kRecoveryTimeout,   // gave up; value: seconds since the escalation
-  kResumed,           // the motion went on
-  kSpeedChanged,      // value: new speed factor; value2: previous
-  kWaypointReached,   // index: waypoint (0 hand alignment, 1 LWRS, 2 LELB, 3 LSHO)
-  kGripper,           // a: GripperAction
-  kAbortStarted,      // a: AbortReason
+  kStateChanged = 0,
+  kBandCrossed,
+  kSnagStarted,
+  kSnagEscalated,
+  kSnagResolved,
+  kPaused,
+  kComplianceOn,
+  kComplianceOff,
+  kPromptRequested,
+  kRequestReceived,
+  kRecoveryAttempt,
+  kRecoveryTimeout,
+  kResumed,
+  kSpeedChanged,
+  kWaypointReached,
+  kGripper,
+  kAbortStarted,
   kSafePoseReached,
   kHomeReached,
   kEmergencyStop,
-  kSensorFault,   // a: 0 force invalid (NaN/Inf), 1 pose lost, 2 force reading frozen
-  kRobotStopped,  // the backend reported a stop; a: RobotMode
+  kSensorFault,
+  kRobotStopped,
 };
+inline constexpr int kNumEventTypes = 22;
 std::string_view ToString(EventType t);
 
-struct Event {
-  double time_s = 0.0;  // backend time of the tick [s]
-  EventType type = EventType::kStateChanged;
-  std::uint8_t a = 0;  // small payload, meaning per type (see EventType)
-  std::uint8_t b = 0;
-  std::int32_t index = -1;  // snag, attempt or waypoint number, per type
-  double force_n = 0.0;     // filtered end-effector force magnitude at the tick [N]
-  double value = 0.0;       // per type (durations [s], speed factors)
-  double value2 = 0.0;
+// The payload of each event type. Every payload lists its fields once, in `Fields`, as
+// (name, member) pairs: the JSON writer and reader (rad::scenarios) and the tests walk that list.
+// Names carry their unit; a name ending in `_s` is a time or duration [s], written to the tick.
+namespace ev {
+
+// Payload without fields.
+template <EventType kT>
+struct Empty {
+  static constexpr EventType kType = kT;
+  template <class Self, class V>
+  static void Fields(Self& /*p*/, V&& /*v*/) {}
+  bool operator==(const Empty&) const = default;
 };
+
+struct StateChanged {
+  static constexpr EventType kType = EventType::kStateChanged;
+  ControllerState state = ControllerState::kIdle;     // the state entered
+  ControllerState previous = ControllerState::kIdle;  // the state left
+  template <class Self, class V>
+  static void Fields(Self& p, V&& v) {
+    v("state", p.state);
+    v("previous", p.previous);
+  }
+  bool operator==(const StateChanged&) const = default;
+};
+
+// The filtered force moved into another band; Event::force_n is its magnitude.
+struct BandCrossed {
+  static constexpr EventType kType = EventType::kBandCrossed;
+  ForceBand band = ForceBand::kNormal;
+  ForceBand previous = ForceBand::kNormal;
+  template <class Self, class V>
+  static void Fields(Self& p, V&& v) {
+    v("band", p.band);
+    v("previous", p.previous);
+  }
+  bool operator==(const BandCrossed&) const = default;
+};
+
+// A potential snag begins: the force rose out of the normal band.
+struct SnagStarted {
+  static constexpr EventType kType = EventType::kSnagStarted;
+  int snag = -1;  // snag number in the trial, from 0
+  template <class Self, class V>
+  static void Fields(Self& p, V&& v) {
+    v("snag", p.snag);
+  }
+  bool operator==(const SnagStarted&) const = default;
+};
+
+// The hazardous threshold was crossed during a snag.
+struct SnagEscalated {
+  static constexpr EventType kType = EventType::kSnagEscalated;
+  int snag = -1;
+  template <class Self, class V>
+  static void Fields(Self& p, V&& v) {
+    v("snag", p.snag);
+  }
+  bool operator==(const SnagEscalated&) const = default;
+};
+
+// A snag ended with the force back in the normal band.
+struct SnagResolved {
+  static constexpr EventType kType = EventType::kSnagResolved;
+  int snag = -1;
+  double duration_s = 0.0;    // from the start (potential) or the escalation (escalated) [s]
+  int attempts = 0;           // autonomous retract-and-retry cycles in this snag
+  double peak_force_n = 0.0;  // peak filtered force over the snag [N]
+  bool escalated = false;     // the hazardous threshold was crossed
+  template <class Self, class V>
+  static void Fields(Self& p, V&& v) {
+    v("snag", p.snag);
+    v("duration_s", p.duration_s);
+    v("attempts", p.attempts);
+    v("peak_force_n", p.peak_force_n);
+    v("escalated", p.escalated);
+  }
+  bool operator==(const SnagResolved&) const = default;
+};
+
+// The motion stopped (any cause).
+struct Paused {
+  static constexpr EventType kType = EventType::kPaused;
+  ControllerState cause = ControllerState::kIdle;  // the state the controller was in
+  template <class Self, class V>
+  static void Fields(Self& p, V&& v) {
+    v("cause", p.cause);
+  }
+  bool operator==(const Paused&) const = default;
+};
+
+using ComplianceOn = Empty<EventType::kComplianceOn>;
+using ComplianceOff = Empty<EventType::kComplianceOff>;  // trajectory mode back
+
+struct PromptRequested {
+  static constexpr EventType kType = EventType::kPromptRequested;
+  PromptKind prompt = PromptKind::kPlaceGarment;
+  template <class Self, class V>
+  static void Fields(Self& p, V&& v) {
+    v("prompt", p.prompt);
+  }
+  bool operator==(const PromptRequested&) const = default;
+};
+
+struct RequestReceived {
+  static constexpr EventType kType = EventType::kRequestReceived;
+  Request request = Request::kStartDressing;
+  bool acted = false;  // false: ignored in this state
+  template <class Self, class V>
+  static void Fields(Self& p, V&& v) {
+    v("request", p.request);
+    v("acted", p.acted);
+  }
+  bool operator==(const RequestReceived&) const = default;
+};
+
+// An autonomous retract-and-retry cycle started.
+struct RecoveryAttempt {
+  static constexpr EventType kType = EventType::kRecoveryAttempt;
+  int snag = -1;
+  int attempt = 0;  // attempt number in this snag, from 1
+  template <class Self, class V>
+  static void Fields(Self& p, V&& v) {
+    v("snag", p.snag);
+    v("attempt", p.attempt);
+  }
+  bool operator==(const RecoveryAttempt&) const = default;
+};
+
+// The autonomous recovery gave up.
+struct RecoveryTimeout {
+  static constexpr EventType kType = EventType::kRecoveryTimeout;
+  int snag = -1;
+  double since_escalation_s = 0.0;  // [s]
+  template <class Self, class V>
+  static void Fields(Self& p, V&& v) {
+    v("snag", p.snag);
+    v("since_escalation_s", p.since_escalation_s);
+  }
+  bool operator==(const RecoveryTimeout&) const = default;
+};
+
+using Resumed = Empty<EventType::kResumed>;  // the motion went on
+
+struct SpeedChanged {
+  static constexpr EventType kType = EventType::kSpeedChanged;
+  double speed_factor = 1.0;  // share of the dressing speed
+  double previous_speed_factor = 1.0;
+  template <class Self, class V>
+  static void Fields(Self& p, V&& v) {
+    v("speed_factor", p.speed_factor);
+    v("previous_speed_factor", p.previous_speed_factor);
+  }
+  bool operator==(const SpeedChanged&) const = default;
+};
+
+struct WaypointReached {
+  static constexpr EventType kType = EventType::kWaypointReached;
+  int waypoint = -1;  // 0 hand alignment, 1 LWRS, 2 LELB, 3 LSHO
+  template <class Self, class V>
+  static void Fields(Self& p, V&& v) {
+    v("waypoint", p.waypoint);
+  }
+  bool operator==(const WaypointReached&) const = default;
+};
+
+struct Gripper {
+  static constexpr EventType kType = EventType::kGripper;
+  GripperAction action = GripperAction::kNone;
+  template <class Self, class V>
+  static void Fields(Self& p, V&& v) {
+    v("action", p.action);
+  }
+  bool operator==(const Gripper&) const = default;
+};
+
+struct AbortStarted {
+  static constexpr EventType kType = EventType::kAbortStarted;
+  AbortReason reason = AbortReason::kNone;
+  template <class Self, class V>
+  static void Fields(Self& p, V&& v) {
+    v("reason", p.reason);
+  }
+  bool operator==(const AbortStarted&) const = default;
+};
+
+using SafePoseReached = Empty<EventType::kSafePoseReached>;
+using HomeReached = Empty<EventType::kHomeReached>;
+using EmergencyStop = Empty<EventType::kEmergencyStop>;
+
+struct SensorFault {
+  static constexpr EventType kType = EventType::kSensorFault;
+  SensorFaultKind kind = SensorFaultKind::kForceInvalid;
+  template <class Self, class V>
+  static void Fields(Self& p, V&& v) {
+    v("kind", p.kind);
+  }
+  bool operator==(const SensorFault&) const = default;
+};
+
+// The backend reported that the robot stopped itself.
+struct RobotStopped {
+  static constexpr EventType kType = EventType::kRobotStopped;
+  RobotMode mode = RobotMode::kIdle;
+  template <class Self, class V>
+  static void Fields(Self& p, V&& v) {
+    v("mode", p.mode);
+  }
+  bool operator==(const RobotStopped&) const = default;
+};
+
+}  // namespace ev
+
+// In EventType order: the variant's index is the type.
+using EventData =
+    std::variant<ev::StateChanged, ev::BandCrossed, ev::SnagStarted, ev::SnagEscalated,
+                 ev::SnagResolved, ev::Paused, ev::ComplianceOn, ev::ComplianceOff,
+                 ev::PromptRequested, ev::RequestReceived, ev::RecoveryAttempt, ev::RecoveryTimeout,
+                 ev::Resumed, ev::SpeedChanged, ev::WaypointReached, ev::Gripper, ev::AbortStarted,
+                 ev::SafePoseReached, ev::HomeReached, ev::EmergencyStop, ev::SensorFault,
+                 ev::RobotStopped>;
+
+namespace detail {
+template <std::size_t... I>
+constexpr bool TypesInOrder(std::index_sequence<I...> /*unused*/) {
+  return ((static_cast<std::size_t>(std::variant_alternative_t<I, EventData>::kType) == I) && ...);
+}
+}  // namespace detail
+static_assert(std::variant_size_v<EventData> == kNumEventTypes);
+static_assert(detail::TypesInOrder(std::make_index_sequence<kNumEventTypes>{}),
+              "EventData's alternatives must follow EventType's order");
+
+// The payload of type `t`, its fields at their defaults.
+EventData MakeEventData(EventType t);
+
+struct Event {
+  double time_s = 0.0;   // backend time of the tick [s]
+  double force_n = 0.0;  // filtered end-effector force magnitude at the tick [N]
+  EventData data;
+
+  [[nodiscard]] EventType type() const { return static_cast<EventType>(data.index()); }
+  // The payload if the event is of type T, else null.
+  template <class T>
+  [[nodiscard]] const T* As() const {
+    return std::get_if<T>(&data);
+  }
+  bool operator==(const Event&) const = default;
+};
+// The real-time loop moves events through a lock-free queue by plain copies.
+static_assert(std::is_trivially_copyable_v<Event>);
+
+// Times are written rounded to the control tick (1 ms): backend time accumulates floating-point
+// error (3.4169999999996903 for tick 3417), so outputs read what the tick count says.
+inline constexpr double kTicksPerSecond = 1000.0;
+double RoundToTick(double t_s);
+// "22.258": a time or duration [s] as written in every output.
+std::string FormatTime(double t_s);
 
 // Fixed-capacity buffer the tick appends to and the caller drains between ticks. Overflow drops
 // the newest event and counts it, so nothing in the tick allocates.

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "rad/controller/event_text.h"
 #include "rad/controller/events.h"
 #include "rad/scenarios/metrics.h"
 #include "rad/scenarios/scenario.h"
@@ -27,18 +28,12 @@ struct ChatLine {
   std::string text;
 };
 
-// Thresholds quoted in the log lines.
-struct LogContext {
-  double potential_snag_n = 15.0;  // [N]
-  double hazardous_n = 35.0;       // [N]
-};
-
 // One readable line per event (and per chat line), in time order.
 std::string FormatEventsLog(const std::vector<Event>& events, const std::vector<ChatLine>& chat,
-                            const LogContext& context = {});
+                            const EventTextContext& context = {});
 // One JSON object per line: events decoded, chat lines as type "chat".
 std::string FormatEventsJsonl(const std::vector<Event>& events, const std::vector<ChatLine>& chat,
-                              const LogContext& context = {});
+                              const EventTextContext& context = {});
 // Header with units; one snag tension column per scheduled snag (`num_snags`).
 std::string FormatTimeseriesCsv(const std::vector<TimeSample>& samples, int num_snags);
 
