@@ -265,7 +265,7 @@ def draw(trial_dir, out_png, pdf, title, chat_mode):
 
     # Waypoints: thin grey lines, named along the top of the force panel.
     for e in waypoints:
-        i = int(e.get("index", -1))
+        i = int(e.get("waypoint", -1))
         name = WAYPOINT_NAMES[i] if 0 <= i < len(WAYPOINT_NAMES) else f"wp{i}"
         for ax in axes:
             ax.axvline(e["time_s"], color="#9e9e9e", lw=0.8, ls="-", zorder=1)

@@ -43,11 +43,11 @@ struct LogText {
   }
   std::string operator()(const ev::SnagResolved& p) const {
     if (!p.escalated) {
-      return Printf("potential snag %d over after %.4f s, peak %.4f N | force %.4f N", p.snag,
-                    p.duration_s, p.peak_force_n, f);
+      return Printf("potential snag %d over after %s s, peak %.4f N | force %.4f N", p.snag,
+                    FormatTime(p.duration_s).c_str(), p.peak_force_n, f);
     }
-    return Printf("snag %d resolved | force %.4f N | recovery duration %.4f s (%d attempts)",
-                  p.snag, f, p.duration_s, p.attempts);
+    return Printf("snag %d resolved | force %.4f N | recovery duration %s s (%d attempts)", p.snag,
+                  f, FormatTime(p.duration_s).c_str(), p.attempts);
   }
   std::string operator()(const ev::Paused& p) const {
     return "robot paused (was " + Name(p.cause) + ")";
@@ -66,8 +66,8 @@ struct LogText {
     return Printf("recovery attempt %d: retract and retry", p.attempt);
   }
   std::string operator()(const ev::RecoveryTimeout& p) const {
-    return Printf("recovery gave up on snag %d, %.4f s after the escalation", p.snag,
-                  p.since_escalation_s);
+    return Printf("recovery gave up on snag %d, %s s after the escalation", p.snag,
+                  FormatTime(p.since_escalation_s).c_str());
   }
   std::string operator()(const ev::Resumed& /*p*/) const { return "dressing resumed"; }
   std::string operator()(const ev::SpeedChanged& p) const {
@@ -108,7 +108,7 @@ struct LogText {
     return "sensor fault";
   }
   std::string operator()(const ev::RobotStopped& p) const {
-    return Printf("the robot stopped itself (mode %d)", static_cast<int>(p.mode));
+    return "the robot stopped itself (mode " + Name(p.mode) + ")";
   }
 };
 

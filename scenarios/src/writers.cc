@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "rad/common/yaml_reader.h"
+#include "rad/scenarios/event_json.h"
 
 namespace rad::scenarios {
 namespace {
@@ -28,62 +29,8 @@ const char* WaypointLabel(int w) {
   return w >= 0 && w < 4 ? kNames[w] : "none";
 }
 
-// events.jsonl's layout before typed events: the payload in untyped a, b, index, value, value2.
-nlohmann::json LegacyEventJson(const Event& e, const std::string& text) {
-  int a = 0, b = 0, index = -1;
-  double value = 0.0, value2 = 0.0;
-  if (const auto* p = e.As<ev::StateChanged>()) {
-    a = static_cast<int>(p->state);
-    b = static_cast<int>(p->previous);
-  } else if (const auto* p = e.As<ev::BandCrossed>()) {
-    a = static_cast<int>(p->band);
-    b = static_cast<int>(p->previous);
-  } else if (const auto* p = e.As<ev::SnagStarted>()) {
-    index = p->snag;
-  } else if (const auto* p = e.As<ev::SnagEscalated>()) {
-    index = p->snag;
-  } else if (const auto* p = e.As<ev::SnagResolved>()) {
-    a = p->escalated ? 1 : 0;
-    b = p->attempts;
-    index = p->snag;
-    value = p->duration_s;
-    value2 = p->peak_force_n;
-  } else if (const auto* p = e.As<ev::Paused>()) {
-    a = static_cast<int>(p->cause);
-  } else if (const auto* p = e.As<ev::PromptRequested>()) {
-    a = static_cast<int>(p->prompt);
-  } else if (const auto* p = e.As<ev::RequestReceived>()) {
-    a = static_cast<int>(p->request);
-    b = p->acted ? 1 : 0;
-  } else if (const auto* p = e.As<ev::RecoveryAttempt>()) {
-    index = p->attempt;
-  } else if (const auto* p = e.As<ev::RecoveryTimeout>()) {
-    index = p->snag;
-    value = p->since_escalation_s;
-  } else if (const auto* p = e.As<ev::SpeedChanged>()) {
-    value = p->speed_factor;
-    value2 = p->previous_speed_factor;
-  } else if (const auto* p = e.As<ev::WaypointReached>()) {
-    index = p->waypoint;
-  } else if (const auto* p = e.As<ev::Gripper>()) {
-    a = static_cast<int>(p->action);
-  } else if (const auto* p = e.As<ev::AbortStarted>()) {
-    a = static_cast<int>(p->reason);
-  } else if (const auto* p = e.As<ev::SensorFault>()) {
-    a = static_cast<int>(p->kind);
-  } else if (const auto* p = e.As<ev::RobotStopped>()) {
-    a = static_cast<int>(p->mode);
-  }
-  return nlohmann::json{{"time_s", e.time_s},
-                        {"type", std::string(ToString(e.type()))},
-                        {"a", a},
-                        {"b", b},
-                        {"index", index},
-                        {"force_n", e.force_n},
-                        {"value", value},
-                        {"value2", value2},
-                        {"text", text}};
-}
+// The time column of events.log [s], to the tick: "    22.258 s  ".
+std::string Stamp(double t_s) { return Printf("%10s s  ", FormatTime(t_s).c_str()); }
 
 // Merges events and chat lines by time; at equal times events come first (the prompt is
 // emitted before its text is shown; a reply is typed before the event that acts on it, but is
@@ -208,11 +155,9 @@ std::string FormatEventsLog(const std::vector<Event>& events, const std::vector<
   std::string out;
   Merge(
       events, chat,
-      [&](const Event& e) {
-        out += Printf("%11.4f s  ", e.time_s) + FormatEvent(e, context) + "\n";
-      },
+      [&](const Event& e) { out += Stamp(e.time_s) + FormatEvent(e, context) + "\n"; },
       [&](const ChatLine& c) {
-        out += Printf("%11.4f s  ", c.time_s) +
+        out += Stamp(c.time_s) +
                (c.speaker == "robot" ? "robot says: \"" : "participant types: \"") + c.text +
                "\"\n";
       });
@@ -224,10 +169,16 @@ std::string FormatEventsJsonl(const std::vector<Event>& events, const std::vecto
   std::string out;
   Merge(
       events, chat,
-      [&](const Event& e) { out += LegacyEventJson(e, FormatEvent(e, context)).dump() + "\n"; },
+      [&](const Event& e) {
+        nlohmann::ordered_json j = EventToJson(e);
+        j["text"] = FormatEvent(e, context);
+        out += j.dump() + "\n";
+      },
       [&](const ChatLine& c) {
-        nlohmann::json j{
-            {"time_s", c.time_s}, {"type", "chat"}, {"speaker", c.speaker}, {"text", c.text}};
+        const nlohmann::ordered_json j{{"time_s", RoundToTick(c.time_s)},
+                                       {"type", "chat"},
+                                       {"speaker", c.speaker},
+                                       {"text", c.text}};
         out += j.dump() + "\n";
       });
   return out;
@@ -238,9 +189,10 @@ std::string FormatTimeseriesCsv(const std::vector<TimeSample>& samples, int num_
   for (int i = 0; i < num_snags; ++i) out += Printf(",snag_%d_tension_n", i + 1);
   out += "\n";
   for (const TimeSample& s : samples) {
-    out += Printf("%.4f,%.4f,%.4f,%.4f,%.4f,%.5f,%.3f,%s,%s", s.time_s, s.force_xyz_n[0],
-                  s.force_xyz_n[1], s.force_xyz_n[2], s.force_n, s.ee_speed_mps, s.speed_factor,
-                  std::string(ToString(s.state)).c_str(), WaypointLabel(s.waypoint));
+    out +=
+        Printf("%s,%.4f,%.4f,%.4f,%.4f,%.5f,%.3f,%s,%s", FormatTime(s.time_s).c_str(),
+               s.force_xyz_n[0], s.force_xyz_n[1], s.force_xyz_n[2], s.force_n, s.ee_speed_mps,
+               s.speed_factor, std::string(ToString(s.state)).c_str(), WaypointLabel(s.waypoint));
     for (int i = 0; i < num_snags; ++i) {
       const double t = i < static_cast<int>(s.snag_tensions_n.size()) ? s.snag_tensions_n[i] : 0.0;
       out += Printf(",%.4f", t);
@@ -260,7 +212,7 @@ std::vector<Table> BuildTables(const std::vector<SetSummary>& sets,
     t.header = {"Event", "Time (s)", "Since escalation (s)"};
     const double e0 = first_snag.escalated_s;
     auto row = [&](const std::string& what, double time) {
-      t.rows.push_back({what, Fixed(time, 4), Fixed(time - e0, 4)});
+      t.rows.push_back({what, FormatTime(time), FormatTime(time - e0)});
     };
     row("Potential snag detected (" + Fixed(first_snag.potential_force_n, 2) + " N)",
         first_snag.potential_s);
@@ -273,7 +225,7 @@ std::vector<Table> BuildTables(const std::vector<SetSummary>& sets,
     t.note =
         "Time: trial clock from the start of the trial. Since escalation: time minus the "
         "escalation time. Recovery duration reported by the controller: " +
-        Fixed(first_snag.recovery_s, 4) +
+        FormatTime(first_snag.recovery_s) +
         " s (escalation to resolution); force at "
         "resolution: " +
         Fixed(first_snag.resolved_force_n, 2) + " N (filtered magnitude).";

@@ -47,10 +47,10 @@ TEST(EventText, LinesQuoteTheFields) {
   const EventTextContext c{15.0, 35.0};
   Event e{22.258, 12.3, ev::SnagResolved{2, 4.1, 3, 37.2, true}};
   EXPECT_EQ(FormatEvent(e, c),
-            "snag 2 resolved | force 12.3000 N | recovery duration 4.1000 s (3 attempts)");
+            "snag 2 resolved | force 12.3000 N | recovery duration 4.100 s (3 attempts)");
   e.data = ev::SnagResolved{0, 1.5, 0, 21.3, false};
   EXPECT_EQ(FormatEvent(e, c),
-            "potential snag 0 over after 1.5000 s, peak 21.3000 N | force 12.3000 N");
+            "potential snag 0 over after 1.500 s, peak 21.3000 N | force 12.3000 N");
   e.data = ev::BandCrossed{ForceBand::kHazardous, ForceBand::kPotential};
   EXPECT_EQ(FormatEvent(e, c), "35 N crossed | force 12.3000 N");
   e.data = ev::SensorFault{SensorFaultKind::kPoseLost};

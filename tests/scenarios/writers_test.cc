@@ -9,6 +9,7 @@
 #include "event_script.h"
 #include "rad/common/config_error.h"
 #include "rad/common/yaml_reader.h"
+#include "rad/scenarios/event_json.h"
 
 namespace rad::scenarios {
 namespace {
@@ -53,7 +54,7 @@ TEST(WritersTest, EventsLogReadsLikeTheTrial) {
       << log;
   EXPECT_TRUE(Contains(log, "switched to compliance mode"));
   EXPECT_TRUE(Contains(log, "switched back to trajectory mode"));
-  EXPECT_TRUE(Contains(log, "snag 1 resolved | force 2.0000 N | recovery duration 6.5000 s"));
+  EXPECT_TRUE(Contains(log, "snag 1 resolved | force 2.0000 N | recovery duration 6.500 s"));
   EXPECT_TRUE(Contains(log, "gripper opened"));
   EXPECT_TRUE(Contains(log, "safe pose reached"));
   EXPECT_TRUE(Contains(log, "home reached"));
@@ -75,6 +76,7 @@ TEST(WritersTest, EventsJsonlIsOneObjectPerLine) {
   std::istringstream in(FormatEventsJsonl(l.events, chat));
   std::string line;
   std::size_t n = 0, chats = 0;
+  std::vector<Event> back;
   while (std::getline(in, line)) {
     const nlohmann::json j = nlohmann::json::parse(line);
     ASSERT_TRUE(j.contains("time_s"));
@@ -82,11 +84,35 @@ TEST(WritersTest, EventsJsonlIsOneObjectPerLine) {
     if (j["type"] == "chat") {
       ++chats;
       EXPECT_EQ(j["text"], "yes \"quoted\"");
+    } else {
+      EXPECT_FALSE(j["text"].get<std::string>().empty()) << line;
+      back.push_back(EventFromJson(j));  // the events, field for field
     }
     ++n;
   }
   EXPECT_EQ(n, l.events.size() + 1);
   EXPECT_EQ(chats, 1u);
+  EXPECT_EQ(back, l.events);
+}
+
+TEST(WritersTest, TimesAreWrittenToTheTick) {
+  // Backend time for tick 3417 after 3417 additions of 1 ms.
+  const double t = 3.4169999999996903;
+  Log l;
+  l.Add(t, ev::SnagResolved{0, t - 3.0, 0, 20.0, false}, 14.0);
+  const std::vector<ChatLine> chat{{t, "robot", "hello"}};
+  const std::string jsonl = FormatEventsJsonl(l.events, chat);
+  EXPECT_TRUE(Contains(jsonl,
+                       R"({"time_s":3.417,"type":"snag_resolved","force_n":14.0,"snag":0,)"
+                       R"("duration_s":0.417,"attempts":0,"peak_force_n":20.0,"escalated":false,)"))
+      << jsonl;
+  EXPECT_TRUE(Contains(jsonl, R"({"time_s":3.417,"type":"chat","speaker":"robot","text":"hello"})"))
+      << jsonl;
+  const std::string log = FormatEventsLog(l.events, chat);
+  EXPECT_TRUE(Contains(log, "     3.417 s  potential snag 0 over after 0.417 s")) << log;
+  EXPECT_TRUE(Contains(log, "     3.417 s  robot says: \"hello\"")) << log;
+  EXPECT_EQ(FormatTimeseriesCsv({Sample(t, 1.0)}, 0).substr(FormatTimeseriesCsv({}, 0).size(), 6),
+            "3.417,");
 }
 
 TEST(WritersTest, TimeseriesHeaderHasUnits) {
@@ -101,7 +127,7 @@ TEST(WritersTest, TimeseriesHeaderHasUnits) {
   EXPECT_EQ(csv,
             "time_s,fx_n,fy_n,fz_n,force_n,ee_speed_mps,speed_factor,state,waypoint,"
             "snag_1_tension_n,snag_2_tension_n\n"
-            "0.5000,1.0000,-2.0000,3.0000,12.2500,0.05000,0.750,dressing,LWRS,4.5000,0.0000\n");
+            "0.500,1.0000,-2.0000,3.0000,12.2500,0.05000,0.750,dressing,LWRS,4.5000,0.0000\n");
 }
 
 TEST(WritersTest, TablesCarryComputedFiguresAndDefineEveryColumn) {
@@ -116,8 +142,8 @@ TEST(WritersTest, TablesCarryComputedFiguresAndDefineEveryColumn) {
   EXPECT_TRUE(Contains(md, "| Potential Snags | - | - | 1 | - | - | 22.00–22.00 | 1.50–1.50 |"));
   EXPECT_TRUE(Contains(md, "| Esc. Snags (Resolved) | - | - | - | 1 | - | 36.00–36.00 |"));
   EXPECT_TRUE(Contains(md, "| Aborted Tasks | - | - | - | 1 | 1 | 37.50–37.50 | 32.00–32.00 |"));
-  EXPECT_TRUE(Contains(md, "| Robot paused | 12.0000 | 0.0000 |"));
-  EXPECT_TRUE(Contains(md, "| Switched to compliance mode | 12.4000 | 0.4000 |"));
+  EXPECT_TRUE(Contains(md, "| Robot paused | 12.000 | 0.000 |"));
+  EXPECT_TRUE(Contains(md, "| Switched to compliance mode | 12.400 | 0.400 |"));
   for (const auto& d : ColumnDefinitions()) {
     if (d.table != TableKind::kHumanIntervention) continue;
     EXPECT_TRUE(Contains(tables[1].note, d.column + ": " + d.definition)) << d.column;

@@ -177,7 +177,7 @@ class Renders {
     if (!renderer_) return;
     const int n = ++stills_;
     char name[96];
-    std::snprintf(name, sizeof(name), "still_%03d_%07.3fs_%s.png", n, e.time_s,
+    std::snprintf(name, sizeof(name), "still_%03d_%07.3fs_%s.png", n, RoundToTick(e.time_s),
                   std::string(ToString(e.type())).c_str());
     fs::create_directories(dir_ / "stills");
     render::WritePng(renderer_->Render(*sim.data(), camera_, &hud),
@@ -218,7 +218,7 @@ std::string FormatDialogueJsonl(const std::vector<dialogue::Turn>& turns) {
   std::string out;
   for (const auto& t : turns) {
     nlohmann::json j;
-    j["time_s"] = t.time_s;
+    j["time_s"] = RoundToTick(t.time_s);
     j["speaker"] = t.speaker == dialogue::Turn::Speaker::kPerson ? "participant" : "robot";
     j["text"] = t.text;
     j["intent"] = t.intent;

@@ -17,7 +17,7 @@ function(rad_runner_test name)
   add_dependencies(${name} rad)
 endfunction()
 
-rad_runner_test(runner_end_to_end_test SOURCES end_to_end_test.cc)
+rad_runner_test(runner_end_to_end_test SOURCES end_to_end_test.cc LIBS rad::scenarios)
 rad_runner_test(runner_determinism_test SOURCES determinism_test.cc)
 rad_runner_test(runner_cli_errors_test SOURCES cli_errors_test.cc)
 rad_runner_test(runner_chat_test SOURCES chat_test.cc)

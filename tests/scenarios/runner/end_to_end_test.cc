@@ -1,7 +1,8 @@
 // The runner end to end through the `rad` program: a short set of three trials (human snag,
 // autonomous recovery, pain) replayed with the simulator; the figures of the written
-// summary.json are recomputed here, independently, from each trial's events.jsonl and
-// timeseries.csv, following the column definitions printed under the tables.
+// summary.json are recomputed here, independently of the metrics code, from each trial's
+// events.jsonl (read back into events by EventFromJson) and timeseries.csv, following the column
+// definitions printed under the tables.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -9,6 +10,7 @@
 #include <limits>
 #include <optional>
 
+#include "rad/scenarios/event_json.h"
 #include "rad_cli.h"
 
 namespace rad::test {
@@ -18,12 +20,6 @@ using nlohmann::json;
 
 const std::string kSets = DataFile("e2e_human.yaml") + " " + DataFile("e2e_autonomous.yaml") + " " +
                           DataFile("e2e_pain.yaml");
-
-constexpr int kPainPrompt = 3;   // PromptKind::kPainGentlerOrAbort
-constexpr int kSpeedPrompt = 4;  // PromptKind::kSpeedCheck
-constexpr int kCompleted = 20;   // ControllerState::kCompleted
-constexpr int kAborted = 21;     // ControllerState::kAborted
-constexpr int kEmergencyStopped = 22;
 
 struct Sample {
   double t, force;
@@ -74,40 +70,38 @@ Recomputed Recompute(const fs::path& trial_dir) {
     }
     return nullptr;
   };
-  for (const json& e : lines) {
-    const std::string type = e["type"];
-    if (type == "chat") continue;
-    const double t = e["time_s"];
-    const double force = e["force_n"];
+  for (const json& line : lines) {
+    if (line["type"] == "chat") continue;
+    const Event e = scenarios::EventFromJson(line);
+    const double t = e.time_s;
     for (auto& ep : r.episodes) {  // every event inside an open episode samples its force
-      if (!ep.resolved && !ep.aborted) ep.peak = std::max(ep.peak, force);
+      if (!ep.resolved && !ep.aborted) ep.peak = std::max(ep.peak, e.force_n);
     }
-    const int index = e["index"];
-    if (type == "snag_started") {
+    if (const auto* p = e.As<ev::SnagStarted>()) {
       Episode ep;
-      ep.index = index;
+      ep.index = p->snag;
       ep.start = t;
-      ep.peak = force;
+      ep.peak = e.force_n;
       r.episodes.push_back(ep);
-    } else if (type == "snag_escalated") {
-      if (Episode* ep = open_episode(index)) ep->escalation = t;
-    } else if (type == "snag_resolved") {
-      if (Episode* ep = open_episode(index)) {
+    } else if (const auto* p = e.As<ev::SnagEscalated>()) {
+      if (Episode* ep = open_episode(p->snag)) ep->escalation = t;
+    } else if (const auto* p = e.As<ev::SnagResolved>()) {
+      if (Episode* ep = open_episode(p->snag)) {
         ep->resolved = true;
         ep->end = t;
-        ep->peak = std::max(ep->peak, e["value2"].get<double>());
+        ep->peak = std::max(ep->peak, p->peak_force_n);
       }
-    } else if (type == "recovery_attempt") {
+    } else if (e.As<ev::RecoveryAttempt>() != nullptr) {
       ++r.attempts;
       for (auto& ep : r.episodes) {
         if (!ep.resolved && !ep.aborted) ++ep.attempts;
       }
-    } else if (type == "recovery_timeout") {
-      if (Episode* ep = open_episode(index)) {
+    } else if (const auto* p = e.As<ev::RecoveryTimeout>()) {
+      if (Episode* ep = open_episode(p->snag)) {
         ep->timed_out = true;
         ep->timeout_after = t - ep->escalation;
       }
-    } else if (type == "abort_started") {
+    } else if (e.As<ev::AbortStarted>() != nullptr) {
       r.aborted = true;
       for (auto& ep : r.episodes) {
         if (!ep.resolved && !ep.aborted) {
@@ -115,18 +109,16 @@ Recomputed Recompute(const fs::path& trial_dir) {
           ep.end = t;
         }
       }
-    } else if (type == "waypoint_reached") {
+    } else if (const auto* p = e.As<ev::WaypointReached>()) {
       ++r.waypoints;
-      r.last_waypoint = std::max(r.last_waypoint, index);
-    } else if (type == "prompt_requested") {
-      const int kind = e["a"];
-      r.pain_prompts += kind == kPainPrompt ? 1 : 0;
-      r.speed_prompts += kind == kSpeedPrompt ? 1 : 0;
-    } else if (type == "state_changed") {
-      const int s = e["a"];
-      if (s == kCompleted) r.status = "completed";
-      if (s == kAborted) r.status = "aborted";
-      if (s == kEmergencyStopped) r.status = "emergency_stop";
+      r.last_waypoint = std::max(r.last_waypoint, p->waypoint);
+    } else if (const auto* p = e.As<ev::PromptRequested>()) {
+      r.pain_prompts += p->prompt == PromptKind::kPainGentlerOrAbort ? 1 : 0;
+      r.speed_prompts += p->prompt == PromptKind::kSpeedCheck ? 1 : 0;
+    } else if (const auto* p = e.As<ev::StateChanged>()) {
+      if (p->state == ControllerState::kCompleted) r.status = "completed";
+      if (p->state == ControllerState::kAborted) r.status = "aborted";
+      if (p->state == ControllerState::kEmergencyStopped) r.status = "emergency_stop";
     }
   }
   for (auto& ep : r.episodes) {  // the time series sees every logged tick
