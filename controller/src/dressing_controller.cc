@@ -83,27 +83,24 @@ void DressingController::Reset(const ArmState& state) {
 
 void DressingController::EnterState(ControllerState next) {
   if (next == state_) return;
-  Emit(EventType::kStateChanged, static_cast<std::uint8_t>(next),
-       static_cast<std::uint8_t>(state_));
+  Emit(ev::StateChanged{next, state_});
   state_ = next;
   state_since_ = now_;
 }
 
-void DressingController::Prompt(PromptKind kind) {
-  Emit(EventType::kPromptRequested, static_cast<std::uint8_t>(kind));
-}
+void DressingController::Prompt(PromptKind kind) { Emit(ev::PromptRequested{kind}); }
 
 void DressingController::SetCompliance(bool on) {
   if (on == compliant_) return;
   compliant_ = on;
   if (on) {
     impedance_.SetMode(ImpedanceMode::kCompliance, now_);
-    Emit(EventType::kComplianceOn);
+    Emit(ev::ComplianceOn{});
   } else {
     // The reference restarts where the arm is, so stiffening again pulls nowhere.
     motion_.Reset(tip_.translation());
     impedance_.SetMode(ImpedanceMode::kTrajectory, now_);
-    Emit(EventType::kComplianceOff);
+    Emit(ev::ComplianceOff{});
   }
 }
 
@@ -165,7 +162,7 @@ void DressingController::StartSnagResponse() {
                  force_.force_n());  // hazardous again after the last snag was over: a new one
     snags_.Escalate(now_);
   }
-  Emit(EventType::kPaused, static_cast<std::uint8_t>(state_));
+  Emit(ev::Paused{state_});
   HoldHere();
   hold_point_ = motion_.position();
   if (compliant_) SetCompliance(false);
@@ -193,7 +190,7 @@ void DressingController::StartRobotRecovery() {
 void DressingController::StartAutonomousCycle() {
   Snag& snag = snags_.current();
   ++snag.attempts;
-  Emit(EventType::kRecoveryAttempt, 0, 0, snag.attempts);
+  Emit(ev::RecoveryAttempt{snag.index, snag.attempts});
   SetCompliance(false);
   const Eigen::Vector3d up = Eigen::Vector3d::UnitZ();
   path_offset_ = up * (config_.snag.adjust_step_m * snag.attempts);
@@ -222,7 +219,7 @@ void DressingController::StartAbort(AbortReason reason) {
   }
   abort_reason_ = reason;
   autonomous_active_ = false;
-  Emit(EventType::kAbortStarted, static_cast<std::uint8_t>(reason));
+  Emit(ev::AbortStarted{reason});
   if (compliant_) SetCompliance(false);
   HoldHere();
   if (state_ == ControllerState::kIdle || state_ == ControllerState::kAwaitGarment) {
@@ -232,7 +229,7 @@ void DressingController::StartAbort(AbortReason reason) {
   exit_is_abort_ = true;
   exit_phase_ = ExitPhase::kOpening;
   gripper_ = GripperAction::kOpen;
-  Emit(EventType::kGripper, static_cast<std::uint8_t>(GripperAction::kOpen));
+  Emit(ev::Gripper{GripperAction::kOpen});
   EnterState(ControllerState::kAbortOpening);
 }
 
@@ -240,14 +237,14 @@ void DressingController::StartFinish() {
   exit_is_abort_ = false;
   exit_phase_ = ExitPhase::kOpening;
   gripper_ = GripperAction::kOpen;
-  Emit(EventType::kGripper, static_cast<std::uint8_t>(GripperAction::kOpen));
+  Emit(ev::Gripper{GripperAction::kOpen});
   EnterState(ControllerState::kFinishing);
 }
 
 void DressingController::CheckRecoveryTimeout() {
   if (!autonomous_active_ || now_ - recovery_clock_s_ <= config_.snag.recovery_timeout_s) return;
   const Snag& snag = snags_.current();
-  Emit(EventType::kRecoveryTimeout, 0, 0, snag.index, now_ - snag.escalation_s);
+  Emit(ev::RecoveryTimeout{snag.index, now_ - snag.escalation_s});
   if (strategy_->AsksPersonOnTimeout(snag)) {
     HoldHere();
     StartHumanPrompt();
@@ -302,7 +299,7 @@ void DressingController::StepState() {
       if (arrived && pose_fresh) {
         last_waypoint_ = target_waypoint_;
         path_offset_.setZero();
-        Emit(EventType::kWaypointReached, 0, 0, last_waypoint_);
+        Emit(ev::WaypointReached{last_waypoint_});
         EnterState(ControllerState::kWaypointPause);
       }
       break;
@@ -352,7 +349,7 @@ void DressingController::StepState() {
       if (state_ == ControllerState::kReapproaching &&
           MoveTo(hold_point_ + path_offset_, mo.dressing_speed_mps * speed_factor_)) {
         if (force_.band() == ForceBand::kNormal) ResolveEscalatedSnag();
-        Emit(EventType::kResumed);
+        Emit(ev::Resumed{});
         EnterState(target_waypoint_ == kHandAlign ? ControllerState::kAligning
                                                   : ControllerState::kDressing);
       }
@@ -379,14 +376,14 @@ void DressingController::StepExit() {
       break;
     case ExitPhase::kSafe:
       if (MoveTo(safe_position_, mo.transit_speed_mps)) {
-        Emit(EventType::kSafePoseReached);
+        Emit(ev::SafePoseReached{});
         exit_phase_ = ExitPhase::kHome;
         if (exit_is_abort_) EnterState(ControllerState::kAbortHome);
       }
       break;
     case ExitPhase::kHome:
       if (MoveTo(home_position_, mo.transit_speed_mps)) {
-        Emit(EventType::kHomeReached);
+        Emit(ev::HomeReached{});
         exit_phase_ = ExitPhase::kSettling;
       }
       break;
@@ -413,11 +410,11 @@ ArmCommand DressingController::Tick(const ArmState& state, const PersonPose& pos
   // The robot stopped itself: nothing the controller commands moves it any more.
   if (!IsTerminal(state_)) {
     if (state.robot_mode == RobotMode::kUserStopped) {
-      Emit(EventType::kEmergencyStop);
+      Emit(ev::EmergencyStop{});
       EnterState(ControllerState::kEmergencyStopped);
     } else if (state.robot_mode == RobotMode::kReflex ||
                state.robot_mode == RobotMode::kCommunicationLost) {
-      Emit(EventType::kRobotStopped, static_cast<std::uint8_t>(state.robot_mode));
+      Emit(ev::RobotStopped{state.robot_mode});
       EnterState(ControllerState::kEmergencyStopped);
     }
   }

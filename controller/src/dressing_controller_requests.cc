@@ -6,7 +6,7 @@ namespace rad {
 
 void DressingController::ResumeDressing() {
   SetCompliance(false);
-  Emit(EventType::kResumed);
+  Emit(ev::Resumed{});
   switch (paused_from_) {
     case ControllerState::kAligning:
     case ControllerState::kDressing:
@@ -25,7 +25,7 @@ void DressingController::PauseForUser() {
   if (state_ == ControllerState::kUserPaused) return;
   paused_from_ = state_;
   HoldHere();
-  Emit(EventType::kPaused, static_cast<std::uint8_t>(state_));
+  Emit(ev::Paused{state_});
   EnterState(ControllerState::kUserPaused);
   Prompt(PromptKind::kPaused);
 }
@@ -36,7 +36,7 @@ void DressingController::ReduceSpeed() {
     StartAbort(AbortReason::kMinimumSpeed);
     return;
   }
-  Emit(EventType::kSpeedChanged, 0, 0, -1, next, speed_factor_);
+  Emit(ev::SpeedChanged{next, speed_factor_});
   speed_factor_ = next;
   EnterState(ControllerState::kSpeedCheck);
   Prompt(PromptKind::kSpeedCheck);
@@ -48,14 +48,14 @@ void DressingController::HandleRequest(Request r) {
                               .moving = IsMoving()};
   const RequestRow* row = FindRequestRow(r, state_, now);
   if (row != nullptr) Act(row->action);
-  Emit(EventType::kRequestReceived, static_cast<std::uint8_t>(r), row != nullptr ? 1 : 0);
+  Emit(ev::RequestReceived{r, row != nullptr});
 }
 
 void DressingController::Act(RequestAction action) {
   using A = RequestAction;
   switch (action) {
     case A::kEmergencyStop:
-      Emit(EventType::kEmergencyStop);
+      Emit(ev::EmergencyStop{});
       EnterState(ControllerState::kEmergencyStopped);
       break;
     case A::kAskForGarment:
@@ -66,7 +66,7 @@ void DressingController::Act(RequestAction action) {
       break;
     case A::kGrasp:
       gripper_ = GripperAction::kGrasp;
-      Emit(EventType::kGripper, static_cast<std::uint8_t>(GripperAction::kGrasp));
+      Emit(ev::Gripper{GripperAction::kGrasp});
       EnterState(ControllerState::kGrasping);
       break;
     case A::kAbort:
@@ -76,7 +76,7 @@ void DressingController::Act(RequestAction action) {
       PauseForUser();
       break;
     case A::kResumePaused:
-      Emit(EventType::kResumed);
+      Emit(ev::Resumed{});
       EnterState(paused_from_);
       break;
     case A::kResume:
@@ -87,14 +87,14 @@ void DressingController::Act(RequestAction action) {
       [[fallthrough]];
     case A::kPainPrompt:
       HoldHere();
-      Emit(EventType::kPaused, static_cast<std::uint8_t>(state_));
+      Emit(ev::Paused{state_});
       EnterState(ControllerState::kPainPrompt);
       Prompt(PromptKind::kPainGentlerOrAbort);
       break;
     case A::kPauseGentler:
       paused_from_ = state_;
       HoldHere();
-      Emit(EventType::kPaused, static_cast<std::uint8_t>(state_));
+      Emit(ev::Paused{state_});
       [[fallthrough]];
     case A::kGentler:
       ReduceSpeed();

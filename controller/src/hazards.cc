@@ -13,7 +13,7 @@ void PoseLossHazard::Check(const HazardInput& in, HazardResponse& respond) {
       in.state == ControllerState::kAligning || in.state == ControllerState::kDressing;
   if (!needs_pose) return;
   if (!reported_) {
-    sink_.Emit(EventType::kSensorFault, 1);
+    sink_.Emit(ev::SensorFault{SensorFaultKind::kPoseLost});
     reported_ = true;
   }
   if (in.now_s - in.pose.lost_since_s() > abort_after_s_) respond.Abort(AbortReason::kPoseLost);
@@ -23,7 +23,8 @@ void ForceSensorHazard::Check(const HazardInput& in, HazardResponse& respond) {
   const bool was_faulted = force_.faulted();
   sample_ = force_.Update(in.wrench, in.dt_s);
   if (!force_.faulted() || was_faulted) return;
-  sink_.Emit(EventType::kSensorFault, force_.frozen() ? 2 : 0);
+  sink_.Emit(ev::SensorFault{force_.frozen() ? SensorFaultKind::kForceFrozen
+                                                : SensorFaultKind::kForceInvalid});
   if (aborts_) respond.Abort(AbortReason::kSensorFault);
 }
 
@@ -31,8 +32,7 @@ void ForceBandHazard::Check(const HazardInput& in, HazardResponse& respond) {
   const ForceMonitor::Sample& s = sensor_.sample();
   const Snag& snag = snags_.current();
   if (s.changed) {
-    sink_.Emit(EventType::kBandCrossed, static_cast<std::uint8_t>(s.band),
-               static_cast<std::uint8_t>(s.previous));
+    sink_.Emit(ev::BandCrossed{s.band, s.previous});
   }
   if (!snag.active && s.previous == ForceBand::kNormal && s.band != ForceBand::kNormal) {
     snags_.Begin(in.now_s, in.force.force_n());

@@ -135,9 +135,9 @@ class ConsoleHooks final : public runner::SessionHooks {
     PrintEvent(*out_, e, session_->controller().telemetry(), session_->trial());
   }
   void AfterEvent(const Event& e) override {
-    if (e.type == EventType::kPromptRequested) {
+    if (const auto* p = e.As<ev::PromptRequested>()) {
       out_->Line(e.time_s, Console::Style::kNote, "",
-                 std::string("(you could say: ") + Hint(static_cast<PromptKind>(e.a)) + ")");
+                 std::string("(you could say: ") + Hint(p->prompt) + ")");
     }
   }
   void OnChat(const scenarios::ChatLine& line) override {

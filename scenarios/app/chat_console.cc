@@ -2,12 +2,9 @@
 
 #include <cstdio>
 
-namespace rad::app {
+#include "rad/controller/event_text.h"
 
-const char* WaypointName(int i) {
-  static const char* const kNames[] = {"your hand", "your wrist", "your elbow", "your shoulder"};
-  return i >= 0 && i < 4 ? kNames[i] : "the next point";
-}
+namespace rad::app {
 
 // What the robot is doing, in the words shown to the person; empty for states not worth a line.
 std::string Describe(ControllerState s, int target_waypoint) {
@@ -21,7 +18,7 @@ std::string Describe(ControllerState s, int target_waypoint) {
     case ControllerState::kAligning:
       return "moving to your hand";
     case ControllerState::kDressing:
-      return std::string("pulling the sleeve toward ") + WaypointName(target_waypoint);
+      return std::string("pulling the sleeve toward ") + WaypointForPerson(target_waypoint);
     case ControllerState::kWaypointPause:
       return "";
     case ControllerState::kUserPaused:
@@ -99,53 +96,21 @@ void PrintHelp(Console& out, const scenarios::TrialSpec& trial) {
   out.Text(buf);
 }
 
-// What the controller's events look like on the console; nothing for events not worth a line.
+// What the controller's events look like on the console: state changes described from the
+// telemetry, everything else in the one formatter's words for a person; nothing for events not
+// worth a line.
 void PrintEvent(Console& out, const Event& e, const ControllerTelemetry& tm,
                 const scenarios::TrialSpec& trial) {
-  char buf[200];
-  switch (e.type) {
-    case EventType::kStateChanged: {
-      const auto s = static_cast<ControllerState>(e.a);
-      const std::string what = Describe(s, tm.target_waypoint);
-      if (!what.empty()) out.Line(e.time_s, Console::Style::kNote, "", "· " + what);
-      break;
-    }
-    case EventType::kWaypointReached:
-      out.Line(e.time_s, Console::Style::kNote, "",
-               std::string("· reached ") + WaypointName(e.index));
-      break;
-    case EventType::kSnagStarted:
-      std::snprintf(buf, sizeof buf, "! force %.1f N: above %.0f N, a possible snag", e.force_n,
-                    trial.controller.force.potential_snag_n);
-      out.Line(e.time_s, Console::Style::kWarn, "", buf);
-      break;
-    case EventType::kSnagEscalated:
-      std::snprintf(buf, sizeof buf, "! force %.1f N: above %.0f N, hazardous: stopping", e.force_n,
-                    trial.controller.force.hazardous_n);
-      out.Line(e.time_s, Console::Style::kWarn, "", buf);
-      break;
-    case EventType::kSnagResolved:
-      std::snprintf(buf, sizeof buf, "· force back to normal (%.1f N) after %.1f s", e.force_n,
-                    e.value);
-      out.Line(e.time_s, Console::Style::kNote, "", buf);
-      break;
-    case EventType::kSpeedChanged:
-      std::snprintf(buf, sizeof buf, "· speed %.0f%% -> %.0f%% of the dressing speed",
-                    100.0 * e.value2, 100.0 * e.value);
-      out.Line(e.time_s, Console::Style::kNote, "", buf);
-      break;
-    case EventType::kAbortStarted:
-      out.Line(e.time_s, Console::Style::kWarn, "",
-               "aborting (" + std::string(ToString(static_cast<AbortReason>(e.a))) + ")");
-      break;
-    case EventType::kSafePoseReached:
-      out.Line(e.time_s, Console::Style::kNote, "", "· at the safe pose, away from you");
-      break;
-    case EventType::kEmergencyStop:
-      out.Line(e.time_s, Console::Style::kWarn, "", "EMERGENCY STOP");
-      break;
-    default:
-      break;
+  if (const auto* p = e.As<ev::StateChanged>()) {
+    const std::string what = Describe(p->state, tm.target_waypoint);
+    if (!what.empty()) out.Line(e.time_s, Console::Style::kNote, "", "· " + what);
+    return;
+  }
+  const EventTextContext context{trial.controller.force.potential_snag_n,
+                                 trial.controller.force.hazardous_n};
+  const std::string line = FormatEventForPerson(e, context);
+  if (!line.empty()) {
+    out.Line(e.time_s, IsWarning(e) ? Console::Style::kWarn : Console::Style::kNote, "", line);
   }
 }
 

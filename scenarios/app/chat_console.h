@@ -163,8 +163,6 @@ class Console {
   std::string typed_;
 };
 
-// Where the sleeve goes next, in the person's words.
-const char* WaypointName(int i);
 // What the robot is doing, in the words shown to the person; empty for states not worth a line.
 std::string Describe(ControllerState s, int target_waypoint);
 // What the person might type after each question.

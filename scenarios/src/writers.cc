@@ -10,6 +10,7 @@
 
 #include "rad/common/yaml_reader.h"
 #include "rad/controller/waypoints.h"
+#include "rad/scenarios/event_json.h"
 
 namespace rad::scenarios {
 namespace {
@@ -26,88 +27,8 @@ std::string Printf(const char* format, ...) {
 
 const char* WaypointLabel(int w) { return WaypointName(w, "none"); }
 
-std::string Describe(const Event& e, const LogContext& c) {
-  switch (e.type) {
-    case EventType::kStateChanged:
-      return Printf("state %s -> %s",
-                    std::string(ToString(static_cast<ControllerState>(e.b))).c_str(),
-                    std::string(ToString(static_cast<ControllerState>(e.a))).c_str());
-    case EventType::kBandCrossed: {
-      const auto to = static_cast<ForceBand>(e.a);
-      const auto from = static_cast<ForceBand>(e.b);
-      if (to == ForceBand::kHazardous) {
-        return Printf("%.0f N crossed | force %.4f N", c.hazardous_n, e.force_n);
-      }
-      return Printf("force band %s -> %s | force %.4f N", std::string(ToString(from)).c_str(),
-                    std::string(ToString(to)).c_str(), e.force_n);
-    }
-    case EventType::kSnagStarted:
-      return Printf("potential snag %d detected (%.0f N) | force %.4f N", e.index,
-                    c.potential_snag_n, e.force_n);
-    case EventType::kSnagEscalated:
-      return Printf("snag %d escalated above %.0f N | force %.4f N", e.index, c.hazardous_n,
-                    e.force_n);
-    case EventType::kSnagResolved:
-      if (e.a == 0) {
-        return Printf("potential snag %d over after %.4f s, peak %.4f N | force %.4f N", e.index,
-                      e.value, e.value2, e.force_n);
-      }
-      return Printf("snag %d resolved | force %.4f N | recovery duration %.4f s (%d attempts)",
-                    e.index, e.force_n, e.value, e.b);
-    case EventType::kPaused:
-      return Printf("robot paused (was %s)",
-                    std::string(ToString(static_cast<ControllerState>(e.a))).c_str());
-    case EventType::kComplianceOn:
-      return "switched to compliance mode";
-    case EventType::kComplianceOff:
-      return "switched back to trajectory mode";
-    case EventType::kPromptRequested:
-      return Printf("prompt: %s", std::string(ToString(static_cast<PromptKind>(e.a))).c_str());
-    case EventType::kRequestReceived:
-      return Printf("request %s %s", std::string(ToString(static_cast<Request>(e.a))).c_str(),
-                    e.b ? "acted on" : "ignored in this state");
-    case EventType::kRecoveryAttempt:
-      return Printf("recovery attempt %d: retract and retry", e.index);
-    case EventType::kRecoveryTimeout:
-      return Printf("recovery gave up on snag %d, %.4f s after the escalation", e.index, e.value);
-    case EventType::kResumed:
-      return "dressing resumed";
-    case EventType::kSpeedChanged:
-      return Printf("speed factor %.2f -> %.2f", e.value2, e.value);
-    case EventType::kWaypointReached:
-      return Printf("waypoint %s reached", WaypointLabel(e.index));
-    case EventType::kGripper:
-      switch (static_cast<GripperAction>(e.a)) {
-        case GripperAction::kOpen:
-          return "gripper opened";
-        case GripperAction::kGrasp:
-          return "gripper closing on the garment";
-        default:
-          return "gripper unchanged";
-      }
-    case EventType::kAbortStarted:
-      return Printf("abort started (%s)",
-                    std::string(ToString(static_cast<AbortReason>(e.a))).c_str());
-    case EventType::kSafePoseReached:
-      return "safe pose reached";
-    case EventType::kHomeReached:
-      return "home reached";
-    case EventType::kEmergencyStop:
-      return Printf("EMERGENCY STOP | force %.4f N", e.force_n);
-    case EventType::kSensorFault:
-      switch (e.a) {
-        case 0:
-          return "sensor fault: force reading invalid";
-        case 1:
-          return "sensor fault: person pose lost";
-        default:
-          return "sensor fault: force reading frozen";
-      }
-    case EventType::kRobotStopped:
-      return Printf("the robot stopped itself (mode %d)", e.a);
-  }
-  return "?";
-}
+// The time column of events.log [s], to the tick: "    22.258 s  ".
+std::string Stamp(double t_s) { return Printf("%10s s  ", FormatTime(t_s).c_str()); }
 
 // Merges events and chat lines by time; at equal times events come first (the prompt is
 // emitted before its text is shown; a reply is typed before the event that acts on it, but is
@@ -228,13 +149,13 @@ void WriteFileAtomic(const std::filesystem::path& path, const std::string& conte
 }
 
 std::string FormatEventsLog(const std::vector<Event>& events, const std::vector<ChatLine>& chat,
-                            const LogContext& context) {
+                            const EventTextContext& context) {
   std::string out;
   Merge(
       events, chat,
-      [&](const Event& e) { out += Printf("%11.4f s  ", e.time_s) + Describe(e, context) + "\n"; },
+      [&](const Event& e) { out += Stamp(e.time_s) + FormatEvent(e, context) + "\n"; },
       [&](const ChatLine& c) {
-        out += Printf("%11.4f s  ", c.time_s) +
+        out += Stamp(c.time_s) +
                (c.speaker == "robot" ? "robot says: \"" : "participant types: \"") + c.text +
                "\"\n";
       });
@@ -242,25 +163,20 @@ std::string FormatEventsLog(const std::vector<Event>& events, const std::vector<
 }
 
 std::string FormatEventsJsonl(const std::vector<Event>& events, const std::vector<ChatLine>& chat,
-                              const LogContext& context) {
+                              const EventTextContext& context) {
   std::string out;
   Merge(
       events, chat,
       [&](const Event& e) {
-        nlohmann::json j{{"time_s", e.time_s},
-                         {"type", std::string(ToString(e.type))},
-                         {"a", e.a},
-                         {"b", e.b},
-                         {"index", e.index},
-                         {"force_n", e.force_n},
-                         {"value", e.value},
-                         {"value2", e.value2},
-                         {"text", Describe(e, context)}};
+        nlohmann::ordered_json j = EventToJson(e);
+        j["text"] = FormatEvent(e, context);
         out += j.dump() + "\n";
       },
       [&](const ChatLine& c) {
-        nlohmann::json j{
-            {"time_s", c.time_s}, {"type", "chat"}, {"speaker", c.speaker}, {"text", c.text}};
+        const nlohmann::ordered_json j{{"time_s", RoundToTick(c.time_s)},
+                                       {"type", "chat"},
+                                       {"speaker", c.speaker},
+                                       {"text", c.text}};
         out += j.dump() + "\n";
       });
   return out;
@@ -271,9 +187,10 @@ std::string FormatTimeseriesCsv(const std::vector<TimeSample>& samples, int num_
   for (int i = 0; i < num_snags; ++i) out += Printf(",snag_%d_tension_n", i + 1);
   out += "\n";
   for (const TimeSample& s : samples) {
-    out += Printf("%.4f,%.4f,%.4f,%.4f,%.4f,%.5f,%.3f,%s,%s", s.time_s, s.force_xyz_n[0],
-                  s.force_xyz_n[1], s.force_xyz_n[2], s.force_n, s.ee_speed_mps, s.speed_factor,
-                  std::string(ToString(s.state)).c_str(), WaypointLabel(s.waypoint));
+    out +=
+        Printf("%s,%.4f,%.4f,%.4f,%.4f,%.5f,%.3f,%s,%s", FormatTime(s.time_s).c_str(),
+               s.force_xyz_n[0], s.force_xyz_n[1], s.force_xyz_n[2], s.force_n, s.ee_speed_mps,
+               s.speed_factor, std::string(ToString(s.state)).c_str(), WaypointLabel(s.waypoint));
     for (int i = 0; i < num_snags; ++i) {
       const double t = i < static_cast<int>(s.snag_tensions_n.size()) ? s.snag_tensions_n[i] : 0.0;
       out += Printf(",%.4f", t);
@@ -293,7 +210,7 @@ std::vector<Table> BuildTables(const std::vector<SetSummary>& sets,
     t.header = {"Event", "Time (s)", "Since escalation (s)"};
     const double e0 = first_snag.escalated_s;
     auto row = [&](const std::string& what, double time) {
-      t.rows.push_back({what, Fixed(time, 4), Fixed(time - e0, 4)});
+      t.rows.push_back({what, FormatTime(time), FormatTime(time - e0)});
     };
     row("Potential snag detected (" + Fixed(first_snag.potential_force_n, 2) + " N)",
         first_snag.potential_s);
@@ -306,7 +223,7 @@ std::vector<Table> BuildTables(const std::vector<SetSummary>& sets,
     t.note =
         "Time: trial clock from the start of the trial. Since escalation: time minus the "
         "escalation time. Recovery duration reported by the controller: " +
-        Fixed(first_snag.recovery_s, 4) +
+        FormatTime(first_snag.recovery_s) +
         " s (escalation to resolution); force at "
         "resolution: " +
         Fixed(first_snag.resolved_force_n, 2) + " N (filtered magnitude).";
@@ -573,8 +490,8 @@ bool AllPass(const std::vector<ComparisonRow>& rows) {
 TrialSummary WriteTrialOutputs(const std::filesystem::path& dir, const TrialSet& set,
                                const TrialSpec& trial, const TrialRecord& record) {
   const std::filesystem::path out = dir / set.name / trial.id;
-  const LogContext context{trial.controller.force.potential_snag_n,
-                           trial.controller.force.hazardous_n};
+  const EventTextContext context{trial.controller.force.potential_snag_n,
+                                 trial.controller.force.hazardous_n};
   WriteFileAtomic(out / "events.log", FormatEventsLog(record.events, record.chat, context));
   WriteFileAtomic(out / "events.jsonl", FormatEventsJsonl(record.events, record.chat, context));
   WriteFileAtomic(out / "timeseries.csv",

@@ -39,9 +39,19 @@ struct Bench {
     const HazardInput in{now_s, 1e-3, state, last_waypoint, wrench, force, pose};
     for (Hazard* h : hazards) h->Check(in, response);
   }
-  [[nodiscard]] int Count(EventType t, int a = -1) const {
+  [[nodiscard]] int Count(EventType t) const {
     int n = 0;
-    for (const Event& e : events) n += e.type == t && (a < 0 || e.a == a) ? 1 : 0;
+    for (const Event& e : events) n += e.type() == t ? 1 : 0;
+    return n;
+  }
+  // Events of payload type P for which `pred` holds.
+  template <class P, class F>
+  [[nodiscard]] int Count(F&& pred) const {
+    int n = 0;
+    for (const Event& e : events) {
+      const P* p = e.As<P>();
+      n += p != nullptr && pred(*p) ? 1 : 0;
+    }
     return n;
   }
 };
@@ -78,7 +88,7 @@ TEST(ForceBandHazard, ASnagThatNeverEscalatedEndsInTheNormalBand) {
   b.Tick(list, 20.0);
   b.Tick(list, 25.0);
   b.Tick(list, 1.0);
-  ASSERT_EQ(b.Count(EventType::kSnagResolved, 0), 1);
+  ASSERT_EQ(b.Count<ev::SnagResolved>([](const auto& p) { return !p.escalated; }), 1);
   EXPECT_EQ(snags.count(), 1);
   EXPECT_FALSE(snags.current().active);
 }
@@ -92,7 +102,8 @@ TEST(ForceSensorHazard, InvalidReadingsFaultOnceAndAbortUnlessTheBaseline) {
     for (int i = 0; i < b.force_config.max_invalid_samples + 5; ++i) {
       b.Tick(list, std::numeric_limits<double>::quiet_NaN());
     }
-    EXPECT_EQ(b.Count(EventType::kSensorFault, 0), 1);
+    EXPECT_EQ(b.Count<ev::SensorFault>(
+                  [](const auto& p) { return p.kind == SensorFaultKind::kForceInvalid; }), 1);
     EXPECT_EQ(b.response.aborts.size(), aborts ? 1u : 0u);
   }
 }
@@ -112,7 +123,8 @@ TEST(PoseLossHazard, ReportsOncePerLossAndAbortsAfterTheLimitOnlyWhileThePathNee
     b.pose.Update(PersonPose{}, b.now_s, 1e-3);
     b.Tick(list, 0.0);
   }
-  EXPECT_EQ(b.Count(EventType::kSensorFault, 1), 1);
+  EXPECT_EQ(b.Count<ev::SensorFault>(
+                [](const auto& p) { return p.kind == SensorFaultKind::kPoseLost; }), 1);
   ASSERT_EQ(b.response.aborts.size(), 1u);
   EXPECT_EQ(b.response.aborts[0], AbortReason::kPoseLost);
   // Timed from when the pose went stale (the first tick), not from when the path needed it.

@@ -123,7 +123,8 @@ TEST(SnagStrategy, OneRegistryLineAddsAStrategy) {
   EXPECT_EQ(rig.Count(EventType::kAbortStarted), 0);
   rig.Send(Request::kAbort);
   ASSERT_TRUE(rig.RunToEnd(60.0));
-  EXPECT_EQ(rig.First(EventType::kAbortStarted)->a, uint8_t(AbortReason::kUserRequest));
+  EXPECT_EQ(rig.First(EventType::kAbortStarted)->As<ev::AbortStarted>()->reason,
+            AbortReason::kUserRequest);
 }
 
 }  // namespace

@@ -91,8 +91,9 @@ TEST(StrategyTable, EveryRequestInEveryWaitingOrMovingState) {
           << ToString(rig.controller().state());
       const Event* received = rig.Last(EventType::kRequestReceived);
       ASSERT_NE(received, nullptr);
-      EXPECT_EQ(received->a, uint8_t(r));
-      EXPECT_EQ(received->b, row != nullptr ? 1 : 0) << ToString(from) << " " << ToString(r);
+      EXPECT_EQ(received->As<ev::RequestReceived>()->request, r);
+      EXPECT_EQ(received->As<ev::RequestReceived>()->acted, row != nullptr)
+          << ToString(from) << " " << ToString(r);
     }
   }
 }

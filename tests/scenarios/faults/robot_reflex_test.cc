@@ -31,7 +31,7 @@ trials:
 
 int Count(const TrialResult& r, EventType type) {
   return static_cast<int>(std::count_if(r.record.events.begin(), r.record.events.end(),
-                                        [&](const Event& e) { return e.type == type; }));
+                                        [&](const Event& e) { return e.type() == type; }));
 }
 
 TEST(RobotReflex, SceneReflexStopsTheRobotInTheBatchReplay) {

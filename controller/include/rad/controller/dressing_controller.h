@@ -109,9 +109,9 @@ class DressingController final : private HazardResponse {
   void StepState();
   void StepExit();
   void EnterState(ControllerState next);
-  void Emit(EventType type, std::uint8_t a = 0, std::uint8_t b = 0, std::int32_t index = -1,
-            double value = 0.0, double value2 = 0.0) {
-    sink_.Emit(type, a, b, index, value, value2);
+  template <class Payload>
+  void Emit(const Payload& payload) {
+    sink_.Emit(payload);
   }
   void Prompt(PromptKind kind);
   void SetCompliance(bool on);

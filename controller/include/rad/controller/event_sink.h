@@ -3,8 +3,6 @@
 // Every emission of every part goes through `Emit`, so the event format changes in one place.
 #pragma once
 
-#include <cstdint>
-
 #include "rad/controller/events.h"
 #include "rad/controller/force_monitor.h"
 
@@ -18,18 +16,10 @@ class EventSink {
   EventSink(const EventSink&) = delete;
   EventSink& operator=(const EventSink&) = delete;
 
-  void Emit(EventType type, std::uint8_t a = 0, std::uint8_t b = 0, std::int32_t index = -1,
-            double value = 0.0, double value2 = 0.0) {
-    Event e;
-    e.time_s = now_s_;
-    e.type = type;
-    e.a = a;
-    e.b = b;
-    e.index = index;
-    e.force_n = force_.force_n();
-    e.value = value;
-    e.value2 = value2;
-    buffer_.Push(e);
+  // One typed event (a payload of rad::ev), stamped with the tick's time and filtered force.
+  template <class Payload>
+  void Emit(const Payload& payload) {
+    buffer_.Push(Event{now_s_, force_.force_n(), EventData(payload)});
   }
 
  private:

@@ -34,22 +34,21 @@ class SnagTracker {
     snag_.index = count_++;
     snag_.start_s = now_s;
     snag_.peak_n = force_n;
-    sink_.Emit(EventType::kSnagStarted, 0, 0, snag_.index);
+    sink_.Emit(ev::SnagStarted{snag_.index});
   }
   // The hazardous band reached; once per snag.
   void Escalate(double now_s) {
     if (snag_.escalated) return;
     snag_.escalated = true;
     snag_.escalation_s = now_s;
-    sink_.Emit(EventType::kSnagEscalated, 0, 0, snag_.index);
+    sink_.Emit(ev::SnagEscalated{snag_.index});
   }
   // Ends the active snag; an escalated one reports its time since the escalation [s].
   void Resolve(double now_s) {
     if (!snag_.active) return;
     const bool esc = snag_.escalated;
-    sink_.Emit(EventType::kSnagResolved, esc ? 1 : 0,
-               esc ? static_cast<std::uint8_t>(snag_.attempts < 255 ? snag_.attempts : 255) : 0,
-               snag_.index, now_s - (esc ? snag_.escalation_s : snag_.start_s), snag_.peak_n);
+    sink_.Emit(ev::SnagResolved{snag_.index, now_s - (esc ? snag_.escalation_s : snag_.start_s),
+                                esc ? snag_.attempts : 0, snag_.peak_n, esc});
     snag_.active = false;
   }
 
