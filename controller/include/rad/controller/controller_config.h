@@ -7,6 +7,7 @@
 #include <array>
 #include <string>
 
+#include "rad/common/field_table.h"
 #include "rad/common/yaml_reader.h"
 #include "rad/controller/arm_types.h"
 #include "rad/controller/force_monitor.h"
@@ -78,6 +79,8 @@ struct ControllerConfig {
   GripperConfig gripper;
 };
 
+// Every key of the configuration: parsing, ToYaml and the key tables in controller/README.md.
+const FieldTable<ControllerConfig>& ControllerConfigFields();
 // Reads the mapping `map` (every key optional, unknown keys rejected). @throws ConfigError.
 ControllerConfig ParseControllerConfig(YamlMap& map);
 // Loads a YAML file whose top level is the controller mapping. @throws ConfigError.
