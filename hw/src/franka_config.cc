@@ -1,57 +1,65 @@
 #include "rad/hw/franka_config.h"
 
-#include <algorithm>
-#include <vector>
-
 namespace rad::hw {
 namespace {
 
-template <std::size_t N>
-std::vector<double> ToVec(const std::array<double, N>& a) {
-  return {a.begin(), a.end()};
+FieldTable<CollisionBehavior> CollisionFields() {
+  using C = CollisionBehavior;
+  FieldTable<C> t;
+  t.Doubles("lower_torque_nm", &C::lower_torque_nm, 0, 200, "N m", "contact flags, per joint")
+      .Doubles("upper_torque_nm", &C::upper_torque_nm, 0, 200, "N m", "reflex, per joint")
+      .Doubles("lower_force", &C::lower_force, 0, 300, "N x3, N m x3", "contact flags, Cartesian")
+      .Doubles("upper_force", &C::upper_force, 0, 300, "N x3, N m x3", "reflex, Cartesian");
+  return t;
 }
-template <std::size_t N>
-std::array<double, N> ToArr(const std::vector<double>& v) {
-  std::array<double, N> out{};
-  std::copy_n(v.begin(), N, out.begin());
-  return out;
+
+FieldTable<GripperOptions> GripperFields() {
+  using G = GripperOptions;
+  FieldTable<G> t;
+  t.Bool("enabled", &G::enabled, "false: the arm runs without franka::Gripper")
+      .Bool("home_on_start", &G::home_on_start,
+            "calibrate the fingers once when the session starts")
+      .Double("grasp_width_m", &G::grasp_width_m, 0.0, 0.08, "m",
+              "width the fingers close to on the garment")
+      .Double("grasp_speed_mps", &G::grasp_speed_mps, 0.001, 0.1, "m/s", "closing speed")
+      .Double("grasp_force_n", &G::grasp_force_n, 1.0, 70.0, "N", "grasp force")
+      .Double("epsilon_inner_m", &G::epsilon_inner_m, 0.0, 0.08, "m",
+              "grasp tolerance, narrower than grasp_width_m")
+      .Double("epsilon_outer_m", &G::epsilon_outer_m, 0.0, 0.08, "m",
+              "grasp tolerance, wider (fabric is soft)")
+      .Double("open_width_m", &G::open_width_m, 0.0, 0.08, "m", "fully open")
+      .Double("open_speed_mps", &G::open_speed_mps, 0.001, 0.1, "m/s", "opening speed");
+  return t;
+}
+
+FieldTable<FrankaOptions> BuildFrankaFields() {
+  using O = FrankaOptions;
+  FieldTable<O> t;
+  t.String("robot_ip", &O::robot_ip, "the Panda's control (FCI) address; set by --robot")
+      .Bool("enforce_realtime", &O::enforce_realtime,
+            "refuse to run without a real-time kernel (kEnforce)")
+      .Bool("limit_rate", &O::limit_rate, "libfranka's torque-rate limiter")
+      .Double("cutoff_frequency_hz", &O::cutoff_frequency_hz, 1.0, 1000.0, "Hz",
+              "libfranka's low-pass on the commanded torques")
+      .Double("model_check_tolerance_m", &O::model_check_tolerance_m, 0.0, 0.2, "m",
+              "largest URDF vs franka::Model kinematics mismatch at start")
+      .Double("reflex_margin_n", &O::reflex_margin_n, 0.0, 100.0, "N",
+              "required gap between the hazardous force and the reflex thresholds")
+      .Section("collision_behavior", &O::collision, CollisionFields())
+      .Section("gripper", &O::gripper, GripperFields());
+  return t;
 }
 
 }  // namespace
 
+const FieldTable<FrankaOptions>& FrankaOptionsFields() {
+  static const FieldTable<FrankaOptions> kFields = BuildFrankaFields();
+  return kFields;
+}
+
 FrankaOptions ParseFrankaOptions(YamlMap& map) {
   FrankaOptions o;
-  o.robot_ip = map.String("robot_ip", o.robot_ip);
-  o.enforce_realtime = map.Bool("enforce_realtime", o.enforce_realtime);
-  o.limit_rate = map.Bool("limit_rate", o.limit_rate);
-  o.cutoff_frequency_hz = map.Double("cutoff_frequency_hz", o.cutoff_frequency_hz, 1.0, 1000.0);
-  o.model_check_tolerance_m =
-      map.Double("model_check_tolerance_m", o.model_check_tolerance_m, 0.0, 0.2);
-  o.reflex_margin_n = map.Double("reflex_margin_n", o.reflex_margin_n, 0.0, 100.0);
-  {
-    YamlMap m = map.Map("collision_behavior");
-    auto& c = o.collision;
-    c.lower_torque_nm = ToArr<7>(m.Doubles("lower_torque_nm", ToVec(c.lower_torque_nm), 7, 0, 200));
-    c.upper_torque_nm = ToArr<7>(m.Doubles("upper_torque_nm", ToVec(c.upper_torque_nm), 7, 0, 200));
-    c.lower_force = ToArr<6>(m.Doubles("lower_force", ToVec(c.lower_force), 6, 0, 300));
-    c.upper_force = ToArr<6>(m.Doubles("upper_force", ToVec(c.upper_force), 6, 0, 300));
-    m.Finish();
-  }
-  {
-    YamlMap m = map.Map("gripper");
-    auto& g = o.gripper;
-    g.enabled = m.Bool("enabled", g.enabled);
-    g.home_on_start = m.Bool("home_on_start", g.home_on_start);
-    g.grasp_width_m = m.Double("grasp_width_m", g.grasp_width_m, 0.0, 0.08);
-    g.grasp_speed_mps = m.Double("grasp_speed_mps", g.grasp_speed_mps, 0.001, 0.1);
-    g.grasp_force_n = m.Double("grasp_force_n", g.grasp_force_n, 1.0, 70.0);
-    g.epsilon_inner_m = m.Double("epsilon_inner_m", g.epsilon_inner_m, 0.0, 0.08);
-    g.epsilon_outer_m = m.Double("epsilon_outer_m", g.epsilon_outer_m, 0.0, 0.08);
-    g.open_width_m = m.Double("open_width_m", g.open_width_m, 0.0, 0.08);
-    g.open_speed_mps = m.Double("open_speed_mps", g.open_speed_mps, 0.001, 0.1);
-    m.Finish();
-  }
-  map.Finish();
+  FrankaOptionsFields().Read(map, &o);
   return o;
 }
 
@@ -61,29 +69,6 @@ FrankaOptions LoadFrankaOptions(const std::string& path) {
   return ParseFrankaOptions(map);
 }
 
-YAML::Node ToYaml(const FrankaOptions& o) {
-  YAML::Node n;
-  n["robot_ip"] = o.robot_ip;
-  n["enforce_realtime"] = o.enforce_realtime;
-  n["limit_rate"] = o.limit_rate;
-  n["cutoff_frequency_hz"] = o.cutoff_frequency_hz;
-  n["model_check_tolerance_m"] = o.model_check_tolerance_m;
-  n["reflex_margin_n"] = o.reflex_margin_n;
-  n["collision_behavior"]["lower_torque_nm"] = ToVec(o.collision.lower_torque_nm);
-  n["collision_behavior"]["upper_torque_nm"] = ToVec(o.collision.upper_torque_nm);
-  n["collision_behavior"]["lower_force"] = ToVec(o.collision.lower_force);
-  n["collision_behavior"]["upper_force"] = ToVec(o.collision.upper_force);
-  const auto& g = o.gripper;
-  n["gripper"]["enabled"] = g.enabled;
-  n["gripper"]["home_on_start"] = g.home_on_start;
-  n["gripper"]["grasp_width_m"] = g.grasp_width_m;
-  n["gripper"]["grasp_speed_mps"] = g.grasp_speed_mps;
-  n["gripper"]["grasp_force_n"] = g.grasp_force_n;
-  n["gripper"]["epsilon_inner_m"] = g.epsilon_inner_m;
-  n["gripper"]["epsilon_outer_m"] = g.epsilon_outer_m;
-  n["gripper"]["open_width_m"] = g.open_width_m;
-  n["gripper"]["open_speed_mps"] = g.open_speed_mps;
-  return n;
-}
+YAML::Node ToYaml(const FrankaOptions& o) { return FrankaOptionsFields().ToYaml(o); }
 
 }  // namespace rad::hw

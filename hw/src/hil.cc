@@ -1,6 +1,7 @@
 #include "rad/hw/hil.h"
 
 #include <algorithm>
+#include <limits>
 
 namespace rad::hw {
 
@@ -11,33 +12,61 @@ HilOptions HilOptionsFor(const FrankaOptions& robot) {
   return o;
 }
 
+namespace {
+
+FieldTable<LoopOptions> LoopFields() {
+  using L = LoopOptions;
+  FieldTable<L> t;
+  t.Int("fifo_priority", &L::fifo_priority, 1, 99, "", "SCHED_FIFO priority of the control thread")
+      .Int("overrun_limit", &L::overrun_limit, 1, kMaxOverrunLimit, "count",
+           "missed deadlines within overrun_window_s that stop the run safely")
+      .Double("overrun_window_s", &L::overrun_window_s, 1e-3, 10.0, "s",
+              "window of the overrun rule")
+      .Double("max_duration_s", &L::max_duration_s, 0.0, 1e6, "s",
+              "end after this much wall time; 0 runs until the end");
+  return t;
+}
+
+FieldTable<LossBurst> BurstFields() {
+  FieldTable<LossBurst> t;
+  t.Double("start_s", &LossBurst::start_s, 0.0, 1e6, "s", "backend time of the first lost period")
+      .Int("periods", &LossBurst::periods, 0, 1000000, "count", "consecutive periods lost");
+  return t;
+}
+
+FieldTable<FaultPlan> FaultFields() {
+  using F = FaultPlan;
+  FieldTable<F> t;
+  t.Double("loss_probability", &F::loss_probability, 0.0, 1.0, "",
+           "each period independently lost with this chance")
+      .Int("seed", &F::seed, 0, std::numeric_limits<int>::max(), "",
+           "for loss_probability; same seed, same losses")
+      .Int("max_consecutive_lost", &F::max_consecutive_lost, 1, 100000, "count",
+           "the robot stops once this many are lost in a row")
+      .Double("reflex_force_n", &F::reflex_force_n, 0.0, 1000.0, "N",
+              "reflex above this end-effector force; 0 disables it")
+      .Double("reflex_at_s", &F::reflex_at_s, -1.0, 1e6, "s",
+              "scripted reflex at this backend time; < 0 never")
+      .List("loss_bursts", &F::bursts, BurstFields(), "scripted runs of lost periods");
+  return t;
+}
+
+FieldTable<HilOptions> BuildHilFields() {
+  FieldTable<HilOptions> t;
+  t.Inline(&HilOptions::loop, LoopFields()).Inline(&HilOptions::faults, FaultFields());
+  return t;
+}
+
+}  // namespace
+
+const FieldTable<HilOptions>& HilOptionsFields() {
+  static const FieldTable<HilOptions> kFields = BuildHilFields();
+  return kFields;
+}
+
 HilOptions ParseHilOptions(YamlMap& map, const HilOptions& defaults) {
   HilOptions o = defaults;
-  LoopOptions& l = o.loop;
-  l.fifo_priority = map.Int("fifo_priority", l.fifo_priority, 1, 99);
-  l.overrun_limit = map.Int("overrun_limit", l.overrun_limit, 1, kMaxOverrunLimit);
-  l.overrun_window_s = map.Double("overrun_window_s", l.overrun_window_s, 1e-3, 10.0);
-  l.max_duration_s = map.Double("max_duration_s", l.max_duration_s, 0.0, 1e6);
-  FaultPlan& f = o.faults;
-  f.loss_probability = map.Double("loss_probability", f.loss_probability, 0.0, 1.0);
-  f.seed = static_cast<std::uint64_t>(map.Int("seed", static_cast<int>(f.seed), 0));
-  f.max_consecutive_lost = map.Int("max_consecutive_lost", f.max_consecutive_lost, 1, 100000);
-  f.reflex_force_n = map.Double("reflex_force_n", f.reflex_force_n, 0.0, 1000.0);
-  f.reflex_at_s = map.Double("reflex_at_s", f.reflex_at_s, -1.0, 1e6);
-  const YAML::Node bursts = map.Node("loss_bursts");
-  if (bursts) {
-    if (!bursts.IsSequence()) throw map.ErrorAt(bursts, "loss_bursts must be a list");
-    f.bursts.clear();
-    for (const YAML::Node& b : bursts) {
-      YamlMap bm(b, map.file(), map.KeyPath("loss_bursts"));
-      LossBurst burst;
-      burst.start_s = bm.Double("start_s", 0.0, 0.0, 1e6);
-      burst.periods = bm.Int("periods", 0, 0, 1000000);
-      bm.Finish();
-      f.bursts.push_back(burst);
-    }
-  }
-  map.Finish();
+  HilOptionsFields().Read(map, &o);
   return o;
 }
 

@@ -4,192 +4,306 @@
 
 #include <cmath>
 #include <limits>
-#include <sstream>
+#include <utility>
 
 namespace rad::sim {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::max();
 
-template <std::size_t N>
-std::array<double, N> Array(YamlMap& map, const std::string& key, const std::array<double, N>& def,
-                            double lo = -kInf, double hi = kInf) {
-  const std::vector<double> v =
-      map.Doubles(key, std::vector<double>(def.begin(), def.end()), N, lo, hi);
-  std::array<double, N> out{};
-  for (std::size_t i = 0; i < N; ++i) out[i] = v[i];
-  return out;
-}
-
 const std::vector<std::string> kKinds{"fabric_caught", "direct_force"};
 const std::vector<std::string> kAnchors{"upper_arm", "forearm", "hand", "robot", "world"};
 const std::vector<std::string> kReleases{"person_help", "retraction", "never"};
 
-int IndexOf(const std::vector<std::string>& list, const std::string& v) {
-  for (std::size_t i = 0; i < list.size(); ++i) {
-    if (list[i] == v) return static_cast<int>(i);
-  }
-  return 0;
+template <typename E>
+std::vector<std::pair<std::string, E>> Named(const std::vector<std::string>& names) {
+  std::vector<std::pair<std::string, E>> out;
+  for (std::size_t i = 0; i < names.size(); ++i) out.emplace_back(names[i], static_cast<E>(i));
+  return out;
 }
 
-void ReadPhysics(YamlMap m, PhysicsConfig* c) {
-  c->timestep_s = m.Double("timestep_s", c->timestep_s, 1e-5, 0.01);
-  c->solver_iterations = m.Int("solver_iterations", c->solver_iterations, 1, 1000);
-  c->control_period_s = m.Double("control_period_s", c->control_period_s, 1e-4, 0.1);
-  c->solver = m.Choice("solver", c->solver, {"Newton", "CG", "PGS"});
-  c->tolerance = m.Double("tolerance", c->tolerance, 0.0, 1.0);
-  c->jacobian = m.Choice("jacobian", c->jacobian, {"dense", "sparse"});
-  const double ratio = c->control_period_s / c->timestep_s;
-  if (std::abs(ratio - std::round(ratio)) > 1e-9) {
-    throw m.ErrorAt(m.node(),
-                    "'physics.control_period_s' must be a whole multiple of "
-                    "'physics.timestep_s'");
-  }
-  m.Finish();
+FieldTable<PhysicsConfig> PhysicsFields() {
+  using P = PhysicsConfig;
+  FieldTable<P> t;
+  t.Double("timestep_s", &P::timestep_s, 1e-5, 0.01, "s", "MuJoCo step")
+      .Int("solver_iterations", &P::solver_iterations, 1, 1000, "", "Newton iterations cap")
+      .Double("control_period_s", &P::control_period_s, 1e-4, 0.1, "s",
+              "ArmBackend period (the Panda's 1 kHz); a whole multiple of timestep_s")
+      .Choice("solver", &P::solver, {"Newton", "CG", "PGS"}, "MuJoCo solver")
+      .Double("tolerance", &P::tolerance, 0.0, 1.0, "",
+              "solver stop criterion (relative cost improvement)")
+      .Choice("jacobian", &P::jacobian, {"dense", "sparse"}, "constraint Jacobian")
+      .Check([](const P& c, const YamlMap& m) {
+        const double ratio = c.control_period_s / c.timestep_s;
+        if (std::abs(ratio - std::round(ratio)) > 1e-9) {
+          throw m.ErrorAt(m.node(),
+                          "'physics.control_period_s' must be a whole multiple of "
+                          "'physics.timestep_s'");
+        }
+      });
+  return t;
 }
 
-void ReadRobot(YamlMap m, RobotConfig* c) {
-  c->model_file = m.String("model_file", c->model_file);
-  c->seed_q_rad = Array(m, "seed_q_rad", c->seed_q_rad, -4.0, 4.0);
-  c->start_at_hand = m.Bool("start_at_hand", c->start_at_hand);
-  c->gravity_compensation = m.Bool("gravity_compensation", c->gravity_compensation);
-  c->brake_stiffness_nm_per_rad =
-      m.Double("brake_stiffness_nm_per_rad", c->brake_stiffness_nm_per_rad, 0.0, 1e5);
-  c->brake_damping_nms_per_rad =
-      m.Double("brake_damping_nms_per_rad", c->brake_damping_nms_per_rad, 0.0, 1e4);
-  m.Finish();
+FieldTable<RobotConfig> RobotFields() {
+  using R = RobotConfig;
+  FieldTable<R> t;
+  t.String("model_file", &R::model_file, "the arm's MJCF, relative to the models folder")
+      .Doubles("seed_q_rad", &R::seed_q_rad, -4.0, 4.0, "rad",
+               "start-pose IK seed, and the pose when the hand is unreachable")
+      .Bool("start_at_hand", &R::start_at_hand,
+            "place the TCP on the hand (plus cuff offset) at start")
+      .Bool("gravity_compensation", &R::gravity_compensation,
+            "add the arm's gravity torques, as the real robot does")
+      .Double("brake_stiffness_nm_per_rad", &R::brake_stiffness_nm_per_rad, 0.0, 1e5, "N m/rad",
+              "joint hold while the user stop is pressed")
+      .Double("brake_damping_nms_per_rad", &R::brake_damping_nms_per_rad, 0.0, 1e4, "N m s/rad",
+              "joint damping of that hold");
+  return t;
 }
 
-void ReadGripper(YamlMap m, GripperConfig* c) {
-  c->open_width_m = m.Double("open_width_m", c->open_width_m, 0.0, 0.08);
-  c->closed_width_m = m.Double("closed_width_m", c->closed_width_m, 0.0, 0.08);
-  c->capture_radius_m = m.Double("capture_radius_m", c->capture_radius_m, 0.0, 0.5);
-  c->start_grasped = m.Bool("start_grasped", c->start_grasped);
-  m.Finish();
+FieldTable<GripperConfig> GripperFields() {
+  using G = GripperConfig;
+  FieldTable<G> t;
+  t.Double("open_width_m", &G::open_width_m, 0.0, 0.08, "m", "both fingers fully open")
+      .Double("closed_width_m", &G::closed_width_m, 0.0, 0.08, "m", "fingers on the fabric")
+      .Double("capture_radius_m", &G::capture_radius_m, 0.0, 0.5, "m",
+              "the cuff must be this close to the TCP to be grasped")
+      .Bool("start_grasped", &G::start_grasped, "the participant put the garment in the gripper");
+  return t;
 }
 
-void ReadForce(YamlMap m, ForceSensorConfig* c) {
-  c->bias_n = Array(m, "bias_n", c->bias_n, -100.0, 100.0);
-  c->bias_nm = Array(m, "bias_nm", c->bias_nm, -10.0, 10.0);
-  c->noise_std_n = m.Double("noise_std_n", c->noise_std_n, 0.0, 100.0);
-  c->noise_std_nm = m.Double("noise_std_nm", c->noise_std_nm, 0.0, 10.0);
-  c->cutoff_hz = m.Double("cutoff_hz", c->cutoff_hz, -1.0, 1e4);
-  c->reflex_enabled = m.Bool("reflex_enabled", c->reflex_enabled);
-  c->reflex_threshold_n = m.Double("reflex_threshold_n", c->reflex_threshold_n, 0.0, 1e4);
-  m.Finish();
+FieldTable<ForceSensorConfig> ForceFields() {
+  using F = ForceSensorConfig;
+  FieldTable<F> t;
+  t.Doubles("bias_n", &F::bias_n, -100.0, 100.0, "N", "constant force bias")
+      .Doubles("bias_nm", &F::bias_nm, -10.0, 10.0, "N m", "constant torque bias")
+      .Double("noise_std_n", &F::noise_std_n, 0.0, 100.0, "N", "white noise per force axis")
+      .Double("noise_std_nm", &F::noise_std_nm, 0.0, 10.0, "N m", "white noise per torque axis")
+      .Double("cutoff_hz", &F::cutoff_hz, -1.0, 1e4, "Hz", "first-order low-pass; <= 0 disables it")
+      .Bool("reflex_enabled", &F::reflex_enabled,
+            "libfranka-like collision reflex (off: the strategy acts)")
+      .Double("reflex_threshold_n", &F::reflex_threshold_n, 0.0, 1e4, "N",
+              "|F| above this stops the robot");
+  return t;
 }
 
-void ReadPose(YamlMap m, PoseSensorConfig* c) {
-  c->rate_hz = m.Double("rate_hz", c->rate_hz, 0.1, 1000.0);
-  c->latency_s = m.Double("latency_s", c->latency_s, 0.0, 5.0);
-  c->noise_std_m = m.Double("noise_std_m", c->noise_std_m, 0.0, 1.0);
-  c->dropout_probability = m.Double("dropout_probability", c->dropout_probability, 0.0, 1.0);
-  m.Finish();
+FieldTable<PoseSensorConfig> PoseFields() {
+  using P = PoseSensorConfig;
+  FieldTable<P> t;
+  t.Double("rate_hz", &P::rate_hz, 0.1, 1000.0, "Hz", "frames per second")
+      .Double("latency_s", &P::latency_s, 0.0, 5.0, "s", "capture-to-delivery delay")
+      .Double("noise_std_m", &P::noise_std_m, 0.0, 1.0, "m", "per-axis Gaussian noise per keypoint")
+      .Double("dropout_probability", &P::dropout_probability, 0.0, 1.0, "",
+              "probability that a frame loses the person");
+  return t;
 }
 
-void ReadPerson(YamlMap m, PersonConfig* c) {
-  c->posture = m.String("posture", c->posture);
-  c->postures_file = m.String("postures_file", c->postures_file);
-  c->shoulder_in_base_m = Array(m, "shoulder_in_base_m", c->shoulder_in_base_m, -3.0, 3.0);
-  c->facing_yaw_rad = m.Double("facing_yaw_rad", c->facing_yaw_rad, -7.0, 7.0);
-  c->upper_arm_length_m = m.Double("upper_arm_length_m", c->upper_arm_length_m, 0.1, 0.6);
-  c->forearm_length_m = m.Double("forearm_length_m", c->forearm_length_m, 0.1, 0.5);
-  c->hand_length_m = m.Double("hand_length_m", c->hand_length_m, 0.05, 0.4);
-  c->upper_arm_radius_m = m.Double("upper_arm_radius_m", c->upper_arm_radius_m, 0.01, 0.1);
-  c->elbow_radius_m = m.Double("elbow_radius_m", c->elbow_radius_m, 0.01, 0.1);
-  c->wrist_radius_m = m.Double("wrist_radius_m", c->wrist_radius_m, 0.01, 0.1);
-  c->hand_radius_m = m.Double("hand_radius_m", c->hand_radius_m, 0.01, 0.1);
-  c->upper_arm_mass_kg = m.Double("upper_arm_mass_kg", c->upper_arm_mass_kg, 0.1, 10.0);
-  c->forearm_mass_kg = m.Double("forearm_mass_kg", c->forearm_mass_kg, 0.1, 10.0);
-  c->hand_mass_kg = m.Double("hand_mass_kg", c->hand_mass_kg, 0.05, 5.0);
-  c->shoulder_stiffness_nm_per_rad =
-      m.Double("shoulder_stiffness_nm_per_rad", c->shoulder_stiffness_nm_per_rad, 1.0, 1e4);
-  c->elbow_stiffness_nm_per_rad =
-      m.Double("elbow_stiffness_nm_per_rad", c->elbow_stiffness_nm_per_rad, 1.0, 1e4);
-  c->wrist_stiffness_nm_per_rad =
-      m.Double("wrist_stiffness_nm_per_rad", c->wrist_stiffness_nm_per_rad, 1.0, 1e4);
-  c->skin_friction = m.Double("skin_friction", c->skin_friction, 0.0, 3.0);
-  m.Finish();
+FieldTable<PersonConfig> PersonFields() {
+  using P = PersonConfig;
+  FieldTable<P> t;
+  t.String("posture", &P::posture, "a posture of the posture library")
+      .String("postures_file", &P::postures_file,
+              "the posture library, relative to the models folder")
+      .Doubles("shoulder_in_base_m", &P::shoulder_in_base_m, -3.0, 3.0, "m",
+               "the seat is placed so that the left shoulder joint lands here (base frame)")
+      .Double("facing_yaw_rad", &P::facing_yaw_rad, -7.0, 7.0, "rad",
+              "torso forward axis yaw; pi: facing the robot")
+      .Double("upper_arm_length_m", &P::upper_arm_length_m, 0.1, 0.6, "m", "shoulder to elbow")
+      .Double("forearm_length_m", &P::forearm_length_m, 0.1, 0.5, "m", "elbow to wrist")
+      .Double("hand_length_m", &P::hand_length_m, 0.05, 0.4, "m", "wrist to fingertips")
+      .Double("upper_arm_radius_m", &P::upper_arm_radius_m, 0.01, 0.1, "m", "0.30 m circumference")
+      .Double("elbow_radius_m", &P::elbow_radius_m, 0.01, 0.1, "m", "0.27 m circumference")
+      .Double("wrist_radius_m", &P::wrist_radius_m, 0.01, 0.1, "m", "0.17 m circumference")
+      .Double("hand_radius_m", &P::hand_radius_m, 0.01, 0.1, "m",
+              "a flat hand as a capsule, fingers together")
+      .Double("upper_arm_mass_kg", &P::upper_arm_mass_kg, 0.1, 10.0, "kg", "upper arm mass")
+      .Double("forearm_mass_kg", &P::forearm_mass_kg, 0.1, 10.0, "kg", "forearm mass")
+      .Double("hand_mass_kg", &P::hand_mass_kg, 0.05, 5.0, "kg", "hand mass")
+      .Double("shoulder_stiffness_nm_per_rad", &P::shoulder_stiffness_nm_per_rad, 1.0, 1e4,
+              "N m/rad", "muscle tone holding the posture")
+      .Double("elbow_stiffness_nm_per_rad", &P::elbow_stiffness_nm_per_rad, 1.0, 1e4, "N m/rad",
+              "elbow muscle tone")
+      .Double("wrist_stiffness_nm_per_rad", &P::wrist_stiffness_nm_per_rad, 1.0, 1e4, "N m/rad",
+              "wrist muscle tone")
+      .Double("skin_friction", &P::skin_friction, 0.0, 3.0, "",
+              "sleeve fabric on skin or clothing");
+  return t;
 }
 
-void ReadSleeve(YamlMap m, SleeveConfig* c) {
-  c->rings = m.Int("rings", c->rings, 2, 40);
-  c->ring_sides = m.Int("ring_sides", c->ring_sides, 4, 24);
-  c->ring_radius_m = m.Double("ring_radius_m", c->ring_radius_m, 0.03, 0.2);
-  c->thread_radius_m = m.Double("thread_radius_m", c->thread_radius_m, 0.001, 0.02);
-  c->ring_mass_kg = m.Double("ring_mass_kg", c->ring_mass_kg, 0.001, 1.0);
-  c->bunched_spacing_m = m.Double("bunched_spacing_m", c->bunched_spacing_m, 0.0, 0.2);
-  c->min_spacing_m = m.Double("min_spacing_m", c->min_spacing_m, 0.0, 0.2);
-  c->max_spacing_m = m.Double("max_spacing_m", c->max_spacing_m, 0.005, 0.3);
-  c->bend_stiffness_nm_per_rad =
-      m.Double("bend_stiffness_nm_per_rad", c->bend_stiffness_nm_per_rad, 0.0, 100.0);
-  c->bend_damping_nms_per_rad =
-      m.Double("bend_damping_nms_per_rad", c->bend_damping_nms_per_rad, 0.0, 10.0);
-  c->slide_stiffness_n_per_m =
-      m.Double("slide_stiffness_n_per_m", c->slide_stiffness_n_per_m, 0.0, 1000.0);
-  c->slide_damping_ns_per_m =
-      m.Double("slide_damping_ns_per_m", c->slide_damping_ns_per_m, 0.0, 100.0);
-  c->joint_armature = m.Double("joint_armature", c->joint_armature, 0.0, 1.0);
-  if (!(c->min_spacing_m <= c->bunched_spacing_m && c->bunched_spacing_m < c->max_spacing_m)) {
-    throw m.ErrorAt(m.node(), "'sleeve' needs min_spacing_m <= bunched_spacing_m < max_spacing_m");
-  }
-  m.Finish();
+FieldTable<SleeveConfig> SleeveFields() {
+  using S = SleeveConfig;
+  FieldTable<S> t;
+  t.Int("rings", &S::rings, 2, 40, "", "ring 0 is the one the gripper holds")
+      .Int("ring_sides", &S::ring_sides, 4, 24, "", "capsules per ring")
+      .Double("ring_radius_m", &S::ring_radius_m, 0.03, 0.2, "m",
+              "opening of ~0.47 m circumference")
+      .Double("thread_radius_m", &S::thread_radius_m, 0.001, 0.02, "m", "capsule radius")
+      .Double("ring_mass_kg", &S::ring_mass_kg, 0.001, 1.0, "kg", "mass of one ring")
+      .Double("bunched_spacing_m", &S::bunched_spacing_m, 0.0, 0.2, "m",
+              "spacing at start (gathered on the hand)")
+      .Double("min_spacing_m", &S::min_spacing_m, 0.0, 0.2, "m", "closest ring spacing")
+      .Double("max_spacing_m", &S::max_spacing_m, 0.005, 0.3, "m",
+              "fabric length between rings when pulled taut")
+      .Double("bend_stiffness_nm_per_rad", &S::bend_stiffness_nm_per_rad, 0.0, 100.0, "N m/rad",
+              "ball joints between rings")
+      .Double("bend_damping_nms_per_rad", &S::bend_damping_nms_per_rad, 0.0, 10.0, "N m s/rad",
+              "ball joints between rings")
+      .Double("slide_stiffness_n_per_m", &S::slide_stiffness_n_per_m, 0.0, 1000.0, "N/m",
+              "gathers the fabric back toward the bunched spacing")
+      .Double("slide_damping_ns_per_m", &S::slide_damping_ns_per_m, 0.0, 100.0, "N s/m",
+              "slide joints between rings")
+      .Double("joint_armature", &S::joint_armature, 0.0, 1.0, "kg m^2, kg",
+              "bend and slide armature; steadies the light rings")
+      .Check([](const S& c, const YamlMap& m) {
+        if (!(c.min_spacing_m <= c.bunched_spacing_m && c.bunched_spacing_m < c.max_spacing_m)) {
+          throw m.ErrorAt(m.node(),
+                          "'sleeve' needs min_spacing_m <= bunched_spacing_m < max_spacing_m");
+        }
+      });
+  return t;
 }
 
-PersonMotionConfig MotionFromYaml(YamlMap m) {
-  PersonMotionConfig c;
-  c.joint = m.Choice("joint", c.joint, {kPersonJoints.begin(), kPersonJoints.end()});
-  c.start_s = m.Double("start_s", c.start_s, 0.0, 1e6);
-  c.duration_s = m.Double("duration_s", c.duration_s, 1e-3, 1e6);
-  c.amplitude_rad = m.Double("amplitude_rad", c.amplitude_rad, -3.2, 3.2);
-  m.Finish();
-  return c;
-}
-
-void ReadDocument(YamlMap& root, SimConfig* c) {
-  const int seed = root.Int("seed", static_cast<int>(c->seed), 0);
-  c->seed = static_cast<std::uint64_t>(seed);
-  ReadPhysics(root.Map("physics"), &c->physics);
-  ReadRobot(root.Map("robot"), &c->robot);
-  ReadGripper(root.Map("gripper"), &c->gripper);
-  ReadForce(root.Map("force_sensor"), &c->force_sensor);
-  ReadPose(root.Map("pose_sensor"), &c->pose_sensor);
-  ReadPerson(root.Map("person"), &c->person);
-  ReadSleeve(root.Map("sleeve"), &c->sleeve);
-  c->cuff_offset_m = Array(root, "cuff_offset_m", c->cuff_offset_m, -0.5, 0.5);
-  const YAML::Node snags = root.Node("snags");
-  if (snags && !snags.IsNull()) {
-    if (!snags.IsSequence()) throw root.ErrorAt(snags, "'snags' must be a list of mappings");
-    for (std::size_t i = 0; i < snags.size(); ++i) {
-      YamlMap m(snags[i], root.file(), "snags[" + std::to_string(i) + "]");
-      c->snags.push_back(SnagFromYaml(m));
-      if (c->snags.back().ring >= c->sleeve.rings) {
-        throw m.ErrorAt(snags[i], "'snags[" + std::to_string(i) +
-                                      "].ring' must be below "
-                                      "sleeve.rings = " +
-                                      std::to_string(c->sleeve.rings));
-      }
+// [s since trigger, N] pairs: times increasing, forces within +-1000 N.
+void ReadProfile(YamlMap& m, SnagConfig& c) {
+  const YAML::Node profile = m.Node("profile_s_n");
+  if (!profile || profile.IsNull()) return;
+  if (!profile.IsSequence()) throw m.ErrorAt(profile, "'profile_s_n' must be a list of [s, N]");
+  double last_t = -1.0;
+  for (std::size_t i = 0; i < profile.size(); ++i) {
+    const YAML::Node p = profile[i];
+    double t = 0.0;
+    double f = 0.0;
+    try {
+      if (!p.IsSequence() || p.size() != 2) throw YAML::Exception(p.Mark(), "");
+      t = p[0].as<double>();
+      f = p[1].as<double>();
+    } catch (const YAML::Exception&) {
+      throw m.ErrorAt(p, "'profile_s_n[" + std::to_string(i) + "]' must be [time_s, force_n]");
     }
-  }
-  const YAML::Node motions = root.Node("motions");
-  if (motions && !motions.IsNull()) {
-    if (!motions.IsSequence()) throw root.ErrorAt(motions, "'motions' must be a list of mappings");
-    for (std::size_t i = 0; i < motions.size(); ++i) {
-      c->motions.push_back(
-          MotionFromYaml(YamlMap(motions[i], root.file(), "motions[" + std::to_string(i) + "]")));
+    if (t <= last_t || !std::isfinite(t) || !std::isfinite(f) || std::abs(f) > 1000.0) {
+      throw m.ErrorAt(p, "'profile_s_n' times must increase and forces lie in [-1000, 1000] N");
     }
+    last_t = t;
+    c.profile_s_n.push_back({t, f});
   }
-  root.Finish();
 }
 
-template <std::size_t N>
-void EmitArray(YAML::Emitter& out, const char* key, const std::array<double, N>& v) {
-  out << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginSeq;
-  for (double x : v) out << x;
-  out << YAML::EndSeq;
+YAML::Node ProfileYaml(const SnagConfig& c) {
+  YAML::Node list(YAML::NodeType::Sequence);
+  for (const auto& pt : c.profile_s_n) {
+    YAML::Node p;
+    p.push_back(pt[0]);
+    p.push_back(pt[1]);
+    p.SetStyle(YAML::EmitterStyle::Flow);
+    list.push_back(p);
+  }
+  return list;
 }
+
+FieldTable<SnagConfig> BuildSnagFields() {
+  using N = SnagConfig;
+  FieldTable<N> t;
+  t.String("name", &N::name, "label in logs")
+      .Choice("kind", &N::kind, Named<SnagKind>(kKinds), "fabric caught on a body, or a force")
+      .Int("ring", &N::ring, 1, 40, "", "sleeve ring the snag acts on (below sleeve.rings)")
+      .Double("trigger_time_s", &N::trigger_time_s, -1.0, 1e6, "s", "start at this time; < 0 off")
+      .Double("trigger_progress", &N::trigger_progress, -1.0, 1.0, "",
+              "start at this arc-length share of the path; < 0 off")
+      .Choice("anchor", &N::anchor, Named<SnagAnchor>(kAnchors),
+              "fabric_caught: what the fabric is caught on")
+      .Double("stiffness_n_per_m", &N::stiffness_n_per_m, 0.0, 1e6, "N/m", "tension per stretch")
+      .Double("damping_ns_per_m", &N::damping_ns_per_m, 0.0, 1e4, "N s/m", "tension damping")
+      .Double("slack_m", &N::slack_m, 0.0, 2.0, "m", "free play before tension builds")
+      .Choice("release", &N::release, Named<SnagRelease>(kReleases), "what frees it")
+      .Double("fixing_time_s", &N::fixing_time_s, 0.0, 1e4, "s",
+              "person helping this long frees it")
+      .Double("retract_distance_m", &N::retract_distance_m, 0.0, 2.0, "m",
+              "retraction this far frees a simple snag ...")
+      .Double("release_probability", &N::release_probability, 0.0, 1.0, "",
+              "... with this probability per retraction")
+      .Custom(
+          "profile_s_n", "s, N", "list of [s, N]",
+          "direct_force: magnitude profile since the trigger, along direction", ReadProfile,
+          [](const N& c, SeqStyle) { return ProfileYaml(c); },
+          [](const N& c) { return std::to_string(c.profile_s_n.size()) + " points"; })
+      .Doubles("direction", &N::direction, -1e3, 1e3, "", "direct_force: base frame; normalised")
+      .Check([](N& c, YamlMap& m) {
+        const double n =
+            std::sqrt(c.direction[0] * c.direction[0] + c.direction[1] * c.direction[1] +
+                      c.direction[2] * c.direction[2]);
+        if (n < 1e-6) throw m.ErrorAt(m.Node("direction"), "'direction' must not be zero");
+        // Already unit (as written back by SimConfigToYaml): kept as is, so a round trip is exact.
+        if (std::abs(n - 1.0) > 1e-12) {
+          for (double& x : c.direction) x /= n;
+        }
+        if (c.kind == SnagKind::kDirectForce && c.profile_s_n.empty()) {
+          throw m.ErrorAt(m.node(), "a direct_force snag needs 'profile_s_n'");
+        }
+      });
+  return t;
+}
+
+const FieldTable<SnagConfig>& SnagFields() {
+  static const FieldTable<SnagConfig> kFields = BuildSnagFields();
+  return kFields;
+}
+
+FieldTable<PersonMotionConfig> MotionFields() {
+  using M = PersonMotionConfig;
+  FieldTable<M> t;
+  t.Choice("joint", &M::joint, {kPersonJoints.begin(), kPersonJoints.end()}, "the person's joint")
+      .Double("start_s", &M::start_s, 0.0, 1e6, "s", "when the ramp starts")
+      .Double("duration_s", &M::duration_s, 1e-3, 1e6, "s",
+              "ramp length; short: a sudden flexion, long: a drift")
+      .Double("amplitude_rad", &M::amplitude_rad, -3.2, 3.2, "rad",
+              "added to the posture's angle at the end of the ramp");
+  return t;
+}
+
+FieldTable<SimConfig> BuildSimFields() {
+  using C = SimConfig;
+  FieldTable<C> t;
+  t.Int("seed", &C::seed, 0, std::numeric_limits<int>::max(), "", "noise and dropout seed")
+      .Section("physics", &C::physics, PhysicsFields())
+      .Section("robot", &C::robot, RobotFields())
+      .Section("gripper", &C::gripper, GripperFields())
+      .Section("force_sensor", &C::force_sensor, ForceFields())
+      .Section("pose_sensor", &C::pose_sensor, PoseFields())
+      .Section("person", &C::person, PersonFields())
+      .Section("sleeve", &C::sleeve, SleeveFields())
+      .Doubles("cuff_offset_m", &C::cuff_offset_m, -0.5, 0.5, "m",
+               "TCP above the arm axis, base frame")
+      .List("snags", &C::snags, SnagFields(), "scripted snags",
+            [](const C& c, const SnagConfig& s, const YamlMap& m) {
+              if (s.ring >= c.sleeve.rings) {
+                throw m.ErrorAt(m.node(), "'" + m.KeyPath("ring") +
+                                              "' must be below sleeve.rings = " +
+                                              std::to_string(c.sleeve.rings));
+              }
+            })
+      .List("motions", &C::motions, MotionFields(), "changes of the person's joint targets");
+  return t;
+}
+
+FieldTable<Posture> PostureFields() {
+  using P = Posture;
+  FieldTable<P> t;
+  t.String("description", &P::description, "what the posture is")
+      .Double("shoulder_abduction_deg", &P::shoulder_abduction_deg, -30.0, 180.0, "deg", "")
+      .Double("shoulder_horizontal_flexion_deg", &P::shoulder_horizontal_flexion_deg, -60.0, 140.0,
+              "deg", "")
+      .Double("shoulder_internal_rotation_deg", &P::shoulder_internal_rotation_deg, -90.0, 90.0,
+              "deg", "")
+      .Double("elbow_flexion_deg", &P::elbow_flexion_deg, 0.0, 150.0, "deg", "")
+      .Double("forearm_pronation_deg", &P::forearm_pronation_deg, -90.0, 90.0, "deg", "")
+      .Double("wrist_flexion_deg", &P::wrist_flexion_deg, -70.0, 80.0, "deg", "");
+  return t;
+}
+
+void ReadDocument(YamlMap& root, SimConfig* c) { SimConfigFields().Read(root, c); }
 
 PostureLibrary ReadPostures(const YAML::Node& doc, const std::string& file) {
+  static const FieldTable<Posture> kPosture = PostureFields();
   YamlMap root(doc, file);
   YAML::Node list = root.Required("postures");
   if (!list.IsMap()) throw root.ErrorAt(list, "'postures' must map names to postures");
@@ -200,15 +314,7 @@ PostureLibrary ReadPostures(const YAML::Node& doc, const std::string& file) {
     YamlMap m(kv.second, file, "postures." + name);
     Posture p;
     p.name = name;
-    p.description = m.String("description", "");
-    p.shoulder_abduction_deg = m.Double("shoulder_abduction_deg", 0.0, -30.0, 180.0);
-    p.shoulder_horizontal_flexion_deg =
-        m.Double("shoulder_horizontal_flexion_deg", 0.0, -60.0, 140.0);
-    p.shoulder_internal_rotation_deg = m.Double("shoulder_internal_rotation_deg", 0.0, -90.0, 90.0);
-    p.elbow_flexion_deg = m.Double("elbow_flexion_deg", 0.0, 0.0, 150.0);
-    p.forearm_pronation_deg = m.Double("forearm_pronation_deg", 0.0, -90.0, 90.0);
-    p.wrist_flexion_deg = m.Double("wrist_flexion_deg", 0.0, -70.0, 80.0);
-    m.Finish();
+    kPosture.Read(m, &p);
     lib[name] = p;
   }
   root.Finish();
@@ -218,63 +324,27 @@ PostureLibrary ReadPostures(const YAML::Node& doc, const std::string& file) {
   return lib;
 }
 
+std::string Emit(const YAML::Node& node) {
+  YAML::Emitter out;
+  out.SetDoublePrecision(17);
+  out << node;
+  return std::string(out.c_str()) + "\n";
+}
+
 }  // namespace
 
 const char* ToString(SnagKind kind) { return kKinds[static_cast<int>(kind)].c_str(); }
 const char* ToString(SnagAnchor anchor) { return kAnchors[static_cast<int>(anchor)].c_str(); }
 const char* ToString(SnagRelease release) { return kReleases[static_cast<int>(release)].c_str(); }
 
+const FieldTable<SimConfig>& SimConfigFields() {
+  static const FieldTable<SimConfig> kFields = BuildSimFields();
+  return kFields;
+}
+
 SnagConfig SnagFromYaml(YamlMap& m) {
   SnagConfig c;
-  c.name = m.String("name", c.name);
-  c.kind = static_cast<SnagKind>(IndexOf(kKinds, m.Choice("kind", "fabric_caught", kKinds)));
-  c.ring = m.Int("ring", c.ring, 1, 40);
-  c.trigger_time_s = m.Double("trigger_time_s", c.trigger_time_s, -1.0, 1e6);
-  c.trigger_progress = m.Double("trigger_progress", c.trigger_progress, -1.0, 1.0);
-  c.anchor =
-      static_cast<SnagAnchor>(IndexOf(kAnchors, m.Choice("anchor", ToString(c.anchor), kAnchors)));
-  c.stiffness_n_per_m = m.Double("stiffness_n_per_m", c.stiffness_n_per_m, 0.0, 1e6);
-  c.damping_ns_per_m = m.Double("damping_ns_per_m", c.damping_ns_per_m, 0.0, 1e4);
-  c.slack_m = m.Double("slack_m", c.slack_m, 0.0, 2.0);
-  c.release = static_cast<SnagRelease>(
-      IndexOf(kReleases, m.Choice("release", ToString(c.release), kReleases)));
-  c.fixing_time_s = m.Double("fixing_time_s", c.fixing_time_s, 0.0, 1e4);
-  c.retract_distance_m = m.Double("retract_distance_m", c.retract_distance_m, 0.0, 2.0);
-  c.release_probability = m.Double("release_probability", c.release_probability, 0.0, 1.0);
-  const YAML::Node profile = m.Node("profile_s_n");
-  if (profile && !profile.IsNull()) {
-    if (!profile.IsSequence()) throw m.ErrorAt(profile, "'profile_s_n' must be a list of [s, N]");
-    double last_t = -1.0;
-    for (std::size_t i = 0; i < profile.size(); ++i) {
-      const YAML::Node p = profile[i];
-      double t = 0.0;
-      double f = 0.0;
-      try {
-        if (!p.IsSequence() || p.size() != 2) throw YAML::Exception(p.Mark(), "");
-        t = p[0].as<double>();
-        f = p[1].as<double>();
-      } catch (const YAML::Exception&) {
-        throw m.ErrorAt(p, "'profile_s_n[" + std::to_string(i) + "]' must be [time_s, force_n]");
-      }
-      if (t <= last_t || !std::isfinite(t) || !std::isfinite(f) || std::abs(f) > 1000.0) {
-        throw m.ErrorAt(p, "'profile_s_n' times must increase and forces lie in [-1000, 1000] N");
-      }
-      last_t = t;
-      c.profile_s_n.push_back({t, f});
-    }
-  }
-  c.direction = Array(m, "direction", c.direction, -1e3, 1e3);
-  const double n = std::sqrt(c.direction[0] * c.direction[0] + c.direction[1] * c.direction[1] +
-                             c.direction[2] * c.direction[2]);
-  if (n < 1e-6) throw m.ErrorAt(m.Node("direction"), "'direction' must not be zero");
-  // Already unit (as written back by SimConfigToYaml): kept as is, so a round trip is exact.
-  if (std::abs(n - 1.0) > 1e-12) {
-    for (double& x : c.direction) x /= n;
-  }
-  if (c.kind == SnagKind::kDirectForce && c.profile_s_n.empty()) {
-    throw m.ErrorAt(m.node(), "a direct_force snag needs 'profile_s_n'");
-  }
-  m.Finish();
+  SnagFields().Read(m, &c);
   return c;
 }
 
@@ -304,148 +374,16 @@ PostureLibrary PostureLibraryFromString(const std::string& yaml, const std::stri
 }
 
 std::string SimConfigToYaml(const SimConfig& c) {
-  YAML::Emitter out;
-  out.SetDoublePrecision(17);
-  out << YAML::BeginMap;
-  out << YAML::Key << "seed" << YAML::Value << c.seed;
-  out << YAML::Key << "physics" << YAML::Value << YAML::BeginMap;
-  out << YAML::Key << "timestep_s" << YAML::Value << c.physics.timestep_s;
-  out << YAML::Key << "solver_iterations" << YAML::Value << c.physics.solver_iterations;
-  out << YAML::Key << "control_period_s" << YAML::Value << c.physics.control_period_s;
-  out << YAML::Key << "solver" << YAML::Value << c.physics.solver;
-  out << YAML::Key << "tolerance" << YAML::Value << c.physics.tolerance;
-  out << YAML::Key << "jacobian" << YAML::Value << c.physics.jacobian;
-  out << YAML::EndMap;
-  out << YAML::Key << "robot" << YAML::Value << YAML::BeginMap;
-  out << YAML::Key << "model_file" << YAML::Value << c.robot.model_file;
-  EmitArray(out, "seed_q_rad", c.robot.seed_q_rad);
-  out << YAML::Key << "start_at_hand" << YAML::Value << c.robot.start_at_hand;
-  out << YAML::Key << "gravity_compensation" << YAML::Value << c.robot.gravity_compensation;
-  out << YAML::Key << "brake_stiffness_nm_per_rad" << YAML::Value
-      << c.robot.brake_stiffness_nm_per_rad;
-  out << YAML::Key << "brake_damping_nms_per_rad" << YAML::Value
-      << c.robot.brake_damping_nms_per_rad;
-  out << YAML::EndMap;
-  out << YAML::Key << "gripper" << YAML::Value << YAML::BeginMap;
-  out << YAML::Key << "open_width_m" << YAML::Value << c.gripper.open_width_m;
-  out << YAML::Key << "closed_width_m" << YAML::Value << c.gripper.closed_width_m;
-  out << YAML::Key << "capture_radius_m" << YAML::Value << c.gripper.capture_radius_m;
-  out << YAML::Key << "start_grasped" << YAML::Value << c.gripper.start_grasped;
-  out << YAML::EndMap;
-  const ForceSensorConfig& f = c.force_sensor;
-  out << YAML::Key << "force_sensor" << YAML::Value << YAML::BeginMap;
-  EmitArray(out, "bias_n", f.bias_n);
-  EmitArray(out, "bias_nm", f.bias_nm);
-  out << YAML::Key << "noise_std_n" << YAML::Value << f.noise_std_n;
-  out << YAML::Key << "noise_std_nm" << YAML::Value << f.noise_std_nm;
-  out << YAML::Key << "cutoff_hz" << YAML::Value << f.cutoff_hz;
-  out << YAML::Key << "reflex_enabled" << YAML::Value << f.reflex_enabled;
-  out << YAML::Key << "reflex_threshold_n" << YAML::Value << f.reflex_threshold_n;
-  out << YAML::EndMap;
-  const PoseSensorConfig& ps = c.pose_sensor;
-  out << YAML::Key << "pose_sensor" << YAML::Value << YAML::BeginMap;
-  out << YAML::Key << "rate_hz" << YAML::Value << ps.rate_hz;
-  out << YAML::Key << "latency_s" << YAML::Value << ps.latency_s;
-  out << YAML::Key << "noise_std_m" << YAML::Value << ps.noise_std_m;
-  out << YAML::Key << "dropout_probability" << YAML::Value << ps.dropout_probability;
-  out << YAML::EndMap;
-  const PersonConfig& p = c.person;
-  out << YAML::Key << "person" << YAML::Value << YAML::BeginMap;
-  out << YAML::Key << "posture" << YAML::Value << p.posture;
-  out << YAML::Key << "postures_file" << YAML::Value << p.postures_file;
-  EmitArray(out, "shoulder_in_base_m", p.shoulder_in_base_m);
-  out << YAML::Key << "facing_yaw_rad" << YAML::Value << p.facing_yaw_rad;
-  out << YAML::Key << "upper_arm_length_m" << YAML::Value << p.upper_arm_length_m;
-  out << YAML::Key << "forearm_length_m" << YAML::Value << p.forearm_length_m;
-  out << YAML::Key << "hand_length_m" << YAML::Value << p.hand_length_m;
-  out << YAML::Key << "upper_arm_radius_m" << YAML::Value << p.upper_arm_radius_m;
-  out << YAML::Key << "elbow_radius_m" << YAML::Value << p.elbow_radius_m;
-  out << YAML::Key << "wrist_radius_m" << YAML::Value << p.wrist_radius_m;
-  out << YAML::Key << "hand_radius_m" << YAML::Value << p.hand_radius_m;
-  out << YAML::Key << "upper_arm_mass_kg" << YAML::Value << p.upper_arm_mass_kg;
-  out << YAML::Key << "forearm_mass_kg" << YAML::Value << p.forearm_mass_kg;
-  out << YAML::Key << "hand_mass_kg" << YAML::Value << p.hand_mass_kg;
-  out << YAML::Key << "shoulder_stiffness_nm_per_rad" << YAML::Value
-      << p.shoulder_stiffness_nm_per_rad;
-  out << YAML::Key << "elbow_stiffness_nm_per_rad" << YAML::Value << p.elbow_stiffness_nm_per_rad;
-  out << YAML::Key << "wrist_stiffness_nm_per_rad" << YAML::Value << p.wrist_stiffness_nm_per_rad;
-  out << YAML::Key << "skin_friction" << YAML::Value << p.skin_friction;
-  out << YAML::EndMap;
-  const SleeveConfig& s = c.sleeve;
-  out << YAML::Key << "sleeve" << YAML::Value << YAML::BeginMap;
-  out << YAML::Key << "rings" << YAML::Value << s.rings;
-  out << YAML::Key << "ring_sides" << YAML::Value << s.ring_sides;
-  out << YAML::Key << "ring_radius_m" << YAML::Value << s.ring_radius_m;
-  out << YAML::Key << "thread_radius_m" << YAML::Value << s.thread_radius_m;
-  out << YAML::Key << "ring_mass_kg" << YAML::Value << s.ring_mass_kg;
-  out << YAML::Key << "bunched_spacing_m" << YAML::Value << s.bunched_spacing_m;
-  out << YAML::Key << "min_spacing_m" << YAML::Value << s.min_spacing_m;
-  out << YAML::Key << "max_spacing_m" << YAML::Value << s.max_spacing_m;
-  out << YAML::Key << "bend_stiffness_nm_per_rad" << YAML::Value << s.bend_stiffness_nm_per_rad;
-  out << YAML::Key << "bend_damping_nms_per_rad" << YAML::Value << s.bend_damping_nms_per_rad;
-  out << YAML::Key << "slide_stiffness_n_per_m" << YAML::Value << s.slide_stiffness_n_per_m;
-  out << YAML::Key << "slide_damping_ns_per_m" << YAML::Value << s.slide_damping_ns_per_m;
-  out << YAML::Key << "joint_armature" << YAML::Value << s.joint_armature;
-  out << YAML::EndMap;
-  EmitArray(out, "cuff_offset_m", c.cuff_offset_m);
-  out << YAML::Key << "snags" << YAML::Value << YAML::BeginSeq;
-  for (const SnagConfig& n : c.snags) {
-    out << YAML::BeginMap;
-    out << YAML::Key << "name" << YAML::Value << n.name;
-    out << YAML::Key << "kind" << YAML::Value << ToString(n.kind);
-    out << YAML::Key << "ring" << YAML::Value << n.ring;
-    out << YAML::Key << "trigger_time_s" << YAML::Value << n.trigger_time_s;
-    out << YAML::Key << "trigger_progress" << YAML::Value << n.trigger_progress;
-    out << YAML::Key << "anchor" << YAML::Value << ToString(n.anchor);
-    out << YAML::Key << "stiffness_n_per_m" << YAML::Value << n.stiffness_n_per_m;
-    out << YAML::Key << "damping_ns_per_m" << YAML::Value << n.damping_ns_per_m;
-    out << YAML::Key << "slack_m" << YAML::Value << n.slack_m;
-    out << YAML::Key << "release" << YAML::Value << ToString(n.release);
-    out << YAML::Key << "fixing_time_s" << YAML::Value << n.fixing_time_s;
-    out << YAML::Key << "retract_distance_m" << YAML::Value << n.retract_distance_m;
-    out << YAML::Key << "release_probability" << YAML::Value << n.release_probability;
-    out << YAML::Key << "profile_s_n" << YAML::Value << YAML::BeginSeq;
-    for (const auto& pt : n.profile_s_n) {
-      out << YAML::Flow << YAML::BeginSeq << pt[0] << pt[1] << YAML::EndSeq;
-    }
-    out << YAML::EndSeq;
-    EmitArray(out, "direction", n.direction);
-    out << YAML::EndMap;
-  }
-  out << YAML::EndSeq;
-  out << YAML::Key << "motions" << YAML::Value << YAML::BeginSeq;
-  for (const PersonMotionConfig& m : c.motions) {
-    out << YAML::BeginMap;
-    out << YAML::Key << "joint" << YAML::Value << m.joint;
-    out << YAML::Key << "start_s" << YAML::Value << m.start_s;
-    out << YAML::Key << "duration_s" << YAML::Value << m.duration_s;
-    out << YAML::Key << "amplitude_rad" << YAML::Value << m.amplitude_rad;
-    out << YAML::EndMap;
-  }
-  out << YAML::EndSeq;
-  out << YAML::EndMap;
-  return std::string(out.c_str()) + "\n";
+  return Emit(SimConfigFields().ToYaml(c, SeqStyle::kFlow));
 }
 
 std::string PostureLibraryToYaml(const PostureLibrary& library) {
-  YAML::Emitter out;
-  out.SetDoublePrecision(17);
-  out << YAML::BeginMap << YAML::Key << "postures" << YAML::Value << YAML::BeginMap;
-  for (const auto& [name, p] : library) {
-    out << YAML::Key << name << YAML::Value << YAML::BeginMap;
-    out << YAML::Key << "description" << YAML::Value << p.description;
-    out << YAML::Key << "shoulder_abduction_deg" << YAML::Value << p.shoulder_abduction_deg;
-    out << YAML::Key << "shoulder_horizontal_flexion_deg" << YAML::Value
-        << p.shoulder_horizontal_flexion_deg;
-    out << YAML::Key << "shoulder_internal_rotation_deg" << YAML::Value
-        << p.shoulder_internal_rotation_deg;
-    out << YAML::Key << "elbow_flexion_deg" << YAML::Value << p.elbow_flexion_deg;
-    out << YAML::Key << "forearm_pronation_deg" << YAML::Value << p.forearm_pronation_deg;
-    out << YAML::Key << "wrist_flexion_deg" << YAML::Value << p.wrist_flexion_deg;
-    out << YAML::EndMap;
-  }
-  out << YAML::EndMap << YAML::EndMap;
-  return std::string(out.c_str()) + "\n";
+  static const FieldTable<Posture> kPosture = PostureFields();
+  YAML::Node postures(YAML::NodeType::Map);
+  for (const auto& [name, p] : library) postures[name] = kPosture.ToYaml(p);
+  YAML::Node doc;
+  doc["postures"] = postures;
+  return Emit(doc);
 }
 
 }  // namespace rad::sim

@@ -12,6 +12,7 @@
 #include <limits>
 #include <map>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -190,9 +191,10 @@ class FieldTable {
   // A list of mappings, each read by `table` from T{} (present: replaces the member's list).
   // `each` checks one item against the whole struct as it is read (may be empty).
   template <typename T>
-  FieldTable& List(const std::string& key, std::vector<T> S::*member, const FieldTable<T>& table,
-                   const std::string& doc,
-                   std::function<void(const S&, const T&, const YamlMap&)> each = {}) {
+  FieldTable& List(
+      const std::string& key, std::vector<T> S::*member, const FieldTable<T>& table,
+      const std::string& doc,
+      std::type_identity_t<std::function<void(const S&, const T&, const YamlMap&)>> each = {}) {
     return Add(
         key,
         [=](YamlMap& m, S& s) {

@@ -8,6 +8,7 @@
 #include <array>
 #include <string>
 
+#include "rad/common/field_table.h"
 #include "rad/common/yaml_reader.h"
 
 namespace rad::hw {
@@ -49,6 +50,8 @@ struct FrankaOptions {
   GripperOptions gripper;
 };
 
+// Every key of the robot settings: parsing, ToYaml and the key table in hw/README.md.
+const FieldTable<FrankaOptions>& FrankaOptionsFields();
 // Reads the mapping (every key optional, unknown keys rejected). @throws ConfigError.
 FrankaOptions ParseFrankaOptions(YamlMap& map);
 // Loads a YAML file whose top level is the options mapping. @throws ConfigError.

@@ -21,6 +21,8 @@ struct HilOptions {
 // force threshold of the collision behaviour, as on the arm.
 HilOptions HilOptionsFor(const FrankaOptions& robot);
 
+// Every key of a `realtime:` mapping: parsing and the key table in hw/README.md.
+const FieldTable<HilOptions>& HilOptionsFields();
 // Reads a `realtime:` mapping (every key optional, unknown keys rejected), starting from
 // `defaults`: fifo_priority, overrun_limit, overrun_window_s, max_duration_s, loss_probability,
 // seed, max_consecutive_lost, reflex_force_n, reflex_at_s, loss_bursts: [{start_s, periods}].

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "rad/common/field_table.h"
 #include "rad/common/yaml_reader.h"
 
 namespace rad::sim {
@@ -170,6 +171,9 @@ using PostureLibrary = std::map<std::string, Posture>;
 inline const std::array<const char*, 6> kPersonJoints{
     "shoulder_abduction", "shoulder_horizontal_flexion", "shoulder_internal_rotation",
     "elbow_flexion",      "forearm_pronation",           "wrist_flexion"};
+
+// Every key of the simulated world: parsing, SimConfigToYaml and the key tables in sim/README.md.
+const FieldTable<SimConfig>& SimConfigFields();
 
 // Loading. @throws ConfigError with file:line:column.
 SimConfig LoadSimConfig(const std::string& path, const std::string& models_dir);
