@@ -15,7 +15,7 @@ function(rad_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${ARG_LABELS}")
 endfunction()
 
-foreach(folder controller sim hw scenarios bench fuzz cli)
+foreach(folder controller sim hw scenarios docs bench fuzz cli)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/CMakeLists.txt)
     add_subdirectory(${folder})
   endif()

@@ -1,5 +1,7 @@
 #include "rad/common/field_table.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 
@@ -7,10 +9,15 @@ namespace rad {
 
 std::string ShortestNumber(double v) {
   char buffer[32];
-  for (int digits = 1; digits <= 17; ++digits) {
+  int digits = 1;
+  for (; digits < 17; ++digits) {
     std::snprintf(buffer, sizeof buffer, "%.*g", digits, v);
     if (std::strtod(buffer, nullptr) == v) break;
   }
+  // Whole numbers up to 1e15 keep their digits ("300", not "3e+02").
+  const double a = std::fabs(v);
+  if (a >= 1.0 && a < 1e15) digits = std::max(digits, static_cast<int>(std::log10(a)) + 1);
+  std::snprintf(buffer, sizeof buffer, "%.*g", digits, v);
   return buffer;
 }
 

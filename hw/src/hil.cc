@@ -44,7 +44,8 @@ FieldTable<FaultPlan> FaultFields() {
       .Int("max_consecutive_lost", &F::max_consecutive_lost, 1, 100000, "count",
            "the robot stops once this many are lost in a row")
       .Double("reflex_force_n", &F::reflex_force_n, 0.0, 1000.0, "N",
-              "reflex above this end-effector force; 0 disables it")
+              "reflex above this end-effector force; 0 disables it (the robot's default: its "
+              "smallest upper force threshold)")
       .Double("reflex_at_s", &F::reflex_at_s, -1.0, 1e6, "s",
               "scripted reflex at this backend time; < 0 never")
       .List("loss_bursts", &F::bursts, BurstFields(), "scripted runs of lost periods");

@@ -38,6 +38,15 @@ std::string_view NameOf(E e, const std::array<std::pair<const char*, E>, N>& tab
   return "?";
 }
 
+template <typename E, std::size_t N>
+std::vector<std::pair<std::string, E>> Pairs(
+    const std::array<std::pair<const char*, E>, N>& table) {
+  std::vector<std::pair<std::string, E>> out;
+  out.reserve(N);
+  for (const auto& [n, e] : table) out.emplace_back(n, e);
+  return out;
+}
+
 const std::array<std::pair<const char*, StrategyMode>, 5> kModes{{
     {"human", StrategyMode::kHuman},
     {"autonomous", StrategyMode::kAutonomous},
@@ -111,24 +120,43 @@ PathLocation ParseLocation(YamlMap& m) {
   return loc;
 }
 
+FieldTable<ParticipantSpec> BuildParticipantFields() {
+  using P = ParticipantSpec;
+  FieldTable<P> t;
+  t.Custom(
+       "posture", "", "text", "a posture name known to the person model",
+       [](YamlMap& m, P& p) {
+         p.posture = m.String("posture", p.posture);
+         if (p.posture.empty()) throw m.ErrorAt(m.Node("posture"), "'posture' must not be empty");
+       },
+       [](const P& p, SeqStyle) { return YAML::Node(p.posture); },
+       [](const P& p) { return p.posture; })
+      .Choice("arm_motion", &P::arm_motion, {"still", "sway", "drift"}, "how the arm moves")
+      .Double("arm_motion_amplitude_m", &P::arm_motion_amplitude_m, 0.0, 0.2, "m",
+              "amplitude of that motion")
+      .Double("force_tolerance_n", &P::force_tolerance_n, 1.0, 200.0, "N",
+              "baseline: the force that becomes too much")
+      .Double("tolerance_time_s", &P::tolerance_time_s, 0.0, 60.0, "s",
+              "above the tolerance this long: the participant presses the e-stop")
+      .Double("reaction_delay_s", &P::reaction_delay_s, 0.0, 60.0, "s",
+              "from a prompt to starting to type")
+      .Double("typing_speed_cps", &P::typing_speed_cps, 0.5, 50.0, "characters/s", "typing speed")
+      .Double("typo_probability", &P::typo_probability, 0.0, 1.0, "",
+              "per word, a chance of one swapped letter")
+      .Double("fixing_time_s", &P::fixing_time_s, 0.0, 120.0, "s", "to free a snag by hand")
+      .Check([](const P& p, YamlMap& m) {
+        if (p.arm_motion != "still" && p.arm_motion_amplitude_m <= 0.0 &&
+            m.Has("arm_motion_amplitude_m")) {
+          throw m.ErrorAt(m.Node("arm_motion_amplitude_m"),
+                          "a moving arm ('" + p.arm_motion + "') needs arm_motion_amplitude_m > 0");
+        }
+      });
+  return t;
+}
+
 ParticipantSpec ParseParticipant(YamlMap m, const ParticipantSpec& d) {
-  ParticipantSpec p;
-  p.posture = m.String("posture", d.posture);
-  if (p.posture.empty()) throw m.ErrorAt(m.Node("posture"), "'posture' must not be empty");
-  p.arm_motion = m.Choice("arm_motion", d.arm_motion, {"still", "sway", "drift"});
-  p.arm_motion_amplitude_m = m.Double("arm_motion_amplitude_m", d.arm_motion_amplitude_m, 0.0, 0.2);
-  p.force_tolerance_n = m.Double("force_tolerance_n", d.force_tolerance_n, 1.0, 200.0);
-  p.tolerance_time_s = m.Double("tolerance_time_s", d.tolerance_time_s, 0.0, 60.0);
-  p.reaction_delay_s = m.Double("reaction_delay_s", d.reaction_delay_s, 0.0, 60.0);
-  p.typing_speed_cps = m.Double("typing_speed_cps", d.typing_speed_cps, 0.5, 50.0);
-  p.typo_probability = m.Double("typo_probability", d.typo_probability, 0.0, 1.0);
-  p.fixing_time_s = m.Double("fixing_time_s", d.fixing_time_s, 0.0, 120.0);
-  if (p.arm_motion != "still" && p.arm_motion_amplitude_m <= 0.0 &&
-      m.Has("arm_motion_amplitude_m")) {
-    throw m.ErrorAt(m.Node("arm_motion_amplitude_m"),
-                    "a moving arm ('" + p.arm_motion + "') needs arm_motion_amplitude_m > 0");
-  }
-  m.Finish();
+  ParticipantSpec p = d;
+  ParticipantFields().Read(m, &p);
   return p;
 }
 
@@ -222,20 +250,28 @@ constexpr std::array<std::pair<const char*, FaultKind>, 9> kFaultKinds{{
     {"emergency_stop", FaultKind::kEmergencyStop},
 }};
 
+FieldTable<FaultSpec> BuildFaultFields() {
+  using F = FaultSpec;
+  FieldTable<F> t;
+  t.Choice("kind", &F::kind, Pairs(kFaultKinds), "what fails (see above)")
+      .Custom(
+          "at_s", "s", "[0, 36000]", "trial time when it starts",
+          [](YamlMap& m, F& f) {
+            m.Required("at_s");
+            f.at_s = m.Double("at_s", f.at_s, 0.0, 36000.0);
+          },
+          [](const F& f, SeqStyle) { return YAML::Node(f.at_s); },
+          [](const F&) { return std::string("required"); })
+      .Double("duration_s", &F::duration_s, -1.0, 36000.0, "s",
+              "how long it lasts; 0 or less: to the end of the trial")
+      .Double("value", &F::value, -1000.0, 1000.0, "N or m",
+              "magnitude for force_bias_step [N] and pose_jump [m]");
+  return t;
+}
+
 FaultSpec ParseFault(YamlMap m) {
-  std::vector<std::string> names;
-  names.reserve(kFaultKinds.size());
-  for (const auto& [name, kind] : kFaultKinds) names.emplace_back(name);
   FaultSpec f;
-  const std::string kind = m.Choice("kind", "force_nan", names);
-  for (const auto& [name, k] : kFaultKinds) {
-    if (kind == name) f.kind = k;
-  }
-  m.Required("at_s");
-  f.at_s = m.Double("at_s", 0.0, 0.0, 36000.0);
-  f.duration_s = m.Double("duration_s", f.duration_s, -1.0, 36000.0);
-  f.value = m.Double("value", f.value, -1000.0, 1000.0);
-  m.Finish();
+  FaultFields().Read(m, &f);
   return f;
 }
 
@@ -281,19 +317,7 @@ YAML::Node LocationYaml(const PathLocation& l) {
   return n;
 }
 
-YAML::Node ParticipantYaml(const ParticipantSpec& p) {
-  YAML::Node n;
-  n["posture"] = p.posture;
-  n["arm_motion"] = p.arm_motion;
-  n["arm_motion_amplitude_m"] = p.arm_motion_amplitude_m;
-  n["force_tolerance_n"] = p.force_tolerance_n;
-  n["tolerance_time_s"] = p.tolerance_time_s;
-  n["reaction_delay_s"] = p.reaction_delay_s;
-  n["typing_speed_cps"] = p.typing_speed_cps;
-  n["typo_probability"] = p.typo_probability;
-  n["fixing_time_s"] = p.fixing_time_s;
-  return n;
-}
+YAML::Node ParticipantYaml(const ParticipantSpec& p) { return ParticipantFields().ToYaml(p); }
 
 YAML::Node SnagYaml(const SnagSpec& s) {
   YAML::Node n;
@@ -339,12 +363,7 @@ YAML::Node TrialYaml(const TrialSpec& t) {
   }
   if (!t.faults.empty()) {
     for (const auto& f : t.faults) {
-      YAML::Node fn;
-      fn["kind"] = std::string(ToString(f.kind));
-      fn["at_s"] = f.at_s;
-      fn["duration_s"] = f.duration_s;
-      fn["value"] = f.value;
-      n["faults"].push_back(fn);
+      n["faults"].push_back(FaultFields().ToYaml(f));
     }
   }
   for (const auto& [key, alternatives] : t.phrases) {
@@ -426,6 +445,16 @@ void ValidateTrial(const TrialSpec& t, YamlMap& m) {
 }
 
 }  // namespace
+
+const FieldTable<ParticipantSpec>& ParticipantFields() {
+  static const FieldTable<ParticipantSpec> kFields = BuildParticipantFields();
+  return kFields;
+}
+
+const FieldTable<FaultSpec>& FaultFields() {
+  static const FieldTable<FaultSpec> kFields = BuildFaultFields();
+  return kFields;
+}
 
 std::string_view ToString(StrategyMode m) { return NameOf(m, kModes); }
 std::string_view ToString(SnagKind k) { return NameOf(k, kKinds); }

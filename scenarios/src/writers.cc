@@ -132,11 +132,6 @@ std::string Fixed(double v, int decimals) {
   return Printf("%.*f", decimals, v);
 }
 
-std::string RangeText(const Range& r, const char* dash) {
-  if (r.empty()) return "-";
-  return Fixed(r.min, 2) + dash + Fixed(r.max, 2);
-}
-
 std::string Note(TableKind kind) {
   std::string note;
   for (const auto& d : ColumnDefinitions()) {
@@ -146,20 +141,10 @@ std::string Note(TableKind kind) {
   return note;
 }
 
-std::string TitleCase(const std::string& s) {
-  if (s == "completed") return "Completed";
-  if (s == "aborted") return "Aborted";
-  if (s == "emergency_stop") return "Emergency Stop";
-  if (s == "unfinished") return "Unfinished";
-  return s;
-}
-
-// Keeps the dash choice out of the table data: ranges are written with this marker and each
-// format substitutes its own dash.
-constexpr const char* kDash = "\x1f";
-
+// Ranges are written with kRangeDash in the table data; each format substitutes its own dash.
 std::string Substitute(std::string s, const std::string& dash) {
-  for (std::size_t p = s.find(kDash); p != std::string::npos; p = s.find(kDash, p + dash.size())) {
+  for (std::size_t p = s.find(kRangeDash); p != std::string::npos;
+       p = s.find(kRangeDash, p + dash.size())) {
     s.replace(p, 1, dash);
   }
   return s;
@@ -315,71 +300,29 @@ std::vector<Table> BuildTables(const std::vector<SetSummary>& sets,
     tables.push_back(t);
   }
   for (const SetSummary& set : sets) {
-    const TrialSummary& a = set.total;
-    const std::string n = std::to_string(set.trials.size());
+    const TableLayout& layout = LayoutFor(set.kind);
     Table t;
-    switch (set.kind) {
-      case TableKind::kHumanIntervention:
-        t.title = "Table 4: human-assisted snag resolution (" + set.name + ")";
-        t.header = {"",           "Trials", "Snags",     "Pot. Snags",
-                    "Esc. Snags", "Aborts", "Force (N)", "Time (s)"};
-        t.rows = {
-            {"All", n, std::to_string(a.snags), std::to_string(a.potential_snags),
-             std::to_string(a.escalated_snags), std::to_string(a.aborts), "-", "-"},
-            {"Potential Snags", "-", "-", std::to_string(a.potential_snags), "-", "-",
-             RangeText(a.potential_force_n, kDash), RangeText(a.potential_time_s, kDash)},
-            {"Esc. Snags (Resolved)", "-", "-", "-", std::to_string(a.escalated_resolved), "-",
-             RangeText(a.resolved_force_n, kDash), RangeText(a.resolved_time_s, kDash)},
-            {"Aborted Tasks", "-", "-", "-", std::to_string(a.escalated_aborted),
-             std::to_string(a.aborts), RangeText(a.aborted_force_n, kDash),
-             RangeText(a.aborted_time_s, kDash)},
-        };
-        t.note = Note(set.kind) + " Mean recovery here: " + Fixed(set.MeanRecoveryS(), 2) + " s.";
-        break;
-      case TableKind::kAutonomousRecovery:
-        t.title = "Table 5: autonomous snag mitigation (" + set.name + ")";
-        t.header = {"",           "Trials",   "Snags",     "Pot. Res.",
-                    "Esc. Snags", "Attempts", "Force (N)", "Time (s)"};
-        t.rows = {
-            {"All", n, std::to_string(a.snags), std::to_string(a.potential_resolved),
-             std::to_string(a.escalated_snags), std::to_string(a.attempts), "-", "-"},
-            {"Pot. Snags", "-", "-", std::to_string(a.potential_resolved), "-", "-",
-             RangeText(a.potential_force_n, kDash), RangeText(a.potential_time_s, kDash)},
-            {"Esc. Resolved", "-", "-", "-", std::to_string(a.escalated_resolved),
-             std::to_string(a.resolved_attempts), RangeText(a.resolved_force_n, kDash),
-             RangeText(a.resolved_time_s, kDash)},
-            {"Timeout Cases", "-", "-", "-", std::to_string(a.timeouts),
-             std::to_string(a.timeout_attempts), RangeText(a.timeout_force_n, kDash),
-             RangeText(a.timeout_time_s, kDash)},
-        };
-        t.note = Note(set.kind) + " Mean recovery here: " + Fixed(set.MeanRecoveryS(), 2) + " s.";
-        break;
-      case TableKind::kPain:
-        t.title = "Table 6: dressing with pain feedback (" + set.name + ")";
-        t.header = {"Trial",
-                    "Trajectory HRI Pauses",
-                    "Pain HRI Pauses",
-                    "Speed Check HRI Pauses",
-                    "Waypoints Reached",
-                    "Task Status"};
-        for (std::size_t i = 0; i < set.trials.size(); ++i) {
-          const TrialSummary& x = set.trials[i];
-          t.rows.push_back({std::to_string(i + 1), std::to_string(x.trajectory_pauses),
-                            std::to_string(x.pain_pauses), std::to_string(x.speed_check_pauses),
-                            x.waypoint_reached, TitleCase(x.outcome)});
+    t.title = layout.title + " (" + set.name + ")";
+    t.header = layout.header;
+    for (const auto& row : layout.rows) {
+      std::vector<std::string> cells{row.front()};
+      for (std::size_t i = 1; i < row.size(); ++i) {
+        cells.push_back(row[i] == "-" ? "-" : SetFigure(row[i]).cell(set));
+      }
+      t.rows.push_back(cells);
+    }
+    if (!layout.per_trial.empty()) {
+      for (std::size_t i = 0; i < set.trials.size(); ++i) {
+        std::vector<std::string> cells{std::to_string(i + 1)};
+        for (const auto& [key, figure] : layout.per_trial) {
+          cells.push_back(TrialFigure(figure).cell(set.trials[i]));
         }
-        t.note = Note(set.kind);
-        break;
-      case TableKind::kBaseline:
-        t.title = "Table 7: no control strategy (" + set.name + ")";
-        t.header = {"Trial", "Escalated Snags (>35N)", "Force Range (N)", "Outcome"};
-        for (std::size_t i = 0; i < set.trials.size(); ++i) {
-          const TrialSummary& x = set.trials[i];
-          t.rows.push_back({std::to_string(i + 1), std::to_string(x.escalated_snags),
-                            RangeText(x.escalated_force_n, kDash), TitleCase(x.outcome)});
-        }
-        t.note = Note(set.kind);
-        break;
+        t.rows.push_back(cells);
+      }
+    }
+    t.note = Note(set.kind);
+    if (layout.mean_recovery_note) {
+      t.note += " Mean recovery here: " + Fixed(set.MeanRecoveryS(), 2) + " s.";
     }
     tables.push_back(t);
   }

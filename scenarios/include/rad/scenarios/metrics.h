@@ -1,12 +1,15 @@
 // The paper's table figures computed from what a trial logged: its controller events and its
-// time series. Nothing here reads the scenario or the reference; every column is defined once,
-// in ColumnDefinitions(), and those definitions are printed under the tables.
+// time series. Nothing here reads the scenario or the reference; every figure is declared once
+// (TrialFigures, SetFigures), and every table once (LayoutFor), which drive summary.json, the
+// tables and the column definitions printed under them.
 #pragma once
 
 #include <array>
+#include <functional>
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "rad/controller/events.h"
@@ -107,10 +110,26 @@ struct SetSummary {
 SetSummary AggregateSet(const std::string& name, TableKind kind,
                         const std::vector<TrialSummary>& trials);
 
-// The figures of one set with the summary.json keys of its table kind.
-nlohmann::json SetSummaryJson(const SetSummary& set);
-// One trial's figures (per-trial summary.json).
-nlohmann::json TrialSummaryJson(const TrialSummary& trial);
+// One figure: its summary.json key, unit, one-line meaning, how it is read from a summary `T`
+// (a trial, or a set), and its text in a table cell.
+template <typename T>
+struct Figure {
+  std::string key;
+  std::string unit;        // N, s, count, or empty for text
+  std::string definition;  // one line
+  std::function<nlohmann::json(const T&)> json;
+  std::function<std::string(const T&)> cell;  // ranges as min kRangeDash max, "-" when empty
+};
+// Separates the two ends of a range in a table cell; each table format writes its own dash.
+inline constexpr const char* kRangeDash = "\x1f";
+
+// Every figure of one trial, the keys of its summary.json.
+const std::vector<Figure<TrialSummary>>& TrialFigures();
+// Every figure of a set: `trials`, `mean_recovery_s`, and each trial figure of the set's total.
+const std::vector<Figure<SetSummary>>& SetFigures();
+// @throws std::out_of_range for an unknown key.
+const Figure<TrialSummary>& TrialFigure(const std::string& key);
+const Figure<SetSummary>& SetFigure(const std::string& key);
 
 // Column definitions, the single source for table notes and documentation.
 struct ColumnDefinition {
@@ -119,6 +138,28 @@ struct ColumnDefinition {
   std::string key;     // summary.json key
   std::string definition;
 };
+
+// How one of the paper's tables is laid out and what its summary.json holds.
+struct TableLayout {
+  TableKind kind;
+  std::string title;                // before " (set name)"
+  std::vector<std::string> header;  // the columns as printed
+  // Set tables: rows of a label and one set-figure key (or "-") per further column.
+  std::vector<std::vector<std::string>> rows;
+  std::vector<std::string> set_keys;  // the set's summary.json figures
+  // Per-trial tables: the trial's number, then these (summary.json key, trial-figure key).
+  std::vector<std::pair<std::string, std::string>> per_trial;
+  std::vector<ColumnDefinition> columns;  // printed under the table
+  bool mean_recovery_note = false;        // adds the set's mean recovery to the note
+};
+const TableLayout& LayoutFor(TableKind kind);
+
+// The figures of one set with the summary.json keys of its table kind.
+nlohmann::json SetSummaryJson(const SetSummary& set);
+// One trial's figures (per-trial summary.json).
+nlohmann::json TrialSummaryJson(const TrialSummary& trial);
+
+// Every table's column definitions, in table order.
 const std::vector<ColumnDefinition>& ColumnDefinitions();
 
 // Key events of the first escalated snag that was resolved with the person's help (Table 2).

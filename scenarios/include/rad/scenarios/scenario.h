@@ -12,6 +12,7 @@
 #include <string_view>
 #include <vector>
 
+#include "rad/common/field_table.h"
 #include "rad/controller/controller_config.h"
 
 namespace rad::scenarios {
@@ -131,6 +132,10 @@ struct FaultSpec {
     return t >= at_s && (duration_s <= 0.0 || t < at_s + duration_s);
   }
 };
+
+// The keys of a participant and of a fault: parsing, the resolved YAML and scenarios/README.md.
+const FieldTable<ParticipantSpec>& ParticipantFields();
+const FieldTable<FaultSpec>& FaultFields();
 
 struct TrialSpec {
   std::string id;  // [A-Za-z0-9_-], unique within the set (used as a folder name)
