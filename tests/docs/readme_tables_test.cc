@@ -1,6 +1,7 @@
 // Every README key table is generated from the field table that parses the keys: this test
 // regenerates each table between its "<!-- fields: NAME -->" and "<!-- /fields -->" markers and
 // fails when the README differs. RAD_UPDATE_READMES=1 writes the regenerated READMEs instead.
+// Each table also reads back what it writes.
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -114,6 +115,49 @@ TEST(ReadmeTables, ScenariosMatchTheFieldAndFigureTables) {
   Check("scenarios/README.md", ScenarioBlocks());
 }
 TEST(ReadmeTables, HwMatchesTheFieldTables) { Check("hw/README.md", HwBlocks()); }
+
+std::string Emit(const YAML::Node& n) {
+  YAML::Emitter out;
+  out << n;
+  return out.c_str();
+}
+
+// Written by a table, read back by the same table, written again: the same text.
+template <typename S>
+void ExpectRoundTrip(const FieldTable<S>& table, const S& value, SeqStyle style) {
+  const std::string text = Emit(table.ToYaml(value, style));
+  YamlMap map(LoadYamlString(text, "round.yaml"), "round.yaml");
+  S back{};
+  table.Read(map, &back);
+  EXPECT_EQ(Emit(table.ToYaml(back, style)), text);
+}
+
+TEST(FieldTables, EverySectionReadsBackWhatItWrites) {
+  hw::FrankaOptions robot;
+  robot.robot_ip = "172.16.0.2";
+  robot.collision.upper_force[2] = 55.5;
+  robot.gripper.grasp_force_n = 30.0;
+  ExpectRoundTrip(hw::FrankaOptionsFields(), robot, SeqStyle::kBlock);
+  hw::HilOptions hil;
+  hil.loop.overrun_limit = 12;
+  hil.faults.seed = 99;
+  hil.faults.bursts = {{1.5, 20}, {3.0, 2}};
+  ExpectRoundTrip(hw::HilOptionsFields(), hil, SeqStyle::kBlock);
+  sim::SimConfig world;
+  world.person.posture = "spastic_elbow";
+  world.snags.push_back({});
+  world.snags.back().profile_s_n = {{0.0, 1.0}, {0.5, 20.0}};
+  world.motions.push_back({});
+  ExpectRoundTrip(sim::SimConfigFields(), world, SeqStyle::kFlow);
+  scenarios::ParticipantSpec participant;
+  participant.arm_motion = "sway";
+  participant.arm_motion_amplitude_m = 0.02;
+  ExpectRoundTrip(scenarios::ParticipantFields(), participant, SeqStyle::kBlock);
+  scenarios::FaultSpec fault;
+  fault.kind = scenarios::FaultKind::kPoseJump;
+  fault.at_s = 4.25;
+  ExpectRoundTrip(scenarios::FaultFields(), fault, SeqStyle::kBlock);
+}
 
 // The check itself: a table edited by hand is caught, and the markers must name a table.
 TEST(ReadmeTables, ADriftedTableIsCaught) {

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <set>
+#include <stdexcept>
 #include <vector>
 
 #include "event_script.h"
@@ -215,6 +216,39 @@ TEST(MetricsTest, EveryTableColumnIsDefined) {
   EXPECT_EQ(pain_keys,
             (std::set<std::string>{"trajectory_hri_pauses", "pain_hri_pauses",
                                    "speed_check_hri_pauses", "waypoint_reached", "status"}));
+}
+
+// Every table is made of declared figures: each cell, summary.json key and per-trial column names
+// one, and every figure has a key, a meaning and a value for an empty summary.
+TEST(MetricsTest, EveryTableNamesDeclaredFigures) {
+  std::set<std::string> keys;
+  for (const auto& f : TrialFigures()) {
+    EXPECT_TRUE(keys.insert(f.key).second) << "duplicate figure " << f.key;
+    EXPECT_FALSE(f.definition.empty()) << f.key;
+    EXPECT_NO_THROW((void)f.json(TrialSummary{})) << f.key;
+    EXPECT_NO_THROW((void)f.cell(TrialSummary{})) << f.key;
+  }
+  EXPECT_THROW((void)TrialFigure("no_such_figure"), std::out_of_range);
+  for (TableKind k : {TableKind::kHumanIntervention, TableKind::kAutonomousRecovery,
+                      TableKind::kPain, TableKind::kBaseline}) {
+    const TableLayout& l = LayoutFor(k);
+    EXPECT_EQ(l.rows.empty(), !l.per_trial.empty()) << ToString(k);
+    for (const auto& row : l.rows) {
+      EXPECT_EQ(row.size(), l.header.size()) << ToString(k) << " " << row.front();
+      for (std::size_t i = 1; i < row.size(); ++i) {
+        if (row[i] != "-") EXPECT_NO_THROW((void)SetFigure(row[i])) << row[i];
+      }
+    }
+    for (const auto& key : l.set_keys) EXPECT_NO_THROW((void)SetFigure(key)) << key;
+    if (!l.per_trial.empty()) EXPECT_EQ(l.per_trial.size() + 1, l.header.size());
+    for (const auto& [json_key, figure] : l.per_trial) {
+      EXPECT_NO_THROW((void)TrialFigure(figure)) << figure;
+    }
+  }
+  // A trial's summary.json holds exactly the declared figures.
+  const nlohmann::json j = TrialSummaryJson(TrialSummary{});
+  EXPECT_EQ(j.size(), keys.size());
+  for (const auto& key : keys) EXPECT_TRUE(j.contains(key)) << key;
 }
 
 }  // namespace
