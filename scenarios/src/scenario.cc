@@ -160,6 +160,34 @@ ParticipantSpec ParseParticipant(YamlMap m, const ParticipantSpec& d) {
   return p;
 }
 
+FieldTable<SnagSpec> BuildSnagFields() {
+  using N = SnagSpec;
+  FieldTable<N> t;
+  t.Choice("kind", &N::kind, Pairs(kKinds), "fabric caught, or a force pushed on the gripper")
+      .Choice("anchor", &N::anchor, Pairs(kAnchors), "what the fabric is caught on")
+      .Double("stiffness_n_per_m", &N::stiffness_n_per_m, 0.0, 1e5, "N/m",
+              "fabric_caught: spring once the slack is taken up")
+      .Double("slack_m", &N::slack_m, 0.0, 0.5, "m", "fabric_caught: free travel before it pulls")
+      .Double("breakaway_n", &N::breakaway_n, 0.0, 500.0, "N",
+              "the fabric slips free at this tension; 0 never")
+      .Double("force_n", &N::force_n, 0.0, 500.0, "N", "direct_force: peak force")
+      .Double("duration_s", &N::duration_s, 0.0, 600.0, "s", "direct_force: how long it is applied")
+      .Choice("release", &N::release, Pairs(kReleases), "what frees it")
+      .Double("retract_distance_m", &N::retract_distance_m, 0.0, 1.0, "m",
+              "retract: freed by a retraction at least this long")
+      .WrittenIf([](const N& s) { return s.release == ReleaseRule::kRetract; })
+      .Double("release_probability", &N::release_probability, 0.0, 1.0, "",
+              "retract: chance each attempt frees it")
+      .WrittenIf([](const N& s) { return s.release == ReleaseRule::kRetract; })
+      .Choice("response", &N::response, Pairs(kResponses),
+              "what the participant chooses when asked")
+      .Double("fixing_time_s", &N::fixing_time_s, -1.0, 120.0, "s",
+              "freeing takes this long; -1 the participant's fixing_time_s")
+      .Double("give_up_after_s", &N::give_up_after_s, 0.0, 600.0, "s",
+              "assist_then_*: tries this long before giving up");
+  return t;
+}
+
 SnagSpec ParseSnag(YamlMap m, const SnagSpec& d, bool location_required) {
   SnagSpec s = d;
   if (location_required) {
@@ -167,23 +195,7 @@ SnagSpec ParseSnag(YamlMap m, const SnagSpec& d, bool location_required) {
     s.where = ParseLocation(at);
     at.Finish();
   }
-  s.kind = FromName(m.Choice("kind", std::string(ToString(d.kind)), Names(kKinds)), kKinds);
-  s.anchor =
-      FromName(m.Choice("anchor", std::string(ToString(d.anchor)), Names(kAnchors)), kAnchors);
-  s.stiffness_n_per_m = m.Double("stiffness_n_per_m", d.stiffness_n_per_m, 0.0, 1e5);
-  s.slack_m = m.Double("slack_m", d.slack_m, 0.0, 0.5);
-  s.breakaway_n = m.Double("breakaway_n", d.breakaway_n, 0.0, 500.0);
-  s.force_n = m.Double("force_n", d.force_n, 0.0, 500.0);
-  s.duration_s = m.Double("duration_s", d.duration_s, 0.0, 600.0);
-  s.release =
-      FromName(m.Choice("release", std::string(ToString(d.release)), Names(kReleases)), kReleases);
-  s.retract_distance_m = m.Double("retract_distance_m", d.retract_distance_m, 0.0, 1.0);
-  s.release_probability = m.Double("release_probability", d.release_probability, 0.0, 1.0);
-  s.response = FromName(m.Choice("response", std::string(ToString(d.response)), Names(kResponses)),
-                        kResponses);
-  s.fixing_time_s = m.Double("fixing_time_s", d.fixing_time_s, -1.0, 120.0);
-  s.give_up_after_s = m.Double("give_up_after_s", d.give_up_after_s, 0.0, 600.0);
-
+  SnagFields().ReadFields(m, &s);
   if (!location_required) {  // defaults: no cross rules until a snag is complete
     m.Finish();
     return s;
@@ -322,21 +334,7 @@ YAML::Node ParticipantYaml(const ParticipantSpec& p) { return ParticipantFields(
 YAML::Node SnagYaml(const SnagSpec& s) {
   YAML::Node n;
   n["at"] = LocationYaml(s.where);
-  n["kind"] = std::string(ToString(s.kind));
-  n["anchor"] = std::string(ToString(s.anchor));
-  n["stiffness_n_per_m"] = s.stiffness_n_per_m;
-  n["slack_m"] = s.slack_m;
-  n["breakaway_n"] = s.breakaway_n;
-  n["force_n"] = s.force_n;
-  n["duration_s"] = s.duration_s;
-  n["release"] = std::string(ToString(s.release));
-  if (s.release == ReleaseRule::kRetract) {
-    n["retract_distance_m"] = s.retract_distance_m;
-    n["release_probability"] = s.release_probability;
-  }
-  n["response"] = std::string(ToString(s.response));
-  n["fixing_time_s"] = s.fixing_time_s;
-  n["give_up_after_s"] = s.give_up_after_s;
+  for (const auto& kv : SnagFields().ToYaml(s)) n[kv.first.Scalar()] = kv.second;
   return n;
 }
 
@@ -448,6 +446,11 @@ void ValidateTrial(const TrialSpec& t, YamlMap& m) {
 
 const FieldTable<ParticipantSpec>& ParticipantFields() {
   static const FieldTable<ParticipantSpec> kFields = BuildParticipantFields();
+  return kFields;
+}
+
+const FieldTable<SnagSpec>& SnagFields() {
+  static const FieldTable<SnagSpec> kFields = BuildSnagFields();
   return kFields;
 }
 

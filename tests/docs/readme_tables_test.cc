@@ -78,6 +78,7 @@ std::string FiguresMarkdown() {
 
 Blocks ScenarioBlocks() {
   return {{"scenario.participant", FieldsMarkdown(Rows(scenarios::ParticipantFields()))},
+          {"scenario.snag", FieldsMarkdown(Rows(scenarios::SnagFields()))},
           {"scenario.fault", FieldsMarkdown(Rows(scenarios::FaultFields()))},
           {"scenario.figures", FiguresMarkdown()}};
 }
@@ -153,6 +154,14 @@ TEST(FieldTables, EverySectionReadsBackWhatItWrites) {
   participant.arm_motion = "sway";
   participant.arm_motion_amplitude_m = 0.02;
   ExpectRoundTrip(scenarios::ParticipantFields(), participant, SeqStyle::kBlock);
+  scenarios::SnagSpec snag;
+  snag.release = scenarios::ReleaseRule::kRetract;
+  snag.retract_distance_m = 0.04;
+  snag.response = scenarios::SnagResponse::kAssistThenAbort;
+  ExpectRoundTrip(scenarios::SnagFields(), snag, SeqStyle::kBlock);
+  // The retraction keys are written only for a snag that a retraction frees.
+  EXPECT_TRUE(scenarios::SnagFields().ToYaml(snag)["retract_distance_m"].IsDefined());
+  EXPECT_FALSE(scenarios::SnagFields().ToYaml({})["retract_distance_m"].IsDefined());
   scenarios::FaultSpec fault;
   fault.kind = scenarios::FaultKind::kPoseJump;
   fault.at_s = 4.25;

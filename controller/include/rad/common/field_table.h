@@ -235,6 +235,15 @@ class FieldTable {
         Row(key, unit, range, doc, std::move(default_text)));
   }
 
+  // The field added last is written back only when `keep` holds (it reads as before).
+  FieldTable& WrittenIf(std::function<bool(const S&)> keep) {
+    Writer write = fields_.back().write;
+    fields_.back().write = [=](YAML::Node& n, const S& s, SeqStyle style) {
+      if (keep(s)) write(n, s, style);
+    };
+    return *this;
+  }
+
   // A rule checked once the section's fields are read, before unknown keys are rejected.
   FieldTable& Check(Rule rule) {
     rules_.push_back(std::move(rule));

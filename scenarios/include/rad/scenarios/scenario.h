@@ -133,8 +133,10 @@ struct FaultSpec {
   }
 };
 
-// The keys of a participant and of a fault: parsing, the resolved YAML and scenarios/README.md.
+// The keys of a participant, a snag (besides `at`) and a fault: parsing, the resolved YAML and
+// scenarios/README.md.
 const FieldTable<ParticipantSpec>& ParticipantFields();
+const FieldTable<SnagSpec>& SnagFields();
 const FieldTable<FaultSpec>& FaultFields();
 
 struct TrialSpec {
