@@ -4,17 +4,10 @@
 #include <utility>
 #include <vector>
 
+#include "rad/controller/snag_strategy.h"
+
 namespace rad {
 namespace {
-
-const std::vector<std::pair<std::string, SnagStrategy>>& StrategyNames() {
-  static const std::vector<std::pair<std::string, SnagStrategy>> kNames{
-      {"human", SnagStrategy::kHuman},
-      {"autonomous", SnagStrategy::kAutonomous},
-      {"hybrid", SnagStrategy::kHybrid},
-      {"none", SnagStrategy::kNone}};
-  return kNames;
-}
 
 FieldTable<StiffnessSet> StiffnessFields() {
   using S = StiffnessSet;
@@ -98,7 +91,8 @@ FieldTable<MotionConfig> MotionFields() {
 FieldTable<SnagConfig> SnagFields() {
   using N = SnagConfig;
   FieldTable<N> t;
-  t.Choice("strategy", &N::strategy, StrategyNames(), "what follows a hazardous snag")
+  t.Choice("strategy", &N::strategy, SnagStrategyNames(),
+           "what follows a hazardous snag (a name of the snag-strategy registry)")
       .Double("hold_before_compliance_s", &N::hold_before_compliance_s, 0.0, 10.0, "s",
               "stopped, stiff, before yielding")
       .Double("reply_timeout_s", &N::reply_timeout_s, 1.0, 3600.0, "s",
@@ -149,20 +143,6 @@ FieldTable<ControllerConfig> BuildControllerFields() {
 
 }  // namespace
 
-std::string_view ToString(SnagStrategy s) {
-  switch (s) {
-    case SnagStrategy::kHuman:
-      return "human";
-    case SnagStrategy::kAutonomous:
-      return "autonomous";
-    case SnagStrategy::kHybrid:
-      return "hybrid";
-    case SnagStrategy::kNone:
-      return "none";
-  }
-  return "?";
-}
-
 const FieldTable<ControllerConfig>& ControllerConfigFields() {
   static const FieldTable<ControllerConfig> kFields = BuildControllerFields();
   return kFields;
@@ -205,6 +185,7 @@ void ValidateControllerConfig(const ControllerConfig& c, const std::string& file
   if (c.motion.pose_abort_s < c.motion.pose_timeout_s) {
     fail("motion.pose_abort_s must be at least motion.pose_timeout_s");
   }
+  RegisteredSnagStrategy(c.snag.strategy, file);
 }
 
 ControllerConfig LoadControllerConfig(const std::string& path) {

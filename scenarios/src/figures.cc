@@ -143,7 +143,9 @@ std::vector<SetFig> BuildSetFigures() {
 
 std::vector<TableLayout> BuildLayouts() {
   using K = TableKind;
-  TableLayout human{K::kHumanIntervention, "Table 4: human-assisted snag resolution"};
+  TableLayout human;
+  human.kind = K::kHumanIntervention;
+  human.title = "Table 4: human-assisted snag resolution";
   human.header = {"",           "Trials", "Snags",     "Pot. Snags",
                   "Esc. Snags", "Aborts", "Force (N)", "Time (s)"};
   human.rows = {
@@ -194,7 +196,9 @@ std::vector<TableLayout> BuildLayouts() {
        "mean escalation-to-resolution time of the resolved escalated snags"},
   };
 
-  TableLayout autonomous{K::kAutonomousRecovery, "Table 5: autonomous snag mitigation"};
+  TableLayout autonomous;
+  autonomous.kind = K::kAutonomousRecovery;
+  autonomous.title = "Table 5: autonomous snag mitigation";
   autonomous.header = {"",           "Trials",   "Snags",     "Pot. Res.",
                        "Esc. Snags", "Attempts", "Force (N)", "Time (s)"};
   autonomous.rows = {
@@ -245,7 +249,9 @@ std::vector<TableLayout> BuildLayouts() {
        "mean escalation-to-resolution time of the resolved escalated snags"},
   };
 
-  TableLayout pain{K::kPain, "Table 6: dressing with pain feedback"};
+  TableLayout pain;
+  pain.kind = K::kPain;
+  pain.title = "Table 6: dressing with pain feedback";
   pain.header = {"Trial",
                  "Trajectory HRI Pauses",
                  "Pain HRI Pauses",
@@ -270,7 +276,9 @@ std::vector<TableLayout> BuildLayouts() {
        "the terminal state: completed, aborted, emergency_stop, or unfinished (cut off)"},
   };
 
-  TableLayout baseline{K::kBaseline, "Table 7: no control strategy"};
+  TableLayout baseline;
+  baseline.kind = K::kBaseline;
+  baseline.title = "Table 7: no control strategy";
   baseline.header = {"Trial", "Escalated Snags (>35N)", "Force Range (N)", "Outcome"};
   baseline.per_trial = {{"escalated_snags", "escalated_snags"},
                         {"force_n", "escalated_force_n"},

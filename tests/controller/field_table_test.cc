@@ -164,7 +164,7 @@ TEST(FieldTable, ControllerSectionsRoundTrip) {
   c.impedance.blend_time_s = 0.3;
   c.motion.q_home[6] = 0.5;
   c.motion.safe_retreat_m = {-0.1, 0.05, 0.25};
-  c.snag.strategy = SnagStrategy::kAutonomous;
+  c.snag.strategy = "autonomous";
   c.snag.hybrid_max_attempts = 4;
   c.pain.speed_step = 0.2;
   c.gripper.open_time_s = 0.75;

@@ -81,7 +81,8 @@ FieldTable<ForceSensorConfig> ForceFields() {
       .Double("noise_std_nm", &F::noise_std_nm, 0.0, 10.0, "N m", "white noise per torque axis")
       .Double("cutoff_hz", &F::cutoff_hz, -1.0, 1e4, "Hz", "first-order low-pass; <= 0 disables it")
       .Bool("reflex_enabled", &F::reflex_enabled,
-            "libfranka-like collision reflex (off: the strategy acts)")
+            "the robot's collision reflex, applied by the runner's robot model in front of the "
+            "simulator (off: the strategy acts)")
       .Double("reflex_threshold_n", &F::reflex_threshold_n, 0.0, 1e4, "N",
               "|F| above this stops the robot");
   return t;
@@ -221,6 +222,8 @@ FieldTable<SnagConfig> BuildSnagFields() {
               "retraction this far frees a simple snag ...")
       .Double("release_probability", &N::release_probability, 0.0, 1.0, "",
               "... with this probability per retraction")
+      .Double("breakaway_n", &N::breakaway_n, 0.0, 1e4, "N",
+              "slips free by itself at this tension; 0 never")
       .Custom(
           "profile_s_n", "s, N", "list of [s, N]",
           "direct_force: magnitude profile since the trigger, along direction", ReadProfile,
