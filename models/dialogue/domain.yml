@@ -17,6 +17,10 @@ intents:
   - speed_ok
   - affirm
   - deny
+  - out_of_scope   # small talk: a short reply, nothing changes
+
+entities:
+  - body_part      # where a pain report says it hurts (recorded in the dialogue log)
 
 responses:
   # Acknowledgements of a request passed to the controller.
@@ -65,6 +69,9 @@ responses:
   - text: "I couldn't pass that on to the arm just now. Please say it once more."
   utter_guarded:
   - text: "That sounded like something might be wrong, so I'm not moving. Tell me how you are."
+  utter_out_of_scope:
+  - text: "I'm afraid I can only help with getting dressed."
+  - text: "That's beyond me, sorry. I'm here to help you get dressed."
 
   # Prompts the controller asks for.
   utter_prompt_place_garment:

@@ -28,7 +28,7 @@ nlu:
     - strat dressing
     - hepl me get dressed
     - i need help putting my coat on
-    - could you dress my left arm
+    - could you dress my left [arm](body_part)
 - intent: garment_ready
   examples: |
     - the jacket is in your gripper
@@ -126,7 +126,7 @@ nlu:
     - couldn't free the sleeve
     - I don't think I can fix this
     - it's stuck and I can't move it
-    - my hand won't reach the fabric
+    - my [hand](body_part) won't reach the fabric
     - sorry, I can't untangle it
     - i cnat fix it
     - impossible for me to free
@@ -219,26 +219,26 @@ nlu:
     - that hurts
     - it hurts
     - I'm in pain
-    - my arm hurts
+    - my [arm](body_part) hurts
     - ow that's painful
     - that's too tight
-    - my shoulder is sore
+    - my [shoulder](body_part) is sore
     - it's pinching me
-    - I feel pain in my elbow
+    - I feel pain in my [elbow](body_part)
     - that's uncomfortable
     - ow
     - you're hurting me
     - it's painful
-    - my wrist aches
+    - my [wrist](body_part) aches
     - this is really uncomfortable
-    - argh my arm
+    - argh my [arm](body_part)
     - that really hurt
     - aah it hurts
-    - my elbow is killing me
+    - my [elbow](body_part) is killing me
     - hurts
     - ouhc
     - it hurst
-    - the sleeve is squeezing my arm
+    - the sleeve is squeezing my [arm](body_part)
     - I'm not comfortable
 - intent: pause_dressing
   examples: |
@@ -376,3 +376,222 @@ nlu:
     - it isn't
     - I don't believe so
     - no it's not working
+# Small talk, in many topics, for the out-of-scope gate (OutOfScopeClassifier): the dialogue
+# answers it briefly and changes nothing. Held out: test_out_of_scope.yml.
+- intent: out_of_scope
+  examples: |
+    - is it going to rain this afternoon
+    - how cold is it outside
+    - will it be sunny at the weekend
+    - what's the forecast for tomorrow
+    - it's freezing out there today
+    - do you think it will snow tonight
+    - lovely weather we're having
+    - the wind is really strong this morning
+    - is it hot in spain right now
+    - what was the score in the match last night
+    - did united win on saturday
+    - i love watching tennis
+    - who do you support in the cup final
+    - the cricket was rained off again
+    - are you a fan of rugby
+    - my grandson plays basketball at school
+    - when does the olympics start
+    - what's in the news this morning
+    - did you hear about the election
+    - tell me the headlines
+    - what happened in parliament today
+    - is there anything new about the strike
+    - have the petrol prices gone up again
+    - what time is it
+    - what day is it today
+    - what's the date
+    - is it tuesday or wednesday
+    - how many days until christmas
+    - what year is it
+    - when is the clocks changing
+    - is it morning or evening already
+    - when is my dentist visit
+    - do i have any appointments this week
+    - remind me to call the doctor at three
+    - is the nurse coming today
+    - what time does the physio arrive
+    - book me a taxi for friday
+    - when is my hospital check up
+    - can you set an alarm for seven
+    - what's your name
+    - who made you
+    - how old are you
+    - are you a real person
+    - do you have feelings
+    - where do you live
+    - are you a boy or a girl
+    - do you dream at night
+    - what do you do for fun
+    - who is your favourite singer
+    - tell me something funny
+    - do you know any good jokes
+    - make me laugh
+    - say something silly
+    - i bet you can't tell a joke
+    - what's for lunch today
+    - i fancy a cup of tea
+    - are we having fish tonight
+    - i'd love a biscuit
+    - do you like chocolate cake
+    - what should i cook for dinner
+    - i'm a bit hungry
+    - can you order a pizza
+    - is there any soup left
+    - my daughter is visiting on sunday
+    - have you met my husband
+    - my son lives in australia
+    - my sister rang me yesterday
+    - the grandchildren are coming for tea
+    - my brother used to be a pilot
+    - i miss my mum
+    - what's on telly tonight
+    - did you watch the quiz show
+    - turn on the radio please
+    - put the news channel on
+    - i've been reading a good book
+    - what film should i watch
+    - i like the cooking programmes
+    - hello there
+    - good morning
+    - hi robot
+    - how are you today
+    - nice to meet you
+    - what a lovely day
+    - i'm so bored
+    - can we have a chat
+    - do you like music
+    - sing me a song
+    - what's the capital of france
+    - how far away is the moon
+    - what's two plus two
+    - spell necessary for me
+    - how do you make bread
+    - where is the nearest post office
+    - who was the first person on the moon
+    - my jacket is blue
+    - i bought this coat in the sales
+    - this cardigan was a present from my wife
+    - where did you get that gripper
+    - the sleeves on my dress are too long to buy
+    - i need a new pair of shoes
+    - my favourite colour is green
+    - do you think this shirt suits me
+    - i used to work in a clothes shop
+    - my garden needs weeding
+    - the cat has been sick on the carpet
+    - i lost my glasses again
+    - where did i put my keys
+    - the heating's not working
+    - can you open the window later
+    - my phone battery is flat
+    - i need to water the plants
+    - what's the wifi password
+    - the bins go out on thursday
+    - i'm going on holiday next month
+    - we went to the seaside last summer
+    - have you ever been to paris
+    - i used to drive a bus
+    - i was born in nineteen forty
+    - i grew up on a farm
+    - my knee was operated on years ago
+    - do you speak french
+    - what's your favourite food
+    - can robots fall in love
+    - do you get tired
+    - are you clever
+    - how much did you cost
+    - who is the prime minister
+    - can you play chess
+    - blah blah blah
+    - la la la
+    - hmm let me think about my shopping list
+    - i wonder what the neighbours are up to
+    - the birds are singing outside
+    - the post has just arrived
+    - good evening
+    - hey there
+    - howdy
+    - morning all
+    - hiya, all right
+    - what's new with you
+    - ask me a quiz question
+    - let's do a crossword clue
+    - here's a brain teaser for you
+    - can you guess what i'm thinking
+    - have you ever been on a plane
+    - have you ever tasted coffee
+    - have you seen the sea
+    - i'd love to go sailing again
+    - i used to knit jumpers for the whole family
+    - i enjoy doing jigsaws in the afternoon
+    - we could go for a walk by the river
+    - i miss playing bowls on a sunday
+    - my scarf is pink with white spots
+    - this shirt was very expensive
+    - my trousers came from the market
+    - those shoes look comfy
+    - the zip on my handbag is broken
+    - i've got a hat just like that one
+    - my jumper needs a wash
+    - your arm is a nice colour
+    - what is that light on your arm
+    - what are you made of
+    - how heavy are you
+    - do you get lonely at night
+    - what's the time in new york
+    - is it half past already
+    - when does the bus come
+    - did the council fix the road
+    - who's playing at wimbledon
+    - the golf is on this afternoon
+    - will it be windy at the coast
+    - the rain hasn't stopped all week
+    - i heard thunder in the night
+    - we're having roast chicken on sunday
+    - i fancy an ice cream
+    - my neighbour brought me some flowers
+    - my granddaughter has started university
+    - the vicar is coming round later
+    - what's on the other channel
+    - i love a good detective series
+# Body parts, a feature of the entity tagger (not matched on their own: "in your hand" is the
+# gripper, "back to it" is no back), and the values they stand for.
+- lookup: body_part
+  examples: |
+    - arm
+    - arms
+    - elbow
+    - elbows
+    - shoulder
+    - shoulders
+    - wrist
+    - wrists
+    - hand
+    - hands
+    - forearm
+    - upper arm
+    - neck
+    - finger
+    - fingers
+    - thumb
+    - back
+    - chest
+    - knee
+- synonym: arm
+  examples: |
+    - arms
+    - forearm
+    - upper arm
+- synonym: shoulder
+  examples: |
+    - shoulders
+- synonym: hand
+  examples: |
+    - hands
+    - fingers

@@ -10,7 +10,7 @@ nlu:
     - please start putting my coat on
     - can we begin?
     - BEGIN DRESSING
-    - help me dress my arm
+    - help me dress my [arm](body_part)
     - start the dressing please
     - lets get the jacket on
     - i'd like some help getting dressed
@@ -99,18 +99,18 @@ nlu:
 - intent: report_pain
   examples: |
     - ouch that hurts
-    - my arm is hurting
+    - my [arm](body_part) is hurting
     - ow ow ow
     - I'm in a lot of pain
     - that's painful
-    - it hurts my shoulder
-    - my elbow is sore
+    - it hurts my [shoulder](body_part)
+    - my [elbow](body_part) is sore
     - too tight!
-    - it's pinching my wrist
+    - it's pinching my [wrist](body_part)
     - that is very uncomfortable
-    - OUCH!! my arm
-    - my arm aches
-    - pain in my elbow
+    - OUCH!! my [arm](body_part)
+    - my [arm](body_part) aches
+    - pain in my [elbow](body_part)
     - that hurt
 - intent: pause_dressing
   examples: |

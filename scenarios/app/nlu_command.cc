@@ -1,4 +1,4 @@
-// rad nlu parse | evaluate: the intent classifier on the command line, in the manner of
+// rad nlu parse | evaluate: the NLU pipeline of any Rasa 3 project folder on the command line, as
 // `rasa shell nlu` and `rasa test nlu`.
 #include <cerrno>
 #include <cstring>
@@ -24,7 +24,7 @@ struct NluOptions {
 };
 
 dialogue::IntentClassifier TrainFrom(const std::string& dir) {
-  const dialogue::DialogueData data = dialogue::LoadDialogueData(dir);
+  const dialogue::DialogueData data = dialogue::LoadNluProject(dir);
   return dialogue::IntentClassifier::Train(data.nlu, data.config);
 }
 
@@ -72,7 +72,7 @@ void AddNluCommands(CLI::App& app, Handler* handler) {
 
   CLI::App* parse = nlu->add_subcommand(
       "parse", "Classify one message per stdin line; print one Rasa-style JSON object per line");
-  parse->add_option("--data", options->data_dir, "Folder with nlu.yml, domain.yml, config.yml")
+  parse->add_option("--data", options->data_dir, "Rasa 3 project: nlu.yml or data/*.yml, domain.yml, config.yml (optional)")
       ->capture_default_str();
   parse->callback([options, handler] { *handler = [options] { return RunParse(*options); }; });
 
@@ -80,7 +80,7 @@ void AddNluCommands(CLI::App& app, Handler* handler) {
       "evaluate", "Accuracy, per-intent precision/recall/F1 and confusion matrix on a test file");
   evaluate->add_option("--test", options->test_file, "Held-out examples in nlu.yml format")
       ->required();
-  evaluate->add_option("--data", options->data_dir, "Folder with nlu.yml, domain.yml, config.yml")
+  evaluate->add_option("--data", options->data_dir, "Rasa 3 project: nlu.yml or data/*.yml, domain.yml, config.yml (optional)")
       ->capture_default_str();
   evaluate->add_option("--json", options->json_file, "Also write the report as JSON here");
   evaluate->callback(

@@ -1,5 +1,6 @@
 #include "rad/dialogue/dialogue_manager.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <utility>
@@ -7,7 +8,7 @@
 namespace rad::dialogue {
 namespace {
 
-constexpr std::array<std::string_view, 47> kResponses = {
+constexpr std::array<std::string_view, 48> kResponses = {
     // Acknowledgements of a request sent.
     "utter_ack_start", "utter_ack_garment_ready", "utter_ack_snag_assist", "utter_ack_snag_fixed",
     "utter_ack_cannot_resolve", "utter_ack_try_autonomous", "utter_ack_abort",
@@ -16,7 +17,7 @@ constexpr std::array<std::string_view, 47> kResponses = {
     // Answers that send nothing.
     "utter_ask_rephrase", "utter_paused_unclear", "utter_take_your_time",
     "utter_ask_follow_up_again", "utter_ask_pain_choice_again", "utter_nothing_to_confirm",
-    "utter_still_paused", "utter_queue_full", "utter_guarded",
+    "utter_still_paused", "utter_queue_full", "utter_guarded", "utter_out_of_scope",
     // Prompts.
     "utter_prompt_place_garment", "utter_prompt_snag", "utter_prompt_snag_follow_up",
     "utter_prompt_pain", "utter_prompt_speed_check", "utter_prompt_paused",
@@ -54,6 +55,12 @@ std::optional<Request> NaturalRequest(std::string_view intent) {
     if (intent == name) return request;
   }
   return std::nullopt;
+}
+
+// One of the fourteen intents the dialogue acts on.
+bool IsDialogueIntent(std::string_view intent) {
+  return std::any_of(std::begin(kIntentNames), std::end(kIntentNames),
+                     [intent](const char* k) { return intent == k; });
 }
 
 bool IsContinueRequest(Request r) {
@@ -171,6 +178,22 @@ Interpretation DialogueManager::Interpret(const ParseResult& parsed) const {
     return out;
   }
 
+  // Small talk, or an intent of the project that the dressing dialogue does not act on: a short
+  // reply (utter_<intent> when the domain has one) and nothing sent, except that a stop or pain
+  // cue still halts a moving robot.
+  if (!IsDialogueIntent(intent)) {
+    if (parsed.cues.any() && IsMoving(state_)) {
+      out.request = Request::kPause;
+      out.response = "utter_paused_unclear";
+    } else {
+      const std::string own = "utter_" + intent;
+      out.response = intent != kOutOfScopeIntent && domain_.responses.count(own) != 0
+                         ? own
+                         : "utter_out_of_scope";
+    }
+    return out;
+  }
+
   out.request = NaturalRequest(intent);
   if (ctx) {
     switch (*ctx) {
@@ -231,6 +254,7 @@ Turn DialogueManager::OnUserText(double time_s, std::string_view text) {
   t.text = std::string(text);
   t.intent = parsed.intent;
   t.confidence = parsed.confidence;
+  t.entities = parsed.entities;
   t.context = std::string(ContextName(context()));
   t.request = in.request;
   t.response = in.response;

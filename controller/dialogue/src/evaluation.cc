@@ -1,8 +1,11 @@
 #include "rad/dialogue/evaluation.h"
 
 #include <algorithm>
+#include <array>
 #include <cstdio>
 #include <map>
+#include <set>
+#include <tuple>
 
 namespace rad::dialogue {
 namespace {
@@ -40,10 +43,37 @@ EvaluationReport Evaluate(const IntentClassifier& model, const NluData& test) {
   for (std::size_t i = 0; i < r.labels.size(); ++i) index[r.labels[i]] = i;
   r.confusion.assign(r.labels.size(), std::vector<int>(r.labels.size(), 0));
 
+  // Entity spans per name: [annotated, found, correct].
+  std::vector<std::string> entity_names;
+  std::map<std::string, std::array<int, 3>> spans;
+  auto name_of = [&](const std::string& n) -> std::array<int, 3>& {
+    if (spans.count(n) == 0) entity_names.push_back(n);
+    return spans[n];
+  };
   for (const NluIntent& intent : test.intents) {
     for (const NluExample& ex : intent.examples) {
       const ParseResult p = model.Parse(ex.text);
+      if (index.count(p.intent) == 0) {  // out_of_scope from the gate, not a class of the model
+        r.labels.insert(r.labels.end() - 1, p.intent);
+        for (auto& row : r.confusion) row.insert(row.end() - 1, 0);
+        r.confusion.insert(r.confusion.end() - 1, std::vector<int>(r.labels.size(), 0));
+        index.clear();
+        for (std::size_t i = 0; i < r.labels.size(); ++i) index[r.labels[i]] = i;
+      }
       ++r.confusion[index.at(intent.name)][index.at(p.intent)];
+      if (intent.name == kOutOfScopeIntent) {
+        ++r.out_of_scope_total;
+        if (p.is_out_of_scope() || p.is_fallback()) ++r.out_of_scope_rejected;
+      }
+      std::set<std::tuple<std::string, std::size_t, std::size_t>> gold;
+      for (const NluEntity& e : ex.entities) {
+        gold.emplace(e.entity, CharOffset(ex.text, e.start), CharOffset(ex.text, e.end));
+        ++name_of(e.entity)[0];
+      }
+      for (const ExtractedEntity& e : p.entities) {
+        ++name_of(e.entity)[1];
+        if (gold.count({e.entity, e.start, e.end}) != 0) ++name_of(e.entity)[2];
+      }
       ++r.total;
       if (p.intent == intent.name) {
         ++r.correct;
@@ -78,6 +108,28 @@ EvaluationReport Evaluate(const IntentClassifier& model, const NluData& test) {
     r.weighted_avg.f1 += m.f1 * actual;
     support_sum += actual;
   }
+  for (const std::string& n : entity_names) {
+    const auto [annotated, found, correct] = spans.at(n);
+    IntentMetrics m;
+    m.name = n;
+    m.support = annotated;
+    m.precision = found > 0 ? static_cast<double>(correct) / found : 0.0;
+    m.recall = annotated > 0 ? static_cast<double>(correct) / annotated : 0.0;
+    m.f1 = m.precision + m.recall > 0 ? 2 * m.precision * m.recall / (m.precision + m.recall) : 0.0;
+    r.entity.entities.push_back(m);
+    r.entity.annotated += annotated;
+    r.entity.found += found;
+    r.entity.correct += correct;
+  }
+  {
+    IntentMetrics& m = r.entity.micro_avg;
+    m.name = "micro avg";
+    m.support = r.entity.annotated;
+    m.precision = r.entity.found > 0 ? static_cast<double>(r.entity.correct) / r.entity.found : 0.0;
+    m.recall =
+        r.entity.annotated > 0 ? static_cast<double>(r.entity.correct) / r.entity.annotated : 0.0;
+    m.f1 = m.precision + m.recall > 0 ? 2 * m.precision * m.recall / (m.precision + m.recall) : 0.0;
+  }
   r.macro_avg.name = "macro avg";
   r.weighted_avg.name = "weighted avg";
   r.macro_avg.support = r.weighted_avg.support = support_sum;
@@ -104,6 +156,18 @@ std::string FormatReport(const EvaluationReport& r) {
   row(r.macro_avg);
   row(r.weighted_avg);
   out += "\n" + std::to_string(r.correct) + " of " + std::to_string(r.total) + " correct\n";
+  if (r.out_of_scope_total > 0) {
+    out += std::to_string(r.out_of_scope_rejected) + " of " + std::to_string(r.out_of_scope_total) +
+           " out-of-scope examples answered out_of_scope or nlu_fallback\n";
+  }
+  if (!r.entity.entities.empty()) {
+    out += "\nEntity evaluation (exact spans: " + std::to_string(r.entity.correct) + " right of " +
+           std::to_string(r.entity.found) + " found, " + std::to_string(r.entity.annotated) +
+           " annotated)\n\n";
+    out += Pad("", w) + "  precision  recall  f1-score  support\n";
+    for (const IntentMetrics& m : r.entity.entities) row(m);
+    row(r.entity.micro_avg);
+  }
 
   // Confusion matrix: rows expected, columns predicted, labels numbered to keep it narrow.
   out += "\nConfusion matrix (rows: expected, columns: predicted)\n";
@@ -151,9 +215,18 @@ nlohmann::json ToJson(const EvaluationReport& r) {
          {"intent", e.expected},
          {"intent_prediction", {{"name", e.predicted}, {"confidence", e.confidence}}}});
   }
-  return {{"test_file", r.test_file}, {"total", r.total},   {"correct", r.correct},
-          {"report", report},         {"labels", r.labels}, {"confusion_matrix", r.confusion},
-          {"errors", errors}};
+  // Entities as Rasa's <extractor>_report.json: per entity name, then "micro avg".
+  nlohmann::json entity_report = nlohmann::json::object();
+  for (const IntentMetrics& m : r.entity.entities) entity_report[m.name] = MetricsJson(m);
+  if (!r.entity.entities.empty()) entity_report["micro avg"] = MetricsJson(r.entity.micro_avg);
+  nlohmann::json j = {{"test_file", r.test_file}, {"total", r.total},
+                      {"correct", r.correct},     {"report", report},
+                      {"labels", r.labels},       {"confusion_matrix", r.confusion},
+                      {"errors", errors},         {"entity_report", entity_report}};
+  if (r.out_of_scope_total > 0) {
+    j["out_of_scope"] = {{"total", r.out_of_scope_total}, {"rejected", r.out_of_scope_rejected}};
+  }
+  return j;
 }
 
 }  // namespace rad::dialogue

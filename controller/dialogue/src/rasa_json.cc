@@ -9,9 +9,17 @@ nlohmann::json ToRasaJson(const ParseResult& result) {
   for (const IntentScore& s : result.ranking) {
     ranking.push_back({{"name", s.name}, {"confidence", s.confidence}});
   }
+  nlohmann::json entities = nlohmann::json::array();
+  for (const ExtractedEntity& e : result.entities) {
+    nlohmann::json j = {{"entity", e.entity}, {"start", e.start},
+                        {"end", e.end},       {"confidence_entity", e.confidence},
+                        {"value", e.value},   {"extractor", e.extractor}};
+    if (e.synonym_mapped) j["processors"] = nlohmann::json::array({"EntitySynonymMapper"});
+    entities.push_back(std::move(j));
+  }
   return {{"text", result.text},
           {"intent", {{"name", result.intent}, {"confidence", result.confidence}}},
-          {"entities", nlohmann::json::array()},
+          {"entities", std::move(entities)},
           {"intent_ranking", std::move(ranking)}};
 }
 

@@ -1,183 +1,104 @@
 #include "rad/dialogue/training_data.h"
 
 #include <algorithm>
-#include <fstream>
-#include <set>
-#include <sstream>
+#include <filesystem>
 
+#include "data_util.h"
 #include "rad/common/yaml_reader.h"
-#include "rad/dialogue/text.h"
 
 namespace rad::dialogue {
 namespace {
 
-int LineOf(const YAML::Node& n) {
-  return n.IsDefined() && n.Mark().line >= 0 ? n.Mark().line + 1 : 0;
+using internal::LineOf;
+
+// Rasa 3's built-in components that rad does not implement but replaces by its own: tokenizers
+// by the whitespace tokenizer, featurizers by the n-gram counts, classifiers by the linear one,
+// DIET and the CRF by the linear entity extractor; the others are not needed for parsing.
+bool IsRasaStandIn(std::string_view name) {
+  static constexpr std::string_view kNames[] = {"SpacyNLP",
+                                                "MitieNLP",
+                                                "LanguageModelFeaturizer",
+                                                "SpacyTokenizer",
+                                                "MitieTokenizer",
+                                                "JiebaTokenizer",
+                                                "SpacyFeaturizer",
+                                                "MitieFeaturizer",
+                                                "ConveRTFeaturizer",
+                                                "LexicalSyntacticFeaturizer",
+                                                "RegexFeaturizer",
+                                                "DIETClassifier",
+                                                "CRFEntityExtractor",
+                                                "MitieIntentClassifier",
+                                                "SklearnIntentClassifier",
+                                                "KeywordIntentClassifier",
+                                                "MitieEntityExtractor",
+                                                "SpacyEntityExtractor",
+                                                "DucklingEntityExtractor",
+                                                "ResponseSelector",
+                                                "LogisticRegressionClassifier"};
+  return std::find(std::begin(kNames), std::end(kNames), name) != std::end(kNames);
 }
 
-bool IsKnownIntent(const std::string& name) {
-  return std::any_of(std::begin(kIntentNames), std::end(kIntentNames),
-                     [&name](const char* k) { return name == k; });
+// Without a config.yml (or with an empty pipeline): the whole pipeline, as Rasa's default one.
+NluConfig DefaultNluConfig(const std::string& file) {
+  NluConfig c;
+  c.file = file;
+  c.out_of_scope_gate = true;
+  c.entity_extractor = true;
+  c.regex_entities = true;
+  c.synonyms = true;
+  return c;
 }
+using internal::ScalarOrThrow;
+using internal::Trim;
 
-std::string KnownIntentList() {
-  std::string s;
-  for (const char* k : kIntentNames) s += (s.empty() ? "" : ", ") + std::string(k);
-  return s;
-}
-
-std::string Trim(std::string_view s) {
-  const std::size_t b = s.find_first_not_of(" \t\r");
-  if (b == std::string_view::npos) return {};
-  const std::size_t e = s.find_last_not_of(" \t\r");
-  return std::string(s.substr(b, e - b + 1));
-}
-
-std::string ScalarOrThrow(const std::string& file, const YAML::Node& n, const std::string& what) {
-  if (!n.IsDefined() || !n.IsScalar()) throw YamlError(file, n, what + " must be a text value");
-  return n.Scalar();
-}
-
-void CheckVersion(YamlMap& top) {
-  if (!top.Has("version")) return;
-  const std::string v = top.String("version", "3.1");
-  if (v.empty() || v[0] != '3') {
-    throw top.ErrorAt(top.node()["version"],
-                      "version '" + v + "' is not a Rasa 3 format version (use \"3.1\")");
+// Reads an `intents:` or `entities:` list: names, or single-key maps of a name to its options
+// (`- greet: {use_entities: []}`), as Rasa allows.
+std::vector<std::pair<std::string, int>> NameList(const std::string& file, const YAML::Node& list,
+                                                  const std::string& what) {
+  std::vector<std::pair<std::string, int>> out;
+  if (!list.IsDefined() || list.IsNull()) return out;
+  if (!list.IsSequence()) throw YamlError(file, list, "'" + what + "' must be a list of names");
+  for (const YAML::Node& n : list) {
+    if (n.IsMap() && n.size() == 1) {
+      const YAML::Node key = n.begin()->first;
+      out.emplace_back(ScalarOrThrow(file, key, "a name in '" + what + "'"), LineOf(key));
+    } else {
+      out.emplace_back(ScalarOrThrow(file, n, "a name in '" + what + "'"), LineOf(n));
+    }
   }
-}
-
-std::string ReadFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ConfigError(path, 0, 0, "cannot open the file (does it exist, is it readable?)");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
+  return out;
 }
 
 }  // namespace
 
-std::size_t NluData::NumExamples() const {
-  std::size_t n = 0;
-  for (const NluIntent& i : intents) n += i.examples.size();
-  return n;
-}
-
-NluData ParseNlu(const std::string& text, const std::string& file) {
-  const YAML::Node root = LoadYamlString(text, file);
-  YamlMap top(root, file);
-  CheckVersion(top);
-  const YAML::Node list = top.Required("nlu");
-  top.Finish();
-  if (!list.IsSequence())
-    throw YamlError(file, list, "'nlu' must be a list of '- intent:' entries");
-
-  NluData data;
-  data.file = file;
-  std::map<std::string, std::string> seen_examples;  // normalised text -> intent
-  for (std::size_t i = 0; i < list.size(); ++i) {
-    const YAML::Node entry = list[i];
-    YamlMap item(entry, file, "nlu[" + std::to_string(i) + "]");
-    for (const char* other : {"synonym", "regex", "lookup"}) {
-      if (item.Has(other)) {
-        throw item.ErrorAt(entry[other], std::string("'") + other +
-                                             "' entries are not supported: rad has no entities");
-      }
-    }
-    NluIntent intent;
-    const YAML::Node name = item.Required("intent");
-    intent.name = ScalarOrThrow(file, name, "the intent name");
-    intent.line = LineOf(name);
-    if (!IsKnownIntent(intent.name)) {
-      throw YamlError(
-          file, name,
-          "unknown intent '" + intent.name + "'; the dialogue knows " + KnownIntentList());
-    }
-    for (const NluIntent& prev : data.intents) {
-      if (prev.name == intent.name) {
-        throw YamlError(file, name,
-                        "intent '" + intent.name + "' is listed twice (first at line " +
-                            std::to_string(prev.line) + ")");
-      }
-    }
-    const YAML::Node examples = item.Node("examples");
-    item.Node("metadata");  // Rasa allows it; nothing in it is used
-    item.Finish();
-    if (!examples.IsDefined() || examples.IsNull()) {
-      throw YamlError(file, name, "intent '" + intent.name + "' has no examples");
-    }
-    const std::string block = ScalarOrThrow(file, examples, "'examples'");
-    // A block scalar (`examples: |`) starts on the line after its indicator.
-    const bool block_scalar = block.find('\n') != std::string::npos;
-    int line = LineOf(examples) + (block_scalar ? 1 : 0);
-    std::istringstream lines(block);
-    std::string raw;
-    for (; std::getline(lines, raw); ++line) {
-      const std::string t = Trim(raw);
-      if (t.empty()) continue;
-      if (t.rfind("- ", 0) != 0 && t != "-") {
-        throw ConfigError(file, line, 0,
-                          "intent '" + intent.name +
-                              "': an example line must start with '- ', found '" + t + "'");
-      }
-      const std::string ex = Trim(std::string_view(t).substr(1));
-      if (ex.empty()) {
-        throw ConfigError(file, line, 0, "intent '" + intent.name + "': empty example");
-      }
-      const std::string key = Normalise(ex);
-      if (key.empty()) {
-        throw ConfigError(file, line, 0,
-                          "intent '" + intent.name + "': example '" + ex + "' has no words");
-      }
-      const auto [it, fresh] = seen_examples.emplace(key, intent.name);
-      if (!fresh && it->second != intent.name) {
-        throw ConfigError(file, line, 0,
-                          "example '" + ex + "' of intent '" + intent.name +
-                              "' is also an example of '" + it->second + "'");
-      }
-      intent.examples.push_back({ex, line});
-    }
-    if (intent.examples.empty()) {
-      throw YamlError(file, name, "intent '" + intent.name + "' has no examples");
-    }
-    data.intents.push_back(std::move(intent));
-  }
-  if (data.intents.empty()) throw YamlError(file, list, "'nlu' lists no intents");
-  return data;
-}
-
 Domain ParseDomain(const std::string& text, const std::string& file) {
   const YAML::Node root = LoadYamlString(text, file);
   YamlMap top(root, file);
-  CheckVersion(top);
+  internal::CheckVersion(top);
   Domain d;
   d.file = file;
   const YAML::Node intents = top.Required("intents");
   const YAML::Node entities = top.Node("entities");
-  const YAML::Node responses = top.Required("responses");
+  const YAML::Node responses = top.Node("responses");
   const YAML::Node actions = top.Node("actions");
-  top.Node("session_config");  // Rasa's session settings: the manager keeps one session
+  // Rasa's other domain keys: a lab's project may have them; the dressing dialogue is in code.
+  for (const char* other : {"session_config", "slots", "forms", "config", "e2e_actions"}) {
+    top.Node(other);
+  }
   top.Finish();
 
   if (!intents.IsSequence()) throw YamlError(file, intents, "'intents' must be a list of names");
-  for (const YAML::Node& n : intents) {
-    const std::string name = ScalarOrThrow(file, n, "an intent in 'intents'");
-    if (!IsKnownIntent(name)) {
-      throw YamlError(file, n,
-                      "unknown intent '" + name + "'; the dialogue knows " + KnownIntentList());
-    }
+  for (const auto& [name, line] : NameList(file, intents, "intents")) {
     if (d.intent_lines.count(name) != 0) {
-      throw YamlError(file, n, "intent '" + name + "' is listed twice");
+      throw ConfigError(file, line, 0, "intent '" + name + "' is listed twice");
     }
     d.intents.push_back(name);
-    d.intent_lines[name] = LineOf(n);
+    d.intent_lines[name] = line;
   }
-  if (entities.IsDefined() && !entities.IsNull() &&
-      !(entities.IsSequence() && entities.size() == 0)) {
-    throw YamlError(file, entities, "'entities' must be empty: rad extracts no entities");
-  }
+  for (const auto& [name, line] : NameList(file, entities, "entities")) d.entities.push_back(name);
 
-  if (!responses.IsMap())
+  if (responses.IsDefined() && !responses.IsNull() && !responses.IsMap())
     throw YamlError(file, responses, "'responses' must map utter_* names to texts");
   d.responses_line = LineOf(responses);
   for (const auto& kv : responses) {
@@ -192,6 +113,17 @@ Domain ParseDomain(const std::string& text, const std::string& file) {
     std::vector<std::string> texts;
     for (std::size_t i = 0; i < kv.second.size(); ++i) {
       YamlMap variant(kv.second[i], file, "responses." + name + "[" + std::to_string(i) + "]");
+      // Rich responses of a lab's domain: accepted, the dressing dialogue speaks text only.
+      bool rich = false;
+      for (const char* other : {"custom", "image", "attachment"}) rich = rich || variant.Has(other);
+      for (const char* other : {"buttons", "custom", "image", "attachment", "condition", "channel",
+                                "metadata", "quick_replies", "elements", "id"}) {
+        variant.Node(other);
+      }
+      if (rich && !variant.Has("text")) {
+        variant.Finish();
+        continue;
+      }
       const YAML::Node t = variant.Required("text");
       variant.Finish();
       const std::string s = ScalarOrThrow(file, t, "'text'");
@@ -226,10 +158,12 @@ NluConfig ParseNluConfig(const std::string& text, const std::string& file) {
   const YAML::Node pipeline = top.Required("pipeline");
   top.Node("policies");  // dialogue policies: the dressing dialogue is fixed in code
   top.Finish();
+  if (pipeline.IsNull()) return DefaultNluConfig(file);  // Rasa's empty pipeline: defaults
   if (!pipeline.IsSequence())
     throw YamlError(file, pipeline, "'pipeline' must be a list of components");
 
   bool tokenizer = false, words = false, chars = false, classifier = false;
+  bool other_features = false;  // a Rasa featurizer rad stands in for
   for (std::size_t i = 0; i < pipeline.size(); ++i) {
     YamlMap comp(pipeline[i], file, "pipeline[" + std::to_string(i) + "]");
     const YAML::Node name_node = comp.Required("name");
@@ -242,6 +176,12 @@ NluConfig ParseNluConfig(const std::string& text, const std::string& file) {
       once(tokenizer);
     } else if (name == "CountVectorsFeaturizer") {
       const std::string analyzer = comp.Choice("analyzer", "word", {"word", "char_wb"});
+      // Rasa's other options of this featurizer: accepted, rad's counting is fixed.
+      for (const char* other :
+           {"lowercase", "OOV_token", "OOV_words", "use_shared_vocab", "strip_accents",
+            "stop_words", "min_df", "max_df", "max_features"}) {
+        comp.Node(other);
+      }
       if (analyzer == "word") {
         once(words);
         c.word_min_ngram = comp.Int("min_ngram", 1, 1, 2);
@@ -260,16 +200,40 @@ NluConfig ParseNluConfig(const std::string& text, const std::string& file) {
     } else if (name == "FallbackClassifier") {
       c.fallback_threshold = comp.Double("threshold", c.fallback_threshold, 0.0, 1.0);
       c.ambiguity_threshold = comp.Double("ambiguity_threshold", c.ambiguity_threshold, 0.0, 1.0);
+    } else if (name == "OutOfScopeClassifier") {
+      c.out_of_scope_gate = true;
+      c.out_of_scope_threshold = comp.Double("threshold", c.out_of_scope_threshold, 0.0, 1.0);
+      c.out_of_scope_epochs = comp.Int("epochs", c.out_of_scope_epochs, 1, 1000);
+    } else if (name == "LinearEntityExtractor") {
+      c.entity_extractor = true;
+      c.entity_epochs = comp.Int("epochs", c.entity_epochs, 1, 1000);
+    } else if (name == "RegexEntityExtractor") {
+      c.regex_entities = true;
+      comp.Bool("use_lookup_tables", true);  // rad always uses both
+      comp.Bool("use_regexes", true);
+      comp.Bool("case_sensitive", false);
+    } else if (name == "EntitySynonymMapper") {
+      c.synonyms = true;
+    } else if (IsRasaStandIn(name)) {
+      // A lab's Rasa pipeline: rad's own component does the job (see README); options unread.
+      if (name == "DIETClassifier" || name == "CRFEntityExtractor") c.entity_extractor = true;
+      if (name.find("Tokenizer") != std::string::npos) tokenizer = true;
+      if (name.find("Classifier") != std::string::npos) classifier = true;
+      if (name.find("Featurizer") != std::string::npos) other_features = true;
+      for (const auto& kv : pipeline[i]) comp.Node(kv.first.Scalar());
     } else {
       throw YamlError(file, name_node,
                       "unknown pipeline component '" + name +
                           "'; rad provides WhitespaceTokenizer, CountVectorsFeaturizer, "
-                          "LinearIntentClassifier and FallbackClassifier");
+                          "LinearIntentClassifier, FallbackClassifier, OutOfScopeClassifier, "
+                          "LinearEntityExtractor, RegexEntityExtractor and EntitySynonymMapper, "
+                          "and stands in for Rasa's other built-in components");
     }
     comp.Finish();
   }
   if (!tokenizer) throw YamlError(file, pipeline, "the pipeline needs a WhitespaceTokenizer");
   if (!classifier) throw YamlError(file, pipeline, "the pipeline needs a LinearIntentClassifier");
+  if (!words && !chars && other_features) return c;  // rad's default n-grams stand in
   if (!words && !chars)
     throw YamlError(file, pipeline, "the pipeline needs a CountVectorsFeaturizer");
   if (!words) c.word_min_ngram = c.word_max_ngram = 0;
@@ -280,16 +244,18 @@ NluConfig ParseNluConfig(const std::string& text, const std::string& file) {
   return c;
 }
 
-NluData LoadNluFile(const std::string& path) { return ParseNlu(ReadFile(path), path); }
-Domain LoadDomainFile(const std::string& path) { return ParseDomain(ReadFile(path), path); }
+Domain LoadDomainFile(const std::string& path) {
+  return ParseDomain(internal::ReadFile(path), path);
+}
 NluConfig LoadNluConfigFile(const std::string& path) {
-  return ParseNluConfig(ReadFile(path), path);
+  return ParseNluConfig(internal::ReadFile(path), path);
 }
 
-void CheckConsistency(const NluData& nlu, const Domain& domain) {
+void CheckProject(const NluData& nlu, const Domain& domain) {
   for (const NluIntent& intent : nlu.intents) {
     if (domain.intent_lines.count(intent.name) == 0) {
-      throw ConfigError(nlu.file, intent.line, 0,
+      // The file of a project's data/ folder that holds the intent names itself.
+      throw ConfigError(intent.file.empty() ? nlu.file : intent.file, intent.line, intent.column,
                         "intent '" + intent.name + "' is not declared in " + domain.file);
     }
   }
@@ -301,6 +267,10 @@ void CheckConsistency(const NluData& nlu, const Domain& domain) {
                         "intent '" + name + "' has no examples in " + nlu.file);
     }
   }
+}
+
+void CheckConsistency(const NluData& nlu, const Domain& domain) {
+  CheckProject(nlu, domain);
   for (const char* name : kIntentNames) {
     if (domain.intent_lines.count(name) == 0) {
       throw ConfigError(domain.file, 1, 0,
@@ -316,9 +286,18 @@ void CheckConsistency(const NluData& nlu, const Domain& domain) {
   }
 }
 
+DialogueData LoadNluProject(const std::string& dir) {
+  DialogueData d{LoadNluData(dir), LoadDomainFile(dir + "/domain.yml"), {}};
+  std::error_code ec;
+  const std::string config = dir + "/config.yml";
+  d.config =
+      std::filesystem::exists(config, ec) ? LoadNluConfigFile(config) : DefaultNluConfig(config);
+  CheckProject(d.nlu, d.domain);
+  return d;
+}
+
 DialogueData LoadDialogueData(const std::string& dir) {
-  DialogueData d{LoadNluFile(dir + "/nlu.yml"), LoadDomainFile(dir + "/domain.yml"),
-                 LoadNluConfigFile(dir + "/config.yml")};
+  DialogueData d = LoadNluProject(dir);
   CheckConsistency(d.nlu, d.domain);
   return d;
 }

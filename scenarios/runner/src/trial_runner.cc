@@ -223,6 +223,18 @@ std::string FormatDialogueJsonl(const std::vector<dialogue::Turn>& turns) {
     j["text"] = t.text;
     j["intent"] = t.intent;
     j["confidence"] = t.confidence;
+    // Only when found (a pain report's body_part...), so turns without any read as before.
+    if (!t.entities.empty()) {
+      nlohmann::json entities = nlohmann::json::array();
+      for (const auto& e : t.entities) {
+        entities.push_back({{"entity", e.entity},
+                            {"value", e.value},
+                            {"start", e.start},
+                            {"end", e.end},
+                            {"confidence_entity", e.confidence}});
+      }
+      j["entities"] = std::move(entities);
+    }
     j["context"] = t.context;
     j["response"] = t.response;
     j["reply"] = t.reply;

@@ -383,5 +383,82 @@ TEST_F(DialogueTest, PromptContextEndsWhenTheStateMovesOn) {
   ExpectSent(Say("yes"), Request::kGarmentReady);
 }
 
+// Small talk gets a short reply and changes nothing, whatever the state and prompt.
+TEST_F(DialogueTest, OutOfScopeIsAnsweredAndChangesNothing) {
+  const char* chatter[] = {"what's the weather like today", "who won the football yesterday",
+                           "what is your name"};
+  for (const char* text : chatter) {
+    const Turn t = Say(text);
+    EXPECT_EQ(t.intent, "out_of_scope") << text;
+    EXPECT_EQ(t.response, "utter_out_of_scope") << text;
+    ExpectNothingSent(t);
+  }
+  StartDressing();
+  for (const char* text : chatter) ExpectNothingSent(Say(text));
+  EXPECT_EQ(dm_.state(), S::kDressing);
+  State(S::kSpeedCheck);
+  Prompt(PromptKind::kSpeedCheck);
+  for (const char* text : chatter) ExpectNothingSent(Say(text));
+  EXPECT_EQ(ContextName(dm_.context()), "speed_check");  // the question stays open
+}
+
+// The safety guard still halts a moving robot on a stop or pain cue inside chatter.
+TEST_F(DialogueTest, AStopCueInsideSmallTalkStillPausesAMovingRobot) {
+  StartDressing();
+  ExpectSent(Say("tell me a joke, no wait, stop"), Request::kPause);
+  State(S::kUserPaused);
+  State(S::kDressing);
+  const Turn pain = Say("I hurt my knee last year");
+  EXPECT_EQ(pain.intent, "report_pain");
+  ExpectSent(pain, Request::kReportPain);
+}
+
+// A pain report's body part is kept in the turn (and so in dialogue.jsonl).
+TEST_F(DialogueTest, APainReportKeepsItsBodyPart) {
+  StartDressing();
+  const Turn t = Say("my elbow hurts");
+  ExpectSent(t, Request::kReportPain);
+  ASSERT_EQ(t.entities.size(), 1u);
+  EXPECT_EQ(t.entities[0].entity, "body_part");
+  EXPECT_EQ(t.entities[0].value, "elbow");
+  EXPECT_TRUE(dm_.log().back().entities.size() == 1);
+}
+
+// A project's intents the dressing dialogue does not know are classified, answered with their
+// own utter_<intent> when the domain has one (else the out-of-scope reply), and never sent.
+TEST(DialogueUnknownIntents, AreIgnored) {
+  NluData nlu = ShippedData().nlu;
+  nlu.intents.push_back(
+      {"greet",
+       1,
+       1,
+       "extra.yml",
+       {{"hello robot", 1, {}}, {"hiya robot", 2, {}}, {"good morning robot", 3, {}}}});
+  nlu.intents.push_back(
+      {"weather_chat", 1, 1, "extra.yml", {{"lovely sunshine", 4, {}}, {"sunny and warm", 5, {}}}});
+  Domain domain = ShippedData().domain;
+  domain.intents.emplace_back("greet");
+  domain.intent_lines["greet"] = 1;
+  domain.intents.emplace_back("weather_chat");
+  domain.intent_lines["weather_chat"] = 1;
+  domain.responses["utter_greet"] = {"Hello there."};
+  CheckConsistency(nlu, domain);
+  NluConfig config = ShippedData().config;
+  config.out_of_scope_gate = false;  // so that the new intents meet the softmax, not the gate
+  RequestQueue queue;
+  DialogueManager dm(IntentClassifier::Train(nlu, config), domain, &queue);
+  const Turn hi = dm.OnUserText(1.0, "hello robot");
+  EXPECT_EQ(hi.intent, "greet");
+  EXPECT_EQ(hi.response, "utter_greet");
+  EXPECT_EQ(hi.reply, "Hello there.");
+  EXPECT_FALSE(hi.request.has_value());
+  const Turn sun = dm.OnUserText(2.0, "sunny and warm");
+  EXPECT_EQ(sun.intent, "weather_chat");
+  EXPECT_EQ(sun.response, "utter_out_of_scope");
+  EXPECT_FALSE(sun.request.has_value());
+  Request r;
+  EXPECT_FALSE(queue.Pop(&r));
+}
+
 }  // namespace
 }  // namespace rad::dialogue

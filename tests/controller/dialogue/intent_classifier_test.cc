@@ -28,15 +28,100 @@ TEST(IntentClassifier, HeldOutAccuracyAndSafetyRecall) {
   }
 }
 
+// The issue's targets on the project's own held-out files: at least 90% of the out-of-scope
+// messages answered out_of_scope or nlu_fallback; in-scope accuracy not below 0.979 (138/141,
+// before the gate); every pain, abort and pause message still caught.
+TEST(IntentClassifier, OutOfScopeTargetsOnTheProjectFiles) {
+  const EvaluationReport oos =
+      Evaluate(ShippedModel(), LoadNluFile(DataDir() + "/test_out_of_scope.yml"));
+  ASSERT_GE(oos.out_of_scope_total, 60);
+  EXPECT_GE(oos.out_of_scope_rejected, 0.9 * oos.out_of_scope_total) << FormatReport(oos);
+  // A wrong reading of small talk may be a pain report (the safe error), never a move.
+  for (const Misclassification& e : oos.errors) {
+    EXPECT_NE(e.predicted, "garment_ready") << e.text;
+    EXPECT_NE(e.predicted, "resume_dressing") << e.text;
+    EXPECT_NE(e.predicted, "start_dressing") << e.text;
+  }
+  const EvaluationReport in = Evaluate(ShippedModel(), LoadNluFile(DataDir() + "/test_nlu.yml"));
+  EXPECT_GE(in.correct, 138) << FormatReport(in);
+  for (const IntentMetrics& m : in.intents) {
+    if (m.name == "report_pain" || m.name == "abort_task" || m.name == "pause_dressing") {
+      EXPECT_EQ(m.recall, 1.0) << m.name;
+    }
+  }
+  // The body parts annotated in the test file are found.
+  EXPECT_GE(in.entity.annotated, 8);
+  EXPECT_GE(in.entity.micro_avg.f1, 0.9) << FormatReport(in);
+}
+
+TEST(IntentClassifier, TheIssuesSmallTalkIsNotACommand) {
+  for (const char* text :
+       {"what's the weather like today", "who won the football yesterday", "tell me a joke",
+        "what time is my doctor's appointment", "what is your name", "my jacket is blue"}) {
+    const ParseResult r = ShippedModel().Parse(text);
+    EXPECT_TRUE(r.is_out_of_scope() || r.is_fallback()) << text << " -> " << r.intent;
+  }
+}
+
+// A stop or pain cue is never small talk: "I hurt my knee last year" is read as a pain report
+// (a false one is the safe error), and a stop inside chatter is a stop.
+TEST(IntentClassifier, ACueIsNeverOutOfScope) {
+  for (const char* text : {"I hurt my knee last year", "tell me a joke, no wait, stop",
+                           "what's the weather like, ouch"}) {
+    const ParseResult r = ShippedModel().Parse(text);
+    EXPECT_FALSE(r.is_out_of_scope()) << text;
+    EXPECT_TRUE(r.cues.any()) << text;
+  }
+  EXPECT_EQ(ShippedModel().Parse("I hurt my knee last year").intent, "report_pain");
+}
+
+// The gate stands beside the intent model: in-scope confidences are those of the softmax alone,
+// so logs of in-scope turns do not change when small talk is added to the training data.
+TEST(IntentClassifier, TheGateLeavesInScopeConfidencesAlone) {
+  NluData without = ShippedData().nlu;
+  std::erase_if(without.intents, [](const NluIntent& i) { return i.name == kOutOfScopeIntent; });
+  NluConfig no_gate = ShippedData().config;
+  no_gate.out_of_scope_gate = false;
+  const IntentClassifier plain = IntentClassifier::Train(without, no_gate);
+  EXPECT_FALSE(plain.gate().trained());
+  EXPECT_TRUE(ShippedModel().gate().trained());
+  for (const char* text :
+       {"slow down please", "that hurts my arm", "the jacket is in the gripper"}) {
+    EXPECT_EQ(plain.Parse(text).confidence, ShippedModel().Parse(text).confidence) << text;
+  }
+  EXPECT_EQ(plain.Parse("tell me a joke").intent == kOutOfScopeIntent, false);
+}
+
+TEST(IntentClassifier, APainReportNamesTheBodyPart) {
+  const ParseResult r = ShippedModel().Parse("ow, my shoulders are sore");
+  EXPECT_EQ(r.intent, "report_pain");
+  ASSERT_EQ(r.entities.size(), 1u);
+  EXPECT_EQ(r.entities[0].entity, "body_part");
+  EXPECT_EQ(r.entities[0].value, "shoulder");  // the synonym of "shoulders"
+  EXPECT_EQ(r.entities[0].start, 7u);
+  EXPECT_EQ(r.entities[0].end, 16u);
+  EXPECT_EQ(r.entities[0].extractor, "LinearEntityExtractor");
+  // The gripper is not a body part.
+  EXPECT_TRUE(ShippedModel().Parse("it's in your hand now").entities.empty());
+}
+
 TEST(IntentClassifier, EveryTrainingExampleIsLearnt) {
-  int wrong = 0, total = 0;
+  int wrong = 0, total = 0, oos_wrong = 0, oos_total = 0;
   for (const NluIntent& i : ShippedData().nlu.intents) {
     for (const NluExample& ex : i.examples) {
+      const ParseResult r = ShippedModel().Parse(ex.text);
+      if (i.name == kOutOfScopeIntent) {
+        // Small talk is learnt when it leaves the robot alone: out_of_scope or a fallback.
+        ++oos_total;
+        if (!r.is_out_of_scope() && !r.is_fallback()) ++oos_wrong;
+        continue;
+      }
       ++total;
-      if (ShippedModel().Parse(ex.text).intent != i.name) ++wrong;
+      if (r.intent != i.name) ++wrong;
     }
   }
   EXPECT_LE(wrong, total / 50) << wrong << " of " << total;
+  EXPECT_LE(oos_wrong, oos_total / 50) << oos_wrong << " of " << oos_total;
 }
 
 TEST(IntentClassifier, CaseAndPunctuationAndTyposDoNotMatter) {

@@ -8,6 +8,11 @@ out=$("$rad" nlu evaluate --test "$data/test_nlu.yml" --json "$tmp/nlu_eval.json
 echo "$out" | grep -q 'accuracy' || { echo "no accuracy: $out"; exit 1; }
 echo "$out" | grep -q 'Confusion matrix' || { echo "no confusion matrix: $out"; exit 1; }
 grep -q '"confusion_matrix"' "$tmp/nlu_eval.json" || { echo "no JSON report"; exit 1; }
+echo "$out" | grep -q 'Entity evaluation' || { echo "no entity figures: $out"; exit 1; }
+grep -q '"entity_report"' "$tmp/nlu_eval.json" || { echo "no JSON entity report"; exit 1; }
+oos=$("$rad" nlu evaluate --test "$data/test_out_of_scope.yml")
+echo "$oos" | grep -q 'out-of-scope examples answered out_of_scope or nlu_fallback' ||
+  { echo "no out-of-scope line: $oos"; exit 1; }
 printf 'nlu:\n- intent: affirm\n  examples: |\n    - yes\n- intent: deny\n' > "$tmp/bad_test_nlu.yml"
 set +e
 err=$("$rad" nlu evaluate --test "$tmp/bad_test_nlu.yml" 2>&1)

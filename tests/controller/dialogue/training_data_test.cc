@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <set>
 #include <string>
 
@@ -31,7 +32,9 @@ void ExpectErrorAt(Fn&& fn, const std::string& file, int line, const std::string
 
 TEST(TrainingData, ShippedFilesLoadWithEveryIntentAndTwentyVariedExamples) {
   const DialogueData& d = ShippedData();
-  ASSERT_EQ(d.nlu.intents.size(), static_cast<std::size_t>(kNumIntents));
+  ASSERT_EQ(d.nlu.intents.size(), static_cast<std::size_t>(kNumIntents) + 1);  // + out_of_scope
+  ASSERT_NE(d.nlu.Find(kOutOfScopeIntent), nullptr);
+  EXPECT_GE(d.nlu.Find(kOutOfScopeIntent)->examples.size(), 150u);
   std::set<std::string> names;
   for (const NluIntent& i : d.nlu.intents) {
     names.insert(i.name);
@@ -62,8 +65,7 @@ TEST(TrainingData, ExampleLinesPointAtTheFile) {
   EXPECT_EQ(d.intents[0].examples[1].line, 6);
 }
 
-TEST(TrainingData, TestSetNeverAppearsInTraining) {
-  const NluData test = LoadNluFile(DataDir() + "/test_nlu.yml");
+TEST(TrainingData, TestSetsNeverAppearInTraining) {
   std::set<std::string> train_raw, train_normalised;
   for (const NluIntent& i : ShippedData().nlu.intents) {
     for (const NluExample& ex : i.examples) {
@@ -71,16 +73,21 @@ TEST(TrainingData, TestSetNeverAppearsInTraining) {
       train_normalised.insert(Normalise(ex.text));
     }
   }
-  std::size_t n = 0;
-  for (const NluIntent& i : test.intents) {
-    for (const NluExample& ex : i.examples) {
-      ++n;
-      EXPECT_EQ(train_raw.count(ex.text), 0u) << "test example in nlu.yml: " << ex.text;
-      EXPECT_EQ(train_normalised.count(Normalise(ex.text)), 0u)
-          << "test example differs from a training one only in case or punctuation: " << ex.text;
+  for (const auto& [file, at_least] :
+       {std::pair<std::string, std::size_t>{"test_nlu.yml", 100}, {"test_out_of_scope.yml", 60}}) {
+    const NluData test = LoadNluFile(DataDir() + "/" + file);
+    std::size_t n = 0;
+    for (const NluIntent& i : test.intents) {
+      for (const NluExample& ex : i.examples) {
+        ++n;
+        EXPECT_EQ(train_raw.count(ex.text), 0u) << file << " example in nlu.yml: " << ex.text;
+        EXPECT_EQ(train_normalised.count(Normalise(ex.text)), 0u)
+            << file
+            << " example differs from a training one only in case or punctuation: " << ex.text;
+      }
     }
+    EXPECT_GE(n, at_least) << file;
   }
-  EXPECT_GE(n, 100u);
 }
 
 TEST(TrainingData, MalformedYamlNamesFileAndLine) {
@@ -103,8 +110,17 @@ TEST(TrainingData, BadExampleLinesUnknownIntentsAndConflictsAreRejected) {
   ExpectErrorAt(
       [] { ParseNlu("nlu:\n- intent: affirm\n  examples: |\n    - yes\n    sure\n", "n.yml"); },
       "n.yml", 5, "must start with '- '");
-  ExpectErrorAt([] { ParseNlu("nlu:\n- intent: greet\n  examples: |\n    - hi\n", "n.yml"); },
-                "n.yml", 2, "unknown intent 'greet'");
+  // Any intent name is a project's own (the dialogue ignores those it does not know).
+  EXPECT_EQ(ParseNlu("nlu:\n- intent: greet\n  examples: |\n    - hi\n", "n.yml").intents[0].name,
+            "greet");
+  ExpectErrorAt(
+      [] {
+        ParseNlu(
+            "nlu:\n- intent: greet\n  examples: |\n    - hi\n- intent: greet\n  "
+            "examples: |\n    - hello\n",
+            "n.yml");
+      },
+      "n.yml", 5, "listed twice");
   ExpectErrorAt(
       [] {
         ParseNlu(
@@ -130,8 +146,8 @@ TEST(TrainingData, DomainErrorsNameTheLine) {
   ExpectErrorAt([] { ParseDomain(std::string(kDomainHead) + "  utter_a: hello\n", "domain.yml"); },
                 "domain.yml", 6, "list of '- text:'");
   ExpectErrorAt(
-      [] { ParseDomain("intents:\n  - affirm\n  - smalltalk\nresponses: {}\n", "domain.yml"); },
-      "domain.yml", 3, "unknown intent 'smalltalk'");
+      [] { ParseDomain("intents:\n  - affirm\n  - affirm\nresponses: {}\n", "domain.yml"); },
+      "domain.yml", 3, "'affirm' is listed twice");
 }
 
 TEST(TrainingData, AResponseTheDialogueNeedsMustExist) {
@@ -146,7 +162,8 @@ TEST(TrainingData, NluAndDomainMustAgreeOnIntents) {
   NluData nlu = ShippedData().nlu;
   Domain domain = ShippedData().domain;
   const int line = domain.intent_lines.at("deny");
-  nlu.intents.pop_back();  // deny, last in the file
+  nlu.intents.erase(std::find_if(nlu.intents.begin(), nlu.intents.end(),
+                                 [](const NluIntent& i) { return i.name == "deny"; }));
   ExpectErrorAt([&] { CheckConsistency(nlu, domain); }, domain.file, line,
                 "'deny' has no examples");
 }
@@ -161,8 +178,8 @@ TEST(TrainingData, ConfigIsStrict) {
                                      "config.yml");
   EXPECT_DOUBLE_EQ(c.fallback_threshold, 0.4);
   EXPECT_DOUBLE_EQ(c.ambiguity_threshold, 0.05);
-  ExpectErrorAt([&] { ParseNluConfig(base + "  - name: DIETClassifier\n", "config.yml"); },
-                "config.yml", 5, "unknown pipeline component 'DIETClassifier'");
+  ExpectErrorAt([&] { ParseNluConfig(base + "  - name: lab.CustomClassifier\n", "config.yml"); },
+                "config.yml", 5, "unknown pipeline component 'lab.CustomClassifier'");
   ExpectErrorAt(
       [&] {
         ParseNluConfig(base + "  - name: FallbackClassifier\n    threshold: 3\n", "config.yml");

@@ -34,6 +34,8 @@ nlu:
     - more gentle now
 - intent: report_pain
   examples: |
+    - my [elbow](body_part) hurts
+    - my [upper arm]{"entity": "body_part", "value": "arm"} is sore
     - report pain please
     - report pain now
 - intent: pause_dressing
@@ -56,3 +58,17 @@ nlu:
   examples: |
     - deny please
     - deny now
+- intent: out_of_scope
+  examples: |
+    - what is the weather like
+    - tell me a story
+- synonym: shoulder
+  examples: |
+    - shoulders
+- regex: number
+  examples: |
+    - \d+
+- lookup: body_part
+  examples: |
+    - wrist
+    - elbow

@@ -22,10 +22,11 @@ namespace rad::dialogue {
 struct Turn {
   enum class Speaker : std::uint8_t { kPerson, kRobot };
   Speaker speaker = Speaker::kPerson;
-  double time_s = 0.0;             // time of the message or of the event [s]
-  std::string text;                // the person's message (empty for the robot)
-  std::string intent;              // classified intent, or nlu_fallback (empty for the robot)
-  double confidence = 0.0;         // of `intent`
+  double time_s = 0.0;      // time of the message or of the event [s]
+  std::string text;         // the person's message (empty for the robot)
+  std::string intent;       // classified intent, or nlu_fallback (empty for the robot)
+  double confidence = 0.0;  // of `intent`
+  std::vector<ExtractedEntity> entities;  // found in `text` (a pain report's body_part...)
   std::string context;             // the prompt being answered ("none" when no prompt is open)
   std::string response;            // the utter_* response used
   std::string reply;               // what the robot says

@@ -8,7 +8,9 @@
 
 namespace rad::dialogue {
 
-// {"text", "intent": {"name", "confidence"}, "entities": [], "intent_ranking": [...]}.
+// {"text", "intent": {"name", "confidence"}, "entities": [{"entity", "start", "end",
+// "confidence_entity", "value", "extractor", "processors" when a synonym mapped the value}],
+// "intent_ranking": [...]}.
 nlohmann::json ToRasaJson(const ParseResult& result);
 
 // One input line to one JSON object: the parse, or {"error": why, "line": n} for a line that is

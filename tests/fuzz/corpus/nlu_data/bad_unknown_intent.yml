@@ -1,5 +1,0 @@
-version: "3.1"
-nlu:
-- intent: fly_away
-  examples: |
-    - take off
