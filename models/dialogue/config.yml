@@ -20,7 +20,7 @@ pipeline:
     l2: 0.0001
   - name: OutOfScopeClassifier     # the out_of_scope examples against the rest: small talk
     threshold: 0.6                 # P(out of scope) from which a message is out_of_scope
-    epochs: 30
+    epochs: 20
   - name: FallbackClassifier       # below 0.3, or top two within 0.1: nlu_fallback
     threshold: 0.3
     ambiguity_threshold: 0.1

@@ -72,7 +72,9 @@ void AddNluCommands(CLI::App& app, Handler* handler) {
 
   CLI::App* parse = nlu->add_subcommand(
       "parse", "Classify one message per stdin line; print one Rasa-style JSON object per line");
-  parse->add_option("--data", options->data_dir, "Rasa 3 project: nlu.yml or data/*.yml, domain.yml, config.yml (optional)")
+  parse
+      ->add_option("--data", options->data_dir,
+                   "Rasa 3 project: nlu.yml or data/*.yml, domain.yml, config.yml (optional)")
       ->capture_default_str();
   parse->callback([options, handler] { *handler = [options] { return RunParse(*options); }; });
 
@@ -80,7 +82,9 @@ void AddNluCommands(CLI::App& app, Handler* handler) {
       "evaluate", "Accuracy, per-intent precision/recall/F1 and confusion matrix on a test file");
   evaluate->add_option("--test", options->test_file, "Held-out examples in nlu.yml format")
       ->required();
-  evaluate->add_option("--data", options->data_dir, "Rasa 3 project: nlu.yml or data/*.yml, domain.yml, config.yml (optional)")
+  evaluate
+      ->add_option("--data", options->data_dir,
+                   "Rasa 3 project: nlu.yml or data/*.yml, domain.yml, config.yml (optional)")
       ->capture_default_str();
   evaluate->add_option("--json", options->json_file, "Also write the report as JSON here");
   evaluate->callback(

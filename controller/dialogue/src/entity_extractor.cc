@@ -90,32 +90,46 @@ std::vector<std::uint8_t> EntityExtractor::LookupMarks(const std::vector<WordTok
   return marks;
 }
 
-void EntityExtractor::Features(const std::vector<WordToken>& tokens,
-                               const std::vector<std::uint8_t>& in_lookup, std::size_t i,
-                               std::size_t prev_tag, std::vector<std::uint64_t>* out) const {
+std::vector<std::uint64_t> EntityExtractor::StaticFeatures(
+    const std::vector<WordToken>& tokens) const {
+  const std::vector<std::uint8_t> in_lookup = LookupMarks(tokens);
+  std::vector<std::uint64_t> out(tokens.size() * kStatic, 0);
+  for (std::size_t i = 0; i < tokens.size(); ++i) {
+    const std::string& w = tokens[i].lower;
+    const bool digits =
+        std::all_of(w.begin(), w.end(), [](char c) { return c >= '0' && c <= '9'; });
+    std::uint64_t* f = out.data() + i * kStatic;
+    f[0] = Hash("b", "");
+    f[1] = Hash("w", w);
+    f[2] = Hash("p3", w.substr(0, 3));
+    f[3] = Hash("shape", digits ? "d" : "x");
+    f[4] = Hash("w-1", i > 0 ? std::string_view(tokens[i - 1].lower) : "<s>");
+    f[5] = Hash("w+1", i + 1 < tokens.size() ? std::string_view(tokens[i + 1].lower) : "</s>");
+    if (in_lookup[i] != 0) f[6] = Hash("lookup", lookups_[in_lookup[i] - 1].name);
+  }
+  return out;
+}
+
+void EntityExtractor::Features(const std::vector<std::uint64_t>& fixed, std::size_t i,
+                               std::size_t prev_tag, std::vector<std::uint64_t>* out) {
   out->clear();
-  const std::string& w = tokens[i].lower;
-  const bool digits = std::all_of(w.begin(), w.end(), [](char c) { return c >= '0' && c <= '9'; });
-  const std::string prev_tag_name = tags_[prev_tag];
-  out->push_back(Hash("b", ""));
-  out->push_back(Hash("w", w));
-  out->push_back(Hash("p3", w.substr(0, 3)));
-  out->push_back(Hash("shape", digits ? "d" : "x"));
-  out->push_back(Hash("w-1", i > 0 ? std::string_view(tokens[i - 1].lower) : "<s>"));
-  out->push_back(
-      Hash("w+1", i + 1 < tokens.size() ? std::string_view(tokens[i + 1].lower) : "</s>"));
-  out->push_back(Hash("t-1", prev_tag_name));
-  out->push_back(Hash("t-1w", prev_tag_name + " " + w));
-  if (in_lookup[i] != 0) out->push_back(Hash("lookup", lookups_[in_lookup[i] - 1].name));
+  for (std::size_t k = 0; k < kStatic; ++k) {
+    if (fixed[i * kStatic + k] != 0) out->push_back(fixed[i * kStatic + k]);
+  }
+  // The previous tag, alone and with the word: mixed into fixed hashes, no strings built.
+  const std::uint64_t tag = (prev_tag + 1) * 0x9E3779B97F4A7C15ULL;
+  out->push_back((Hash("t-1", "") ^ tag) * 1099511628211ULL);
+  out->push_back((fixed[i * kStatic + 1] ^ tag) * 1099511628211ULL);
 }
 
 void EntityExtractor::Scores(const std::vector<std::uint64_t>& features,
                              std::vector<float>* scores) const {
   scores->assign(tags_.size(), 0.0F);
   for (const std::uint64_t f : features) {
-    const auto it = weights_.find(f);
-    if (it == weights_.end()) continue;
-    for (std::size_t t = 0; t < tags_.size(); ++t) (*scores)[t] += it->second[t];
+    const auto it = rows_.find(f);
+    if (it == rows_.end()) continue;
+    const float* w = weights_.data() + static_cast<std::size_t>(it->second) * tags_.size();
+    for (std::size_t t = 0; t < tags_.size(); ++t) (*scores)[t] += w[t];
   }
 }
 
@@ -157,56 +171,62 @@ EntityExtractor EntityExtractor::Train(const NluData& data, const NluConfig& con
 
   // Averaged perceptron, greedy left to right on the tagger's own previous tag.
   const std::size_t num_tags = m.tags_.size();
-  std::unordered_map<std::uint64_t, std::vector<float>> totals;  // sum of step * update
+  std::vector<float> totals;  // sum of step * update, beside weights_
   float step = 1.0F;
   std::vector<std::uint64_t> features;
   std::vector<float> scores;
+  struct Prepared {
+    std::vector<std::uint64_t> fixed;
+    std::vector<std::size_t> gold;
+  };
+  std::vector<Prepared> prepared;
+  for (const NluIntent& intent : data.intents) {
+    for (const NluExample& ex : intent.examples) {
+      const std::vector<WordToken> tokens = WordTokens(ex.text);
+      std::vector<std::size_t> gold(tokens.size(), 0);
+      for (const NluEntity& e : ex.entities) {
+        const auto b = static_cast<std::size_t>(
+            std::find(m.tags_.begin(), m.tags_.end(), "B-" + e.entity) - m.tags_.begin());
+        bool first = true;
+        for (std::size_t i = 0; i < tokens.size(); ++i) {
+          if (tokens[i].start < e.end && tokens[i].end > e.start) {
+            gold[i] = first ? b : b + 1;
+            first = false;
+          }
+        }
+      }
+      prepared.push_back({m.StaticFeatures(tokens), std::move(gold)});
+    }
+  }
   for (int epoch = 0; epoch < config.entity_epochs; ++epoch) {
-    for (const NluIntent& intent : data.intents) {
-      for (const NluExample& ex : intent.examples) {
-        const std::vector<WordToken> tokens = WordTokens(ex.text);
-        std::vector<std::size_t> gold(tokens.size(), 0);
-        for (const NluEntity& e : ex.entities) {
-          const auto b = static_cast<std::size_t>(
-              std::find(m.tags_.begin(), m.tags_.end(), "B-" + e.entity) - m.tags_.begin());
-          bool first = true;
-          for (std::size_t i = 0; i < tokens.size(); ++i) {
-            if (tokens[i].start < e.end && tokens[i].end > e.start) {
-              gold[i] = first ? b : b + 1;
-              first = false;
+    for (const Prepared& ex : prepared) {
+      std::size_t prev = 0;
+      for (std::size_t i = 0; i < ex.gold.size(); ++i, step += 1.0F) {
+        Features(ex.fixed, i, prev, &features);
+        m.Scores(features, &scores);
+        std::size_t guess = 0;
+        for (std::size_t t = 1; t < num_tags; ++t) {
+          if (Allowed(m.tags_, prev, t) && scores[t] > scores[guess]) guess = t;
+        }
+        if (guess != ex.gold[i]) {
+          for (const std::uint64_t f : features) {
+            const auto [it, fresh] = m.rows_.emplace(f, static_cast<std::uint32_t>(m.rows_.size()));
+            if (fresh) {
+              m.weights_.resize(m.rows_.size() * num_tags, 0.0F);
+              totals.resize(m.rows_.size() * num_tags, 0.0F);
             }
+            const std::size_t row = static_cast<std::size_t>(it->second) * num_tags;
+            m.weights_[row + ex.gold[i]] += 1.0F;
+            m.weights_[row + guess] -= 1.0F;
+            totals[row + ex.gold[i]] += step;
+            totals[row + guess] -= step;
           }
         }
-        const std::vector<std::uint8_t> marks = m.LookupMarks(tokens);
-        std::size_t prev = 0;
-        for (std::size_t i = 0; i < tokens.size(); ++i, step += 1.0F) {
-          m.Features(tokens, marks, i, prev, &features);
-          m.Scores(features, &scores);
-          std::size_t guess = 0;
-          for (std::size_t t = 1; t < num_tags; ++t) {
-            if (Allowed(m.tags_, prev, t) && scores[t] > scores[guess]) guess = t;
-          }
-          if (guess != gold[i]) {
-            for (const std::uint64_t f : features) {
-              auto& w = m.weights_[f];
-              auto& u = totals[f];
-              w.resize(num_tags, 0.0F);
-              u.resize(num_tags, 0.0F);
-              w[gold[i]] += 1.0F;
-              w[guess] -= 1.0F;
-              u[gold[i]] += step;
-              u[guess] -= step;
-            }
-          }
-          prev = guess;
-        }
+        prev = guess;
       }
     }
   }
-  for (auto& [f, w] : m.weights_) {
-    const std::vector<float>& u = totals[f];
-    for (std::size_t t = 0; t < num_tags; ++t) w[t] -= u[t] / step;
-  }
+  for (std::size_t k = 0; k < m.weights_.size(); ++k) m.weights_[k] -= totals[k] / step;
   m.learnt_ = true;
   return m;
 }
@@ -220,13 +240,13 @@ std::vector<ExtractedEntity> EntityExtractor::Extract(std::string_view text) con
   };
   std::vector<Span> spans;
   const std::vector<WordToken> tokens = WordTokens(text);
-  const std::vector<std::uint8_t> marks = LookupMarks(tokens);
   if (learnt_) {
+    const std::vector<std::uint64_t> fixed = StaticFeatures(tokens);
     std::vector<std::uint64_t> features;
     std::vector<float> scores;
     std::size_t prev = 0;
     for (std::size_t i = 0; i < tokens.size(); ++i) {
-      Features(tokens, marks, i, prev, &features);
+      Features(fixed, i, prev, &features);
       Scores(features, &scores);
       std::size_t tag = 0;
       for (std::size_t t = 1; t < tags_.size(); ++t) {

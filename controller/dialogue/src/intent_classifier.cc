@@ -149,7 +149,7 @@ ParseResult IntentClassifier::Parse(std::string_view text) const {
   // The gate: a message the intent model reads but the gate finds off the task is answered
   // out_of_scope, unless it carries a stop or pain cue (a false pain report is the safe error;
   // the guard and the fallback rule handle the cue). Unreadable text still falls back.
-  r.out_of_scope = gate_.Probability(normalised);
+  if (!fallback && !r.cues.any()) r.out_of_scope = gate_.Probability(normalised);
   if (!fallback && !r.cues.any() && gate_.trained() &&
       r.out_of_scope >= config_.out_of_scope_threshold) {
     r.intent = kOutOfScopeIntent;

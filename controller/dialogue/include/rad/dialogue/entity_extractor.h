@@ -63,15 +63,19 @@ class EntityExtractor {
     std::vector<std::vector<std::string>> phrases;  // each a sequence of lower-cased words
     bool extract = false;  // its name is an annotated entity: matches are entities
   };
-  // Hashed features of token `i` given the previous tag.
-  void Features(const std::vector<WordToken>& tokens, const std::vector<std::uint8_t>& in_lookup,
-                std::size_t i, std::size_t prev_tag, std::vector<std::uint64_t>* out) const;
+  // The hashed features of every token that do not depend on the tags (kStatic per token, 0 for
+  // none), and those of token `i` after `prev_tag` appended to them.
+  static constexpr std::size_t kStatic = 7;
+  std::vector<std::uint64_t> StaticFeatures(const std::vector<WordToken>& tokens) const;
+  static void Features(const std::vector<std::uint64_t>& fixed, std::size_t i, std::size_t prev_tag,
+                       std::vector<std::uint64_t>* out);
   // Per token, 1 + the index of a lookup table one of whose phrases covers it (0: none).
   std::vector<std::uint8_t> LookupMarks(const std::vector<WordToken>& tokens) const;
   void Scores(const std::vector<std::uint64_t>& features, std::vector<float>* scores) const;
 
   std::vector<std::string> tags_{"O"};  // "O", then B-<entity> and I-<entity> per entity
-  std::unordered_map<std::uint64_t, std::vector<float>> weights_;  // feature -> score per tag
+  std::unordered_map<std::uint64_t, std::uint32_t> rows_;  // feature hash -> row of weights_
+  std::vector<float> weights_;                             // [row][tag]
   std::vector<Pattern> regexes_;
   std::vector<Lookup> lookups_;  // every lookup table is also a tagger feature
   std::unordered_map<std::string, std::string> synonyms_;  // lower-cased text -> value

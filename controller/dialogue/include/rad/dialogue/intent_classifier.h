@@ -31,7 +31,7 @@ struct ParseResult {
   double confidence = 0.0;  // of `intent` (the threshold itself for a fallback, as in Rasa)
   std::vector<IntentScore> ranking;  // up to 10, best first; a fallback or out_of_scope heads it
   std::vector<ExtractedEntity> entities;
-  double out_of_scope = 0.0;  // the gate's P(out of scope); 0 without a gate
+  double out_of_scope = 0.0;  // the gate's P(out of scope); 0 without a gate, on a fallback or cue
   CueMatch cues;              // pain or stop cues found by the safety guard
   bool masked = false;        // the guard zeroed at least one continue intent with weight
   [[nodiscard]] bool is_fallback() const { return intent == kFallbackIntent; }

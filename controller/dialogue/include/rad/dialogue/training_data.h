@@ -97,7 +97,7 @@ struct NluConfig {
   // a message whose out-of-scope probability reaches the threshold is answered out_of_scope.
   bool out_of_scope_gate = false;
   double out_of_scope_threshold = 0.6;
-  int out_of_scope_epochs = 30;
+  int out_of_scope_epochs = 20;
   bool entity_extractor = false;  // LinearEntityExtractor (also CRFEntityExtractor, DIETClassifier)
   int entity_epochs = 10;
   bool regex_entities = false;  // RegexEntityExtractor: regex and lookup entries as entities
