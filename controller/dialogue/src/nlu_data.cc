@@ -143,8 +143,9 @@ std::vector<RawExample> ExampleLines(const std::string& file, const YAML::Node& 
     const std::size_t dash = idx < file_lines.size() ? file_lines[idx].find(t) : std::string::npos;
     const int dash_col = dash == std::string::npos ? 1 : static_cast<int>(dash) + 1;
     if (t.rfind("- ", 0) != 0 && t != "-") {
-      throw ConfigError(file, line, dash_col,
-                        owner + ": an example line must start with '- ', found '" + t + "'");
+      std::string why = owner;
+      why += ": an example line must start with '- ', found '" + t + "'";
+      throw ConfigError(file, line, dash_col, why);
     }
     const std::string ex = Trim(std::string_view(t).substr(1));
     const std::size_t lead = t.find_first_not_of(" \t", 1);  // where the text starts after '-'
@@ -234,8 +235,10 @@ void ParseNluInto(const std::string& text, const std::string& file, bool allow_n
         }
         set.items.push_back(r.text);
       }
-      if (std::string_view(kind) == "regex") data->regexes.push_back(std::move(set));
-      if (std::string_view(kind) == "lookup") data->lookups.push_back(std::move(set));
+      if (std::string_view(kind) != "synonym") {
+        (std::string_view(kind) == "regex" ? data->regexes : data->lookups)
+            .push_back(std::move(set));
+      }
       continue;
     }
 
