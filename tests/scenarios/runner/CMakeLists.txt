@@ -21,7 +21,14 @@ rad_runner_test(runner_end_to_end_test SOURCES end_to_end_test.cc)
 rad_runner_test(runner_determinism_test SOURCES determinism_test.cc)
 rad_runner_test(runner_cli_errors_test SOURCES cli_errors_test.cc)
 rad_runner_test(runner_chat_test SOURCES chat_test.cc)
+# Two seconds of wall-clock time on the real-time loop; nothing about timing is asserted.
+rad_runner_test(runner_realtime_faults_test SOURCES realtime_faults_test.cc)
 find_package(ZLIB)
 if(ZLIB_FOUND)
   rad_runner_test(runner_render_test SOURCES render_test.cc LIBS ZLIB::ZLIB LABELS render)
 endif()
+
+# The session's control side (the real-time thread's share) allocates nothing; its own binary
+# because it replaces operator new.
+rad_add_test(runner_session_alloc_test SOURCES session_alloc_test.cc LIBS rad::runner
+  LABELS runner)
