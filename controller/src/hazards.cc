@@ -24,7 +24,7 @@ void ForceSensorHazard::Check(const HazardInput& in, HazardResponse& respond) {
   sample_ = force_.Update(in.wrench, in.dt_s);
   if (!force_.faulted() || was_faulted) return;
   sink_.Emit(ev::SensorFault{force_.frozen() ? SensorFaultKind::kForceFrozen
-                                                : SensorFaultKind::kForceInvalid});
+                                             : SensorFaultKind::kForceInvalid});
   if (aborts_) respond.Abort(AbortReason::kSensorFault);
 }
 

@@ -103,7 +103,8 @@ TEST(ForceSensorHazard, InvalidReadingsFaultOnceAndAbortUnlessTheBaseline) {
       b.Tick(list, std::numeric_limits<double>::quiet_NaN());
     }
     EXPECT_EQ(b.Count<ev::SensorFault>(
-                  [](const auto& p) { return p.kind == SensorFaultKind::kForceInvalid; }), 1);
+                  [](const auto& p) { return p.kind == SensorFaultKind::kForceInvalid; }),
+              1);
     EXPECT_EQ(b.response.aborts.size(), aborts ? 1u : 0u);
   }
 }
@@ -123,8 +124,9 @@ TEST(PoseLossHazard, ReportsOncePerLossAndAbortsAfterTheLimitOnlyWhileThePathNee
     b.pose.Update(PersonPose{}, b.now_s, 1e-3);
     b.Tick(list, 0.0);
   }
-  EXPECT_EQ(b.Count<ev::SensorFault>(
-                [](const auto& p) { return p.kind == SensorFaultKind::kPoseLost; }), 1);
+  EXPECT_EQ(
+      b.Count<ev::SensorFault>([](const auto& p) { return p.kind == SensorFaultKind::kPoseLost; }),
+      1);
   ASSERT_EQ(b.response.aborts.size(), 1u);
   EXPECT_EQ(b.response.aborts[0], AbortReason::kPoseLost);
   // Timed from when the pose went stale (the first tick), not from when the path needed it.

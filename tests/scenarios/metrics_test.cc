@@ -234,11 +234,15 @@ TEST(MetricsTest, EveryTableNamesDeclaredFigures) {
     for (const auto& row : l.rows) {
       EXPECT_EQ(row.size(), l.header.size()) << ToString(k) << " " << row.front();
       for (std::size_t i = 1; i < row.size(); ++i) {
-        if (row[i] != "-") EXPECT_NO_THROW((void)SetFigure(row[i])) << row[i];
+        if (row[i] != "-") {
+          EXPECT_NO_THROW((void)SetFigure(row[i])) << row[i];
+        }
       }
     }
     for (const auto& key : l.set_keys) EXPECT_NO_THROW((void)SetFigure(key)) << key;
-    if (!l.per_trial.empty()) EXPECT_EQ(l.per_trial.size() + 1, l.header.size());
+    if (!l.per_trial.empty()) {
+      EXPECT_EQ(l.per_trial.size() + 1, l.header.size());
+    }
     for (const auto& [json_key, figure] : l.per_trial) {
       EXPECT_NO_THROW((void)TrialFigure(figure)) << figure;
     }

@@ -299,7 +299,13 @@ class FieldTable {
           low ? v == std::numeric_limits<int>::min() : v == std::numeric_limits<int>::max();
       return unbounded ? std::string("any") : std::to_string(v);
     };
-    return "[" + side(lo, true) + ", " + side(hi, false) + "]";
+    // Appended piecewise: GCC 12 warns (-Wrestrict, a false positive) on "[" + std::string&&.
+    std::string out = "[";
+    out += side(lo, true);
+    out += ", ";
+    out += side(hi, false);
+    out += "]";
+    return out;
   }
 
   std::vector<Field> fields_;
