@@ -225,7 +225,7 @@ TEST(StrategyProperty, ThousandRandomTracesNeverAdvanceWhileHazardousAndAlwaysEn
 // Across the scenario tests every controller state is reachable; this one checks the rest.
 TEST(StrategyTable, EveryStateIsReachable) {
   std::set<S> seen;
-  auto run = [&](ControllerConfig cfg, bool snag_on, std::vector<std::pair<S, R>> replies) {
+  auto run = [&](const ControllerConfig& cfg, bool snag_on, std::vector<std::pair<S, R>> replies) {
     Rig rig(cfg);
     SpringSnag snag;
     snag.arm_at = TestPose(0).wrist + Eigen::Vector3d(0, 0, 0.075);
