@@ -49,22 +49,6 @@ void PrefaultStack() noexcept {
 
 std::string ErrnoText(int code) { return std::string(std::strerror(code)); }
 
-std::string_view ModeName(RobotMode m) {
-  switch (m) {
-    case RobotMode::kIdle:
-      return "idle";
-    case RobotMode::kMove:
-      return "move";
-    case RobotMode::kReflex:
-      return "reflex";
-    case RobotMode::kUserStopped:
-      return "user_stopped";
-    case RobotMode::kCommunicationLost:
-      return "communication_lost";
-  }
-  return "unknown";
-}
-
 }  // namespace
 
 std::string_view ToString(LoopDriver d) {
@@ -463,7 +447,7 @@ LoopStats RealtimeLoop::Run(const std::function<void(const Event&)>& on_event,
       if (message.empty()) message = "the backend reported a fault";
       break;
     case StopReason::kRobotStopped: {
-      message = "the robot stopped itself (mode " + std::string(ModeName(state_.robot_mode)) + ")";
+      message = "the robot stopped itself (mode " + std::string(ToString(state_.robot_mode)) + ")";
       const std::string why = backend_->LastError();
       if (!why.empty()) message += ": " + why;
       break;
