@@ -2,7 +2,8 @@
 # Sets up the machine, builds rad and runs every test. Exits non-zero on any failure.
 #   ./scripts/test.sh                     the whole suite (Release build in build/)
 #   ./scripts/test.sh --sanitize          the same under AddressSanitizer + UBSan (build-asan/),
-#                                         but for the two wall-clock timing runs
+#                                         but for the two wall-clock timing runs, and with 200
+#                                         random traces in the property test instead of 1,000
 #   ./scripts/test.sh --sanitize --subset under the sanitizers, only the controller, dialogue,
 #                                         scenarios (without the runner), fuzz-corpus and CLI tests
 set -euo pipefail
@@ -24,12 +25,16 @@ if [ "$subset" -eq 1 ] && [ "$sanitize" -eq 0 ]; then
 fi
 
 ./scripts/setup.sh
-# Per-test limit [s]: the instrumented 1,000-trace property test takes 5 (idle) to 8 min here.
+# Per-test limit [s]: the longest test, the random-trace property test, takes about 1 min (1,000
+# traces) and about 2 min instrumented (200 traces) here.
 timeout_s=600
-[ "$sanitize" -eq 0 ] || timeout_s=1800
+[ "$sanitize" -eq 0 ] || timeout_s=1200
 ctest_args=(--output-on-failure -j "$(nproc)" --timeout "$timeout_s")
 if [ "$sanitize" -eq 1 ]; then
   export BUILD_DIR=build-asan
+  # The instrumentation makes each random trace about 15 times slower; 200 of them still reach
+  # every ending, and the normal suite runs 1,000.
+  export RAD_PROPERTY_TRACES=${RAD_PROPERTY_TRACES:-200}
   # A leak at exit is a finding too; UBSan stops at the first report with a stack.
   export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=0}
   export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
@@ -41,11 +46,9 @@ if [ "$sanitize" -eq 1 ]; then
       -DRAD_BUILD_BENCHMARKS=OFF >/dev/null
     cmake --build build-asan -j "${RAD_BUILD_JOBS:-$(nproc)}" \
       --target rad controller_test dialogue_test scenarios_test fuzz_corpus_test
-    # Test programs outside the subset are not built; CTest lists them as *_NOT_BUILT. The
-    # 1,000-trace property test takes most of 10 min under the sanitizers: it runs in the normal
-    # suite, and the same code is covered here by the transition table and the 100,000-tick test.
+    # Test programs outside the subset are not built; CTest lists them as *_NOT_BUILT.
     for dir in controller scenarios fuzz cli; do
-      ctest --test-dir "build-asan/tests/$dir" "${ctest_args[@]}" -E '_NOT_BUILT$|StrategyProperty'
+      ctest --test-dir "build-asan/tests/$dir" "${ctest_args[@]}" -E '_NOT_BUILT$'
     done
     exit 0
   fi

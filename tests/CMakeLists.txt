@@ -15,6 +15,12 @@ function(rad_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${ARG_LABELS}")
 endfunction()
 
+# Replaces the global operator new and delete to count allocations; linked only into the test
+# binaries that check real-time code allocates nothing.
+add_library(rad_test_counting_new OBJECT support/counting_new.cc)
+target_include_directories(rad_test_counting_new PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_link_libraries(rad_test_counting_new PRIVATE rad_warnings)
+
 foreach(folder controller sim hw scenarios docs bench fuzz cli)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/CMakeLists.txt)
     add_subdirectory(${folder})

@@ -1,7 +1,7 @@
 file(GLOB controller_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc)
 rad_add_test(controller_test
   SOURCES ${controller_test_sources}
-  LIBS rad::controller)
+  LIBS rad::controller rad_test_counting_new)
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/dialogue/CMakeLists.txt)
   add_subdirectory(dialogue)

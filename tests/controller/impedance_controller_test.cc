@@ -14,7 +14,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "alloc_counter.h"
+#include "counting_new.h"
 #include "rad/controller/kinematics.h"
 
 namespace rad {

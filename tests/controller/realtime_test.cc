@@ -1,30 +1,10 @@
 // Real-time discipline: the control tick allocates nothing.
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
-
-#include "alloc_counter.h"
 #include "controller_rig.h"
-
-namespace {
-std::atomic<long> g_allocations{0};
-}  // namespace
-
-// Replaced for the whole test binary; counting costs one relaxed increment.
-void* operator new(std::size_t size) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+#include "counting_new.h"
 
 namespace rad::testing {
-
-long AllocationCount() { return g_allocations.load(std::memory_order_relaxed); }
-
 namespace {
 
 TEST(RealTime, CounterSeesAllocations) {

@@ -2,6 +2,7 @@
 // property test over random force traces and random requests.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <fstream>
 #include <iterator>
 #include <random>
@@ -145,14 +146,23 @@ TEST(StrategyTable, ReadmeTableIsTheRequestTable) {
                                              << RequestTableMarkdown();
 }
 
+// How many random traces the property test runs: 1,000 unless RAD_PROPERTY_TRACES says otherwise
+// (the sanitizer suite runs 200, the instrumentation makes each trace about 15 times slower).
+int PropertyTraces() {
+  const char* text = std::getenv("RAD_PROPERTY_TRACES");
+  const int n = text != nullptr ? std::atoi(text) : 0;
+  return n > 0 ? n : 1000;
+}
+
 // Random snags, random requests, random modes: the path never advances into a hazardous force
 // (every mode but the baseline), and every run ends in a terminal state, at rest.
-TEST(StrategyProperty, ThousandRandomTracesNeverAdvanceWhileHazardousAndAlwaysEnd) {
+TEST(StrategyProperty, RandomTracesNeverAdvanceWhileHazardousAndAlwaysEnd) {
   const char* const modes[] = {"human", "autonomous", "hybrid"};
+  const int traces = PropertyTraces();
   int completed = 0;
   int aborted = 0;
   int stopped = 0;
-  for (int seed = 0; seed < 1000; ++seed) {
+  for (int seed = 0; seed < traces; ++seed) {
     std::mt19937 rng(seed);
     ControllerConfig cfg = FastConfig(modes[seed % 3]);
     cfg.motion.dressing_speed_mps = 0.25;
@@ -217,9 +227,10 @@ TEST(StrategyProperty, ThousandRandomTracesNeverAdvanceWhileHazardousAndAlwaysEn
     stopped += rig.controller().state() == S::kEmergencyStopped;
   }
   // The traces must exercise every ending, or the property says little.
-  EXPECT_GT(completed, 50);
-  EXPECT_GT(aborted, 50);
-  EXPECT_GT(stopped, 5);
+  // Every ending is reached often, in proportion to the traces run.
+  EXPECT_GT(completed, traces / 20);
+  EXPECT_GT(aborted, traces / 20);
+  EXPECT_GT(stopped, traces / 200);
 }
 
 // Across the scenario tests every controller state is reachable; this one checks the rest.

@@ -19,8 +19,8 @@ if(TARGET rad::sim)
     LABELS realtime)
 endif()
 
-# Its own binary: it replaces operator new to count the control thread's allocations.
-rad_add_test(hw_alloc_test SOURCES loop_alloc_test.cc LIBS rad::hw)
+# Its own binary: it counts the control thread's allocations through a replaced operator new.
+rad_add_test(hw_alloc_test SOURCES loop_alloc_test.cc LIBS rad::hw rad_test_counting_new)
 target_include_directories(hw_alloc_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/controller)
 
 # The command line: `rad hw --dry-run` passes on the paper's scenario (exit 0), refuses bad

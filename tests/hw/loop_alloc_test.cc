@@ -5,34 +5,22 @@
 
 #include <atomic>
 #include <chrono>
-#include <cstdlib>
-#include <new>
 
+#include "counting_new.h"
 #include "hw_rig.h"
-
-namespace {
-thread_local bool t_counting = false;  // set on the control thread after its first tick
-std::atomic<long> g_control_allocations{0};
-}  // namespace
-
-// Replaced for the whole test binary; counting costs a thread-local test.
-void* operator new(std::size_t size) {
-  if (t_counting) g_control_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 namespace rad::hw::testing {
 namespace {
+
+using rad::testing::CountedAllocations;
+using rad::testing::CountOnThisThread;
 
 // Starts counting after the first tick; stops the run after 700 ticks (through the safe stop,
 // whose emergency-stop tick is counted too).
 class StartCounting final : public TickObserver {
  public:
   void AfterTick(const ArmState&, const ArmCommand&) noexcept override {
-    t_counting = true;
+    CountOnThisThread(true);  // on the control thread, from its first tick on
     if (++ticks >= 700) loop->RequestStop();
   }
   RealtimeLoop* loop = nullptr;
@@ -40,13 +28,13 @@ class StartCounting final : public TickObserver {
 };
 
 TEST(LoopAllocations, CounterSeesThisThread) {
-  const long before = g_control_allocations.load();
-  t_counting = true;
+  const long before = CountedAllocations();
+  CountOnThisThread(true);
   int* p = new int(1);
   asm volatile("" : : "g"(p) : "memory");
   delete p;
-  t_counting = false;
-  EXPECT_EQ(g_control_allocations.load() - before, 1);
+  CountOnThisThread(false);
+  EXPECT_EQ(CountedAllocations() - before, 1);
 }
 
 TEST(LoopAllocations, ControlThreadAllocatesNothingAfterItsFirstTick) {
@@ -55,7 +43,7 @@ TEST(LoopAllocations, ControlThreadAllocatesNothingAfterItsFirstTick) {
   RealtimeLoop loop(&s.arm, &s.controller, &s.pose, &s.requests, TestLoopOptions(30.0));
   observer.loop = &loop;
   loop.set_observer(&observer);
-  g_control_allocations.store(0);
+  const long before = CountedAllocations();
   int sent = 0;
   std::uint64_t events = 0;
   const LoopStats stats =
@@ -73,7 +61,7 @@ TEST(LoopAllocations, ControlThreadAllocatesNothingAfterItsFirstTick) {
   EXPECT_EQ(stats.stop_reason, StopReason::kStopRequested);
   EXPECT_GT(stats.ticks, 100u);
   EXPECT_GE(events, 6u);  // state changes and requests made it through
-  EXPECT_EQ(g_control_allocations.load(), 0);
+  EXPECT_EQ(CountedAllocations() - before, 0);
 }
 
 }  // namespace

@@ -30,5 +30,5 @@ endif()
 
 # The session's control side (the real-time thread's share) allocates nothing; its own binary
 # because it replaces operator new.
-rad_add_test(runner_session_alloc_test SOURCES session_alloc_test.cc LIBS rad::runner
-  LABELS runner)
+rad_add_test(runner_session_alloc_test SOURCES session_alloc_test.cc
+  LIBS rad::runner rad_test_counting_new LABELS runner)

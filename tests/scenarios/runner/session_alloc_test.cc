@@ -5,28 +5,16 @@
 // through a trial with a snag, a NaN force fault and a pose jump, while the participant talks.
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
+#include <algorithm>
 
+#include "counting_new.h"
 #include "rad/runner/session.h"
-
-namespace {
-bool g_counting = false;
-std::atomic<long> g_allocations{0};
-}  // namespace
-
-// Replaced for the whole test binary.
-void* operator new(std::size_t size) {
-  if (g_counting) g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 namespace rad::runner {
 namespace {
+
+using rad::testing::CountedAllocations;
+using rad::testing::CountOnThisThread;
 
 constexpr const char* kSet = R"(
 set: alloc
@@ -54,28 +42,29 @@ TEST(SessionAllocations, TheControlSideAllocatesNothing) {
   robot.reflex_force_n = 200.0;
   Session session(set, set.trials[0], *models, options, nullptr, nullptr, &robot);
   session.Begin();
+  const long start = CountedAllocations();
   int periods = 0;
   long worst = 0;
   for (; periods < 20000; ++periods) {
     ArmState state;
-    const long before = g_allocations.load();
-    g_counting = periods > 0;  // the first period may touch lazily built state
+    const long before = CountedAllocations();
+    CountOnThisThread(periods > 0);  // the first period may touch lazily built state
     session.backend().Read(&state);
     const ArmCommand command =
         session.controller().Tick(state, session.pose().Latest(state.time_s), &session.requests());
-    g_counting = false;
+    CountOnThisThread(false);
     for (const Event& e : session.controller().events()) session.Deliver(e);
     session.controller().ClearEvents();
-    g_counting = periods > 0;
+    CountOnThisThread(periods > 0);
     session.BeforeWrite(state, command);
     if (!command.motion_finished) session.backend().Write(command);
-    g_counting = false;
-    worst = std::max(worst, g_allocations.load() - before);
+    CountOnThisThread(false);
+    worst = std::max(worst, CountedAllocations() - before);
     session.Converse();
     if (command.motion_finished) break;
   }
   session.End();
-  EXPECT_EQ(g_allocations.load(), 0) << "worst period: " << worst;
+  EXPECT_EQ(CountedAllocations() - start, 0) << "worst period: " << worst;
   // The run did what it should: the participant talked, the snag caught and slipped free, and
   // samples were taken.
   EXPECT_GT(periods, 3000);
