@@ -31,12 +31,13 @@ DressingController::DressingController(const ControllerConfig& config,
       stops_for_hazards_(strategy_->StopsForHazards()),
       pose_loss_(config.motion.pose_abort_s, sink_),
       force_sensor_(force_, sink_, stops_for_hazards_),
-      force_bands_(force_sensor_, snags_, sink_, stops_for_hazards_) {
+      force_bands_(force_sensor_, snags_, sink_, stops_for_hazards_),
+      pain_reports_(config.pain) {
   ValidateControllerConfig(config_, "<controller config>");
   q_home_ = ToVector(config_.motion.q_home);
   home_position_ = kinematics_.Forward(q_home_).translation();
   for (Hazard* h : {static_cast<Hazard*>(&pose_loss_), static_cast<Hazard*>(&force_sensor_),
-                    static_cast<Hazard*>(&force_bands_)}) {
+                    static_cast<Hazard*>(&force_bands_), static_cast<Hazard*>(&pain_reports_)}) {
     AddHazard(h);
   }
 }
@@ -420,11 +421,12 @@ ArmCommand DressingController::Tick(const ArmState& state, const PersonPose& pos
   }
 
   pose_.Update(pose, now_, dt_);
-  const HazardInput in{now_, dt_, state_, last_waypoint_, state.O_F_ext_hat_K, force_, pose_};
+  const HazardInput in{now_,   dt_,  state_, last_waypoint_, speed_factor_, state.O_F_ext_hat_K,
+                       force_, pose_};
   for (std::size_t i = 0; i < num_hazards_; ++i) hazards_[i]->Check(in, *this);
   if (requests != nullptr) {
     Request r{};
-    while (requests->Pop(&r)) HandleRequest(r);
+    while (requests->Pop(&r)) HandleRequest(r, in);
   }
   StepState();
   // A transition made this tick may have entered a path state while the force is hazardous.

@@ -1,5 +1,6 @@
 // The request side of the dressing controller: dispatch through kRequestTable and the actions
-// its rows name (pause, pain and speed, the person's snag replies).
+// its rows name (pause, the person's snag replies; reports go to the hazard detectors), and what
+// a detector may ask on a report (hold, the pain prompt, a slower speed).
 #include "rad/controller/dressing_controller.h"
 
 namespace rad {
@@ -30,28 +31,35 @@ void DressingController::PauseForUser() {
   Prompt(PromptKind::kPaused);
 }
 
-void DressingController::ReduceSpeed() {
-  const double next = speed_factor_ - config_.pain.speed_step;
-  if (next < config_.pain.min_speed_factor - 1e-9) {
-    StartAbort(AbortReason::kMinimumSpeed);
-    return;
-  }
-  Emit(ev::SpeedChanged{next, speed_factor_});
-  speed_factor_ = next;
+void DressingController::HoldForPerson() {
+  // Dressing motion is where a later resume goes back to; a pause or speed check keeps its own.
+  if (request_table_detail::kInterruptible.Contains(state_)) paused_from_ = state_;
+  HoldHere();
+  Emit(ev::Paused{state_});
+}
+
+void DressingController::AskGentlerOrAbort() {
+  EnterState(ControllerState::kPainPrompt);
+  Prompt(PromptKind::kPainGentlerOrAbort);
+}
+
+void DressingController::SlowDown(double speed_factor) {
+  Emit(ev::SpeedChanged{speed_factor, speed_factor_});
+  speed_factor_ = speed_factor;
   EnterState(ControllerState::kSpeedCheck);
   Prompt(PromptKind::kSpeedCheck);
 }
 
-void DressingController::HandleRequest(Request r) {
+void DressingController::HandleRequest(Request r, const HazardInput& in) {
   const RequestConditions now{.listening = stops_for_hazards_ || config_.pain.enabled,
                               .pain_enabled = config_.pain.enabled,
                               .moving = IsMoving()};
   const RequestRow* row = FindRequestRow(r, state_, now);
-  if (row != nullptr) Act(row->action);
+  if (row != nullptr) Act(row->action, r, in);
   Emit(ev::RequestReceived{r, row != nullptr});
 }
 
-void DressingController::Act(RequestAction action) {
+void DressingController::Act(RequestAction action, Request r, const HazardInput& in) {
   using A = RequestAction;
   switch (action) {
     case A::kEmergencyStop:
@@ -82,22 +90,8 @@ void DressingController::Act(RequestAction action) {
     case A::kResume:
       ResumeDressing();
       break;
-    case A::kPainPause:
-      paused_from_ = state_;
-      [[fallthrough]];
-    case A::kPainPrompt:
-      HoldHere();
-      Emit(ev::Paused{state_});
-      EnterState(ControllerState::kPainPrompt);
-      Prompt(PromptKind::kPainGentlerOrAbort);
-      break;
-    case A::kPauseGentler:
-      paused_from_ = state_;
-      HoldHere();
-      Emit(ev::Paused{state_});
-      [[fallthrough]];
-    case A::kGentler:
-      ReduceSpeed();
+    case A::kReport:
+      for (std::size_t i = 0; i < num_hazards_; ++i) hazards_[i]->OnReport(r, in, *this);
       break;
     case A::kSnagAssist:
       EnterState(ControllerState::kSnagAssisting);

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "rad/controller/request_table.h"
+
 namespace rad {
 
 void PoseLossHazard::Check(const HazardInput& in, HazardResponse& respond) {
@@ -63,6 +65,28 @@ void ForceBandHazard::Check(const HazardInput& in, HazardResponse& respond) {
   // strategy an escalated one ends the same way (the baseline logs it only).
   if (snag.active && s.band == ForceBand::kNormal && (!snag.escalated || !stops_)) {
     snags_.Resolve(in.now_s);
+  }
+}
+
+void PainReportHazard::OnReport(Request report, const HazardInput& in, HazardResponse& respond) {
+  switch (report) {
+    case Request::kReportPain:
+      respond.HoldForPerson();
+      respond.AskGentlerOrAbort();
+      break;
+    case Request::kMoreGentle: {
+      // Asked while the sleeve moves: stop first; from a pain or speed prompt it is held already.
+      if (request_table_detail::kInterruptible.Contains(in.state)) respond.HoldForPerson();
+      const double next = in.speed_factor - pain_.speed_step;  // [fraction]
+      if (next < pain_.min_speed_factor - 1e-9) {
+        respond.Abort(AbortReason::kMinimumSpeed);
+      } else {
+        respond.SlowDown(next);
+      }
+      break;
+    }
+    default:
+      break;  // not a pain report
   }
 }
 

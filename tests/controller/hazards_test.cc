@@ -14,9 +14,15 @@ namespace {
 
 struct FakeResponse final : HazardResponse {
   int stops = 0;
+  int holds = 0;
+  int pain_prompts = 0;
   std::vector<AbortReason> aborts;
+  std::vector<double> speeds;  // asked by SlowDown [fraction]
   void StopForSnag() override { ++stops; }
   void Abort(AbortReason reason) override { aborts.push_back(reason); }
+  void HoldForPerson() override { ++holds; }
+  void AskGentlerOrAbort() override { ++pain_prompts; }
+  void SlowDown(double speed_factor) override { speeds.push_back(speed_factor); }
 };
 
 // A detector's world: a force monitor, a pose filter and an event buffer, one tick at a time.
@@ -24,6 +30,7 @@ struct Bench {
   double now_s = 0.0;
   ControllerState state = ControllerState::kDressing;
   int last_waypoint = kWrist;
+  double speed_factor = 1.0;
   Wrench wrench{};
   ForceMonitorConfig force_config;
   ForceMonitor force{force_config};
@@ -36,8 +43,12 @@ struct Bench {
   void Tick(const std::vector<Hazard*>& hazards, double fy_n) {
     now_s += 1e-3;
     wrench[1] = fy_n;
-    const HazardInput in{now_s, 1e-3, state, last_waypoint, wrench, force, pose};
+    const HazardInput in{now_s, 1e-3, state, last_waypoint, speed_factor, wrench, force, pose};
     for (Hazard* h : hazards) h->Check(in, response);
+  }
+  void Report(const std::vector<Hazard*>& hazards, Request report) {
+    const HazardInput in{now_s, 1e-3, state, last_waypoint, speed_factor, wrench, force, pose};
+    for (Hazard* h : hazards) h->OnReport(report, in, response);
   }
   [[nodiscard]] int Count(EventType t) const {
     int n = 0;
@@ -133,6 +144,33 @@ TEST(PoseLossHazard, ReportsOncePerLossAndAbortsAfterTheLimitOnlyWhileThePathNee
   EXPECT_NEAR(b.now_s, b.motion.pose_abort_s, 0.01);
 }
 
+TEST(PainReportHazard, HoldsAsksSlowsDownAndAbortsBelowTheMinimum) {
+  Bench b;
+  const PainConfig pain;  // step 0.25, minimum 0.5
+  PainReportHazard hazard(pain);
+  const std::vector<Hazard*> list{&hazard};
+  b.Tick(list, 20.0);  // readings alone ask nothing of it
+  EXPECT_EQ(b.response.holds + b.response.stops + b.response.pain_prompts, 0);
+  b.Report(list, Request::kReportPain);
+  EXPECT_EQ(b.response.holds, 1);
+  EXPECT_EQ(b.response.pain_prompts, 1);
+  b.state = ControllerState::kPainPrompt;  // held already: no second hold
+  b.Report(list, Request::kMoreGentle);
+  EXPECT_EQ(b.response.holds, 1);
+  ASSERT_EQ(b.response.speeds.size(), 1u);
+  EXPECT_DOUBLE_EQ(b.response.speeds[0], 0.75);
+  b.state = ControllerState::kDressing;  // asked while moving: hold first
+  b.speed_factor = 0.5;
+  b.Report(list, Request::kMoreGentle);  // 0.25 < the minimum: abort, no slower speed
+  EXPECT_EQ(b.response.holds, 2);
+  EXPECT_EQ(b.response.speeds.size(), 1u);
+  ASSERT_EQ(b.response.aborts.size(), 1u);
+  EXPECT_EQ(b.response.aborts[0], AbortReason::kMinimumSpeed);
+  b.Report(list, Request::kPause);  // not a pain report
+  EXPECT_EQ(b.response.holds, 2);
+  EXPECT_EQ(b.response.aborts.size(), 1u);
+}
+
 // The worked example: a sleeve caught on the elbow. Past the elbow a force that stays in the
 // potential band (which alone never stops the path) for more than `hold_s` counts as a snag.
 // One class and one AddHazard line (a built-in one goes in the controller's list).
@@ -190,7 +228,7 @@ TEST(Hazard, TheListHasRoomForAFewDetectors) {
         }
       },
       std::length_error);
-  EXPECT_EQ(added, DressingController::kMaxHazards - 3);  // three built-in detectors
+  EXPECT_EQ(added, DressingController::kMaxHazards - 4);  // four built-in detectors
 }
 
 }  // namespace

@@ -103,9 +103,12 @@ class DressingController final : private HazardResponse {
   // HazardResponse: what a detector may ask.
   void StopForSnag() override { StartSnagResponse(); }
   void Abort(AbortReason reason) override { StartAbort(reason); }
+  void HoldForPerson() override;
+  void AskGentlerOrAbort() override;
+  void SlowDown(double speed_factor) override;
 
-  void HandleRequest(Request r);
-  void Act(RequestAction action);
+  void HandleRequest(Request r, const HazardInput& in);
+  void Act(RequestAction action, Request r, const HazardInput& in);
   void StepState();
   void StepExit();
   void EnterState(ControllerState next);
@@ -127,7 +130,6 @@ class DressingController final : private HazardResponse {
   void StartHumanPrompt();
   void StartFinish();
   void PauseForUser();
-  void ReduceSpeed();
   bool MoveTo(const Eigen::Vector3d& target, double speed);
   [[nodiscard]] bool IsMoving() const;
   [[nodiscard]] bool AtRest() const;
@@ -149,7 +151,8 @@ class DressingController final : private HazardResponse {
   PoseLossHazard pose_loss_;
   ForceSensorHazard force_sensor_;
   ForceBandHazard force_bands_;
-  // Run in this order every tick: pose loss, then the force sensor, then the force bands.
+  PainReportHazard pain_reports_;
+  // Run in this order every tick: pose loss, the force sensor, the force bands, pain reports.
   std::array<Hazard*, kMaxHazards> hazards_{};
   std::size_t num_hazards_ = 0;
   ControllerTelemetry telemetry_;

@@ -1,8 +1,10 @@
 // The built-in hazard detectors, in the order the controller runs them each tick: pose loss, the
 // force sensor (feeds the force monitor, reports a stream gone invalid or frozen), force bands
-// (snag start, escalation, resolution). Each emits through the controller's EventSink.
+// (snag start, escalation, resolution), pain reports (the person's, as requests). Each emits
+// through the controller's EventSink or asks the controller to respond.
 #pragma once
 
+#include "rad/controller/controller_config.h"
 #include "rad/controller/event_sink.h"
 #include "rad/controller/hazard.h"
 #include "rad/controller/snag_tracker.h"
@@ -58,6 +60,21 @@ class ForceBandHazard final : public Hazard {
   SnagTracker& snags_;
   EventSink& sink_;
   bool stops_;
+};
+
+// The person's pain reports. report_pain: hold and ask "gentler or abort". more_gentle: hold (from
+// dressing motion) and lower the speed factor by `speed_step`, asking whether that is better; a
+// factor that would fall below `min_speed_factor` aborts (minimum_speed) instead. Which states
+// hear the reports, and whether pain.enabled lets them through, is kRequestTable's.
+class PainReportHazard final : public Hazard {
+ public:
+  explicit PainReportHazard(const PainConfig& pain) : pain_(pain) {}
+  // Nothing to watch between reports: the person's word is the reading.
+  void Check(const HazardInput& /*in*/, HazardResponse& /*respond*/) override {}
+  void OnReport(Request report, const HazardInput& in, HazardResponse& respond) override;
+
+ private:
+  PainConfig pain_;
 };
 
 }  // namespace rad

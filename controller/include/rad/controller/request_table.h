@@ -40,10 +40,7 @@ enum class RequestAction : std::uint8_t {
   kPause,              // hold and ask when to resume
   kResumePaused,       // back to the state the pause interrupted
   kResume,             // trajectory stiffness, back to where the robot was going
-  kPainPause,          // hold where the motion was and ask "gentler or abort"
-  kPainPrompt,         // already holding: ask "gentler or abort"
-  kGentler,            // lower the speed factor and ask whether it is better
-  kPauseGentler,       // hold where the motion was, then as kGentler
+  kReport,             // a report for the hazard detectors (Hazard::OnReport): pain, gentler
   kSnagAssist,         // stay compliant while the person frees the fabric
   kSnagFixed,          // the snag is resolved: trajectory stiffness, resume
   kSnagCannotResolve,  // ask "abort or shall I try myself"
@@ -94,6 +91,11 @@ inline constexpr StateSet kHolding{
     S::kRetracting, S::kReapproaching, S::kPainPrompt,    S::kSpeedCheck};
 // Dressing motion a pause or a pain report interrupts.
 inline constexpr StateSet kInterruptible{S::kAligning, S::kDressing, S::kWaypointPause};
+// Where a pain report is heard (PainReportHazard decides what follows), and "more gentle".
+inline constexpr StateSet kPainReportable{S::kAligning, S::kDressing, S::kWaypointPause,
+                                          S::kUserPaused, S::kSpeedCheck};
+inline constexpr StateSet kGentlerAskable{S::kAligning, S::kDressing, S::kWaypointPause,
+                                          S::kPainPrompt, S::kSpeedCheck};
 inline constexpr StateSet kSnagAsked{S::kSnagPrompt, S::kSnagAssisting, S::kSnagFollowUp};
 inline constexpr std::uint8_t kL = kNeedsListener;
 inline constexpr std::uint8_t kP = kNeedsPain;
@@ -101,7 +103,7 @@ inline constexpr std::uint8_t kP = kNeedsPain;
 
 inline constexpr auto kRequestTable = [] {
   using namespace request_table_detail;  // NOLINT(google-build-using-namespace)
-  return std::array<RequestRow, 19>{{
+  return std::array<RequestRow, 17>{{
       {R::kEmergencyStop, kLive, kNeedsNothing, A::kEmergencyStop, S::kEmergencyStopped, ""},
       {R::kStartDressing, {S::kIdle}, kNeedsNothing, A::kAskForGarment, S::kAwaitGarment, ""},
       {R::kGarmentReady, {S::kIdle, S::kAwaitGarment}, kNeedsNothing, A::kGrasp, S::kGrasping, ""},
@@ -120,20 +122,8 @@ inline constexpr auto kRequestTable = [] {
        "user_paused (once travelling)"},
       {R::kResume, {S::kUserPaused}, kL, A::kResumePaused, S::kDressing, "the state it paused"},
       {R::kResume, {S::kSpeedCheck, S::kPainPrompt}, kL, A::kResume, S::kDressing, "where it was"},
-      {R::kReportPain, kInterruptible, kL | kP, A::kPainPause, S::kPainPrompt, ""},
-      {R::kReportPain,
-       {S::kUserPaused, S::kSpeedCheck},
-       kL | kP,
-       A::kPainPrompt,
-       S::kPainPrompt,
-       ""},
-      {R::kMoreGentle,
-       {S::kPainPrompt, S::kSpeedCheck},
-       kL | kP,
-       A::kGentler,
-       S::kSpeedCheck,
-       "speed_check (or abort below the minimum)"},
-      {R::kMoreGentle, kInterruptible, kL | kP, A::kPauseGentler, S::kSpeedCheck,
+      {R::kReportPain, kPainReportable, kL | kP, A::kReport, S::kPainPrompt, ""},
+      {R::kMoreGentle, kGentlerAskable, kL | kP, A::kReport, S::kSpeedCheck,
        "speed_check (or abort below the minimum)"},
       {R::kSpeedOk, {S::kSpeedCheck, S::kPainPrompt}, kL, A::kResume, S::kDressing, "where it was"},
       {R::kSnagAssist,
