@@ -77,7 +77,14 @@ std::string FiguresMarkdown() {
 }
 
 Blocks ScenarioBlocks() {
-  return {{"scenario.participant", FieldsMarkdown(Rows(scenarios::ParticipantFields()))},
+  // The trial's own keys: its top-level rows (the pain and fault items have tables of their own).
+  const std::string trial_keys = Under(Rows(scenarios::TrialFields()), "");
+  return {{"scenario.trial", trial_keys},
+          {"scenario.location", FieldsMarkdown(Rows(scenarios::LocationFields()))},
+          {"scenario.pain", FieldsMarkdown(Rows(scenarios::PainFields()))},
+          {"scenario.phrases",
+           FieldsMarkdown(Rows(scenarios::PhraseFields(), scenarios::DefaultPhrases()))},
+          {"scenario.participant", FieldsMarkdown(Rows(scenarios::ParticipantFields()))},
           {"scenario.snag", FieldsMarkdown(Rows(scenarios::SnagFields()))},
           {"scenario.fault", FieldsMarkdown(Rows(scenarios::FaultFields()))},
           {"scenario.figures", FiguresMarkdown()}};
@@ -166,6 +173,30 @@ TEST(FieldTables, EverySectionReadsBackWhatItWrites) {
   fault.kind = scenarios::FaultKind::kPoseJump;
   fault.at_s = 4.25;
   ExpectRoundTrip(scenarios::FaultFields(), fault, SeqStyle::kBlock);
+  scenarios::PathLocation along;
+  along.path_fraction = 0.35;
+  ExpectRoundTrip(scenarios::LocationFields(), along, SeqStyle::kBlock);
+  scenarios::PainSpec pain;
+  pain.where.segment = 2;
+  pain.where.segment_fraction = 0.6;
+  pain.finally = scenarios::PainFinally::kUntilMinimum;
+  ExpectRoundTrip(scenarios::PainFields(), pain, SeqStyle::kBlock);
+  EXPECT_FALSE(scenarios::PainFields().ToYaml(pain)["at_waypoint"].IsDefined());
+  pain.at_waypoint = 3;  // at the pause instead: `at` is not written
+  ExpectRoundTrip(scenarios::PainFields(), pain, SeqStyle::kBlock);
+  EXPECT_FALSE(scenarios::PainFields().ToYaml(pain)["at"].IsDefined());
+  scenarios::Phrases phrases = scenarios::DefaultPhrases();
+  phrases["pain"] = {"ouch", "that hurts"};
+  ExpectRoundTrip(scenarios::PhraseFields(), phrases, SeqStyle::kBlock);
+  scenarios::TrialSpec trial;
+  trial.id = "t1";
+  trial.seed = 42;
+  trial.phrases = phrases;
+  trial.snags.push_back({});
+  trial.snags.back().where = along;
+  trial.pain.push_back(pain);
+  trial.faults.push_back(fault);
+  ExpectRoundTrip(scenarios::TrialFields(), trial, SeqStyle::kBlock);
 }
 
 // The check itself: a table edited by hand is caught, and the markers must name a table.

@@ -136,11 +136,15 @@ struct FaultSpec {
   }
 };
 
-// The keys of a participant, a snag (besides `at`) and a fault: parsing, the resolved YAML and
-// scenarios/README.md.
-const FieldTable<ParticipantSpec>& ParticipantFields();
-const FieldTable<SnagSpec>& SnagFields();
-const FieldTable<FaultSpec>& FaultFields();
+// The keys of each section: parsing, the resolved YAML and scenarios/README.md's key tables.
+const FieldTable<PathLocation>& LocationFields();        // a snag's or pain report's `at`
+const FieldTable<ParticipantSpec>& ParticipantFields();  // `participant`
+const FieldTable<SnagSpec>& SnagFields();                // a snag, besides `at`
+const FieldTable<PainSpec>& PainFields();                // a pain report
+const FieldTable<FaultSpec>& FaultFields();              // a fault
+const FieldTable<Phrases>& PhraseFields();               // `phrases`
+// The phrases of a set without `defaults.phrases`: one alternative per key.
+Phrases DefaultPhrases();
 
 struct TrialSpec {
   std::string id;  // [A-Za-z0-9_-], unique within the set (used as a folder name)
@@ -156,6 +160,10 @@ struct TrialSpec {
   std::string source_file;        // where the trial was read from
   int source_line = 0;            // 1-based line of the trial entry
 };
+
+// A trial's own keys (its snags from the built-in snag defaults; a set's `defaults.snag` applies
+// when a file is parsed).
+const FieldTable<TrialSpec>& TrialFields();
 
 struct TrialSet {
   std::string name;  // e.g. human_intervention
