@@ -157,6 +157,14 @@ class ConsoleHooks final : public runner::SessionHooks {
   void OnTimeLimit(double time_s) override {
     out_->Line(time_s, Console::Style::kWarn, "", "the session's time limit is reached");
   }
+  void OnUnheard(double time_s, const std::string& text, double silent_until_s) override {
+    const std::string until = silent_until_s < 0.0
+                                  ? "for the rest of the session"
+                                  : "until t = " + FormatTime(silent_until_s) + " s";
+    out_->Line(time_s, Console::Style::kWarn, "",
+               "not heard: \"" + text + "\" was lost (a chat_silence fault cuts the link " + until +
+                   "); say it again after that");
+  }
 
  private:
   Console* out_;

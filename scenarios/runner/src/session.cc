@@ -200,15 +200,22 @@ void Session::Deliver(const Event& e) {
   if (hooks_ != nullptr) hooks_->AfterEvent(e);
 }
 
-bool Session::Silenced(double time_s) const {
+const scenarios::FaultSpec* Session::Silence(double time_s) const {
   for (const scenarios::FaultSpec& f : trial_.faults) {
-    if (f.kind == FaultKind::kChatSilence && f.ActiveAt(time_s)) return true;
+    if (f.kind == FaultKind::kChatSilence && f.ActiveAt(time_s)) return &f;
   }
-  return false;
+  return nullptr;
 }
 
 bool Session::Say(double time_s, const std::string& text) {
-  if (Silenced(time_s)) return false;  // the reply never comes
+  if (const scenarios::FaultSpec* silence = Silence(time_s); silence != nullptr) {
+    // The reply never comes; only a listener (the console) learns why.
+    if (hooks_ != nullptr) {
+      hooks_->OnUnheard(time_s, text,
+                        silence->duration_s <= 0.0 ? -1.0 : silence->at_s + silence->duration_s);
+    }
+    return false;
+  }
   record_.chat.push_back({time_s, "participant", text});
   if (hooks_ != nullptr) hooks_->OnChat(record_.chat.back());
   const dialogue::Turn turn = chat_.OnUserText(time_s, text);

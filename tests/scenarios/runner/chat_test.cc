@@ -87,6 +87,19 @@ TEST(Chat, SilentPersonGetsTheControllersReplyTimeout) {
   EXPECT_NE(r.output.find("session over: aborted"), std::string::npos) << r.output;
 }
 
+TEST(Chat, TextTypedDuringAChatSilenceIsSaidToBeUnheard) {
+  // The scenario cuts the link for its first 5 s: the first line is lost, and the console says
+  // so and why; the same words at 6 s are understood.
+  const auto r = RunRad("chat --scenario " + DataFile("chat_silence.yaml"),
+                        "let's get dressed\n@6 let's get dressed\nquit\n");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::string& t = r.output;
+  EXPECT_EQ(Count(t, "not heard: \"let's get dressed\""), 1u) << t;
+  EXPECT_NE(t.find("chat_silence fault cuts the link until t = 5.000 s"), std::string::npos) << t;
+  EXPECT_EQ(Count(t, "(understood: start_dressing"), 1u) << t;
+  EXPECT_LT(t.find("not heard:"), t.find("(understood: start_dressing")) << t;
+}
+
 TEST(Chat, QuitAbortsAndUnknownTrialIsAnError) {
   const auto quit = RunRad("chat --posture elbow_flexion", "let's get dressed\nquit\n");
   ASSERT_EQ(quit.exit_code, 0) << quit.output;

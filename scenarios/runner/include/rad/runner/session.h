@@ -67,6 +67,10 @@ class SessionHooks {
   virtual void BeforeWrite(double /*time_s*/) {}
   // The time limit was reached: the session asks for a safe abort.
   virtual void OnTimeLimit(double /*time_s*/) {}
+  // The person said `text` while a chat_silence fault cut the link: the chatbot never had it.
+  // `silent_until_s` is when the silence ends, negative when it lasts to the end of the trial.
+  virtual void OnUnheard(double /*time_s*/, const std::string& /*text*/,
+                         double /*silent_until_s*/) {}
 };
 
 class Session final : public hw::TickObserver {
@@ -135,7 +139,8 @@ class Session final : public hw::TickObserver {
   // Conversation side.
   void Drain();
   void RobotSays(double time_s, const std::vector<std::string>& lines);
-  [[nodiscard]] bool Silenced(double time_s) const;
+  // The chat_silence fault active at `time_s`, nullptr when the link carries text.
+  [[nodiscard]] const scenarios::FaultSpec* Silence(double time_s) const;
 
   scenarios::TrialSpec trial_;
   RunOptions options_;
