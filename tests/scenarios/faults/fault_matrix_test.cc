@@ -7,31 +7,16 @@
 #include <sstream>
 
 #include "rad/runner/batch.h"
+#include "severe_snag_trial.h"
 
 namespace rad::runner {
 namespace {
 
-namespace fs = std::filesystem;
-
-constexpr const char* kSet = R"(
-set: faults
-description: "one short trial with a severe snag, for fault injection"
-controller:
-  snag: {reply_timeout_s: 8}
-  motion: {pause_timeout_s: 10, pose_abort_s: 4}
-defaults:
-  mode: human
-  time_limit_s: 150
-  participant: {reaction_delay_s: 0.5, typing_speed_cps: 40, fixing_time_s: 2.0}
-trials:
-  - id: base
-    seed: 7
-    snags:
-      - {at: {path_fraction: 0.4}, kind: fabric_caught, anchor: robot, stiffness_n_per_m: 1100, slack_m: 0.005, release: person, response: assist, fixing_time_s: 2.0}
-)";
-
 scenarios::TrialSet MatrixSet() {
-  scenarios::TrialSet base = scenarios::ParseTrialSet(kSet, "faults.yaml");
+  const scenarios::TrialSet base =
+      testing::SevereSnagSet("faults", "one short trial with a severe snag, for fault injection",
+                             "controller:\n  snag: {reply_timeout_s: 8}\n  motion: "
+                             "{pause_timeout_s: 10, pose_abort_s: 4}");
   scenarios::TrialSet set = base;
   set.trials.clear();
   const scenarios::FaultKind kinds[] = {
@@ -64,9 +49,7 @@ TEST(FaultMatrix, EveryFaultEndsSafeWithTheLogComplete) {
   const auto models = SharedModels::Load(RAD_MODELS_DIR);
   std::vector<scenarios::TrialSet> sets{MatrixSet()};
   BatchOptions options;
-  options.run.models_dir = RAD_MODELS_DIR;
-  options.run.out_dir = fs::path(RAD_BINARY_DIR) / "fault_matrix";
-  fs::remove_all(options.run.out_dir);
+  options.run = testing::FreshRunOptions("fault_matrix");
   options.jobs = 2;
   options.progress = false;
   const auto results = RunSets(sets, *models, options);

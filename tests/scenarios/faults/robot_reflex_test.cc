@@ -7,27 +7,10 @@
 #include <algorithm>
 
 #include "rad/runner/trial_runner.h"
+#include "severe_snag_trial.h"
 
 namespace rad::runner {
 namespace {
-
-namespace fs = std::filesystem;
-
-constexpr const char* kSet = R"(
-set: reflex
-description: "one short trial with a severe snag, with the robot's reflex at 20 N"
-sim:
-  force_sensor: {reflex_enabled: true, reflex_threshold_n: 20}
-defaults:
-  mode: human
-  time_limit_s: 150
-  participant: {reaction_delay_s: 0.5, typing_speed_cps: 40, fixing_time_s: 2.0}
-trials:
-  - id: base
-    seed: 7
-    snags:
-      - {at: {path_fraction: 0.4}, kind: fabric_caught, anchor: robot, stiffness_n_per_m: 1100, slack_m: 0.005, release: person, response: assist, fixing_time_s: 2.0}
-)";
 
 int Count(const TrialResult& r, EventType type) {
   return static_cast<int>(std::count_if(r.record.events.begin(), r.record.events.end(),
@@ -36,11 +19,10 @@ int Count(const TrialResult& r, EventType type) {
 
 TEST(RobotReflex, SceneReflexStopsTheRobotInTheBatchReplay) {
   const auto models = SharedModels::Load(RAD_MODELS_DIR);
-  RunOptions options;
-  options.models_dir = RAD_MODELS_DIR;
-  options.out_dir = fs::path(RAD_BINARY_DIR) / "robot_reflex";
-  fs::remove_all(options.out_dir);
-  scenarios::TrialSet set = scenarios::ParseTrialSet(kSet, "reflex.yaml");
+  const RunOptions options = testing::FreshRunOptions("robot_reflex");
+  scenarios::TrialSet set = testing::SevereSnagSet(
+      "reflex", "one short trial with a severe snag, with the robot's reflex at 20 N",
+      "sim:\n  force_sensor: {reflex_enabled: true, reflex_threshold_n: 20}");
 
   const TrialResult with = RunTrial(set, set.trials[0], *models, options);
   ASSERT_TRUE(with.error.empty()) << with.error;
