@@ -2,8 +2,9 @@
 // p99.9 <= 10 us, zero allocations). A closed-loop dressing against the fake arm is recorded
 // first; the timed loop replays its states into the controller, which then takes exactly the
 // recorded path, so nothing but the tick is timed and no PauseTiming (about 2 us a pair, more
-// than the tick) sits inside the loop. The latency counters come from a second, per-tick timed
-// pass over the same recording.
+// than the tick) sits inside the loop. The latency counters come from a second pass that times
+// each tick on its own over kLatencyDressings replays of the recording (about 200,000 ticks, so
+// p99.9 rests on some 200 samples above it, not on 25).
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -14,6 +15,9 @@
 
 namespace rad::testing {
 namespace {
+
+// Replays of the recorded dressing in the latency pass.
+constexpr int kLatencyDressings = 8;
 
 struct TickInput {
   ArmState state;
@@ -67,16 +71,18 @@ void BM_ControllerTick(benchmark::State& bench) {
       restart();
     }
   }
-  // Latency distribution: each tick of one replayed dressing timed on its own.
+  // Latency distribution: each tick of several replayed dressings timed on its own.
   std::vector<double> samples_us;
-  samples_us.reserve(ticks.size());
-  restart();
-  for (const TickInput& in : ticks) {
-    const auto t0 = std::chrono::steady_clock::now();
-    benchmark::DoNotOptimize(controller.Tick(in.state, in.pose, &queue));
-    const auto t1 = std::chrono::steady_clock::now();
-    controller.ClearEvents();
-    samples_us.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
+  samples_us.reserve(ticks.size() * kLatencyDressings);
+  for (int d = 0; d < kLatencyDressings; ++d) {
+    restart();
+    for (const TickInput& in : ticks) {
+      const auto t0 = std::chrono::steady_clock::now();
+      benchmark::DoNotOptimize(controller.Tick(in.state, in.pose, &queue));
+      const auto t1 = std::chrono::steady_clock::now();
+      controller.ClearEvents();
+      samples_us.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
+    }
   }
   std::sort(samples_us.begin(), samples_us.end());
   auto at = [&](double q) {
@@ -86,6 +92,7 @@ void BM_ControllerTick(benchmark::State& bench) {
   bench.counters["p99_us"] = at(0.99);
   bench.counters["p999_us"] = at(0.999);
   bench.counters["ticks_per_dressing"] = static_cast<double>(ticks.size());
+  bench.counters["latency_samples"] = static_cast<double>(samples_us.size());
 }
 BENCHMARK(BM_ControllerTick)->Iterations(200000);
 
