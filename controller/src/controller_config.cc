@@ -91,8 +91,16 @@ FieldTable<MotionConfig> MotionFields() {
 FieldTable<SnagConfig> SnagFields() {
   using N = SnagConfig;
   FieldTable<N> t;
-  t.Choice("strategy", &N::strategy, SnagStrategyNames(),
-           "what follows a hazardous snag (a name of the snag-strategy registry)")
+  // The registry's names as they are when a file is read: a strategy registered after this
+  // table was built (RegisterSnagStrategy) is valid too.
+  std::string names;  // the README's range: the built-in ones
+  for (const std::string& name : SnagStrategyNames()) names += (names.empty() ? "" : ", ") + name;
+  t.Custom(
+       "strategy", "", names,
+       "what follows a hazardous snag (a name of the snag-strategy registry)",
+       [](YamlMap& m, N& n) { n.strategy = m.Choice("strategy", n.strategy, SnagStrategyNames()); },
+       [](const N& n, SeqStyle) { return YAML::Node(n.strategy); },
+       [](const N& n) { return n.strategy; })
       .Double("hold_before_compliance_s", &N::hold_before_compliance_s, 0.0, 10.0, "s",
               "stopped, stiff, before yielding")
       .Double("reply_timeout_s", &N::reply_timeout_s, 1.0, 3600.0, "s",
