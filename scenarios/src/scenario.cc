@@ -39,13 +39,12 @@ TrialSet ParseTrialSet(const YAML::Node& root, const std::string& file) {
   SnagSpec snag_defaults;
   YamlMap snag = defaults.Map("snag");
   SnagFields().Read(snag, &snag_defaults);  // no cross rules until a snag is complete
-  prototype.time_limit_s = defaults.Double("time_limit_s", prototype.time_limit_s, 1.0, 36000.0);
-  const std::string mode = defaults.Choice("mode", "human", detail::Names(detail::kModes));
-  for (const auto& [n, m] : detail::kModes) {
-    if (mode == n) prototype.mode = m;
+  const FieldTable<TrialSpec> fields = detail::BuildTrialFields(snag_defaults);
+  // `defaults.mode` and `defaults.time_limit_s` are read by the trial's own rows (one range).
+  for (const auto& f : fields.fields()) {
+    if (f.key == "mode" || f.key == "time_limit_s") f.read(defaults, prototype);
   }
   defaults.Finish();
-  const FieldTable<TrialSpec> fields = detail::BuildTrialFields(snag_defaults);
 
   const YAML::Node trials = top.Required("trials");
   if (!trials.IsSequence() || trials.size() == 0) {

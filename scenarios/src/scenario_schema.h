@@ -25,14 +25,6 @@ std::string_view NameOf(E e, const NameTable<E, N>& table) {
   return "?";
 }
 
-template <typename E, std::size_t N>
-std::vector<std::string> Names(const NameTable<E, N>& table) {
-  std::vector<std::string> out;
-  out.reserve(N);
-  for (const auto& [n, e] : table) out.emplace_back(n);
-  return out;
-}
-
 // The (name, value) pairs FieldTable::Choice takes.
 template <typename E, std::size_t N>
 std::vector<std::pair<std::string, E>> Pairs(const NameTable<E, N>& table) {
