@@ -57,7 +57,7 @@ trials:
     seed: 1
     snags:
       - {at: {path_fraction: 0.2}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 350, slack_m: 0.01, breakaway_n: 20.0}
-      - {at: {path_fraction: 0.52}, kind: fabric_caught, anchor: robot, stiffness_n_per_m: 1300, slack_m: 0.005, release: person, response: assist, fixing_time_s: 4}
+      - {at: {path_fraction: 0.52}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 1300, slack_m: 0.005, release: person, response: assist, fixing_time_s: 4}
 )";
 
 constexpr double kChunkS = 0.01;          // simulated time advanced between clock checks [s]

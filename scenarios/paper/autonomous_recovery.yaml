@@ -32,9 +32,9 @@ trials:
     seed: 2001
     snags:
       - {at: {path_fraction: 0.08}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 1100, slack_m: 0.005, release: retract, retract_distance_m: 0.04}
-      - {at: {path_fraction: 0.27}, kind: fabric_caught, anchor: robot, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 17.32}
-      - {at: {path_fraction: 0.42}, kind: fabric_caught, anchor: robot, stiffness_n_per_m: 900, slack_m: 0.005, release: retract, retract_distance_m: 0.04}
-      - {at: {path_fraction: 0.61}, kind: fabric_caught, anchor: robot, stiffness_n_per_m: 900, slack_m: 0.005, release: retract, release_probability: 0.5}
+      - {at: {path_fraction: 0.27}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 17.32}
+      - {at: {path_fraction: 0.42}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 900, slack_m: 0.005, release: retract, retract_distance_m: 0.04}
+      - {at: {path_fraction: 0.61}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 900, slack_m: 0.005, release: retract, release_probability: 0.5}
       - {at: {path_fraction: 0.8}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 16.04}
   - id: trial_02
     seed: 2002
@@ -47,50 +47,50 @@ trials:
     seed: 2003
     snags:
       - {at: {path_fraction: 0.08}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 900, slack_m: 0.005, release: retract, retract_distance_m: 0.04}
-      - {at: {path_fraction: 0.27}, kind: fabric_caught, anchor: robot, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 16.27}
-      - {at: {path_fraction: 0.42}, kind: fabric_caught, anchor: robot, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 16.63}
-      - {at: {path_fraction: 0.57}, kind: fabric_caught, anchor: robot, stiffness_n_per_m: 1100, slack_m: 0.005, release: never}
+      - {at: {path_fraction: 0.27}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 16.27}
+      - {at: {path_fraction: 0.42}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 16.63}
+      - {at: {path_fraction: 0.57}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 1100, slack_m: 0.005, release: never}
   - id: trial_04
     seed: 2004
     snags:
-      - {at: {path_fraction: 0.08}, kind: fabric_caught, anchor: robot, stiffness_n_per_m: 1100, slack_m: 0.005, release: retract, retract_distance_m: 0.04}
+      - {at: {path_fraction: 0.08}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 1100, slack_m: 0.005, release: retract, retract_distance_m: 0.04}
       - {at: {path_fraction: 0.27}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 16.73}
-      - {at: {path_fraction: 0.42}, kind: fabric_caught, anchor: robot, stiffness_n_per_m: 1100, slack_m: 0.005, release: retract, retract_distance_m: 0.04}
+      - {at: {path_fraction: 0.42}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 1100, slack_m: 0.005, release: retract, retract_distance_m: 0.04}
       - {at: {path_fraction: 0.61}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 900, slack_m: 0.005, release: retract, retract_distance_m: 0.04}
       - {at: {path_fraction: 0.8}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 16.52}
   - id: trial_05
     seed: 2005
     snags:
-      - {at: {path_fraction: 0.08}, kind: fabric_caught, anchor: robot, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 17.48}
+      - {at: {path_fraction: 0.08}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 17.48}
       - {at: {path_fraction: 0.23}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 1100, slack_m: 0.005, release: retract, retract_distance_m: 0.04}
-      - {at: {path_fraction: 0.42}, kind: fabric_caught, anchor: robot, stiffness_n_per_m: 900, slack_m: 0.005, release: retract, retract_distance_m: 0.04}
-      - {at: {path_fraction: 0.61}, kind: fabric_caught, anchor: robot, stiffness_n_per_m: 1100, slack_m: 0.005, release: retract, retract_distance_m: 0.04}
+      - {at: {path_fraction: 0.42}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 900, slack_m: 0.005, release: retract, retract_distance_m: 0.04}
+      - {at: {path_fraction: 0.61}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 1100, slack_m: 0.005, release: retract, retract_distance_m: 0.04}
   - id: trial_06
     seed: 2006
     snags:
       - {at: {path_fraction: 0.08}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 16.49}
       - {at: {path_fraction: 0.23}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 17.07}
-      - {at: {path_fraction: 0.38}, kind: fabric_caught, anchor: robot, stiffness_n_per_m: 900, slack_m: 0.005, release: retract, retract_distance_m: 0.04}
+      - {at: {path_fraction: 0.38}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 900, slack_m: 0.005, release: retract, retract_distance_m: 0.04}
       - {at: {path_fraction: 0.57}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 1100, slack_m: 0.005, release: never}
   - id: trial_07
     seed: 2007
     snags:
-      - {at: {path_fraction: 0.08}, kind: fabric_caught, anchor: robot, stiffness_n_per_m: 1100, slack_m: 0.005, release: retract, retract_distance_m: 0.04}
-      - {at: {path_fraction: 0.27}, kind: fabric_caught, anchor: robot, stiffness_n_per_m: 1100, slack_m: 0.005, release: retract, retract_distance_m: 0.04}
+      - {at: {path_fraction: 0.08}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 1100, slack_m: 0.005, release: retract, retract_distance_m: 0.04}
+      - {at: {path_fraction: 0.27}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 1100, slack_m: 0.005, release: retract, retract_distance_m: 0.04}
       - {at: {path_fraction: 0.46}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 1100, slack_m: 0.005, release: retract, retract_distance_m: 0.04}
       - {at: {path_fraction: 0.65}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 17.29}
       - {at: {path_fraction: 0.8}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 17.35}
   - id: trial_08
     seed: 2008
     snags:
-      - {at: {path_fraction: 0.08}, kind: fabric_caught, anchor: robot, stiffness_n_per_m: 900, slack_m: 0.005, release: retract, retract_distance_m: 0.04}
+      - {at: {path_fraction: 0.08}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 900, slack_m: 0.005, release: retract, retract_distance_m: 0.04}
       - {at: {path_fraction: 0.27}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 16.09}
-      - {at: {path_fraction: 0.42}, kind: fabric_caught, anchor: robot, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 17.46}
+      - {at: {path_fraction: 0.42}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 17.46}
       - {at: {path_fraction: 0.57}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 900, slack_m: 0.005, release: retract, release_probability: 0.5}
   - id: trial_09
     seed: 2009
     snags:
-      - {at: {path_fraction: 0.08}, kind: fabric_caught, anchor: robot, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 16.79}
-      - {at: {path_fraction: 0.23}, kind: fabric_caught, anchor: robot, stiffness_n_per_m: 1100, slack_m: 0.005, release: retract, retract_distance_m: 0.04}
-      - {at: {path_fraction: 0.42}, kind: fabric_caught, anchor: robot, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 17.21}
+      - {at: {path_fraction: 0.08}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 16.79}
+      - {at: {path_fraction: 0.23}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 1100, slack_m: 0.005, release: retract, retract_distance_m: 0.04}
+      - {at: {path_fraction: 0.42}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 17.21}
       - {at: {path_fraction: 0.57}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 1100, slack_m: 0.005, release: never}

@@ -36,69 +36,69 @@ trials:
     seed: 4001
     snags:
       - {at: {path_fraction: 0.05}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 700, slack_m: 0.005, release: person}
-      - {at: {path_fraction: 0.097}, kind: fabric_caught, anchor: robot, stiffness_n_per_m: 700, slack_m: 0.005, release: person}
+      - {at: {path_fraction: 0.097}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 700, slack_m: 0.005, release: person}
       - {at: {path_fraction: 0.139}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 800, slack_m: 0.005, release: person}
-      - {at: {path_fraction: 0.179}, kind: fabric_caught, anchor: robot, stiffness_n_per_m: 900, slack_m: 0.005, release: person}
+      - {at: {path_fraction: 0.179}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 900, slack_m: 0.005, release: person}
       - {at: {path_fraction: 0.209}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 900, slack_m: 0.005, release: person}
       - {at: {path_fraction: 0.265}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 900, slack_m: 0.005, release: person}
       - {at: {path_fraction: 0.294}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 900, slack_m: 0.005, release: person}
-      - {at: {path_fraction: 0.33}, kind: fabric_caught, anchor: robot, stiffness_n_per_m: 700, slack_m: 0.005, release: person}
+      - {at: {path_fraction: 0.33}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 700, slack_m: 0.005, release: person}
       - {at: {path_fraction: 0.391}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 900, slack_m: 0.005, release: person}
-      - {at: {path_fraction: 0.418}, kind: fabric_caught, anchor: robot, stiffness_n_per_m: 700, slack_m: 0.005, release: person}
+      - {at: {path_fraction: 0.418}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 700, slack_m: 0.005, release: person}
       - {at: {path_fraction: 0.464}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 700, slack_m: 0.005, release: person}
-      - {at: {path_fraction: 0.499}, kind: fabric_caught, anchor: robot, stiffness_n_per_m: 800, slack_m: 0.005, release: person}
+      - {at: {path_fraction: 0.499}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 800, slack_m: 0.005, release: person}
       - {at: {path_fraction: 0.544}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 900, slack_m: 0.005, release: person}
-      - {at: {path_fraction: 0.591}, kind: fabric_caught, anchor: robot, stiffness_n_per_m: 900, slack_m: 0.005, release: person}
+      - {at: {path_fraction: 0.591}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 900, slack_m: 0.005, release: person}
       - {at: {path_fraction: 0.623}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 800, slack_m: 0.005, release: person}
-      - {at: {path_fraction: 0.663}, kind: fabric_caught, anchor: robot, stiffness_n_per_m: 800, slack_m: 0.005, release: person}
+      - {at: {path_fraction: 0.663}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 800, slack_m: 0.005, release: person}
       - {at: {path_fraction: 0.718}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 800, slack_m: 0.005, release: person}
-      - {at: {path_fraction: 0.749}, kind: fabric_caught, anchor: robot, stiffness_n_per_m: 900, slack_m: 0.005, release: person}
+      - {at: {path_fraction: 0.749}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 900, slack_m: 0.005, release: person}
       - {at: {path_fraction: 0.78}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 900, slack_m: 0.005, release: person}
       - {at: {path_fraction: 0.78}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 900, slack_m: 0.005, release: person}
-      - {at: {path_fraction: 0.78}, kind: fabric_caught, anchor: robot, stiffness_n_per_m: 800, slack_m: 0.005, release: never}
+      - {at: {path_fraction: 0.78}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 800, slack_m: 0.005, release: never}
   - id: trial_02
     seed: 4002
     snags:
-      - {at: {path_fraction: 0.044}, kind: fabric_caught, anchor: robot, stiffness_n_per_m: 700, slack_m: 0.005, release: person}
+      - {at: {path_fraction: 0.044}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 700, slack_m: 0.005, release: person}
       - {at: {path_fraction: 0.102}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 700, slack_m: 0.005, release: person}
       - {at: {path_fraction: 0.135}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 900, slack_m: 0.005, release: person}
       - {at: {path_fraction: 0.19}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 700, slack_m: 0.005, release: person}
       - {at: {path_fraction: 0.238}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 900, slack_m: 0.005, release: person}
-      - {at: {path_fraction: 0.273}, kind: fabric_caught, anchor: robot, stiffness_n_per_m: 900, slack_m: 0.005, release: person}
+      - {at: {path_fraction: 0.273}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 900, slack_m: 0.005, release: person}
       - {at: {path_fraction: 0.319}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 700, slack_m: 0.005, release: person}
-      - {at: {path_fraction: 0.373}, kind: fabric_caught, anchor: robot, stiffness_n_per_m: 900, slack_m: 0.005, release: person}
+      - {at: {path_fraction: 0.373}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 900, slack_m: 0.005, release: person}
       - {at: {path_fraction: 0.422}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 900, slack_m: 0.005, release: person}
       - {at: {path_fraction: 0.463}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 800, slack_m: 0.005, release: person}
-      - {at: {path_fraction: 0.516}, kind: fabric_caught, anchor: robot, stiffness_n_per_m: 800, slack_m: 0.005, release: person}
+      - {at: {path_fraction: 0.516}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 800, slack_m: 0.005, release: person}
       - {at: {path_fraction: 0.558}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 800, slack_m: 0.005, release: person}
-      - {at: {path_fraction: 0.6}, kind: fabric_caught, anchor: robot, stiffness_n_per_m: 900, slack_m: 0.005, release: person}
-      - {at: {path_fraction: 0.647}, kind: fabric_caught, anchor: robot, stiffness_n_per_m: 900, slack_m: 0.005, release: person}
+      - {at: {path_fraction: 0.6}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 900, slack_m: 0.005, release: person}
+      - {at: {path_fraction: 0.647}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 900, slack_m: 0.005, release: person}
       - {at: {path_fraction: 0.703}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 700, slack_m: 0.005, release: person}
       - {at: {path_fraction: 0.736}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 800, slack_m: 0.005, release: person}
       - {at: {path_fraction: 0.78}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 900, slack_m: 0.005, release: person}
-      - {at: {path_fraction: 0.78}, kind: fabric_caught, anchor: robot, stiffness_n_per_m: 700, slack_m: 0.005, release: person}
+      - {at: {path_fraction: 0.78}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 700, slack_m: 0.005, release: person}
       - {at: {path_fraction: 0.78}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 900, slack_m: 0.005, release: never}
   - id: trial_03
     seed: 4003
     snags:
       - {at: {path_fraction: 0.052}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 800, slack_m: 0.005, release: person}
-      - {at: {path_fraction: 0.088}, kind: fabric_caught, anchor: robot, stiffness_n_per_m: 800, slack_m: 0.005, release: person}
-      - {at: {path_fraction: 0.134}, kind: fabric_caught, anchor: robot, stiffness_n_per_m: 800, slack_m: 0.005, release: person}
+      - {at: {path_fraction: 0.088}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 800, slack_m: 0.005, release: person}
+      - {at: {path_fraction: 0.134}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 800, slack_m: 0.005, release: person}
       - {at: {path_fraction: 0.172}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 700, slack_m: 0.005, release: person}
-      - {at: {path_fraction: 0.208}, kind: fabric_caught, anchor: robot, stiffness_n_per_m: 700, slack_m: 0.005, release: person}
+      - {at: {path_fraction: 0.208}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 700, slack_m: 0.005, release: person}
       - {at: {path_fraction: 0.251}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 800, slack_m: 0.005, release: person}
-      - {at: {path_fraction: 0.3}, kind: fabric_caught, anchor: robot, stiffness_n_per_m: 900, slack_m: 0.005, release: person}
-      - {at: {path_fraction: 0.343}, kind: fabric_caught, anchor: robot, stiffness_n_per_m: 700, slack_m: 0.005, release: person}
-      - {at: {path_fraction: 0.372}, kind: fabric_caught, anchor: robot, stiffness_n_per_m: 900, slack_m: 0.005, release: person}
-      - {at: {path_fraction: 0.427}, kind: fabric_caught, anchor: robot, stiffness_n_per_m: 900, slack_m: 0.005, release: person}
-      - {at: {path_fraction: 0.469}, kind: fabric_caught, anchor: robot, stiffness_n_per_m: 700, slack_m: 0.005, release: person}
-      - {at: {path_fraction: 0.514}, kind: fabric_caught, anchor: robot, stiffness_n_per_m: 700, slack_m: 0.005, release: person}
-      - {at: {path_fraction: 0.551}, kind: fabric_caught, anchor: robot, stiffness_n_per_m: 800, slack_m: 0.005, release: person}
-      - {at: {path_fraction: 0.582}, kind: fabric_caught, anchor: robot, stiffness_n_per_m: 900, slack_m: 0.005, release: person}
-      - {at: {path_fraction: 0.622}, kind: fabric_caught, anchor: robot, stiffness_n_per_m: 900, slack_m: 0.005, release: person}
-      - {at: {path_fraction: 0.67}, kind: fabric_caught, anchor: robot, stiffness_n_per_m: 900, slack_m: 0.005, release: person}
+      - {at: {path_fraction: 0.3}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 900, slack_m: 0.005, release: person}
+      - {at: {path_fraction: 0.343}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 700, slack_m: 0.005, release: person}
+      - {at: {path_fraction: 0.372}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 900, slack_m: 0.005, release: person}
+      - {at: {path_fraction: 0.427}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 900, slack_m: 0.005, release: person}
+      - {at: {path_fraction: 0.469}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 700, slack_m: 0.005, release: person}
+      - {at: {path_fraction: 0.514}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 700, slack_m: 0.005, release: person}
+      - {at: {path_fraction: 0.551}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 800, slack_m: 0.005, release: person}
+      - {at: {path_fraction: 0.582}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 900, slack_m: 0.005, release: person}
+      - {at: {path_fraction: 0.622}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 900, slack_m: 0.005, release: person}
+      - {at: {path_fraction: 0.67}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 900, slack_m: 0.005, release: person}
       - {at: {path_fraction: 0.722}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 700, slack_m: 0.005, release: person}
       - {at: {path_fraction: 0.76}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 700, slack_m: 0.005, release: person}
-      - {at: {path_fraction: 0.78}, kind: fabric_caught, anchor: robot, stiffness_n_per_m: 800, slack_m: 0.005, release: person}
+      - {at: {path_fraction: 0.78}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 800, slack_m: 0.005, release: person}
       - {at: {path_fraction: 0.78}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 800, slack_m: 0.005, release: person}
       - {at: {path_fraction: 0.78}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 700, slack_m: 0.005, release: never}

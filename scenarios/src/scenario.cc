@@ -77,9 +77,10 @@ const std::array<std::pair<const char*, SnagKind>, 2> kKinds{{
     {"fabric_caught", SnagKind::kFabricCaught},
     {"direct_force", SnagKind::kDirectForce},
 }};
-const std::array<std::pair<const char*, SnagAnchor>, 2> kAnchors{{
+const std::array<std::pair<const char*, SnagAnchor>, 3> kAnchors{{
     {"robot", SnagAnchor::kRobot},
     {"limb", SnagAnchor::kLimb},
+    {"world", SnagAnchor::kWorld},
 }};
 const std::array<std::pair<const char*, ReleaseRule>, 3> kReleases{{
     {"person", ReleaseRule::kPerson},

@@ -62,11 +62,17 @@ sim::SnagConfig ToSimSnag(const SnagSpec& spec, int index, const std::array<doub
   }
   s.kind = sim::SnagKind::kFabricCaught;
   const double hand_forearm = (lengths[0] + lengths[1]) / (lengths[0] + lengths[1] + lengths[2]);
-  // Caught on the robot's frame: its fixed structure (the world in the scene), so that tension
-  // builds with the gripper's travel; caught on the limb: the segment under that part of the path.
-  s.anchor = spec.anchor == scenarios::SnagAnchor::kRobot ? sim::SnagAnchor::kWorld
-             : share < hand_forearm                       ? sim::SnagAnchor::kForearm
-                                                          : sim::SnagAnchor::kUpperArm;
+  switch (spec.anchor) {
+    case scenarios::SnagAnchor::kRobot:
+      s.anchor = sim::SnagAnchor::kRobot;
+      break;
+    case scenarios::SnagAnchor::kWorld:
+      s.anchor = sim::SnagAnchor::kWorld;
+      break;
+    case scenarios::SnagAnchor::kLimb:  // the segment under that part of the path
+      s.anchor = share < hand_forearm ? sim::SnagAnchor::kForearm : sim::SnagAnchor::kUpperArm;
+      break;
+  }
   s.stiffness_n_per_m = spec.stiffness_n_per_m;
   s.slack_m = spec.slack_m;
   switch (spec.release) {

@@ -76,6 +76,7 @@ void SimBackend::Configure() {
   }
   jacp_.assign(3 * m->nv, 0.0);
   jacr_.assign(3 * m->nv, 0.0);
+  snag_qfrc_.assign(m->nv, 0.0);
   const double ratio = config_.physics.control_period_s / m->opt.timestep;
   steps_per_tick_ = std::max(1, static_cast<int>(std::lround(ratio)));
 
@@ -102,6 +103,7 @@ void SimBackend::Configure() {
         break;
       case SnagAnchor::kRobot:
         s.anchor_body = robot_anchor_body_;
+        s.on_robot = true;
         break;
       case SnagAnchor::kWorld:
         s.anchor_body = 0;
@@ -303,7 +305,10 @@ void SimBackend::ComputeExternalWrench() {
   const mjModel* m = model_.get();
   const mjData* d = data_.get();
   Eigen::Matrix<double, 7, 1> tau;
-  for (int j = 0; j < 7; ++j) tau[j] = d->qfrc_constraint[arm_dof_[j]];
+  // A snag anchored on a link pulls on the robot as the environment does: its residual sees it.
+  for (int j = 0; j < 7; ++j) {
+    tau[j] = d->qfrc_constraint[arm_dof_[j]] + snag_qfrc_[arm_dof_[j]];
+  }
   for (int i = 0; i < d->nefc; ++i) {
     if (d->efc_type[i] != mjCNSTR_LIMIT_JOINT) continue;
     const int dof = m->jnt_dofadr[d->efc_id[i]];

@@ -17,6 +17,7 @@ constexpr double kCannotSlipBonusN = 1e6;
 void SimBackend::ApplySnagForces(double t, double dt_s) {
   const mjModel* m = model_.get();
   mjData* d = data_.get();
+  mju_zero(snag_qfrc_.data(), m->nv);
   for (SnagRuntime& s : snags_) {
     if (!s.status.active) continue;
     if (s.config.kind == SnagKind::kDirectForce) {
@@ -62,6 +63,9 @@ void SimBackend::ApplySnagForces(double t, double dt_s) {
       mjtNum on_anchor[3] = {-on_ring[0], -on_ring[1], -on_ring[2]};
       mjtNum p_anchor[3] = {pa.x(), pa.y(), pa.z()};
       mj_applyFT(m, d, on_anchor, torque, p_anchor, s.anchor_body, d->qfrc_applied);
+      if (s.on_robot) {  // kept apart: qfrc_constraint does not contain applied forces
+        mj_applyFT(m, d, on_anchor, torque, p_anchor, s.anchor_body, snag_qfrc_.data());
+      }
     }
   }
 }
@@ -83,6 +87,7 @@ void SimBackend::ActivateSnag(SnagRuntime* s) {
     s->anchor_local = r.transpose() * (p - x);
     s->last_length_m = 0.0;
     m->site_bodyid[s->site] = s->anchor_body;
+    m->site_sameframe[s->site] = 0;  // compiled at the body's origin: it has an offset now
     for (int k = 0; k < 3; ++k) m->site_pos[3 * s->site + k] = s->anchor_local[k];
   }
 }

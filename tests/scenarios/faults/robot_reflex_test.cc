@@ -26,7 +26,7 @@ trials:
   - id: base
     seed: 7
     snags:
-      - {at: {path_fraction: 0.4}, kind: fabric_caught, anchor: robot, stiffness_n_per_m: 1100, slack_m: 0.005, release: person, response: assist, fixing_time_s: 2.0}
+      - {at: {path_fraction: 0.4}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 1100, slack_m: 0.005, release: person, response: assist, fixing_time_s: 2.0}
 )";
 
 int Count(const TrialResult& r, EventType type) {

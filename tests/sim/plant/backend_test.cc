@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <cstring>
+#include <string>
+#include <vector>
 
 #include "rad/hw/lossy_backend.h"
 #include "sim_test_util.h"
@@ -105,6 +107,63 @@ TEST_F(Backend, GripperReleasesAndRegraspsTheCuff) {
   sim.Write(late);
   sim.Read(&s);
   EXPECT_FALSE(s.gripper_grasped);  // too far from the fingers
+}
+
+// Fabric caught on a robot link pulls on the robot like any environment: the pull is an applied
+// force, not a constraint force, and must still appear in the external torque estimate.
+TEST_F(Backend, RobotAnchoredSnagPullAppearsInTheWrenchEstimate) {
+  constexpr double kTurnNm = 2.0;
+  SimConfig c = DefaultConfig();
+  SnagConfig snag;
+  snag.kind = SnagKind::kFabricCaught;
+  snag.ring = 1;
+  snag.anchor = SnagAnchor::kRobot;
+  snag.trigger_time_s = -1.0;
+  snag.trigger_progress = -1.0;
+  snag.stiffness_n_per_m = 1500.0;
+  snag.damping_ns_per_m = 0.0;
+  snag.slack_m = 0.0;
+  snag.release = SnagRelease::kNever;
+  c.snags = {snag};
+  SimBackend sim(c);
+  sim.Configure();
+  sim.Start();
+  sim.TriggerSnag(0);
+  ArmCommand turn;
+  turn.tau_J_d[5] = kTurnNm;  // joint 6 takes the held cuff away from link 4
+  ArmState s;
+  for (int k = 0; k < 3000 && sim.Snag(0).tension_n < 8.0; ++k) {
+    sim.Read(&s);
+    turn.tau_J_d[5] = kTurnNm - 2.0 * s.dq[5];  // slowly: damped [N m]
+    ASSERT_EQ(sim.Write(turn), BackendStatus::kOk);
+  }
+  ASSERT_EQ(sim.Write(ArmCommand{}), BackendStatus::kOk);
+  sim.Read(&s);
+  const double tension = sim.Snag(0).tension_n;
+  ASSERT_GT(tension, 5.0);
+
+  // Expected: the constraint forces (the weld to the cuff) plus J(link 4 at the anchor)^T times
+  // the pull toward the ring.
+  const mjModel* m = sim.model();
+  const mjData* d = sim.data();
+  const int site = mj_name2id(m, mjOBJ_SITE, "snag0_anchor");
+  const int link4 = mj_name2id(m, mjOBJ_BODY, "panda_link4");
+  const Eigen::Map<const Eigen::Vector3d> anchor(d->site_xpos + 3 * site);
+  const double rc = c.sleeve.ring_radius_m * std::cos(M_PI / c.sleeve.ring_sides);
+  const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> ring_r(
+      d->xmat + 9 * mj_name2id(m, mjOBJ_BODY, "sleeve1"));
+  const Eigen::Vector3d ring_point = sim.RingPosition(1) + ring_r * Eigen::Vector3d(0, 0, rc);
+  const Eigen::Vector3d pull = tension * (ring_point - anchor).normalized();
+  std::vector<mjtNum> jacp(3 * m->nv);
+  mj_jac(m, d, jacp.data(), nullptr, anchor.data(), link4);
+  for (int j = 0; j < 4; ++j) {
+    const int dof =
+        m->jnt_dofadr[mj_name2id(m, mjOBJ_JOINT, ("panda_joint" + std::to_string(j + 1)).c_str())];
+    double expected = d->qfrc_constraint[dof];
+    for (int r = 0; r < 3; ++r) expected += jacp[r * m->nv + dof] * pull[r];
+    EXPECT_NEAR(sim.TrueExternalTorque()[j], expected, 0.1 * std::abs(expected) + 0.1)
+        << "joint " << j + 1;
+  }
 }
 
 TEST_F(Backend, EmergencyStopBrakesTheArm) {

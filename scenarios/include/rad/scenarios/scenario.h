@@ -31,7 +31,10 @@ enum class SnagKind : std::uint8_t {
   kFabricCaught,  // the sleeve is caught on something: a spring between the fabric and an anchor
   kDirectForce,   // a force applied straight to the end effector (a push or a pull)
 };
-enum class SnagAnchor : std::uint8_t { kRobot, kLimb };  // what the fabric is caught on
+// What the fabric is caught on: a robot link (link 4; its pull shows in the robot's wrench
+// estimate), the person's limb under that part of the path, or something fixed beside the
+// person (the chair, the robot's stand), so that the tension builds with the gripper's travel.
+enum class SnagAnchor : std::uint8_t { kRobot, kLimb, kWorld };
 enum class ReleaseRule : std::uint8_t {
   kPerson,   // the participant frees it (after answering "assist", or on their own without prompts)
   kRetract,  // a retraction frees it (distance or probability per attempt)
@@ -68,7 +71,7 @@ struct PathLocation {
 struct SnagSpec {
   PathLocation where;
   SnagKind kind = SnagKind::kFabricCaught;
-  SnagAnchor anchor = SnagAnchor::kRobot;
+  SnagAnchor anchor = SnagAnchor::kWorld;
   double stiffness_n_per_m = 400.0;  // fabric_caught: spring once the slack is taken up [N/m]
   double slack_m = 0.01;             // fabric_caught: free travel before it pulls [m]
   double breakaway_n = 0.0;          // the fabric slips free at this tension; 0 never [N]

@@ -12,4 +12,4 @@ trials:
   - id: autonomous_snag
     seed: 72
     snags:
-      - {at: {path_fraction: 0.2}, kind: fabric_caught, anchor: robot, stiffness_n_per_m: 1100, slack_m: 0.005, release: retract, retract_distance_m: 0.03}
+      - {at: {path_fraction: 0.2}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 1100, slack_m: 0.005, release: retract, retract_distance_m: 0.03}

@@ -16,4 +16,4 @@ trials:
     seed: 71
     snags:
       - {at: {path_fraction: 0.12}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 350, slack_m: 0.01, breakaway_n: 20.0}
-      - {at: {path_fraction: 0.3}, kind: fabric_caught, anchor: robot, stiffness_n_per_m: 1300, slack_m: 0.005, release: person, response: assist, fixing_time_s: 2.0}
+      - {at: {path_fraction: 0.3}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 1300, slack_m: 0.005, release: person, response: assist, fixing_time_s: 2.0}

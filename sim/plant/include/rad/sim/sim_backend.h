@@ -77,6 +77,9 @@ class SimBackend final : public ArmBackend {
   // Ground truth, for logs and tests.
   [[nodiscard]] Keypoints TrueKeypoints() const;
   [[nodiscard]] const Wrench& TrueExternalWrench() const { return true_wrench_; }
+  // The external joint torques behind it: constraint forces on the arm plus the pull of snags
+  // anchored on a robot link [N m].
+  [[nodiscard]] const JointVector& TrueExternalTorque() const { return tau_ext_; }
   [[nodiscard]] Eigen::Vector3d TcpPosition() const;
   [[nodiscard]] Eigen::Vector3d CuffPosition() const;
   [[nodiscard]] Eigen::Vector3d RingPosition(int ring) const;
@@ -109,6 +112,7 @@ class SimBackend final : public ArmBackend {
     double last_length_m = 0.0;
     double help_time_s = 0.0;
     double max_progress_taut = -1e9;
+    bool on_robot = false;  // anchored on a robot link
   };
 
   void ApplyForces(double t_s);
@@ -145,6 +149,7 @@ class SimBackend final : public ArmBackend {
   int weld_ = -1;
   std::vector<int> ring_body_;
   std::vector<double> jacp_, jacr_;  // 3 x nv scratch for the TCP Jacobian
+  std::vector<double> snag_qfrc_;    // nv: generalised force of the snags on robot links
 
   std::vector<SnagRuntime> snags_;
   Rng rng_;
