@@ -68,12 +68,17 @@ STATE_GROUP = {
 }
 
 
+# The force on the person beside the robot's: its most loaded body region, from the simulation.
+PERSON_LABEL = "force on the person"
+
+
 class InputError(Exception):
     """A missing or malformed input file; the message names it."""
 
 
 def read_timeseries(path):
-    """Columns of timeseries.csv as lists: time_s, force_n, ee_speed_mps, speed_factor, state."""
+    """Columns of timeseries.csv as lists: time_s, force_n, ee_speed_mps, speed_factor, state,
+    and person_n (the force on the person's most loaded body region, empty when not logged)."""
     if not os.path.isfile(path):
         raise InputError(f"{path}: missing (is this a trial folder written by rad run?)")
     cols = {"time_s": [], "force_n": [], "ee_speed_mps": [], "speed_factor": [], "state": []}
@@ -82,6 +87,9 @@ def read_timeseries(path):
         missing = [c for c in cols if c not in (reader.fieldnames or [])]
         if missing:
             raise InputError(f"{path}: no column {', '.join(missing)} in the header")
+        person = [c for c in (reader.fieldnames or [])
+                  if c.startswith("person_") and c.endswith("_force_n")]
+        cols["person_n"] = []
         for line, row in enumerate(reader, start=2):
             try:
                 cols["time_s"].append(float(row["time_s"]))
@@ -89,6 +97,8 @@ def read_timeseries(path):
                 cols["ee_speed_mps"].append(float(row["ee_speed_mps"]))
                 cols["speed_factor"].append(float(row["speed_factor"]))
                 cols["state"].append(row["state"])
+                if person:
+                    cols["person_n"].append(max(float(row[c]) for c in person))
             except (TypeError, ValueError) as e:
                 raise InputError(f"{path}:{line}: malformed row ({e})") from None
     if not cols["time_s"]:
@@ -242,9 +252,11 @@ def draw(trial_dir, out_png, pdf, title, chat_mode):
         present_groups.add(group)
 
     ax_f.plot(t, ts["force_n"], color="#222222", lw=1.0, zorder=3, label="force (filtered)")
+    if ts["person_n"]:
+        ax_f.plot(t, ts["person_n"], color="#9467bd", lw=1.0, zorder=3, label=PERSON_LABEL)
     ax_f.axhline(potential, color="#e69f00", lw=1.2, ls="--", zorder=2)
     ax_f.axhline(hazardous, color="#d62728", lw=1.2, ls="--", zorder=2)
-    f_max = max(max(ts["force_n"]), hazardous)
+    f_max = max(max(ts["force_n"]), max(ts["person_n"], default=0.0), hazardous)
     ax_f.set_ylim(0, f_max * 1.18)
     ax_f.text(t0, potential, f" {potential:g} N potential snag", va="bottom", ha="left",
               color="#b07800", fontsize=8.5)
@@ -283,6 +295,8 @@ def draw(trial_dir, out_png, pdf, title, chat_mode):
             used.append(e["type"])
 
     handles = [Line2D([], [], color="#222222", lw=1.0, label="force (filtered)")]
+    if ts["person_n"]:
+        handles.append(Line2D([], [], color="#9467bd", lw=1.0, label=PERSON_LABEL))
     handles += [Line2D([], [], color=MARKERS[k][1], ls=MARKERS[k][2], lw=MARKERS[k][3],
                        label=MARKERS[k][0]) for k in MARKERS if k in used]
     if waypoints:

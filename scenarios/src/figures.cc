@@ -10,6 +10,12 @@ namespace rad::scenarios {
 namespace {
 
 using TrialFig = Figure<TrialSummary>;
+
+constexpr const char* kPersonPeakDefinition =
+    "peak force on the person in the simulated world (contacts of the sleeve and the robot, and "
+    "snags anchored on the limb), highest over hand, forearm, elbow, upper arm and "
+    "shoulder/torso; each trial's summary.json has every region's peak and its time above the "
+    "ISO/TS 15066 quasi-static limit";
 using SetFig = Figure<SetSummary>;
 
 // Figures in summary.json carry 4 decimals: enough for ms and cN, and stable across platforms.
@@ -62,9 +68,30 @@ TrialFig Text(const char* key, std::string TrialSummary::*member, const char* de
           [=](const TrialSummary& t) { return t.*member; }};
 }
 
+// The force on the person: the highest over the regions, then per region its peak and the time
+// above its ISO/TS 15066 quasi-static limit (rad/common/body_regions.h).
+void AddPersonFigures(std::vector<TrialFig>* out) {
+  using T = TrialSummary;
+  out->push_back({"person_peak_n", "N", "peak force on the person, highest over the body regions",
+                  [](const T& t) { return nlohmann::json(Round4(t.PersonPeakN())); },
+                  [](const T& t) { return Fixed2(t.PersonPeakN()); }});
+  for (int r = 0; r < kBodyRegionCount; ++r) {
+    const std::string name(kBodyRegions[r].name);
+    const std::string limit = Fixed2(kBodyRegions[r].quasi_static_limit_n);
+    out->push_back({"person_" + name + "_peak_n", "N", "peak force on the person's " + name,
+                    [r](const T& t) { return nlohmann::json(Round4(t.person_peak_n[r])); },
+                    [r](const T& t) { return Fixed2(t.person_peak_n[r]); }});
+    out->push_back({"person_" + name + "_above_limit_s", "s",
+                    "time the force on the person's " + name + " spent above " + limit +
+                        " N (ISO/TS 15066 quasi-static)",
+                    [r](const T& t) { return nlohmann::json(Round4(t.person_above_limit_s[r])); },
+                    [r](const T& t) { return Fixed2(t.person_above_limit_s[r]); }});
+  }
+}
+
 std::vector<TrialFig> BuildTrialFigures() {
   using T = TrialSummary;
-  return {
+  std::vector<TrialFig> out{
       Text("id", &T::id, "the trial's id"),
       {"mode", "", "the trial's strategy mode",
        [](const T& t) { return nlohmann::json(std::string(ToString(t.mode))); },
@@ -122,6 +149,8 @@ std::vector<TrialFig> BuildTrialFigures() {
       Count("replies", &T::replies, "requests the controller received"),
       Text("waypoint_reached", &T::waypoint_reached, "the furthest waypoint reached, or none"),
   };
+  AddPersonFigures(&out);
+  return out;
 }
 
 std::vector<SetFig> BuildSetFigures() {
@@ -146,16 +175,17 @@ std::vector<TableLayout> BuildLayouts() {
   TableLayout human;
   human.kind = K::kHumanIntervention;
   human.title = "Table 4: human-assisted snag resolution";
-  human.header = {"",           "Trials", "Snags",     "Pot. Snags",
-                  "Esc. Snags", "Aborts", "Force (N)", "Time (s)"};
+  human.header = {"",       "Trials",    "Snags",    "Pot. Snags",     "Esc. Snags",
+                  "Aborts", "Force (N)", "Time (s)", "Person peak (N)"};
   human.rows = {
-      {"All", "trials", "snags", "potential_snags", "escalated_snags", "aborts", "-", "-"},
+      {"All", "trials", "snags", "potential_snags", "escalated_snags", "aborts", "-", "-",
+       "person_peak_n"},
       {"Potential Snags", "-", "-", "potential_snags", "-", "-", "potential_force_n",
-       "potential_time_s"},
+       "potential_time_s", "-"},
       {"Esc. Snags (Resolved)", "-", "-", "-", "escalated_resolved", "-", "resolved_force_n",
-       "resolved_time_s"},
+       "resolved_time_s", "-"},
       {"Aborted Tasks", "-", "-", "-", "escalated_aborted", "aborts", "aborted_force_n",
-       "aborted_time_s"},
+       "aborted_time_s", "-"},
   };
   human.set_keys = {"trials",
                     "snags",
@@ -169,7 +199,8 @@ std::vector<TableLayout> BuildLayouts() {
                     "resolved_time_s",
                     "aborted_force_n",
                     "aborted_time_s",
-                    "mean_recovery_s"};
+                    "mean_recovery_s",
+                    "person_peak_n"};
   human.mean_recovery_note = true;
   human.columns = {
       {K::kHumanIntervention, "Trials", "trials", "trials run in the set"},
@@ -194,21 +225,23 @@ std::vector<TableLayout> BuildLayouts() {
        "resolved, escalation to resolution; aborted, escalation to the start of the abort"},
       {K::kHumanIntervention, "Mean recovery (s)", "mean_recovery_s",
        "mean escalation-to-resolution time of the resolved escalated snags"},
+      {K::kHumanIntervention, "Person peak (N)", "person_peak_n", kPersonPeakDefinition},
   };
 
   TableLayout autonomous;
   autonomous.kind = K::kAutonomousRecovery;
   autonomous.title = "Table 5: autonomous snag mitigation";
-  autonomous.header = {"",           "Trials",   "Snags",     "Pot. Res.",
-                       "Esc. Snags", "Attempts", "Force (N)", "Time (s)"};
+  autonomous.header = {"",         "Trials",    "Snags",    "Pot. Res.",      "Esc. Snags",
+                       "Attempts", "Force (N)", "Time (s)", "Person peak (N)"};
   autonomous.rows = {
-      {"All", "trials", "snags", "potential_resolved", "escalated_snags", "attempts", "-", "-"},
+      {"All", "trials", "snags", "potential_resolved", "escalated_snags", "attempts", "-", "-",
+       "person_peak_n"},
       {"Pot. Snags", "-", "-", "potential_resolved", "-", "-", "potential_force_n",
-       "potential_time_s"},
+       "potential_time_s", "-"},
       {"Esc. Resolved", "-", "-", "-", "escalated_resolved", "resolved_attempts",
-       "resolved_force_n", "resolved_time_s"},
+       "resolved_force_n", "resolved_time_s", "-"},
       {"Timeout Cases", "-", "-", "-", "timeouts", "timeout_attempts", "timeout_force_n",
-       "timeout_time_s"},
+       "timeout_time_s", "-"},
   };
   autonomous.set_keys = {"trials",
                          "snags",
@@ -225,7 +258,8 @@ std::vector<TableLayout> BuildLayouts() {
                          "resolved_time_s",
                          "timeout_force_n",
                          "timeout_time_s",
-                         "mean_recovery_s"};
+                         "mean_recovery_s",
+                         "person_peak_n"};
   autonomous.mean_recovery_note = true;
   autonomous.columns = {
       {K::kAutonomousRecovery, "Trials", "trials", "trials run in the set"},
@@ -247,6 +281,7 @@ std::vector<TableLayout> BuildLayouts() {
        "to the timeout event"},
       {K::kAutonomousRecovery, "Mean recovery (s)", "mean_recovery_s",
        "mean escalation-to-resolution time of the resolved escalated snags"},
+      {K::kAutonomousRecovery, "Person peak (N)", "person_peak_n", kPersonPeakDefinition},
   };
 
   TableLayout pain;
@@ -257,12 +292,14 @@ std::vector<TableLayout> BuildLayouts() {
                  "Pain HRI Pauses",
                  "Speed Check HRI Pauses",
                  "Waypoints Reached",
-                 "Task Status"};
+                 "Task Status",
+                 "Person peak (N)"};
   pain.per_trial = {{"trajectory_hri_pauses", "trajectory_hri_pauses"},
                     {"pain_hri_pauses", "pain_hri_pauses"},
                     {"speed_check_hri_pauses", "speed_check_hri_pauses"},
                     {"waypoint_reached", "waypoint_reached"},
-                    {"status", "outcome"}};
+                    {"status", "outcome"},
+                    {"person_peak_n", "person_peak_n"}};
   pain.columns = {
       {K::kPain, "Trajectory HRI Pauses", "trajectory_hri_pauses",
        "waypoints reached (hand alignment, LWRS, LELB, LSHO): the robot holds at each for a pose "
@@ -274,15 +311,18 @@ std::vector<TableLayout> BuildLayouts() {
       {K::kPain, "Waypoints Reached", "waypoint_reached", "the furthest waypoint reached"},
       {K::kPain, "Task Status", "status",
        "the terminal state: completed, aborted, emergency_stop, or unfinished (cut off)"},
+      {K::kPain, "Person peak (N)", "person_peak_n", kPersonPeakDefinition},
   };
 
   TableLayout baseline;
   baseline.kind = K::kBaseline;
   baseline.title = "Table 7: no control strategy";
-  baseline.header = {"Trial", "Escalated Snags (>35N)", "Force Range (N)", "Outcome"};
+  baseline.header = {"Trial", "Escalated Snags (>35N)", "Force Range (N)", "Outcome",
+                     "Person peak (N)"};
   baseline.per_trial = {{"escalated_snags", "escalated_snags"},
                         {"force_n", "escalated_force_n"},
-                        {"outcome", "outcome"}};
+                        {"outcome", "outcome"},
+                        {"person_peak_n", "person_peak_n"}};
   baseline.columns = {
       {K::kBaseline, "Escalated Snags (>35N)", "escalated_snags",
        "snag episodes whose force crossed 35 N (an episode ends when the force is back in the "
@@ -290,6 +330,7 @@ std::vector<TableLayout> BuildLayouts() {
       {K::kBaseline, "Force Range (N)", "force_n",
        "min-max over the escalated snags of each one's peak filtered force"},
       {K::kBaseline, "Outcome", "outcome", "the terminal state, as in the pain table"},
+      {K::kBaseline, "Person peak (N)", "person_peak_n", kPersonPeakDefinition},
   };
   return {human, autonomous, pain, baseline};
 }

@@ -46,6 +46,25 @@ void Range::Merge(const Range& other) {
   count += other.count - 2;
 }
 
+double TrialSummary::PersonPeakN() const {
+  return *std::max_element(person_peak_n.begin(), person_peak_n.end());
+}
+
+void PersonForceFigures(const std::vector<TimeSample>& samples, RegionForces* peak_n,
+                        RegionForces* above_limit_s) {
+  peak_n->fill(0.0);
+  above_limit_s->fill(0.0);
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    for (int r = 0; r < kBodyRegionCount; ++r) {
+      const double f = samples[i].person_force_n[r];
+      (*peak_n)[r] = std::max((*peak_n)[r], f);
+      if (f > kBodyRegions[r].quasi_static_limit_n && i + 1 < samples.size()) {
+        (*above_limit_s)[r] += samples[i + 1].time_s - samples[i].time_s;
+      }
+    }
+  }
+}
+
 TrialSummary SummarizeTrial(const std::string& id, StrategyMode mode,
                             const std::vector<Event>& events,
                             const std::vector<TimeSample>& samples) {
@@ -145,6 +164,7 @@ TrialSummary SummarizeTrial(const std::string& id, StrategyMode mode,
 
   // Peaks from the time series, which sees every logged tick, not only the event ticks.
   if (!samples.empty()) s.duration_s = std::max(s.duration_s, samples.back().time_s);
+  PersonForceFigures(samples, &s.person_peak_n, &s.person_above_limit_s);
   for (SnagRecord& r : recs) {
     auto it = std::lower_bound(samples.begin(), samples.end(), r.start_s,
                                [](const TimeSample& a, double t) { return a.time_s < t; });
@@ -262,6 +282,10 @@ SetSummary AggregateSet(const std::string& name, TableKind kind,
     t.snag_prompts += x.snag_prompts;
     t.replies += x.replies;
     t.duration_s += x.duration_s;
+    for (int r = 0; r < kBodyRegionCount; ++r) {
+      t.person_peak_n[r] = std::max(t.person_peak_n[r], x.person_peak_n[r]);
+      t.person_above_limit_s[r] += x.person_above_limit_s[r];
+    }
   }
   return set;
 }

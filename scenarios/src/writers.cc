@@ -170,6 +170,9 @@ std::string FormatEventsJsonl(const std::vector<Event>& events, const std::vecto
 std::string FormatTimeseriesCsv(const std::vector<TimeSample>& samples, int num_snags) {
   std::string out = "time_s,fx_n,fy_n,fz_n,force_n,ee_speed_mps,speed_factor,state,waypoint";
   for (int i = 0; i < num_snags; ++i) out += Printf(",snag_%d_tension_n", i + 1);
+  for (const BodyRegionInfo& r : kBodyRegions) {
+    out += ",person_" + std::string(r.name) + "_force_n";
+  }
   out += "\n";
   for (const TimeSample& s : samples) {
     out +=
@@ -180,6 +183,7 @@ std::string FormatTimeseriesCsv(const std::vector<TimeSample>& samples, int num_
       const double t = i < static_cast<int>(s.snag_tensions_n.size()) ? s.snag_tensions_n[i] : 0.0;
       out += Printf(",%.4f", t);
     }
+    for (double f : s.person_force_n) out += Printf(",%.4f", f);
     out += "\n";
   }
   return out;

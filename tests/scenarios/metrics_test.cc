@@ -155,7 +155,8 @@ TEST(MetricsTest, AggregateMergesTrialsWithTheIssueKeys) {
                                        "resolved_time_s",
                                        "aborted_force_n",
                                        "aborted_time_s",
-                                       "mean_recovery_s"};
+                                       "mean_recovery_s",
+                                       "person_peak_n"};
   EXPECT_EQ(keys, expected);
   EXPECT_EQ(j["trials"], 2);
   EXPECT_EQ(j["snags"], 5);
@@ -213,7 +214,8 @@ TEST(MetricsTest, EveryTableColumnIsDefined) {
   }
   EXPECT_EQ(pain_keys,
             (std::set<std::string>{"trajectory_hri_pauses", "pain_hri_pauses",
-                                   "speed_check_hri_pauses", "waypoint_reached", "status"}));
+                                   "speed_check_hri_pauses", "waypoint_reached", "status",
+                                   "person_peak_n"}));
 }
 
 // Every table is made of declared figures: each cell, summary.json key and per-trial column names
@@ -251,6 +253,46 @@ TEST(MetricsTest, EveryTableNamesDeclaredFigures) {
   const nlohmann::json j = TrialSummaryJson(TrialSummary{});
   EXPECT_EQ(j.size(), keys.size());
   for (const auto& key : keys) EXPECT_TRUE(j.contains(key)) << key;
+}
+
+}  // namespace
+}  // namespace rad::scenarios
+
+namespace rad::scenarios {
+namespace {
+
+// A known series on the forearm (limit 160 N) and the hand (140 N), one sample per 0.1 s: the
+// peak is the largest sample, and each sample above the limit counts until the next one.
+TEST(MetricsTest, PersonForcePeakAndTimeAboveTheLimitFromAKnownSeries) {
+  const int forearm = RegionIndex(BodyRegion::kForearm);
+  const int hand = RegionIndex(BodyRegion::kHand);
+  ASSERT_DOUBLE_EQ(kBodyRegions[forearm].quasi_static_limit_n, 160.0);
+  ASSERT_DOUBLE_EQ(kBodyRegions[hand].quasi_static_limit_n, 140.0);
+  const double forearm_n[] = {10.0, 150.0, 161.0, 175.0, 159.0, 170.0, 20.0};
+  const double hand_n[] = {0.0, 0.0, 140.0, 0.0, 0.0, 0.0, 141.0};  // equal is not above
+  std::vector<TimeSample> samples;
+  for (int i = 0; i < 7; ++i) {
+    TimeSample s;
+    s.time_s = 0.1 * i;
+    s.person_force_n[forearm] = forearm_n[i];
+    s.person_force_n[hand] = hand_n[i];
+    samples.push_back(s);
+  }
+  const TrialSummary t = SummarizeTrial("t", StrategyMode::kBaseline, {}, samples);
+  EXPECT_DOUBLE_EQ(t.person_peak_n[forearm], 175.0);
+  EXPECT_NEAR(t.person_above_limit_s[forearm], 0.3, 1e-12);  // 161, 175 and 170 N
+  EXPECT_DOUBLE_EQ(t.person_peak_n[hand], 141.0);
+  EXPECT_DOUBLE_EQ(t.person_above_limit_s[hand], 0.0);  // the last sample has no interval
+  EXPECT_DOUBLE_EQ(t.PersonPeakN(), 175.0);
+  const nlohmann::json j = TrialSummaryJson(t);
+  EXPECT_DOUBLE_EQ(j.at("person_forearm_peak_n").get<double>(), 175.0);
+  EXPECT_DOUBLE_EQ(j.at("person_forearm_above_limit_s").get<double>(), 0.3);
+  EXPECT_DOUBLE_EQ(j.at("person_peak_n").get<double>(), 175.0);
+
+  // A set: the peak over the trials, the times summed.
+  const SetSummary set = AggregateSet("s", TableKind::kBaseline, {t, t});
+  EXPECT_DOUBLE_EQ(set.total.person_peak_n[forearm], 175.0);
+  EXPECT_NEAR(set.total.person_above_limit_s[forearm], 0.6, 1e-12);
 }
 
 }  // namespace

@@ -123,11 +123,14 @@ TEST(WritersTest, TimeseriesHeaderHasUnits) {
   s.state = ControllerState::kDressing;
   s.waypoint = 1;
   s.snag_tensions_n = {4.5};
+  s.person_force_n[RegionIndex(BodyRegion::kForearm)] = 6.125;
   const std::string csv = FormatTimeseriesCsv({s}, 2);
   EXPECT_EQ(csv,
             "time_s,fx_n,fy_n,fz_n,force_n,ee_speed_mps,speed_factor,state,waypoint,"
-            "snag_1_tension_n,snag_2_tension_n\n"
-            "0.500,1.0000,-2.0000,3.0000,12.2500,0.05000,0.750,dressing,LWRS,4.5000,0.0000\n");
+            "snag_1_tension_n,snag_2_tension_n,person_hand_force_n,person_forearm_force_n,"
+            "person_elbow_force_n,person_upper_arm_force_n,person_shoulder_torso_force_n\n"
+            "0.500,1.0000,-2.0000,3.0000,12.2500,0.05000,0.750,dressing,LWRS,4.5000,0.0000,"
+            "0.0000,6.1250,0.0000,0.0000,0.0000\n");
 }
 
 TEST(WritersTest, TablesCarryComputedFiguresAndDefineEveryColumn) {
@@ -149,10 +152,10 @@ TEST(WritersTest, TablesCarryComputedFiguresAndDefineEveryColumn) {
     EXPECT_TRUE(Contains(tables[1].note, d.column + ": " + d.definition)) << d.column;
   }
   const std::string csv = FormatTablesCsv(tables);
-  EXPECT_TRUE(Contains(csv, "Potential Snags,-,-,1,-,-,22.00-22.00,1.50-1.50"));
+  EXPECT_TRUE(Contains(csv, "Potential Snags,-,-,1,-,-,22.00-22.00,1.50-1.50,-"));
   const std::string tex = FormatTablesTex(tables);
   EXPECT_TRUE(Contains(tex, "22.00--22.00"));
-  EXPECT_TRUE(Contains(tex, "\\begin{tabular}{|c|c|c|c|c|c|c|c|}"));
+  EXPECT_TRUE(Contains(tex, "\\begin{tabular}{|c|c|c|c|c|c|c|c|c|}"));
   EXPECT_FALSE(Contains(tex, "\x1f"));
   EXPECT_FALSE(Contains(md, "\x1f"));
 }

@@ -1,5 +1,6 @@
 #include "rad/runner/session.h"
 
+#include <algorithm>
 #include <stdexcept>
 #include <utility>
 
@@ -54,6 +55,10 @@ std::unique_ptr<hw::LossyBackend> RobotModel(sim::SimBackend* sim, const hw::Fau
 }
 
 }  // namespace
+
+double FeltForce(const RegionForces& forces) {
+  return *std::max_element(forces.begin(), forces.end());
+}
 
 std::vector<hw::InjectedFault> BackendFaults(const std::vector<scenarios::FaultSpec>& faults) {
   using Kind = hw::InjectedFault::Kind;
@@ -157,6 +162,7 @@ void Session::Report(const ArmState& state) noexcept {
   r.time_s = state.time_s;
   r.progress = sim_.PathProgress();
   r.force_n = controller_.telemetry().force_n;
+  r.person_force_n = FeltForce(sim_.PersonForces());
   r.holding = sim_.HoldingSnag();
   reports_->Push(r);  // a full queue drops the report, never blocks
 }
@@ -182,6 +188,7 @@ void Session::ApplyAndSample(const ArmState& state) noexcept {
   w.head.state = t.state;
   w.head.waypoint = t.last_waypoint;
   for (int i = 0; i < num_snags_; ++i) w.tensions[i] = sim_.Snag(i).tension_n;
+  w.head.person_force_n = sim_.PersonForces();
   samples_->Push(w);  // a full queue drops the sample, never blocks
 }
 

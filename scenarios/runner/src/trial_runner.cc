@@ -252,7 +252,8 @@ class RenderHooks final : public SessionHooks {
  private:
   render::HudInfo Hud() const {
     const ControllerTelemetry& t = session_->controller().telemetry();
-    return {session_->state().time_s, t.force_n, std::string(ToString(t.state)), last_chat_};
+    return {session_->state().time_s, t.force_n, std::string(ToString(t.state)), last_chat_,
+            FeltForce(session_->sim().PersonForces())};
   }
   Renders* renders_;
   const Session* session_;

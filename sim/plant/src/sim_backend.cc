@@ -77,6 +77,7 @@ void SimBackend::Configure() {
   jacp_.assign(3 * m->nv, 0.0);
   jacr_.assign(3 * m->nv, 0.0);
   snag_qfrc_.assign(m->nv, 0.0);
+  person_forces_.Configure(m, keypoint_site_[2]);
   const double ratio = config_.physics.control_period_s / m->opt.timestep;
   steps_per_tick_ = std::max(1, static_cast<int>(std::lround(ratio)));
 
@@ -142,6 +143,7 @@ void SimBackend::Configure() {
     mj_step1(m, d);
   }
   ComputeExternalWrench();
+  MeasurePersonForces();
   if (WarningCount() > 0) {
     throw BackendError("sim: MuJoCo warned while the scene settled (check the sleeve settings)");
   }
@@ -341,6 +343,20 @@ void SimBackend::ComputeExternalWrench() {
   for (int j = 0; j < 7; ++j) tau_ext_[j] = tau[j];
 }
 
+// Between mj_step2 and mj_step1, like the wrench: the contacts, their forces and the snag pulls
+// of the step just taken.
+void SimBackend::MeasurePersonForces() {
+  const mjData* d = data_.get();
+  person_forces_.Clear();
+  person_forces_.AddContacts(model_.get(), d);
+  for (const SnagRuntime& s : snags_) {
+    if (s.status.active && s.anchor_body > 0 && !s.on_robot) {
+      person_forces_.AddForce(d, s.anchor_body, s.anchor_force, s.anchor_point);
+    }
+  }
+  person_forces_.Finish();
+}
+
 void SimBackend::FillState() {
   const mjModel* m = model_.get();
   const mjData* d = data_.get();
@@ -442,7 +458,10 @@ BackendStatus SimBackend::Write(const ArmCommand& command) {
   for (int k = 0; k < steps_per_tick_; ++k) {
     ApplyForces(d->time);
     mj_step2(m, d);
-    if (k == steps_per_tick_ - 1) ComputeExternalWrench();
+    if (k == steps_per_tick_ - 1) {
+      ComputeExternalWrench();
+      MeasurePersonForces();
+    }
     mj_step1(m, d);
   }
   if (d->warning[mjWARN_BADQACC].number != bad_qacc_warnings_ ||

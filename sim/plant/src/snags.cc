@@ -19,6 +19,7 @@ void SimBackend::ApplySnagForces(double t, double dt_s) {
   mjData* d = data_.get();
   mju_zero(snag_qfrc_.data(), m->nv);
   for (SnagRuntime& s : snags_) {
+    s.anchor_force.setZero();
     if (!s.status.active) continue;
     if (s.config.kind == SnagKind::kDirectForce) {
       const auto& prof = s.config.profile_s_n;
@@ -66,6 +67,8 @@ void SimBackend::ApplySnagForces(double t, double dt_s) {
       if (s.on_robot) {  // kept apart: qfrc_constraint does not contain applied forces
         mj_applyFT(m, d, on_anchor, torque, p_anchor, s.anchor_body, snag_qfrc_.data());
       }
+      s.anchor_force = tension * u;
+      s.anchor_point = pa;
     }
   }
 }

@@ -101,8 +101,9 @@ void DrawHud(const HudInfo& hud, int width, int height, const mjrContext& con) {
   const int text_px = std::max(1, swatch.left - static_cast<int>(std::lround(40 * u)));
   const std::string state = FitText(HudPrintable(hud.state.empty() ? "-" : hud.state),
                                     text_px - con.charWidth[static_cast<int>('W')] * 6, con);
-  const std::string values = Format("%.2f s", hud.time_s) + "\n" + state;
-  mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, full, "Time\nState", values.c_str(), &con);
+  const std::string values =
+      Format("%.2f s", hud.time_s) + "\n" + state + "\n" + Format("%.1f N", hud.person_force_n);
+  mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, full, "Time\nState\nPerson", values.c_str(), &con);
 
   // Top right: the force on a swatch in the colour of its band.
   const ForceBand band = ClassifyForce(hud.force_n);

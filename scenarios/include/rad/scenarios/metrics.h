@@ -12,6 +12,7 @@
 #include <utility>
 #include <vector>
 
+#include "rad/common/body_regions.h"
 #include "rad/controller/events.h"
 #include "rad/scenarios/scenario.h"
 
@@ -27,6 +28,7 @@ struct TimeSample {
   ControllerState state = ControllerState::kIdle;
   int waypoint = -1;                    // last waypoint reached, -1 none
   std::vector<double> snag_tensions_n;  // tension of each scheduled snag, 0 when slack [N]
+  RegionForces person_force_n{};        // force on the person per body region (kBodyRegions) [N]
 };
 
 // A closed interval of observed values; empty until the first Add.
@@ -88,7 +90,18 @@ struct TrialSummary {
   std::string outcome = "unfinished";     // completed, aborted, emergency_stop, unfinished
   std::string abort_reason = "none";
   double duration_s = 0.0;
+  // Per body region (kBodyRegions): the peak force on the person [N] and the time it spent
+  // above the region's ISO/TS 15066 quasi-static limit [s]; see PersonForceFigures.
+  RegionForces person_peak_n{};
+  RegionForces person_above_limit_s{};
+  [[nodiscard]] double PersonPeakN() const;  // the highest over the regions [N]
 };
+
+// The force on the person from a time series: per region its peak and the time above its
+// quasi-static limit, each sample above it counting the interval to the next sample.
+// @pre `samples` in time order.
+void PersonForceFigures(const std::vector<TimeSample>& samples, RegionForces* peak_n,
+                        RegionForces* above_limit_s);
 
 // @pre `events` in time order. `samples` may be empty (peaks then come from the events alone).
 TrialSummary SummarizeTrial(const std::string& id, StrategyMode mode,

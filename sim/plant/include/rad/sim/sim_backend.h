@@ -16,7 +16,9 @@
 #include <string>
 #include <vector>
 
+#include "rad/common/body_regions.h"
 #include "rad/controller/arm_backend.h"
+#include "rad/sim/person_forces.h"
 #include "rad/sim/pose_sensor.h"
 #include "rad/sim/rng.h"
 #include "rad/sim/scene_builder.h"
@@ -80,6 +82,11 @@ class SimBackend final : public ArmBackend {
   // The external joint torques behind it: constraint forces on the arm plus the pull of snags
   // anchored on a robot link [N m].
   [[nodiscard]] const JointVector& TrueExternalTorque() const { return tau_ext_; }
+  // The force on the person per body region after the last Write: contacts with the sleeve and
+  // the robot, and the pull of snags caught on the limb. Magnitudes [N]; the meter has the
+  // vectors (base frame, acting on the person).
+  [[nodiscard]] const RegionForces& PersonForces() const { return person_forces_.magnitudes(); }
+  [[nodiscard]] const PersonForceMeter& person_force_meter() const { return person_forces_; }
   [[nodiscard]] Eigen::Vector3d TcpPosition() const;
   [[nodiscard]] Eigen::Vector3d CuffPosition() const;
   [[nodiscard]] Eigen::Vector3d RingPosition(int ring) const;
@@ -112,7 +119,9 @@ class SimBackend final : public ArmBackend {
     double last_length_m = 0.0;
     double help_time_s = 0.0;
     double max_progress_taut = -1e9;
-    bool on_robot = false;  // anchored on a robot link
+    bool on_robot = false;                                   // anchored on a robot link
+    Eigen::Vector3d anchor_force = Eigen::Vector3d::Zero();  // pull on the anchor [N]
+    Eigen::Vector3d anchor_point = Eigen::Vector3d::Zero();  // where it acts, world [m]
   };
 
   void ApplyForces(double t_s);
@@ -120,6 +129,7 @@ class SimBackend final : public ArmBackend {
   void UpdateSnags(double dt_s);
   void ActivateSnag(SnagRuntime* snag);
   void ComputeExternalWrench();
+  void MeasurePersonForces();
   void FillState();
   void SetGripperTarget(double width_m);
   [[nodiscard]] double GravityTorque(int dof) const;
@@ -150,6 +160,7 @@ class SimBackend final : public ArmBackend {
   std::vector<int> ring_body_;
   std::vector<double> jacp_, jacr_;  // 3 x nv scratch for the TCP Jacobian
   std::vector<double> snag_qfrc_;    // nv: generalised force of the snags on robot links
+  PersonForceMeter person_forces_;
 
   std::vector<SnagRuntime> snags_;
   Rng rng_;

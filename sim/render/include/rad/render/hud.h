@@ -1,5 +1,5 @@
 // The heads-up display drawn into each frame: sim time, end-effector force coloured by its band,
-// the controller's state and the last chat line.
+// the controller's state, the force on the person and the last chat line.
 #pragma once
 
 #include <array>
@@ -12,10 +12,11 @@ inline constexpr double kSafeForceLimitN = 15.0;    // at or below: safe (green)
 inline constexpr double kSevereForceLimitN = 35.0;  // above: severe (red); between: amber
 
 struct HudInfo {
-  double time_s = 0.0;    // simulation time (s)
-  double force_n = 0.0;   // end-effector force magnitude (N)
-  std::string state;      // controller state, e.g. "DRESSING"
-  std::string chat_line;  // last line of the conversation, UTF-8 (non-ASCII shows as '?')
+  double time_s = 0.0;          // simulation time (s)
+  double force_n = 0.0;         // end-effector force magnitude (N)
+  std::string state;            // controller state, e.g. "DRESSING"
+  std::string chat_line;        // last line of the conversation, UTF-8 (non-ASCII shows as '?')
+  double person_force_n = 0.0;  // force on the person's most loaded body region (N)
 };
 
 enum class ForceBand { kSafe, kPotential, kSevere };
