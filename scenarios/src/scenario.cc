@@ -156,7 +156,7 @@ FieldTable<ParticipantSpec> BuildParticipantFields() {
       .Double("arm_motion_amplitude_m", &P::arm_motion_amplitude_m, 0.0, 0.2, "m",
               "amplitude of that motion")
       .Double("force_tolerance_n", &P::force_tolerance_n, 1.0, 200.0, "N",
-              "baseline: the force that becomes too much")
+              "baseline: the force on the arm that becomes too much")
       .Double("tolerance_time_s", &P::tolerance_time_s, 0.0, 60.0, "s",
               "above the tolerance this long: the participant presses the e-stop")
       .Double("reaction_delay_s", &P::reaction_delay_s, 0.0, 60.0, "s",

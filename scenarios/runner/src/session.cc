@@ -35,7 +35,7 @@ class SimulatedPerson final : public Person {
       person_.SetHoldingSnag(r.time_s, holding_);
     }
     person_.OnProgress(r.time_s, r.progress);
-    person_.OnForce(r.time_s, r.force_n);
+    person_.OnForce(r.time_s, r.person_force_n);  // what they feel, not the robot's estimate
   }
   std::vector<ParticipantAction> Poll(double time_s) override { return person_.Poll(time_s); }
 
