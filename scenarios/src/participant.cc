@@ -80,6 +80,7 @@ void SimulatedParticipant::Start(double time_s) { Say(time_s, "start", true); }
 void SimulatedParticipant::SetHoldingSnag(double time_s, int index) {
   if (index == holding_snag_) return;
   holding_snag_ = index;
+  if (index >= 0 && index < static_cast<int>(trial_.snags.size())) last_holding_snag_ = index;
   if (finished_ || index < 0 || index >= static_cast<int>(trial_.snags.size())) return;
   const SnagSpec& s = trial_.snags[index];
   if (!AsksAboutSnags(trial_.mode) && s.release == ReleaseRule::kPerson && !snag_handled_[index]) {
@@ -97,6 +98,10 @@ int SimulatedParticipant::SnagForPrompt() {
   if (holding_snag_ >= 0 && holding_snag_ < static_cast<int>(trial_.snags.size())) {
     return holding_snag_;
   }
+  // Nothing holds now, but something did: the snag that escalated slipped free (a light one) as
+  // the prompt came. The participant sees to that one, never to a snag that has not caught yet.
+  if (last_holding_snag_ >= 0) return last_holding_snag_;
+  // Without any report from the world: the next severe snag not yet handled.
   const double hazardous = trial_.controller.force.hazardous_n;
   for (std::size_t i = 0; i < trial_.snags.size(); ++i) {
     const SnagSpec& s = trial_.snags[i];

@@ -65,6 +65,24 @@ TEST(ParticipantTest, AnswersAfterReactionAndTypingThenFreesTheSnag) {
   EXPECT_DOUBLE_EQ(next[1].time_s, 17.0 + 8 / 10.0);
 }
 
+// A light snag held the fabric and slipped free just before the prompt: the participant frees
+// that one (a no-op now), not the next severe snag, which has not caught yet.
+TEST(ParticipantTest, FreesTheSnagThatHeldTheFabricNotTheNextOne) {
+  SimulatedParticipant p(Trial("human",
+                               "    snags:\n"
+                               "      - {at: {path_fraction: 0.2}, breakaway_n: 20}\n"
+                               "      - {at: {path_fraction: 0.6}}\n"));
+  p.SetHoldingSnag(10.0, 0);
+  p.SetHoldingSnag(10.5, -1);  // slipped free at its breakaway tension
+  p.OnEvent(PromptAt(10.6, PromptKind::kSnagAssistOrAbort));
+  p.Poll(100.0);
+  p.OnEvent(Ack(14.0, Request::kSnagAssist));
+  const std::vector<ParticipantAction> next = p.Poll(100.0);
+  ASSERT_FALSE(next.empty());
+  EXPECT_EQ(next[0].kind, Kind::kFreeSnag);
+  EXPECT_EQ(next[0].snag, 0);
+}
+
 TEST(ParticipantTest, GivesUpThenAborts) {
   SimulatedParticipant p(Trial("human",
                                "    snags:\n      - {at: {path_fraction: 0.5}, release: never, "

@@ -41,7 +41,8 @@ class SimulatedParticipant {
   // One controller event, in time order.
   void OnEvent(const Event& e);
   // The scheduled snag holding the fabric from `time_s` on (from the world), -1 none. Prompts
-  // about a snag are answered for this one; without it, for the next severe snag not yet
+  // about a snag are answered for this one; when none holds, for the one that held last (it
+  // slipped free as the prompt came); before any report, for the next severe snag not yet
   // handled. In modes that never ask (autonomous, baseline) a snag with release: person is
   // freed by the participant's own hands fixing_time_s after it starts holding.
   void SetHoldingSnag(double time_s, int scheduled_index);
@@ -80,8 +81,9 @@ class SimulatedParticipant {
   std::vector<bool> snag_handled_;
   std::vector<bool> pain_done_;
   int holding_snag_ = -1;
-  int current_snag_ = -1;  // scheduled snag being dealt with
-  int current_pain_ = -1;  // pain report whose replies are running
+  int last_holding_snag_ = -1;  // the last snag reported holding, -1 none yet
+  int current_snag_ = -1;       // scheduled snag being dealt with
+  int current_pain_ = -1;       // pain report whose replies are running
   int gentler_left_ = 0;
   bool finished_ = false;
   bool estop_pressed_ = false;
