@@ -68,7 +68,7 @@ STATE_GROUP = {
 }
 
 
-# The force on the person beside the robot's: its most loaded body region, from the simulation.
+# The force on the person beside the robot's: summed over the body regions, from the simulation.
 PERSON_LABEL = "force on the person"
 
 
@@ -78,7 +78,7 @@ class InputError(Exception):
 
 def read_timeseries(path):
     """Columns of timeseries.csv as lists: time_s, force_n, ee_speed_mps, speed_factor, state,
-    and person_n (the force on the person's most loaded body region, empty when not logged)."""
+    and person_n (the force on the person summed over the body regions, empty when not logged)."""
     if not os.path.isfile(path):
         raise InputError(f"{path}: missing (is this a trial folder written by rad run?)")
     cols = {"time_s": [], "force_n": [], "ee_speed_mps": [], "speed_factor": [], "state": []}
@@ -98,7 +98,7 @@ def read_timeseries(path):
                 cols["speed_factor"].append(float(row["speed_factor"]))
                 cols["state"].append(row["state"])
                 if person:
-                    cols["person_n"].append(max(float(row[c]) for c in person))
+                    cols["person_n"].append(sum(float(row[c]) for c in person))
             except (TypeError, ValueError) as e:
                 raise InputError(f"{path}:{line}: malformed row ({e})") from None
     if not cols["time_s"]:

@@ -57,7 +57,9 @@ std::unique_ptr<hw::LossyBackend> RobotModel(sim::SimBackend* sim, const hw::Fau
 }  // namespace
 
 double FeltForce(const RegionForces& forces) {
-  return *std::max_element(forces.begin(), forces.end());
+  double sum = 0.0;
+  for (double f : forces) sum += f;
+  return sum;
 }
 
 std::vector<hw::InjectedFault> BackendFaults(const std::vector<scenarios::FaultSpec>& faults) {

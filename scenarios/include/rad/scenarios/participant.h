@@ -51,8 +51,9 @@ class SimulatedParticipant {
   void SetSegmentLengths(const std::array<double, 3>& lengths_m) { segment_lengths_m_ = lengths_m; }
   // Path progress as a share of the path length [0, 1] (PathLocation::PathShare's scale).
   void OnProgress(double time_s, double path_share);
-  // The force the participant feels: on their most loaded body region, not the robot's estimate
-  // (a snag that does not touch the arm is not felt) [N]; drives the baseline emergency stop.
+  // The force the participant feels: on their arm, summed over the regions, not the robot's
+  // estimate (a snag that does not touch the arm is not felt) [N]; drives the baseline emergency
+  // stop.
   void OnForce(double time_s, double force_n);
 
   // Removes and returns every action due at or before `time_s`, in time order.

@@ -36,13 +36,13 @@ struct WorldReport {
   double time_s = 0.0;    // [s]
   double progress = 0.0;  // share of the dressing path covered (SimBackend::PathProgress)
   double force_n = 0.0;   // the force the controller read [N]
-  // What the person feels: the force on their most loaded body region (SimBackend::PersonForces)
-  // [N]
+  // What the person feels: the force on their arm, summed over the body regions
+  // (SimBackend::PersonForces) [N]
   double person_force_n = 0.0;
   int holding = -1;  // the snag holding the fabric, -1 none (SimBackend::HoldingSnag)
 };
 
-// The force on the person's most loaded body region [N].
+// What the person feels of the forces per region: the load on the whole arm, their sum [N].
 [[nodiscard]] double FeltForce(const RegionForces& forces);
 
 // The person's side of a session: the simulated participant, or someone at a console.

@@ -16,7 +16,7 @@ struct HudInfo {
   double force_n = 0.0;         // end-effector force magnitude (N)
   std::string state;            // controller state, e.g. "DRESSING"
   std::string chat_line;        // last line of the conversation, UTF-8 (non-ASCII shows as '?')
-  double person_force_n = 0.0;  // force on the person's most loaded body region (N)
+  double person_force_n = 0.0;  // force on the person, summed over the body regions (N)
 };
 
 enum class ForceBand { kSafe, kPotential, kSevere };
