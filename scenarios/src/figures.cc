@@ -77,13 +77,13 @@ void AddPersonFigures(std::vector<TrialFig>* out) {
                   [](const T& t) { return Fixed2(t.PersonPeakN()); }});
   for (int r = 0; r < kBodyRegionCount; ++r) {
     const std::string name(kBodyRegions[r].name);
-    const std::string limit = Fixed2(kBodyRegions[r].quasi_static_limit_n);
+    std::string above = "time the force on the person's " + name + " spent above ";
+    above += Fixed2(kBodyRegions[r].quasi_static_limit_n);
+    above += " N (ISO/TS 15066 quasi-static)";
     out->push_back({"person_" + name + "_peak_n", "N", "peak force on the person's " + name,
                     [r](const T& t) { return nlohmann::json(Round4(t.person_peak_n[r])); },
                     [r](const T& t) { return Fixed2(t.person_peak_n[r]); }});
-    out->push_back({"person_" + name + "_above_limit_s", "s",
-                    "time the force on the person's " + name + " spent above " + limit +
-                        " N (ISO/TS 15066 quasi-static)",
+    out->push_back({"person_" + name + "_above_limit_s", "s", above,
                     [r](const T& t) { return nlohmann::json(Round4(t.person_above_limit_s[r])); },
                     [r](const T& t) { return Fixed2(t.person_above_limit_s[r]); }});
   }

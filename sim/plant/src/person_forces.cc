@@ -20,7 +20,7 @@ void PersonForceMeter::Configure(const mjModel* m, int elbow_site) {
   for (const PersonBodyRegion& e : kPersonBodies) {
     const int id = mj_name2id(m, mjOBJ_BODY, std::string(e.body).c_str());
     if (id < 0) continue;
-    body_region_[id] = static_cast<std::int8_t>(RegionIndex(e.region));
+    body_region_[id] = RegionIndex(e.region);
     elbow_zone_[id] = e.elbow_zone ? 1 : 0;
   }
   // Bodies are numbered parents first: a body not in the table takes its parent's region.

@@ -63,7 +63,7 @@ class PersonForceMeter {
   [[nodiscard]] const std::array<int, kBodyRegionCount>& contacts() const { return contacts_; }
 
  private:
-  std::vector<std::int8_t> body_region_;  // per body: region index, -1 not the person
+  std::vector<int> body_region_;          // per body: region index, -1 not the person
   std::vector<std::uint8_t> elbow_zone_;  // per body
   std::vector<std::uint8_t> toucher_;     // per body: a sleeve or robot body
   int elbow_site_ = -1;
