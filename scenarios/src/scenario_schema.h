@@ -59,9 +59,10 @@ inline constexpr NameTable<SnagKind, 2> kKinds{{
     {"fabric_caught", SnagKind::kFabricCaught},
     {"direct_force", SnagKind::kDirectForce},
 }};
-inline constexpr NameTable<SnagAnchor, 2> kAnchors{{
+inline constexpr NameTable<SnagAnchor, 3> kAnchors{{
     {"robot", SnagAnchor::kRobot},
     {"limb", SnagAnchor::kLimb},
+    {"world", SnagAnchor::kWorld},
 }};
 inline constexpr NameTable<ReleaseRule, 3> kReleases{{
     {"person", ReleaseRule::kPerson},
