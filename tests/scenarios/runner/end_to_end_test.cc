@@ -77,27 +77,27 @@ Recomputed Recompute(const fs::path& trial_dir) {
     for (auto& ep : r.episodes) {  // every event inside an open episode samples its force
       if (!ep.resolved && !ep.aborted) ep.peak = std::max(ep.peak, e.force_n);
     }
-    if (const auto* p = e.As<ev::SnagStarted>()) {
+    if (const auto* started = e.As<ev::SnagStarted>()) {
       Episode ep;
-      ep.index = p->snag;
+      ep.index = started->snag;
       ep.start = t;
       ep.peak = e.force_n;
       r.episodes.push_back(ep);
-    } else if (const auto* p = e.As<ev::SnagEscalated>()) {
-      if (Episode* ep = open_episode(p->snag)) ep->escalation = t;
-    } else if (const auto* p = e.As<ev::SnagResolved>()) {
-      if (Episode* ep = open_episode(p->snag)) {
+    } else if (const auto* escalated = e.As<ev::SnagEscalated>()) {
+      if (Episode* ep = open_episode(escalated->snag)) ep->escalation = t;
+    } else if (const auto* resolved = e.As<ev::SnagResolved>()) {
+      if (Episode* ep = open_episode(resolved->snag)) {
         ep->resolved = true;
         ep->end = t;
-        ep->peak = std::max(ep->peak, p->peak_force_n);
+        ep->peak = std::max(ep->peak, resolved->peak_force_n);
       }
     } else if (e.As<ev::RecoveryAttempt>() != nullptr) {
       ++r.attempts;
       for (auto& ep : r.episodes) {
         if (!ep.resolved && !ep.aborted) ++ep.attempts;
       }
-    } else if (const auto* p = e.As<ev::RecoveryTimeout>()) {
-      if (Episode* ep = open_episode(p->snag)) {
+    } else if (const auto* timeout = e.As<ev::RecoveryTimeout>()) {
+      if (Episode* ep = open_episode(timeout->snag)) {
         ep->timed_out = true;
         ep->timeout_after = t - ep->escalation;
       }
@@ -109,16 +109,16 @@ Recomputed Recompute(const fs::path& trial_dir) {
           ep.end = t;
         }
       }
-    } else if (const auto* p = e.As<ev::WaypointReached>()) {
+    } else if (const auto* waypoint = e.As<ev::WaypointReached>()) {
       ++r.waypoints;
-      r.last_waypoint = std::max(r.last_waypoint, p->waypoint);
-    } else if (const auto* p = e.As<ev::PromptRequested>()) {
-      r.pain_prompts += p->prompt == PromptKind::kPainGentlerOrAbort ? 1 : 0;
-      r.speed_prompts += p->prompt == PromptKind::kSpeedCheck ? 1 : 0;
-    } else if (const auto* p = e.As<ev::StateChanged>()) {
-      if (p->state == ControllerState::kCompleted) r.status = "completed";
-      if (p->state == ControllerState::kAborted) r.status = "aborted";
-      if (p->state == ControllerState::kEmergencyStopped) r.status = "emergency_stop";
+      r.last_waypoint = std::max(r.last_waypoint, waypoint->waypoint);
+    } else if (const auto* prompt = e.As<ev::PromptRequested>()) {
+      r.pain_prompts += prompt->prompt == PromptKind::kPainGentlerOrAbort ? 1 : 0;
+      r.speed_prompts += prompt->prompt == PromptKind::kSpeedCheck ? 1 : 0;
+    } else if (const auto* changed = e.As<ev::StateChanged>()) {
+      if (changed->state == ControllerState::kCompleted) r.status = "completed";
+      if (changed->state == ControllerState::kAborted) r.status = "aborted";
+      if (changed->state == ControllerState::kEmergencyStopped) r.status = "emergency_stop";
     }
   }
   for (auto& ep : r.episodes) {  // the time series sees every logged tick
