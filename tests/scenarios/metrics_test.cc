@@ -212,10 +212,9 @@ TEST(MetricsTest, EveryTableColumnIsDefined) {
     EXPECT_FALSE(d.definition.empty()) << d.column;
     if (d.table == TableKind::kPain) pain_keys.insert(d.key);
   }
-  EXPECT_EQ(pain_keys,
-            (std::set<std::string>{"trajectory_hri_pauses", "pain_hri_pauses",
-                                   "speed_check_hri_pauses", "waypoint_reached", "status",
-                                   "person_peak_n"}));
+  EXPECT_EQ(pain_keys, (std::set<std::string>{"trajectory_hri_pauses", "pain_hri_pauses",
+                                              "speed_check_hri_pauses", "waypoint_reached",
+                                              "status", "person_peak_n"}));
 }
 
 // Every table is made of declared figures: each cell, summary.json key and per-trial column names
