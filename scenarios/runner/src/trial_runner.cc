@@ -5,6 +5,7 @@
 #include <cmath>
 #include <optional>
 #include <stdexcept>
+#include <vector>
 
 #include "rad/common/config_error.h"
 #include "rad/controller/dressing_controller.h"
@@ -149,6 +150,9 @@ bool StillWorthy(const Event& e) {
   }
 }
 
+constexpr int kPaperStillWidth = 1920;   // pixels
+constexpr int kPaperStillHeight = 1080;  // pixels
+
 class Renders {
  public:
   Renders(const RunOptions& o, const sim::SimBackend& sim, const fs::path& dir)
@@ -167,6 +171,11 @@ class Renders {
       clip_ = std::make_unique<render::ClipRecorder>(*sim.model(), (dir_ / "video.mp4").string(),
                                                      co, sim.time_s());
     } else {
+      // A paper still is a figure: full HD (the video keeps the cheaper default size).
+      if (ro.quality == render::RenderQuality::kPaper) {
+        ro.width = kPaperStillWidth;
+        ro.height = kPaperStillHeight;
+      }
       renderer_ = std::make_unique<render::OffscreenRenderer>(*sim.model(), ro);
     }
   }
@@ -232,16 +241,22 @@ std::string FormatDialogueJsonl(const std::vector<dialogue::Turn>& turns) {
 namespace {
 
 // Stills at key events and the video, beside the recorder; the HUD shows the last line said.
+// A still waits for the end of its tick (before the physics step, so the scene is the event's):
+// the robot's answer to the event and the participant's reply come after the event itself.
 class RenderHooks final : public SessionHooks {
  public:
   RenderHooks(Renders* renders, const Session* session) : renders_(renders), session_(session) {}
   void OnEvent(const Event& e) override {
-    if (StillWorthy(e)) renders_->Still(session_->sim(), Hud(), e);
+    if (StillWorthy(e)) pending_stills_.push_back(e);
   }
   void OnChat(const scenarios::ChatLine& line) override {
     last_chat_ = (line.speaker == "robot" ? "robot: " : "you: ") + line.text;
   }
-  void BeforeWrite(double /*time_s*/) override { renders_->Frame(session_->sim(), Hud()); }
+  void BeforeWrite(double /*time_s*/) override {
+    for (const Event& e : pending_stills_) renders_->Still(session_->sim(), Hud(), e);
+    pending_stills_.clear();
+    renders_->Frame(session_->sim(), Hud());
+  }
 
  private:
   render::HudInfo Hud() const {
@@ -251,6 +266,7 @@ class RenderHooks final : public SessionHooks {
   Renders* renders_;
   const Session* session_;
   std::string last_chat_;
+  std::vector<Event> pending_stills_;
 };
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <cstring>
 #include <iostream>
+#include <iterator>
 #include <mutex>
 #include <vector>
 
@@ -159,6 +160,8 @@ OffscreenRenderer::OffscreenRenderer(const mjModel& model, const RenderOptions& 
   const bool paper = options.quality == RenderQuality::kPaper;
   s.scene.flags[mjRND_SHADOW] = paper ? 1 : 0;
   s.scene.flags[mjRND_REFLECTION] = paper ? 1 : 0;
+  // Keypoint, cuff and snag-anchor sites are debugging aids: a paper figure leaves them out.
+  if (paper) std::fill(std::begin(s.option.sitegroup), std::end(s.option.sitegroup), 0);
 
   s.raw.resize(static_cast<std::size_t>(options.width) * options.height * 3);
   s.image.width = options.width;
