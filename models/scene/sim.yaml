@@ -41,7 +41,11 @@ person:
   upper_arm_radius_m: 0.048
   elbow_radius_m: 0.043
   wrist_radius_m: 0.027
-  hand_radius_m: 0.024
+  hand_radius_m: 0.024       # hoops: the hand is one capsule; tube: palm, fingers and thumb below
+  hand_width_m: 0.075        # palm breadth across the knuckles
+  hand_thickness_m: 0.026
+  fist: false                # clenched fingers: a shorter, thicker hand
+  thumb_along_palm: true     # tucked in; false: pointing out, where the tube's cuff catches
   upper_arm_mass_kg: 2.0
   forearm_mass_kg: 1.2
   hand_mass_kg: 0.45
@@ -50,6 +54,23 @@ person:
   wrist_stiffness_nm_per_rad: 40
   skin_friction: 0.45
 sleeve:
+  model: hoops               # hoops: six equal rings; tube: the tapered jacket sleeve below
+  tube:
+    segments: 14
+    ring_sides: 8
+    length_m: 0.60
+    armhole_circumference_m: 0.47   # ring 0, held by the gripper
+    cuff_circumference_m: 0.29      # the last ring; a flat hand only just passes
+    thread_radius_m: 0.003
+    mass_kg: 0.15
+    start_spacing_m: 0.006   # gathered on the hand at start (0: laid out at length_m)
+    min_spacing_m: 0.005
+    stretch: 0.05
+    bend_stiffness_nm_per_rad: 0.05
+    bend_damping_nms_per_rad: 0.004
+    slide_stiffness_n_per_m: 20
+    slide_damping_ns_per_m: 0.2
+    joint_armature: 0.0005
   rings: 6
   ring_sides: 8
   ring_radius_m: 0.075

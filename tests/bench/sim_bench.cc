@@ -1,19 +1,29 @@
 // BM_SimStep: one 1 ms control tick of the full dressing scene (Panda, person, sleeve, a snag
 // that comes and goes) with rad's Cartesian impedance controller in the loop: Read, controller,
 // Write. The counter `rtf` is simulated seconds per wall-clock second (target: 20 or more).
+// BM_MjStepBare: MuJoCo's own mj_step on the same scene as `rad scene export` writes it, from its
+// keyframe, nothing else in the loop: the floor BM_SimStep is measured against. Both run once per
+// sleeve model (hoops, tube).
 #include <benchmark/benchmark.h>
 
 #include <string>
 
 #include "rad/controller/impedance_controller.h"
 #include "rad/controller/kinematics.h"
+#include "rad/sim/scene_builder.h"
 #include "rad/sim/sim_backend.h"
 
 namespace rad::sim {
 namespace {
 
-void BM_SimStep(benchmark::State& bench) {
+SimConfig BenchConfig(const char* sleeve_model) {
   SimConfig config = LoadSimConfig(std::string(RAD_MODELS_DIR) + "/scene/sim.yaml", RAD_MODELS_DIR);
+  config.sleeve.model = sleeve_model;
+  return config;
+}
+
+void BM_SimStep(benchmark::State& bench, const char* sleeve_model) {
+  SimConfig config = BenchConfig(sleeve_model);
   SnagConfig snag;  // a simple snag on the forearm, freed when the robot backs off
   snag.ring = 1;
   snag.trigger_progress = 0.3;
@@ -63,7 +73,31 @@ void BM_SimStep(benchmark::State& bench) {
   bench.counters["ncon"] = sim.data()->ncon;
   bench.counters["nv"] = sim.model()->nv;
 }
-BENCHMARK(BM_SimStep)->Unit(benchmark::kMicrosecond)->MinTime(5.0);
+BENCHMARK_CAPTURE(BM_SimStep, hoops, "hoops")->Unit(benchmark::kMicrosecond)->MinTime(5.0);
+BENCHMARK_CAPTURE(BM_SimStep, tube, "tube")->Unit(benchmark::kMicrosecond)->MinTime(5.0);
+
+void BM_MjStepBare(benchmark::State& bench, const char* sleeve_model) {
+  const SimConfig config = BenchConfig(sleeve_model);
+  ModelPtr model;
+  AssembleScene(config, ResolvePosture(config), nullptr, &model);
+  const mjModel* m = model.get();
+  DataPtr data(mj_makeData(m));
+  mjData* d = data.get();
+  mj_resetDataKeyframe(m, d, 0);
+  constexpr double kRestartS = 10.0;  // back to the keyframe now and then, as mujoco-testspeed
+  long steps = 0;
+  for (auto _ : bench) {
+    if (d->time > kRestartS) mj_resetDataKeyframe(m, d, 0);
+    mj_step(m, d);
+    ++steps;
+  }
+  bench.counters["rtf"] =
+      benchmark::Counter(static_cast<double>(steps) * m->opt.timestep, benchmark::Counter::kIsRate);
+  bench.counters["ncon"] = d->ncon;
+  bench.counters["nv"] = m->nv;
+}
+BENCHMARK_CAPTURE(BM_MjStepBare, hoops, "hoops")->Unit(benchmark::kMicrosecond)->MinTime(5.0);
+BENCHMARK_CAPTURE(BM_MjStepBare, tube, "tube")->Unit(benchmark::kMicrosecond)->MinTime(5.0);
 
 }  // namespace
 }  // namespace rad::sim

@@ -168,7 +168,7 @@ std::string AssembleScene(const SimConfig& config, const Posture& posture,
   r_ring.col(0) = dir;
   r_ring.col(1) = up.cross(dir);
   r_ring.col(2) = up;
-  const double rc = config.sleeve.ring_radius_m * std::cos(M_PI / config.sleeve.ring_sides);
+  const double rc = LayoutSleeve(config.sleeve).EdgeRadius(0);
   const Eigen::Vector3d ring_pos = p_tcp - rc * up;
   const Eigen::Quaterniond q_ring(r_ring);
   place.sleeve_pos = {ring_pos.x(), ring_pos.y(), ring_pos.z()};

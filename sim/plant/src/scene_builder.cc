@@ -13,7 +13,8 @@ namespace rad::sim {
 namespace {
 
 constexpr double kDeg = M_PI / 180.0;
-constexpr double kShoulderHalfWidth = 0.18;  // torso centre line to shoulder joint [m]
+constexpr double kShoulderHalfWidth = 0.18;    // torso centre line to shoulder joint [m]
+constexpr double kShoulderRadiusShare = 1.15;  // deltoid over the joint, per upper-arm radius
 
 std::string ReadFile(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -58,9 +59,57 @@ Eigen::Matrix3d Rx(double a) { return Eigen::AngleAxisd(a, Eigen::Vector3d::Unit
 Eigen::Matrix3d Ry(double a) { return Eigen::AngleAxisd(a, Eigen::Vector3d::UnitY()).matrix(); }
 Eigen::Matrix3d Rz(double a) { return Eigen::AngleAxisd(a, Eigen::Vector3d::UnitZ()).matrix(); }
 
+// The hand in its own frame (x from the wrist to the fingertips, the palm facing -y, the thumb
+// on +z): palm and fingers as boxes, the thumb a capsule at the palm's edge pointing a little out
+// (or laid along the palm, tucked in); a fist folds the fingers under the palm.
+std::string HandGeoms(const PersonConfig& p, bool detailed) {
+  const double lh = p.hand_length_m;
+  if (!detailed) {  // a flat hand as one capsule, fingers together
+    std::ostringstream c;
+    c << "              <geom name=\"person_hand\" class=\"skin\" type=\"capsule\" size=\""
+      << p.hand_radius_m << "\" fromto=\"0.02 0 0 " << lh - p.hand_radius_m << " 0 0\"/>\n";
+    return c.str();
+  }
+  const double hw = p.hand_width_m / 2;
+  const double ht = p.hand_thickness_m / 2;
+  const double palm = 0.53 * lh;  // wrist crease to knuckles [m]
+  constexpr double kThumbRadius = 0.011;
+  std::ostringstream g;
+  g << "              <geom name=\"person_hand_palm\" class=\"skin\" type=\"box\" size=\""
+    << Num(palm / 2) << " " << Num(ht) << " " << Num(hw) << "\" pos=\"" << Num(palm / 2)
+    << " 0 0\"/>\n";
+  if (p.fist) {
+    const double curl = 0.6 * palm;  // folded fingers reach back this far under the palm
+    g << "              <geom name=\"person_hand_fingers\" class=\"skin\" type=\"box\" size=\""
+      << Num(curl / 2) << " " << Num(0.8 * ht) << " " << Num(0.95 * hw) << "\" pos=\""
+      << Num(palm - curl / 2 + 0.01) << " " << Num(-1.8 * ht) << " 0\"/>\n"
+      << "              <geom name=\"person_hand_thumb\" class=\"skin\" type=\"capsule\" size=\""
+      << kThumbRadius << "\" fromto=\"" << Num(0.2 * palm) << " " << Num(-ht) << " " << Num(hw)
+      << " " << Num(0.85 * palm) << " " << Num(-2.4 * ht) << " " << Num(0.3 * hw) << "\"/>\n";
+  } else {
+    const double fingers = lh - palm;
+    g << "              <geom name=\"person_hand_fingers\" class=\"skin\" type=\"box\" size=\""
+      << Num(fingers / 2) << " " << Num(0.7 * ht) << " " << Num(0.95 * hw) << "\" pos=\""
+      << Num(palm + fingers / 2) << " 0 0\"/>\n"
+      << "              <geom name=\"person_hand_thumb\" class=\"skin\" type=\"capsule\" size=\""
+      << kThumbRadius << "\" fromto=\"";
+    if (p.thumb_along_palm) {
+      g << Num(0.2 * palm) << " " << Num(-ht) << " " << Num(0.75 * hw) << " " << Num(0.95 * palm)
+        << " " << Num(-1.3 * ht) << " " << Num(0.85 * hw);
+    } else {
+      g << Num(0.2 * palm) << " " << Num(-0.5 * ht) << " " << Num(hw) << " " << Num(0.9 * palm)
+        << " " << Num(-ht) << " " << Num(hw + 0.012);
+    }
+    g << "\"/>\n";
+  }
+  return g.str();
+}
+
 // The person: torso frame x forward, y to the person's left, z up; every arm segment's local x
 // runs along the limb, proximal to distal. See sim/README.md for the angle conventions.
-void EmitPerson(std::ostringstream& x, const PersonConfig& p, const Posture& post) {
+// `detailed`: the shaped hand and the shoulder's contact (for the tube); else the first version's
+// capsule hand and no shoulder contact, the world the hoops were calibrated in.
+void EmitPerson(std::ostringstream& x, const PersonConfig& p, const Posture& post, bool detailed) {
   const Eigen::Matrix3d r_torso = Rz(p.facing_yaw_rad);
   const Eigen::Vector3d shoulder(p.shoulder_in_base_m[0], p.shoulder_in_base_m[1],
                                  p.shoulder_in_base_m[2]);
@@ -84,8 +133,13 @@ void EmitPerson(std::ostringstream& x, const PersonConfig& p, const Posture& pos
        "-0.27\"/>\n"
     << "      <geom name=\"person_neck\" type=\"capsule\" size=\"0.05\" fromto=\"0 0 0 0 0 "
        "0.1\"/>\n"
-    << "      <geom name=\"person_head\" type=\"sphere\" size=\"0.1\" pos=\"0 0 0.22\"/>\n"
-    << "      <geom name=\"person_right_upper_arm\" type=\"capsule\" size=\"0.048\" "
+    << "      <geom name=\"person_head\" type=\"sphere\" size=\"0.1\" pos=\"0 0 0.22\"/>\n";
+  if (detailed) {
+    x << "      <geom name=\"person_shoulder\" class=\"skin\" type=\"sphere\" size=\""
+      << Num(kShoulderRadiusShare * p.upper_arm_radius_m) << "\" pos=\"0 " << kShoulderHalfWidth
+      << " 0\"/>\n";
+  }
+  x << "      <geom name=\"person_right_upper_arm\" type=\"capsule\" size=\"0.048\" "
        "fromto=\"0 -0.18 0 0.02 -0.2 -0.29\"/>\n"
     << "      <geom name=\"person_right_forearm\" type=\"capsule\" size=\"0.036\" "
        "fromto=\"0.02 -0.2 -0.29 0.27 -0.16 -0.33\"/>\n"
@@ -154,54 +208,107 @@ void EmitPerson(std::ostringstream& x, const PersonConfig& p, const Posture& pos
     << Num(p.hand_mass_kg * lh * lh / 12) << " " << Num(p.hand_mass_kg * lh * lh / 12) << "\"/>\n"
     << "              <joint name=\"person_wrist_flexion\" class=\"person_wrist\" axis=\"0 0 "
        "-1\"/>\n"
-    << "              <geom name=\"person_hand\" class=\"skin\" type=\"capsule\" size=\""
-    << p.hand_radius_m << "\" fromto=\"0.02 0 0 " << lh - p.hand_radius_m << " 0 0\"/>\n"
-    << "              <site name=\"person_lhand\" pos=\"" << lh / 2 << " 0 0\" size=\"0.012\"/>\n"
+    << HandGeoms(p, detailed) << "              <site name=\"person_lhand\" pos=\"" << lh / 2
+    << " 0 0\" size=\"0.012\"/>\n"
     << "            </body>\n          </body>\n        </body>\n      </body>\n    </body>\n";
 }
 
-void EmitSleeve(std::ostringstream& x, const SleeveConfig& s, const ScenePlacement& place) {
-  const double half = M_PI / s.ring_sides;
-  const double rc = s.ring_radius_m * std::cos(half);  // radius at an edge's middle
-  const double ixx = s.ring_mass_kg * s.ring_radius_m * s.ring_radius_m;
+// World pose of every ring at qpos0 (bunched along -x of ring 0): the skin's bind pose.
+struct RingPoses {
+  std::vector<Eigen::Vector3d> pos;
+  Eigen::Quaterniond quat;
+};
+
+RingPoses SleeveRestPoses(const SleeveLayout& l, const ScenePlacement& place) {
+  RingPoses r;
+  const Eigen::Vector3d p0 =
+      place.valid ? Eigen::Vector3d(place.sleeve_pos[0], place.sleeve_pos[1], place.sleeve_pos[2])
+                  : Eigen::Vector3d(0.4, 0.0, 0.3);
+  r.quat = place.valid ? Eigen::Quaterniond(place.sleeve_quat[0], place.sleeve_quat[1],
+                                            place.sleeve_quat[2], place.sleeve_quat[3])
+                       : Eigen::Quaterniond::Identity();
+  for (int i = 0; i < l.rings; ++i) {
+    r.pos.push_back(p0 + r.quat * Eigen::Vector3d(-i * l.bunched_spacing_m, 0, 0));
+  }
+  return r;
+}
+
+void EmitSleeve(std::ostringstream& x, const SleeveLayout& l, const RingPoses& rest) {
+  const double half = M_PI / l.sides;
   auto ring_geoms = [&](int ring) {
-    for (int k = 0; k < s.ring_sides; ++k) {
+    const double rr = l.radius_m[ring];
+    for (int k = 0; k < l.sides; ++k) {
       const double t0 = M_PI / 2 + half + 2 * half * k;
       const double t1 = t0 + 2 * half;
       x << "<geom name=\"sleeve" << ring << "_thread" << k << "\" class=\"sleeve\" fromto=\"0 "
-        << Num(s.ring_radius_m * std::cos(t0)) << " " << Num(s.ring_radius_m * std::sin(t0))
-        << " 0 " << Num(s.ring_radius_m * std::cos(t1)) << " "
-        << Num(s.ring_radius_m * std::sin(t1)) << "\"/>";
+        << Num(rr * std::cos(t0)) << " " << Num(rr * std::sin(t0)) << " 0 "
+        << Num(rr * std::cos(t1)) << " " << Num(rr * std::sin(t1)) << "\"/>";
     }
-    x << "<inertial pos=\"0 0 0\" mass=\"" << s.ring_mass_kg << "\" diaginertia=\"" << Num(ixx)
-      << " " << Num(ixx / 2) << " " << Num(ixx / 2) << "\"/>\n";
+    // A thin ring: I_axis = m r^2, the two others half of it; a hair more when the 12 printed
+    // digits would break MuJoCo's A + B >= C check.
+    const double ixx = l.ring_mass_kg * rr * rr;
+    double iyy = 0.5 * ixx;
+    if (2.0 * std::stod(Num(iyy)) < std::stod(Num(ixx))) iyy *= 1.0 + 1e-6;
+    x << "<inertial pos=\"0 0 0\" mass=\"" << Num(l.ring_mass_kg) << "\" diaginertia=\"" << Num(ixx)
+      << " " << Num(iyy) << " " << Num(iyy) << "\"/>\n";
   };
-  const Eigen::Vector3d pos =
-      place.valid ? Eigen::Vector3d(place.sleeve_pos[0], place.sleeve_pos[1], place.sleeve_pos[2])
-                  : Eigen::Vector3d(0.4, 0.0, 0.3);
-  const Eigen::Quaterniond q = place.valid
-                                   ? Eigen::Quaterniond(place.sleeve_quat[0], place.sleeve_quat[1],
-                                                        place.sleeve_quat[2], place.sleeve_quat[3])
-                                   : Eigen::Quaterniond::Identity();
   // Ring 0 is free (held by the weld); each later ring hangs from the previous one by two
   // hinges (bending both ways; twist about the sleeve axis does not matter and would cost a
   // degree of freedom) then a slide along the sleeve axis (bunching, stretch limited).
-  x << "    <body name=\"sleeve0\" pos=\"" << Vec(pos) << "\" quat=\"" << Quat(q) << "\">\n"
+  x << "    <body name=\"sleeve0\" pos=\"" << Vec(rest.pos[0]) << "\" quat=\"" << Quat(rest.quat)
+    << "\">\n"
     << "      <freejoint name=\"sleeve_root\"/>\n      ";
   ring_geoms(0);
-  x << "      <site name=\"" << kCuffSite << "\" pos=\"0 0 " << Num(rc) << "\" size=\"0.008\"/>\n";
-  for (int i = 1; i < s.rings; ++i) {
+  x << "      <site name=\"" << kCuffSite << "\" pos=\"0 0 " << Num(l.EdgeRadius(0))
+    << "\" size=\"0.008\"/>\n";
+  for (int i = 1; i < l.rings; ++i) {
     x << std::string(4 + 2 * i, ' ') << "<body name=\"sleeve" << i << "\" pos=\""
-      << -s.bunched_spacing_m << " 0 0\">";
+      << -l.bunched_spacing_m << " 0 0\">";
     x << "<joint name=\"sleeve_bend" << i << "_y\" class=\"sleeve_bend\" axis=\"0 1 0\"/>";
     x << "<joint name=\"sleeve_bend" << i << "_z\" class=\"sleeve_bend\" axis=\"0 0 1\"/>";
     x << "<joint name=\"sleeve_slide" << i << "\" class=\"sleeve_slide\" range=\""
-      << Num(s.min_spacing_m - s.bunched_spacing_m) << " "
-      << Num(s.max_spacing_m - s.bunched_spacing_m) << "\"/>";
-    x << "<site name=\"sleeve" << i << "_top\" pos=\"0 0 " << Num(rc) << "\" size=\"0.005\"/>";
+      << Num(l.min_spacing_m - l.bunched_spacing_m) << " "
+      << Num(l.max_spacing_m - l.bunched_spacing_m) << "\"/>";
+    x << "<site name=\"sleeve" << i << "_top\" pos=\"0 0 " << Num(l.EdgeRadius(i))
+      << "\" size=\"0.005\"/>";
     ring_geoms(i);
   }
-  for (int i = s.rings - 1; i >= 0; --i) x << std::string(4 + 2 * i, ' ') << "</body>\n";
+  for (int i = l.rings - 1; i >= 0; --i) x << std::string(4 + 2 * i, ' ') << "</body>\n";
+}
+
+// The cloth drawn over the rings: kSkinVerts vertices round each ring on its corner radius, each
+// bound rigidly to its ring, and two triangles per quad between neighbouring rings.
+constexpr int kSkinVerts = 16;
+
+void EmitSleeveSkin(std::ostringstream& x, const SleeveLayout& l, const RingPoses& rest) {
+  x << "    <skin name=\"" << kSleeveSkin << "\" rgba=\"" << kSleeveRgba << "\" vertex=\"";
+  for (int i = 0; i < l.rings; ++i) {
+    for (int k = 0; k < kSkinVerts; ++k) {
+      const double t = 2 * M_PI * k / kSkinVerts;
+      const Eigen::Vector3d local(0, l.radius_m[i] * std::cos(t), l.radius_m[i] * std::sin(t));
+      x << (i + k ? " " : "") << Vec(rest.pos[i] + rest.quat * local);
+    }
+  }
+  x << "\" face=\"";
+  for (int i = 0; i + 1 < l.rings; ++i) {
+    for (int k = 0; k < kSkinVerts; ++k) {
+      const int a = i * kSkinVerts + k;
+      const int b = i * kSkinVerts + (k + 1) % kSkinVerts;
+      const int c = a + kSkinVerts;
+      const int d = b + kSkinVerts;
+      x << (i + k ? " " : "") << a << " " << c << " " << d << " " << a << " " << d << " " << b;
+    }
+  }
+  x << "\">\n";
+  for (int i = 0; i < l.rings; ++i) {
+    x << "      <bone body=\"sleeve" << i << "\" bindpos=\"" << Vec(rest.pos[i]) << "\" bindquat=\""
+      << Quat(rest.quat) << "\" vertid=\"";
+    for (int k = 0; k < kSkinVerts; ++k) x << (k ? " " : "") << i * kSkinVerts + k;
+    x << "\" vertweight=\"";
+    for (int k = 0; k < kSkinVerts; ++k) x << (k ? " " : "") << 1;
+    x << "\"/>\n";
+  }
+  x << "    </skin>\n";
 }
 
 }  // namespace
@@ -224,7 +331,8 @@ std::string BuildSceneXml(const SimConfig& config, const Posture& posture,
   const std::string panda_path = config.models_dir + "/" + config.robot.model_file;
   const std::string panda = ReadFile(panda_path);
   const PersonConfig& p = config.person;
-  const SleeveConfig& s = config.sleeve;
+  const SleeveLayout s = LayoutSleeve(config.sleeve);
+  const RingPoses rest = SleeveRestPoses(s, placement);
   std::ostringstream x;
   x << std::setprecision(12);
   x << "<!-- rad dressing scene, generated from the sim configuration (posture '" << posture.name
@@ -253,8 +361,8 @@ std::string BuildSceneXml(const SimConfig& config, const Posture& posture,
     << "    </default>\n";
   x << "    <default class=\"sleeve\">\n"
     << "      <geom type=\"capsule\" size=\"" << s.thread_radius_m
-    << "\" contype=\"4\" conaffinity=\"2\" condim=\"3\" group=\"3\" friction=\"" << p.skin_friction
-    << " 0.005 0.0001\" rgba=\"0.2 0.35 0.75 1\"/>\n"
+    << "\" contype=\"4\" conaffinity=\"2\" condim=\"3\" friction=\"" << p.skin_friction
+    << " 0.005 0.0001\" rgba=\"" << kSleeveRgba << "\"/>\n"
     << "      <default class=\"sleeve_bend\"><joint type=\"hinge\" stiffness=\""
     << s.bend_stiffness_nm_per_rad << "\" damping=\"" << s.bend_damping_nms_per_rad
     << "\" armature=\"" << s.joint_armature << "\"/></default>\n"
@@ -267,8 +375,9 @@ std::string BuildSceneXml(const SimConfig& config, const Posture& posture,
   x << "  <asset>\n"
        "    <texture name=\"grid\" type=\"2d\" builtin=\"checker\" rgb1=\"0.55 0.55 0.55\" "
        "rgb2=\"0.45 0.45 0.45\" width=\"256\" height=\"256\"/>\n"
-       "    <material name=\"floor\" texture=\"grid\" texrepeat=\"8 8\"/>\n"
-       "  </asset>\n";
+       "    <material name=\"floor\" texture=\"grid\" texrepeat=\"8 8\"/>\n";
+  EmitSleeveSkin(x, s, rest);
+  x << "  </asset>\n";
   x << "  <worldbody>\n";
   x << "    <light name=\"key\" pos=\"0.5 -1.5 2.5\" dir=\"0 0.5 -1\" directional=\"true\"/>\n";
   x << "    <geom name=\"floor\" type=\"plane\" size=\"3 3 0.1\" pos=\"0 0 -0.75\" "
@@ -278,8 +387,8 @@ std::string BuildSceneXml(const SimConfig& config, const Posture& posture,
   x << "    <camera name=\"side\" pos=\"0.45 -1.6 0.55\" xyaxes=\"1 0 0 0 0.3 1\"/>\n";
   x << "    <camera name=\"front\" pos=\"-0.9 0.0 0.9\" xyaxes=\"0 -1 0 0.6 0 1\"/>\n";
   x << Section(panda, "worldbody", panda_path, true);
-  EmitPerson(x, p, posture);
-  EmitSleeve(x, s, placement);
+  EmitPerson(x, p, posture, config.sleeve.model == "tube");
+  EmitSleeve(x, s, rest);
   // One site per snag: its anchor, moved to where the fabric is caught when the snag starts.
   for (std::size_t i = 0; i < config.snags.size(); ++i) {
     x << "    <site name=\"snag" << i << "_anchor\" size=\"0.01\" rgba=\"1 0.5 0 1\"/>\n";

@@ -70,8 +70,9 @@ void SimBackend::Configure() {
   hand_body_ = MustId(m, mjOBJ_BODY, kHandBody);
   robot_anchor_body_ = MustId(m, mjOBJ_BODY, "panda_link4");
   weld_ = MustId(m, mjOBJ_EQUALITY, kGraspWeld);
-  ring_body_.assign(config_.sleeve.rings, -1);
-  for (int i = 0; i < config_.sleeve.rings; ++i) {
+  const SleeveLayout sleeve = LayoutSleeve(config_.sleeve);
+  ring_body_.assign(sleeve.rings, -1);
+  for (int i = 0; i < sleeve.rings; ++i) {
     ring_body_[i] = MustId(m, mjOBJ_BODY, "sleeve" + std::to_string(i));
   }
   jacp_.assign(3 * m->nv, 0.0);
@@ -83,10 +84,10 @@ void SimBackend::Configure() {
   for (std::size_t i = 0; i < config_.snags.size(); ++i) {
     SnagRuntime s;
     s.config = config_.snags[i];
-    if (s.config.ring < 1 || s.config.ring >= config_.sleeve.rings) {
+    if (s.config.ring < 1 || s.config.ring >= sleeve.rings) {
       throw BackendError("sim: snag '" + s.config.name + "' names ring " +
                          std::to_string(s.config.ring) + ", the sleeve has rings 1.." +
-                         std::to_string(config_.sleeve.rings - 1));
+                         std::to_string(sleeve.rings - 1));
     }
     s.ring_body = ring_body_[s.config.ring];
     s.site = MustId(m, mjOBJ_SITE, "snag" + std::to_string(i) + "_anchor");
@@ -107,8 +108,8 @@ void SimBackend::Configure() {
         s.anchor_body = 0;
         break;
     }
-    const double rc = config_.sleeve.ring_radius_m * std::cos(M_PI / config_.sleeve.ring_sides);
-    s.attach_local = Eigen::Vector3d(0, 0, rc);  // where the ring rests on the arm
+    // Where the ring rests on the arm.
+    s.attach_local = Eigen::Vector3d(0, 0, sleeve.EdgeRadius(s.config.ring));
     snags_.push_back(s);
   }
 

@@ -116,7 +116,13 @@ FieldTable<PersonConfig> PersonFields() {
       .Double("elbow_radius_m", &P::elbow_radius_m, 0.01, 0.1, "m", "0.27 m circumference")
       .Double("wrist_radius_m", &P::wrist_radius_m, 0.01, 0.1, "m", "0.17 m circumference")
       .Double("hand_radius_m", &P::hand_radius_m, 0.01, 0.1, "m",
-              "a flat hand as a capsule, fingers together")
+              "with the hoops: a flat hand as a capsule, fingers together")
+      .Double("hand_width_m", &P::hand_width_m, 0.03, 0.15, "m",
+              "with the tube: palm breadth across the knuckles")
+      .Double("hand_thickness_m", &P::hand_thickness_m, 0.01, 0.08, "m", "palm, back to front")
+      .Bool("fist", &P::fist, "fingers clenched: a shorter, thicker hand")
+      .Bool("thumb_along_palm", &P::thumb_along_palm,
+            "thumb tucked in along the palm (else pointing a little out, where a cuff catches)")
       .Double("upper_arm_mass_kg", &P::upper_arm_mass_kg, 0.1, 10.0, "kg", "upper arm mass")
       .Double("forearm_mass_kg", &P::forearm_mass_kg, 0.1, 10.0, "kg", "forearm mass")
       .Double("hand_mass_kg", &P::hand_mass_kg, 0.05, 5.0, "kg", "hand mass")
@@ -131,10 +137,53 @@ FieldTable<PersonConfig> PersonFields() {
   return t;
 }
 
+FieldTable<TubeConfig> TubeFields() {
+  using T = TubeConfig;
+  FieldTable<T> t;
+  t.Int("segments", &T::segments, 12, 40, "", "rings from the armhole (0, held) to the cuff")
+      .Int("ring_sides", &T::ring_sides, 4, 24, "", "capsules per ring")
+      .Double("length_m", &T::length_m, 0.2, 1.2, "m", "armhole to cuff, laid flat")
+      .Double("armhole_circumference_m", &T::armhole_circumference_m, 0.2, 1.0, "m",
+              "the held opening")
+      .Double("cuff_circumference_m", &T::cuff_circumference_m, 0.15, 1.0, "m",
+              "a flat hand only just passes through")
+      .Double("thread_radius_m", &T::thread_radius_m, 0.001, 0.02, "m", "capsule radius")
+      .Double("mass_kg", &T::mass_kg, 0.01, 2.0, "kg", "the whole sleeve (a jacket's: 0.1-0.2)")
+      .Double("start_spacing_m", &T::start_spacing_m, 0.0, 0.2, "m",
+              "ring spacing at start (gathered on the hand); 0: laid out at length_m")
+      .Double("min_spacing_m", &T::min_spacing_m, 0.0, 0.2, "m",
+              "closest ring spacing (the fabric bunched up)")
+      .Double("stretch", &T::stretch, 0.0, 1.0, "",
+              "extra length the fabric gives when pulled taut, share of length_m")
+      .Double("bend_stiffness_nm_per_rad", &T::bend_stiffness_nm_per_rad, 0.0, 100.0, "N m/rad",
+              "hinges between rings")
+      .Double("bend_damping_nms_per_rad", &T::bend_damping_nms_per_rad, 0.0, 10.0, "N m s/rad",
+              "hinges between rings")
+      .Double("slide_stiffness_n_per_m", &T::slide_stiffness_n_per_m, 0.0, 1000.0, "N/m",
+              "back toward the start spacing")
+      .Double("slide_damping_ns_per_m", &T::slide_damping_ns_per_m, 0.0, 100.0, "N s/m",
+              "slide joints between rings")
+      .Double("joint_armature", &T::joint_armature, 0.0, 1.0, "kg m^2, kg",
+              "bend and slide armature; steadies the light rings")
+      .Check([](const T& c, const YamlMap& m) {
+        const double natural = c.length_m / (c.segments - 1);
+        const double start = c.start_spacing_m > 0.0 ? c.start_spacing_m : natural;
+        if (!(c.min_spacing_m <= start && start <= natural)) {
+          throw m.ErrorAt(m.node(),
+                          "'sleeve.tube' needs min_spacing_m <= start_spacing_m <= "
+                          "length_m / (segments - 1)");
+        }
+      });
+  return t;
+}
+
 FieldTable<SleeveConfig> SleeveFields() {
   using S = SleeveConfig;
   FieldTable<S> t;
-  t.Int("rings", &S::rings, 2, 40, "", "ring 0 is the one the gripper holds")
+  t.Choice("model", &S::model, {"hoops", "tube"},
+           "six equal rigid hoops (the keys below), or the tapered tube (sleeve.tube)")
+      .Section("tube", &S::tube, TubeFields())
+      .Int("rings", &S::rings, 2, 40, "", "ring 0 is the one the gripper holds")
       .Int("ring_sides", &S::ring_sides, 4, 24, "", "capsules per ring")
       .Double("ring_radius_m", &S::ring_radius_m, 0.03, 0.2, "m",
               "opening of ~0.47 m circumference")
@@ -278,10 +327,11 @@ FieldTable<SimConfig> BuildSimFields() {
                "TCP above the arm axis, base frame")
       .List("snags", &C::snags, SnagFields(), "scripted snags",
             [](const C& c, const SnagConfig& s, const YamlMap& m) {
-              if (s.ring >= c.sleeve.rings) {
+              const int rings = LayoutSleeve(c.sleeve).rings;
+              if (s.ring >= rings) {
                 throw m.ErrorAt(m.node(), "'" + m.KeyPath("ring") +
-                                              "' must be below sleeve.rings = " +
-                                              std::to_string(c.sleeve.rings));
+                                              "' must be below the sleeve's ring count " +
+                                              std::to_string(rings));
               }
             })
       .List("motions", &C::motions, MotionFields(), "changes of the person's joint targets");
@@ -387,6 +437,50 @@ std::string PostureLibraryToYaml(const PostureLibrary& library) {
   YAML::Node doc;
   doc["postures"] = postures;
   return Emit(doc);
+}
+
+double SleeveLayout::EdgeRadius(int ring) const {
+  return radius_m.at(ring) * std::cos(M_PI / sides);
+}
+
+SleeveLayout LayoutSleeve(const SleeveConfig& s) {
+  SleeveLayout l;
+  if (s.model == "tube") {
+    const TubeConfig& t = s.tube;
+    l.rings = t.segments;
+    l.sides = t.ring_sides;
+    for (int i = 0; i < t.segments; ++i) {
+      const double w = static_cast<double>(i) / (t.segments - 1);
+      const double c = (1.0 - w) * t.armhole_circumference_m + w * t.cuff_circumference_m;
+      l.radius_m.push_back(c / (2.0 * M_PI));
+    }
+    l.thread_radius_m = t.thread_radius_m;
+    l.ring_mass_kg = t.mass_kg / t.segments;
+    const double natural = t.length_m / (t.segments - 1);
+    l.bunched_spacing_m = t.start_spacing_m > 0.0 ? t.start_spacing_m : natural;
+    l.min_spacing_m = t.min_spacing_m;
+    l.max_spacing_m = (1.0 + t.stretch) * natural;
+    l.bend_stiffness_nm_per_rad = t.bend_stiffness_nm_per_rad;
+    l.bend_damping_nms_per_rad = t.bend_damping_nms_per_rad;
+    l.slide_stiffness_n_per_m = t.slide_stiffness_n_per_m;
+    l.slide_damping_ns_per_m = t.slide_damping_ns_per_m;
+    l.joint_armature = t.joint_armature;
+    return l;
+  }
+  l.rings = s.rings;
+  l.sides = s.ring_sides;
+  l.radius_m.assign(s.rings, s.ring_radius_m);
+  l.thread_radius_m = s.thread_radius_m;
+  l.ring_mass_kg = s.ring_mass_kg;
+  l.bunched_spacing_m = s.bunched_spacing_m;
+  l.min_spacing_m = s.min_spacing_m;
+  l.max_spacing_m = s.max_spacing_m;
+  l.bend_stiffness_nm_per_rad = s.bend_stiffness_nm_per_rad;
+  l.bend_damping_nms_per_rad = s.bend_damping_nms_per_rad;
+  l.slide_stiffness_n_per_m = s.slide_stiffness_n_per_m;
+  l.slide_damping_ns_per_m = s.slide_damping_ns_per_m;
+  l.joint_armature = s.joint_armature;
+  return l;
 }
 
 }  // namespace rad::sim

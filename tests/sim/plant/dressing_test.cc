@@ -59,6 +59,19 @@ TEST_F(Dressing, NoSnagStaysInTheNormalBandAllTheWayToTheShoulder) {
   EXPECT_GT(r.peak_n, 1.0);
 }
 
+// One seed of the tube in the unit suite (the long suite runs 20).
+TEST_F(Dressing, TubeGoesOnToTheShoulderInTheNormalBand) {
+  const TubeDressing r = DressWithTube(1);
+  std::printf("tube: peak %.2f N, progress %.3f, armhole %.3f m, cuff %.3f m of %.3f m\n", r.peak_n,
+              r.final_progress, r.armhole_arc_m, r.cuff_arc_m, r.path_m);
+  EXPECT_LT(r.peak_n, 15.0);
+  EXPECT_GT(r.peak_n, 1.0);
+  EXPECT_GT(r.final_progress, 0.97);
+  EXPECT_GT(r.armhole_arc_m, r.path_m - 0.08);
+  EXPECT_GT(r.cuff_arc_m, -0.02);  // the fingers are out of the cuff
+  EXPECT_EQ(r.warnings, 0);
+}
+
 class DressingEveryPosture : public MujocoTest,
                              public ::testing::WithParamInterface<const char*> {};
 

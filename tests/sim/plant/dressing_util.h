@@ -1,6 +1,9 @@
 // Snag and endurance helpers shared by the dressing tests and the long test.
 #pragma once
 
+#include <algorithm>
+#include <cstdint>
+
 #include "sim_test_util.h"
 
 namespace rad::sim::testing {
@@ -51,6 +54,63 @@ inline void Endurance(double seconds) {
   }
   EXPECT_EQ(sim.WarningCount(), 0);
   for (int i = 0; i < sim.model()->nq; ++i) ASSERT_TRUE(std::isfinite(sim.data()->qpos[i]));
+}
+
+// Arc length [m] from the hand keypoint along hand -> wrist -> elbow -> shoulder of the point of
+// that polyline nearest to p; negative beyond the hand keypoint, toward the fingertips.
+inline double ArcAlongArm(const Keypoints& k, const Eigen::Vector3d& p) {
+  const Eigen::Vector3d pts[4] = {k.hand, k.wrist, k.elbow, k.shoulder};
+  double best_d = 1e9;
+  double best_arc = 0.0;
+  double arc = 0.0;
+  for (int i = 0; i < 3; ++i) {
+    const Eigen::Vector3d seg = pts[i + 1] - pts[i];
+    const double len = seg.norm();
+    const double t = std::clamp((p - pts[i]).dot(seg) / (len * len), i == 0 ? -1.0 : 0.0, 1.0);
+    const double d = (pts[i] + t * seg - p).norm();
+    if (d < best_d) {
+      best_d = d;
+      best_arc = arc + t * len;
+    }
+    arc += len;
+  }
+  return best_arc;
+}
+
+struct TubeDressing {
+  double peak_n = 0.0;          // largest |O_F_ext_hat_K|
+  double final_progress = 0.0;  // TCP along the path
+  double armhole_arc_m = 0.0;   // ring 0 along the arm at the end
+  double cuff_arc_m = 0.0;      // the last ring along the arm at the end
+  double path_m = 0.0;          // hand keypoint to shoulder keypoint along the arm
+  int warnings = 0;
+};
+
+// The tapered tube pulled from the hand to the shoulder at kSpeed, neutral posture, no snag.
+inline TubeDressing DressWithTube(std::uint64_t seed, double seconds = 10.0) {
+  SimConfig c = DefaultConfig();
+  c.sleeve.model = "tube";
+  c.person.thumb_along_palm = true;  // an abducted thumb catches the cuff (a snag of its own)
+  c.seed = seed;
+  SimBackend sim(c);
+  sim.Configure();
+  sim.Start();
+  PathDriver drv = MakeDressingDriver(sim, kSpeed);
+  TubeDressing r;
+  ArmState s;
+  for (int k = 0; k < static_cast<int>(seconds / 1e-3); ++k) {
+    sim.Read(&s);
+    EXPECT_EQ(sim.Write(drv.Command(s)), BackendStatus::kOk) << sim.LastError();
+    sim.Read(&s);
+    r.peak_n = std::max(r.peak_n, ForceNorm(s.O_F_ext_hat_K));
+  }
+  const Keypoints k = sim.TrueKeypoints();
+  r.final_progress = sim.PathProgress();
+  r.armhole_arc_m = ArcAlongArm(k, sim.RingPosition(0));
+  r.cuff_arc_m = ArcAlongArm(k, sim.RingPosition(c.sleeve.tube.segments - 1));
+  r.path_m = (k.wrist - k.hand).norm() + (k.elbow - k.wrist).norm() + (k.shoulder - k.elbow).norm();
+  r.warnings = sim.WarningCount();
+  return r;
 }
 
 }  // namespace rad::sim::testing

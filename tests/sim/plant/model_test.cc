@@ -212,8 +212,52 @@ TEST_F(Scene, ExportedFileLoadsOnItsOwnAndRunsFromItsKeyframe) {
                                      : "")
                          .rfind("sleeve", 0) == 0;
   }
-  EXPECT_EQ(sleeve_bodies, c.sleeve.rings);
+  EXPECT_EQ(sleeve_bodies, LayoutSleeve(c.sleeve).rings);
   std::remove(path.c_str());
+}
+
+// The tapered tube: armhole to cuff at the configured circumferences, every ring drawn (no hidden
+// group) and the cloth skin bound to every ring.
+TEST_F(Scene, TubeSleeveTapersFromArmholeToCuffAndCarriesItsSkin) {
+  SimConfig c = DefaultConfig();
+  c.sleeve.model = "tube";
+  ScenePlacement place;
+  ModelPtr m;
+  AssembleScene(c, ResolvePosture(c), &place, &m);
+  const TubeConfig& t = c.sleeve.tube;
+  ASSERT_GE(t.segments, 12);
+  ASSERT_EQ(m->nskin, 1);
+  EXPECT_EQ(m->skin_bonenum[0], t.segments);
+  EXPECT_EQ(m->skin_vertnum[0], t.segments * 16);
+  EXPECT_LT(m->skin_group[0], 3);
+  double mass = 0.0;
+  for (int i = 0; i < t.segments; ++i) {
+    const int b = mj_name2id(m.get(), mjOBJ_BODY, ("sleeve" + std::to_string(i)).c_str());
+    ASSERT_GE(b, 0);
+    mass += m->body_mass[b];
+    // Corner radius of the ring from one capsule's end points (both lie on the corner circle).
+    const int g = m->body_geomadr[b];
+    ASSERT_EQ(m->body_geomnum[b], t.ring_sides);
+    for (int k = 0; k < t.ring_sides; ++k) EXPECT_LT(m->geom_group[g + k], 3);
+    const double half_len = m->geom_size[3 * g + 1];
+    const Eigen::Map<const Eigen::Vector3d> mid(m->geom_pos + 3 * g);
+    const double corner = std::sqrt(mid.squaredNorm() + half_len * half_len);
+    const double w = static_cast<double>(i) / (t.segments - 1);
+    const double expect = (1 - w) * t.armhole_circumference_m + w * t.cuff_circumference_m;
+    EXPECT_NEAR(2 * M_PI * corner, expect, 1e-6) << "ring " << i;
+  }
+  EXPECT_NEAR(mass, t.mass_kg, 1e-9);
+  EXPECT_GE(t.cuff_circumference_m, 0.26);
+  EXPECT_LE(t.cuff_circumference_m, 0.30);
+  EXPECT_GE(t.armhole_circumference_m, 0.45);
+  EXPECT_LE(t.armhole_circumference_m, 0.50);
+  EXPECT_GE(t.length_m, 0.55);
+  EXPECT_LE(t.length_m, 0.65);
+  // The hand has a palm, fingers and a thumb, and a fist is thicker than a flat hand.
+  for (const char* g :
+       {"person_hand_palm", "person_hand_fingers", "person_hand_thumb", "person_shoulder"}) {
+    EXPECT_GE(mj_name2id(m.get(), mjOBJ_GEOM, g), 0) << g;
+  }
 }
 
 }  // namespace

@@ -15,3 +15,9 @@ add_test(NAME rad_render_mjcf.unknown_camera
           --out ${CMAKE_CURRENT_BINARY_DIR}/tool_never.png)
 set_tests_properties(rad_render_mjcf.still PROPERTIES LABELS render)
 set_tests_properties(rad_render_mjcf.unknown_camera PROPERTIES LABELS render WILL_FAIL TRUE)
+
+# A still of the full dressing scene at a snag shows the sleeve (needs the simulator too).
+if(TARGET rad::sim)
+  rad_add_test(rad_sleeve_still_test SOURCES sleeve_still.cc
+    LIBS rad::sim rad::render rad::controller rad::hw LABELS render)
+endif()

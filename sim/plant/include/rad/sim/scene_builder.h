@@ -36,7 +36,9 @@ struct ScenePlacement {
 inline constexpr const char* kTcpSite = "panda_hand_tcp";
 inline constexpr const char* kHandBody = "panda_hand";
 inline constexpr const char* kGraspWeld = "sleeve_grasp";
-inline constexpr const char* kCuffSite = "sleeve_cuff";  // top of the held opening
+inline constexpr const char* kCuffSite = "sleeve_cuff";        // top of the held opening
+inline constexpr const char* kSleeveSkin = "sleeve_skin";      // the cloth drawn over the rings
+inline constexpr const char* kSleeveRgba = "0.2 0.35 0.75 1";  // denim blue, RGBA in [0, 1]
 
 // The scene as MJCF text. @throws ConfigError when the Panda model file cannot be read or lacks
 // a section. Without a valid placement the sleeve and robot sit at rough default poses.

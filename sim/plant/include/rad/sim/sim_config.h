@@ -73,7 +73,11 @@ struct PersonConfig {
   double upper_arm_radius_m = 0.048;  // 0.30 m circumference
   double elbow_radius_m = 0.043;      // 0.27 m
   double wrist_radius_m = 0.027;      // 0.17 m
-  double hand_radius_m = 0.024;       // a flat hand as a capsule, fingers together
+  double hand_radius_m = 0.024;       // hoops' world: a flat hand as a capsule, fingers together
+  double hand_width_m = 0.075;        // palm breadth across the knuckles
+  double hand_thickness_m = 0.026;    // palm, back to front
+  bool fist = false;                  // fingers clenched: a shorter, thicker hand
+  bool thumb_along_palm = true;       // thumb tucked in, as when the hand is put into a sleeve
   double upper_arm_mass_kg = 2.0;
   double forearm_mass_kg = 1.2;
   double hand_mass_kg = 0.45;
@@ -83,9 +87,33 @@ struct PersonConfig {
   double skin_friction = 0.45;  // sleeve fabric on skin or clothing
 };
 
+// The tapered jacket sleeve: `segments` rings from the armhole (ring 0, held by the gripper) to
+// the cuff, their circumference interpolated linearly between the two. It starts laid out at its
+// length beyond the hand (the hand is in the armhole) and hangs there.
+struct TubeConfig {
+  int segments = 14;
+  int ring_sides = 8;                     // capsules per ring
+  double length_m = 0.60;                 // armhole to cuff, laid flat
+  double armhole_circumference_m = 0.47;  // the held opening
+  double cuff_circumference_m = 0.29;     // a flat hand only just passes through
+  double thread_radius_m = 0.003;         // capsule radius
+  double mass_kg = 0.15;                  // the whole sleeve
+  double start_spacing_m = 0.006;         // ring spacing at start; 0: laid out at length_m
+  double min_spacing_m = 0.005;           // closest ring spacing (the fabric bunched up)
+  double stretch = 0.05;                  // extra length the fabric gives when pulled taut
+  double bend_stiffness_nm_per_rad = 0.05;
+  double bend_damping_nms_per_rad = 0.004;
+  double slide_stiffness_n_per_m = 20.0;  // back toward the start spacing
+  double slide_damping_ns_per_m = 0.2;
+  double joint_armature = 0.0005;  // kg m^2 (bend) and kg (slide)
+};
+
 // The sleeve: a chain of rings, each a polygon of capsules, joined by ball (bending) and slide
-// (bunching, limited stretch) joints.
+// (bunching, limited stretch) joints. `model` picks six equal hoops (the keys below) or the
+// tapered tube (`tube`).
 struct SleeveConfig {
+  std::string model = "hoops";  // hoops | tube
+  TubeConfig tube;
   int rings = 6;                   // ring 0 is the one the gripper holds
   int ring_sides = 8;              // capsules per ring
   double ring_radius_m = 0.075;    // opening of ~0.47 m circumference
@@ -100,6 +128,26 @@ struct SleeveConfig {
   double slide_damping_ns_per_m = 0.3;
   double joint_armature = 0.0005;  // kg m^2 (bend) and kg (slide); steadies the light rings
 };
+
+// Either sleeve model as the scene builder and the backend use it: one entry per ring.
+struct SleeveLayout {
+  int rings = 0;
+  int sides = 0;
+  std::vector<double> radius_m;  // polygon corner radius per ring, ring 0 held [m]
+  double thread_radius_m = 0.0;
+  double ring_mass_kg = 0.0;
+  double bunched_spacing_m = 0.0;
+  double min_spacing_m = 0.0;
+  double max_spacing_m = 0.0;
+  double bend_stiffness_nm_per_rad = 0.0;
+  double bend_damping_nms_per_rad = 0.0;
+  double slide_stiffness_n_per_m = 0.0;
+  double slide_damping_ns_per_m = 0.0;
+  double joint_armature = 0.0;
+  // Distance from the ring's axis to the middle of an edge: where the ring rests on the arm [m].
+  [[nodiscard]] double EdgeRadius(int ring) const;
+};
+[[nodiscard]] SleeveLayout LayoutSleeve(const SleeveConfig& sleeve);
 
 enum class SnagKind : std::uint8_t { kFabricCaught = 0, kDirectForce = 1 };
 enum class SnagAnchor : std::uint8_t {
