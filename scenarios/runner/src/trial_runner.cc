@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <optional>
 #include <stdexcept>
 #include <vector>
@@ -249,8 +250,12 @@ class RenderHooks final : public SessionHooks {
   void OnEvent(const Event& e) override {
     if (StillWorthy(e)) pending_stills_.push_back(e);
   }
+  // Stamped with the time it was said: at an event nobody answers at once (a snag escalating
+  // pauses the robot before it speaks) the latest line can be from long before.
   void OnChat(const scenarios::ChatLine& line) override {
-    last_chat_ = (line.speaker == "robot" ? "robot: " : "you: ") + line.text;
+    char stamp[32];
+    std::snprintf(stamp, sizeof(stamp), "[%.1f s] ", line.time_s);
+    last_chat_ = stamp + std::string(line.speaker == "robot" ? "robot: " : "you: ") + line.text;
   }
   void BeforeWrite(double /*time_s*/) override {
     for (const Event& e : pending_stills_) renders_->Still(session_->sim(), Hud(), e);
