@@ -1,5 +1,6 @@
 #include "rad/runner/session.h"
 
+#include <algorithm>
 #include <stdexcept>
 #include <utility>
 
@@ -34,7 +35,7 @@ class SimulatedPerson final : public Person {
       person_.SetHoldingSnag(r.time_s, holding_);
     }
     person_.OnProgress(r.time_s, r.progress);
-    person_.OnForce(r.time_s, r.force_n);
+    person_.OnForce(r.time_s, r.person_force_n);  // what they feel, not the robot's estimate
   }
   std::vector<ParticipantAction> Poll(double time_s) override { return person_.Poll(time_s); }
 
@@ -54,6 +55,12 @@ std::unique_ptr<hw::LossyBackend> RobotModel(sim::SimBackend* sim, const hw::Fau
 }
 
 }  // namespace
+
+double FeltForce(const RegionForces& forces) {
+  double sum = 0.0;
+  for (double f : forces) sum += f;
+  return sum;
+}
 
 std::vector<hw::InjectedFault> BackendFaults(const std::vector<scenarios::FaultSpec>& faults) {
   using Kind = hw::InjectedFault::Kind;
@@ -157,6 +164,7 @@ void Session::Report(const ArmState& state) noexcept {
   r.time_s = state.time_s;
   r.progress = sim_.PathProgress();
   r.force_n = controller_.telemetry().force_n;
+  r.person_force_n = FeltForce(sim_.PersonForces());
   r.holding = sim_.HoldingSnag();
   reports_->Push(r);  // a full queue drops the report, never blocks
 }
@@ -182,6 +190,7 @@ void Session::ApplyAndSample(const ArmState& state) noexcept {
   w.head.state = t.state;
   w.head.waypoint = t.last_waypoint;
   for (int i = 0; i < num_snags_; ++i) w.tensions[i] = sim_.Snag(i).tension_n;
+  w.head.person_force_n = sim_.PersonForces();
   samples_->Push(w);  // a full queue drops the sample, never blocks
 }
 
