@@ -14,3 +14,8 @@ rad_add_test(robot_reflex_test
   SOURCES robot_reflex_test.cc
   LIBS rad::runner
   LABELS faults)
+
+# The baseline participant reacts to the force on the arm, not to the robot's estimate.
+rad_add_test(felt_force_test
+  SOURCES felt_force_test.cc
+  LIBS rad::runner)

@@ -1,0 +1,61 @@
+// The baseline participant presses the emergency stop on the force on their arm (summed over the
+// body regions), not on the robot's force estimate: a push on the gripper that the robot's
+// filtered estimate keeps below the tolerance presses the sleeve onto the forearm past it.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "rad/runner/trial_runner.h"
+#include "severe_snag_trial.h"
+
+namespace rad::runner {
+namespace {
+
+constexpr double kToleranceN = 25.0;
+
+constexpr const char* kSet = R"(
+set: felt
+description: "baseline: a push on the gripper that the sleeve passes on to the forearm"
+defaults:
+  mode: baseline
+  time_limit_s: 120
+  participant: {reaction_delay_s: 0.5, typing_speed_cps: 40, force_tolerance_n: 25, tolerance_time_s: 0.3}
+trials:
+  - id: push
+    seed: 11
+    snags:
+      - {at: {path_fraction: 0.4}, kind: direct_force, force_n: 40, duration_s: 3}
+)";
+
+double PersonSum(const scenarios::TimeSample& s) {
+  double sum = 0.0;
+  for (const double f : s.person_force_n) sum += f;
+  return sum;
+}
+
+TEST(FeltForce, BaselineParticipantStopsOnTheForceOnTheArmNotTheRobotsEstimate) {
+  const auto models = SharedModels::Load(RAD_MODELS_DIR);
+  const RunOptions options = testing::FreshRunOptions("felt_force");
+  const scenarios::TrialSet set = scenarios::ParseTrialSet(kSet, "felt.yaml");
+  const TrialResult r = RunTrial(set, set.trials[0], *models, options);
+  ASSERT_TRUE(r.error.empty()) << r.error;
+  const auto& samples = r.record.samples;
+  ASSERT_FALSE(samples.empty());
+  double robot_max_n = 0.0;
+  double person_max_n = 0.0;
+  for (const auto& s : samples) {
+    robot_max_n = std::max(robot_max_n, s.force_n);
+    person_max_n = std::max(person_max_n, PersonSum(s));
+  }
+  // The robot's estimate never reached the tolerance, so a participant watching it would not
+  // have stopped; the arm felt more, and the participant did.
+  EXPECT_LT(robot_max_n, kToleranceN);
+  EXPECT_GT(person_max_n, kToleranceN);
+  EXPECT_EQ(r.summary.outcome, "emergency_stop");
+  EXPECT_EQ(std::count_if(r.record.events.begin(), r.record.events.end(),
+                          [](const Event& e) { return e.type() == EventType::kEmergencyStop; }),
+            1);
+}
+
+}  // namespace
+}  // namespace rad::runner
