@@ -152,11 +152,8 @@ int RunAndReport(const std::vector<std::string>& files, const RunArgs& a,
                a.jobs);
   }
   if (!reference.empty()) {
-    int pass = 0;
-    for (const auto& r : rows) pass += r.pass ? 1 : 0;
-    std::cout << "comparison with the paper: " << pass << " of " << rows.size()
-              << " figures within the reference\n";
-    if (pass != static_cast<int>(rows.size())) return 1;
+    std::cout << "comparison with the paper: " << ComparisonTally(rows) << "\n";
+    if (!AllPass(rows)) return 1;
   }
   return failures > 0 ? 1 : 0;
 }

@@ -351,6 +351,8 @@ std::vector<ComparisonRow> Compare(const nlohmann::json& figures, const YAML::No
       const std::string rule = m.Choice("rule", "exact", {"exact", "band"});
       const std::vector<double> band = m.Doubles("band", {0.0, 0.0}, 2);
       m.String("why", "");
+      m.Required("origin");
+      const std::string origin = m.Choice("origin", "", {"protocol", "measured"});
       m.Finish();
       if (rule == "band" && !node["band"].IsDefined()) {
         throw m.ErrorAt(node, "'" + path + "' has rule band but no 'band'");
@@ -359,6 +361,7 @@ std::vector<ComparisonRow> Compare(const nlohmann::json& figures, const YAML::No
       row.figure = path;
       row.paper = YamlText(paper);
       row.rule = rule == "exact" ? "exact" : Printf("band [%g, %g]", band[0], band[1]);
+      row.origin = origin;
       if (ours == nullptr) {
         row.ours = "missing";
       } else {
@@ -414,19 +417,39 @@ std::vector<ComparisonRow> Compare(const nlohmann::json& figures, const YAML::No
   return rows;
 }
 
-std::string FormatComparison(const std::vector<ComparisonRow>& rows) {
+std::string ComparisonTally(const std::vector<ComparisonRow>& rows) {
   int passed = 0;
-  for (const auto& r : rows) passed += r.pass ? 1 : 0;
-  std::string out = "# Comparison with the paper\n\n";
-  out += Printf("%d of %zu figures within the rule.\n\n", passed, rows.size());
-  out += "| Figure | Replay | Paper | Rule | Result |\n|---|---|---|---|---|\n";
+  int protocol = 0;
+  int protocol_passed = 0;
   for (const auto& r : rows) {
-    out += "| " + r.figure + " | " + r.ours + " | " + r.paper + " | " + r.rule + " | " +
-           (r.pass ? "pass" : "FAIL") + " |\n";
+    passed += r.pass ? 1 : 0;
+    if (r.origin == "protocol") {
+      ++protocol;
+      protocol_passed += r.pass ? 1 : 0;
+    }
+  }
+  const int measured = static_cast<int>(rows.size()) - protocol;
+  return Printf("%d of %zu figures within the rule (protocol %d of %d, measured %d of %d)", passed,
+                rows.size(), protocol_passed, protocol, passed - protocol_passed, measured);
+}
+
+std::string FormatComparison(const std::vector<ComparisonRow>& rows) {
+  std::string out = "# Comparison with the paper\n\n";
+  out += ComparisonTally(rows) + ".\n\n";
+  out += "| Figure | Replay | Paper | Rule | Origin | Result |\n|---|---|---|---|---|---|\n";
+  for (const auto& r : rows) {
+    out += "| " + r.figure + " | " + r.ours + " | " + r.paper + " | " + r.rule + " | " + r.origin +
+           " | " + (r.pass ? "pass" : "FAIL") + " |\n";
   }
   out +=
       "\nexact: the replay's value equals the paper's. band [lo, hi]: the replay's value, or "
-      "both ends of its range, lie within [lo, hi]. Ranges are written min-max.\n";
+      "both ends of its range, lie within [lo, hi]. Ranges are written min-max.\n"
+      "protocol: the scenario or the configuration fixes the figure (scheduled snags and how each "
+      "is built, the participant's scripted answers and timings, configured timeouts, the band "
+      "that defines a potential snag, scheduled pain reports), so matching the paper shows the "
+      "protocol was run. measured: the figure comes out of the simulation (peak forces, times set "
+      "by the robot's motion, retraction cycles, what the participant feels). "
+      "results/reference/paper.yaml says which is which.\n";
   return out;
 }
 

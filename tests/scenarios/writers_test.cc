@@ -182,16 +182,19 @@ TEST(WritersTest, ComparisonAgainstThePaperReference) {
   EXPECT_EQ(rows[3].figure, "pain.trials[0].waypoint_reached");
   EXPECT_FALSE(AllPass(rows));
   const std::string md = FormatComparison(rows);
-  EXPECT_TRUE(Contains(md, "| pain.trials[0].status | aborted | aborted | exact | pass |")) << md;
+  EXPECT_TRUE(
+      Contains(md, "| pain.trials[0].status | aborted | aborted | exact | protocol | pass |"))
+      << md;
   EXPECT_TRUE(Contains(md, "5 of 15 figures"));
+  for (const auto& r : rows) EXPECT_EQ(r.origin, "protocol") << r.figure;  // Table 6 is scheduled
 }
 
 TEST(WritersTest, ComparisonBandsAndRanges) {
   const YAML::Node ref = LoadYamlString(
       "human_intervention:\n"
-      "  snags: {paper: 75, rule: exact}\n"
-      "  potential_force_n: {paper: [15.01, 25.77], rule: band, band: [15, 35]}\n"
-      "  mean_recovery_s: {paper: 6.98, rule: band, band: [2, 15]}\n",
+      "  snags: {paper: 75, rule: exact, origin: protocol}\n"
+      "  potential_force_n: {paper: [15.01, 25.77], rule: band, band: [15, 35], origin: measured}\n"
+      "  mean_recovery_s: {paper: 6.98, rule: band, band: [2, 15], origin: measured}\n",
       "ref.yaml");
   nlohmann::json figures;
   figures["human_intervention"] = {
@@ -202,10 +205,21 @@ TEST(WritersTest, ComparisonBandsAndRanges) {
   EXPECT_FALSE(rows[1].pass);  // 36 N lies outside [15, 35]
   EXPECT_EQ(rows[1].ours, "15.2-36");
   EXPECT_TRUE(rows[2].pass);
+  EXPECT_EQ(ComparisonTally(rows),
+            "2 of 3 figures within the rule (protocol 1 of 1, measured 1 of 2)");
   figures["human_intervention"]["potential_force_n"] = {15.2, 30.0};
   EXPECT_TRUE(Compare(figures, ref, "ref.yaml")[1].pass);
-  const YAML::Node bad =
-      LoadYamlString("human_intervention:\n  snags: {paper: 75, rul: exact}\n", "bad.yaml");
+  // Every figure says where it comes from.
+  const YAML::Node unlabelled =
+      LoadYamlString("human_intervention:\n  snags: {paper: 75, rule: exact}\n", "unl.yaml");
+  try {
+    Compare(figures, unlabelled, "unl.yaml");
+    FAIL() << "a figure without an origin must be rejected";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("unl.yaml:2:", 0), 0u) << e.what();
+  }
+  const YAML::Node bad = LoadYamlString(
+      "human_intervention:\n  snags: {paper: 75, rul: exact, origin: protocol}\n", "bad.yaml");
   try {
     Compare(figures, bad, "bad.yaml");
     FAIL() << "a misspelt key must be rejected";
@@ -213,8 +227,8 @@ TEST(WritersTest, ComparisonBandsAndRanges) {
     EXPECT_EQ(std::string(e.what()).rfind("bad.yaml:2:", 0), 0u) << e.what();
   }
   // A word where ours is a number is an error at its line, not an uncaught conversion.
-  const YAML::Node word =
-      LoadYamlString("human_intervention:\n  snags: {paper: many}\n", "word.yaml");
+  const YAML::Node word = LoadYamlString(
+      "human_intervention:\n  snags: {paper: many, origin: protocol}\n", "word.yaml");
   try {
     Compare(figures, word, "word.yaml");
     FAIL() << "a non-numeric paper figure must be rejected";
@@ -280,7 +294,7 @@ TEST(WritersTest, TrialAndRunOutputsAreCompleteAndRepeatable) {
     EXPECT_EQ(run_json["human_intervention"]["snags"], 3);
     EXPECT_TRUE(ReadAll(dir / "comparison.md")
                     .find("| human_intervention.snags | 3 | 75 | "
-                          "exact | FAIL |") != std::string::npos);
+                          "exact | protocol | FAIL |") != std::string::npos);
     std::filesystem::remove_all(dir);
   }
   EXPECT_EQ(contents[0], contents[1]);

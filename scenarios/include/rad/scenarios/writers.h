@@ -61,7 +61,8 @@ struct ComparisonRow {
   std::string figure;  // e.g. human_intervention.snags, pain.trials[2].status
   std::string ours;
   std::string paper;
-  std::string rule;  // "exact" or "band [lo, hi]"
+  std::string rule;    // "exact" or "band [lo, hi]"
+  std::string origin;  // "protocol" (the scenario fixes it) or "measured" (the simulation does)
   bool pass = false;
 };
 // Compares every figure of `reference` (results/reference/paper.yaml) whose top-level table is
@@ -70,6 +71,8 @@ struct ComparisonRow {
 std::vector<ComparisonRow> Compare(const nlohmann::json& figures, const YAML::Node& reference,
                                    const std::string& reference_file);
 std::string FormatComparison(const std::vector<ComparisonRow>& rows);
+// "51 of 59 figures within the rule (protocol 30 of 33, measured 21 of 26)".
+std::string ComparisonTally(const std::vector<ComparisonRow>& rows);
 bool AllPass(const std::vector<ComparisonRow>& rows);
 
 // What a replay of one trial logged, as the runner hands it over.
