@@ -42,7 +42,7 @@ if [ "$code" -eq 0 ] || [ "$code" -eq 1 ]; then
   w=$(( ${#out} + 24 ))
   row() { printf "  %-${w}s %s\n" "$1" "$2"; }
   row "$out/tables.md (.csv, .tex)" "the paper's Tables 2, 4, 5, 6 and 7, computed from the logs"
-  row "$out/comparison.md" "every figure beside the paper's, with its rule and pass/fail"
+  row "$out/comparison.md" "every figure beside the paper's, with its rule, origin (protocol or measured) and pass/fail"
   row "$out/summary.json" "the same figures, machine-readable"
   row "$out/plots/" "one plot per representative trial (scripts/plot_trial.py)"
   row "$out/SET/TRIAL/" "events.log, events.jsonl, timeseries.csv, scenario.resolved.yaml,"
