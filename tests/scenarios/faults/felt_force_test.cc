@@ -5,6 +5,7 @@
 
 #include <algorithm>
 
+#include "rad/runner/session.h"
 #include "rad/runner/trial_runner.h"
 #include "severe_snag_trial.h"
 
@@ -27,12 +28,6 @@ trials:
       - {at: {path_fraction: 0.4}, kind: direct_force, force_n: 40, duration_s: 3}
 )";
 
-double PersonSum(const scenarios::TimeSample& s) {
-  double sum = 0.0;
-  for (const double f : s.person_force_n) sum += f;
-  return sum;
-}
-
 TEST(FeltForce, BaselineParticipantStopsOnTheForceOnTheArmNotTheRobotsEstimate) {
   const auto models = SharedModels::Load(RAD_MODELS_DIR);
   const RunOptions options = testing::FreshRunOptions("felt_force");
@@ -45,7 +40,7 @@ TEST(FeltForce, BaselineParticipantStopsOnTheForceOnTheArmNotTheRobotsEstimate) 
   double person_max_n = 0.0;
   for (const auto& s : samples) {
     robot_max_n = std::max(robot_max_n, s.force_n);
-    person_max_n = std::max(person_max_n, PersonSum(s));
+    person_max_n = std::max(person_max_n, FeltForce(s.person_force_n));
   }
   // The robot's estimate never reached the tolerance, so a participant watching it would not
   // have stopped; the arm felt more, and the participant did.
