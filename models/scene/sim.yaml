@@ -54,9 +54,9 @@ person:
   wrist_stiffness_nm_per_rad: 40
   skin_friction: 0.45
 sleeve:
-  model: hoops               # hoops: six equal rings; tube: the tapered jacket sleeve below
+  model: hoops               # tube: the tapered jacket sleeve below; hoops: six equal rings
   tube:
-    segments: 14
+    segments: 12
     ring_sides: 8
     length_m: 0.60
     armhole_circumference_m: 0.47   # ring 0, held by the gripper

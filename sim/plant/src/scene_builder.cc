@@ -1,6 +1,7 @@
 #include "rad/sim/scene_builder.h"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <fstream>
@@ -60,8 +61,10 @@ Eigen::Matrix3d Ry(double a) { return Eigen::AngleAxisd(a, Eigen::Vector3d::Unit
 Eigen::Matrix3d Rz(double a) { return Eigen::AngleAxisd(a, Eigen::Vector3d::UnitZ()).matrix(); }
 
 // The hand in its own frame (x from the wrist to the fingertips, the palm facing -y, the thumb
-// on +z): palm and fingers as boxes, the thumb a capsule at the palm's edge pointing a little out
-// (or laid along the palm, tucked in); a fist folds the fingers under the palm.
+// on +z), all capsules (capsule-capsule is the cheapest test MuJoCo has, boxes cost several times
+// more against the sleeve's threads): the palm as three side by side, four fingers, the thumb at
+// the palm's edge pointing a little out (or laid along the palm, tucked in); a fist rolls the
+// fingers under the palm, across it.
 std::string HandGeoms(const PersonConfig& p, bool detailed) {
   const double lh = p.hand_length_m;
   if (!detailed) {  // a flat hand as one capsule, fingers together
@@ -75,32 +78,38 @@ std::string HandGeoms(const PersonConfig& p, bool detailed) {
   const double palm = 0.53 * lh;  // wrist crease to knuckles [m]
   constexpr double kThumbRadius = 0.011;
   std::ostringstream g;
-  g << "              <geom name=\"person_hand_palm\" class=\"skin\" type=\"box\" size=\""
-    << Num(palm / 2) << " " << Num(ht) << " " << Num(hw) << "\" pos=\"" << Num(palm / 2)
-    << " 0 0\"/>\n";
+  auto capsule = [&g](const std::string& name, double radius, const Eigen::Vector3d& a,
+                      const Eigen::Vector3d& b) {
+    g << "              <geom name=\"person_hand_" << name
+      << "\" class=\"skin\" type=\"capsule\" size=\"" << Num(radius) << "\" fromto=\"" << Vec(a)
+      << " " << Vec(b) << "\"/>\n";
+  };
+  // Palm: three capsules of the hand's thickness spanning its breadth.
+  for (int i = 0; i < 3; ++i) {
+    const double z = (i - 1) * (hw - ht);
+    capsule("palm" + std::to_string(i), ht, {ht, 0, z}, {palm - ht, 0, z});
+  }
+  const double finger_r = std::min(0.7 * ht, 0.95 * hw / 4);
   if (p.fist) {
-    const double curl = 0.6 * palm;  // folded fingers reach back this far under the palm
-    g << "              <geom name=\"person_hand_fingers\" class=\"skin\" type=\"box\" size=\""
-      << Num(curl / 2) << " " << Num(0.8 * ht) << " " << Num(0.95 * hw) << "\" pos=\""
-      << Num(palm - curl / 2 + 0.01) << " " << Num(-1.8 * ht) << " 0\"/>\n"
-      << "              <geom name=\"person_hand_thumb\" class=\"skin\" type=\"capsule\" size=\""
-      << kThumbRadius << "\" fromto=\"" << Num(0.2 * palm) << " " << Num(-ht) << " " << Num(hw)
-      << " " << Num(0.85 * palm) << " " << Num(-2.4 * ht) << " " << Num(0.3 * hw) << "\"/>\n";
-  } else {
-    const double fingers = lh - palm;
-    g << "              <geom name=\"person_hand_fingers\" class=\"skin\" type=\"box\" size=\""
-      << Num(fingers / 2) << " " << Num(0.7 * ht) << " " << Num(0.95 * hw) << "\" pos=\""
-      << Num(palm + fingers / 2) << " 0 0\"/>\n"
-      << "              <geom name=\"person_hand_thumb\" class=\"skin\" type=\"capsule\" size=\""
-      << kThumbRadius << "\" fromto=\"";
-    if (p.thumb_along_palm) {
-      g << Num(0.2 * palm) << " " << Num(-ht) << " " << Num(0.75 * hw) << " " << Num(0.95 * palm)
-        << " " << Num(-1.3 * ht) << " " << Num(0.85 * hw);
-    } else {
-      g << Num(0.2 * palm) << " " << Num(-0.5 * ht) << " " << Num(hw) << " " << Num(0.9 * palm)
-        << " " << Num(-ht) << " " << Num(hw + 0.012);
+    // Curled fingers: two rolls across the hand under the palm's distal half.
+    for (int i = 0; i < 2; ++i) {
+      const double x = palm - (0.5 + i) * 0.8 * ht;
+      capsule("fingers" + std::to_string(i), 0.8 * ht, {x, -1.8 * ht, -0.95 * hw + 0.8 * ht},
+              {x, -1.8 * ht, 0.95 * hw - 0.8 * ht});
     }
-    g << "\"/>\n";
+    capsule("thumb", kThumbRadius, {0.2 * palm, -ht, hw}, {0.85 * palm, -2.4 * ht, 0.3 * hw});
+  } else {
+    for (int i = 0; i < 4; ++i) {
+      const double z = (i - 1.5) * 2 * finger_r;
+      capsule("finger" + std::to_string(i), finger_r, {palm, 0, z},
+              {lh - finger_r - (i == 0 || i == 3 ? 0.015 : 0.0), 0, z});
+    }
+    if (p.thumb_along_palm) {
+      capsule("thumb", kThumbRadius, {0.2 * palm, -ht, 0.75 * hw},
+              {0.95 * palm, -1.3 * ht, 0.85 * hw});
+    } else {
+      capsule("thumb", kThumbRadius, {0.2 * palm, -0.5 * ht, hw}, {0.9 * palm, -ht, hw + 0.012});
+    }
   }
   return g.str();
 }
@@ -128,37 +137,11 @@ void EmitPerson(std::ostringstream& x, const PersonConfig& p, const Posture& pos
 
   x << "    <body name=\"person_torso\" pos=\"" << Vec(torso_pos) << "\" quat=\""
     << Quat(Eigen::Quaterniond(r_torso)) << "\" childclass=\"person\">\n";
-  // Torso, head, right arm and legs: static, visual only.
-  x << "      <geom name=\"person_trunk\" type=\"box\" size=\"0.11 0.16 0.26\" pos=\"-0.02 0 "
-       "-0.27\"/>\n"
-    << "      <geom name=\"person_neck\" type=\"capsule\" size=\"0.05\" fromto=\"0 0 0 0 0 "
-       "0.1\"/>\n"
-    << "      <geom name=\"person_head\" type=\"sphere\" size=\"0.1\" pos=\"0 0 0.22\"/>\n";
   if (detailed) {
     x << "      <geom name=\"person_shoulder\" class=\"skin\" type=\"sphere\" size=\""
       << Num(kShoulderRadiusShare * p.upper_arm_radius_m) << "\" pos=\"0 " << kShoulderHalfWidth
       << " 0\"/>\n";
   }
-  x << "      <geom name=\"person_right_upper_arm\" type=\"capsule\" size=\"0.048\" "
-       "fromto=\"0 -0.18 0 0.02 -0.2 -0.29\"/>\n"
-    << "      <geom name=\"person_right_forearm\" type=\"capsule\" size=\"0.036\" "
-       "fromto=\"0.02 -0.2 -0.29 0.27 -0.16 -0.33\"/>\n"
-    << "      <geom name=\"person_thigh_left\" type=\"capsule\" size=\"0.07\" "
-       "fromto=\"0 0.09 -0.55 0.42 0.09 -0.55\"/>\n"
-    << "      <geom name=\"person_thigh_right\" type=\"capsule\" size=\"0.07\" "
-       "fromto=\"0 -0.09 -0.55 0.42 -0.09 -0.55\"/>\n"
-    << "      <geom name=\"person_shin_left\" type=\"capsule\" size=\"0.05\" "
-       "fromto=\"0.42 0.09 -0.55 0.44 0.09 -1.0\"/>\n"
-    << "      <geom name=\"person_shin_right\" type=\"capsule\" size=\"0.05\" "
-       "fromto=\"0.42 -0.09 -0.55 0.44 -0.09 -1.0\"/>\n";
-  // Chair: seat under the thighs, backrest behind the trunk.
-  x << "      <geom name=\"chair_seat\" class=\"chair\" type=\"box\" size=\"0.22 0.22 0.025\" "
-       "pos=\"0.15 0 -0.645\"/>\n"
-    << "      <geom name=\"chair_back\" class=\"chair\" type=\"box\" size=\"0.02 0.22 0.25\" "
-       "pos=\"-0.16 0 -0.4\"/>\n"
-    << "      <geom name=\"chair_leg\" class=\"chair\" type=\"cylinder\" size=\"0.03 0.2\" "
-       "pos=\"0.15 0 -0.87\"/>\n";
-
   const double lu = p.upper_arm_length_m;
   const double lf = p.forearm_length_m;
   const double lh = p.hand_length_m;
@@ -211,6 +194,36 @@ void EmitPerson(std::ostringstream& x, const PersonConfig& p, const Posture& pos
     << HandGeoms(p, detailed) << "              <site name=\"person_lhand\" pos=\"" << lh / 2
     << " 0 0\" size=\"0.012\"/>\n"
     << "            </body>\n          </body>\n        </body>\n      </body>\n    </body>\n";
+  // Trunk, head, right arm, legs and chair: static and visual only, in a body of their own so
+  // that the collision broadphase never pairs them with the sleeve's rings.
+  x << "    <body name=\"figure\" pos=\"" << Vec(torso_pos) << "\" quat=\""
+    << Quat(Eigen::Quaterniond(r_torso)) << "\" childclass=\"person\">\n";
+  x << "      <geom name=\"person_trunk\" type=\"box\" size=\"0.11 0.16 0.26\" pos=\"-0.02 0 "
+       "-0.27\"/>\n"
+    << "      <geom name=\"person_neck\" type=\"capsule\" size=\"0.05\" fromto=\"0 0 0 0 0 "
+       "0.1\"/>\n"
+    << "      <geom name=\"person_head\" type=\"sphere\" size=\"0.1\" pos=\"0 0 0.22\"/>\n";
+  x << "      <geom name=\"person_right_upper_arm\" type=\"capsule\" size=\"0.048\" "
+       "fromto=\"0 -0.18 0 0.02 -0.2 -0.29\"/>\n"
+    << "      <geom name=\"person_right_forearm\" type=\"capsule\" size=\"0.036\" "
+       "fromto=\"0.02 -0.2 -0.29 0.27 -0.16 -0.33\"/>\n"
+    << "      <geom name=\"person_thigh_left\" type=\"capsule\" size=\"0.07\" "
+       "fromto=\"0 0.09 -0.55 0.42 0.09 -0.55\"/>\n"
+    << "      <geom name=\"person_thigh_right\" type=\"capsule\" size=\"0.07\" "
+       "fromto=\"0 -0.09 -0.55 0.42 -0.09 -0.55\"/>\n"
+    << "      <geom name=\"person_shin_left\" type=\"capsule\" size=\"0.05\" "
+       "fromto=\"0.42 0.09 -0.55 0.44 0.09 -1.0\"/>\n"
+    << "      <geom name=\"person_shin_right\" type=\"capsule\" size=\"0.05\" "
+       "fromto=\"0.42 -0.09 -0.55 0.44 -0.09 -1.0\"/>\n";
+  // Chair: seat under the thighs, backrest behind the trunk.
+  x << "      <geom name=\"chair_seat\" class=\"chair\" type=\"box\" size=\"0.22 0.22 0.025\" "
+       "pos=\"0.15 0 -0.645\"/>\n"
+    << "      <geom name=\"chair_back\" class=\"chair\" type=\"box\" size=\"0.02 0.22 0.25\" "
+       "pos=\"-0.16 0 -0.4\"/>\n"
+    << "      <geom name=\"chair_leg\" class=\"chair\" type=\"cylinder\" size=\"0.03 0.2\" "
+       "pos=\"0.15 0 -0.87\"/>\n";
+
+  x << "    </body>\n";
 }
 
 // World pose of every ring at qpos0 (bunched along -x of ring 0): the skin's bind pose.
@@ -394,7 +407,16 @@ std::string BuildSceneXml(const SimConfig& config, const Posture& posture,
     x << "    <site name=\"snag" << i << "_anchor\" size=\"0.01\" rgba=\"1 0.5 0 1\"/>\n";
   }
   x << "  </worldbody>\n";
-  x << "  <contact>\n" << Section(panda, "contact", panda_path, false) << "  </contact>\n";
+  x << "  <contact>\n" << Section(panda, "contact", panda_path, false);
+  // Rings never touch each other (contype/conaffinity); excluding their body pairs skips the
+  // geom-by-geom filter MuJoCo would otherwise run over every pair of overlapping rings (about
+  // half the tube's collision time).
+  for (int i = 0; i < s.rings; ++i) {
+    for (int j = i + 1; j < s.rings; ++j) {
+      x << "    <exclude body1=\"sleeve" << i << "\" body2=\"sleeve" << j << "\"/>\n";
+    }
+  }
+  x << "  </contact>\n";
   x << "  <equality>\n" << Section(panda, "equality", panda_path, false);
   x << "    <weld name=\"" << kGraspWeld << "\" body1=\"" << kHandBody
     << "\" body2=\"sleeve0\" solref=\"0.005 1\" relpose=\"";

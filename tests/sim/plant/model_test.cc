@@ -1,7 +1,9 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
+#include <string>
 
 #include "rad/controller/kinematics.h"
 #include "rad/sim/rng.h"
@@ -253,11 +255,49 @@ TEST_F(Scene, TubeSleeveTapersFromArmholeToCuffAndCarriesItsSkin) {
   EXPECT_LE(t.armhole_circumference_m, 0.50);
   EXPECT_GE(t.length_m, 0.55);
   EXPECT_LE(t.length_m, 0.65);
-  // The hand has a palm, fingers and a thumb, and a fist is thicker than a flat hand.
-  for (const char* g :
-       {"person_hand_palm", "person_hand_fingers", "person_hand_thumb", "person_shoulder"}) {
-    EXPECT_GE(mj_name2id(m.get(), mjOBJ_GEOM, g), 0) << g;
+  // The hand has a palm, four fingers and a thumb, all capsules.
+  for (const char* g : {"person_hand_palm0", "person_hand_palm2", "person_hand_finger0",
+                        "person_hand_finger3", "person_hand_thumb"}) {
+    const int id = mj_name2id(m.get(), mjOBJ_GEOM, g);
+    ASSERT_GE(id, 0) << g;
+    EXPECT_EQ(m->geom_type[id], mjGEOM_CAPSULE) << g;
   }
+  EXPECT_GE(mj_name2id(m.get(), mjOBJ_GEOM, "person_shoulder"), 0);
+}
+
+// Depth of the palm and fingers (the hand's local y) [m]: the extent of their capsules.
+double HandDepth(const mjModel* m) {
+  const int hand = mj_name2id(m, mjOBJ_BODY, "person_hand");
+  double lo = 1.0;
+  double hi = -1.0;
+  for (int g = m->body_geomadr[hand]; g < m->body_geomadr[hand] + m->body_geomnum[hand]; ++g) {
+    const char* name = mj_id2name(m, mjOBJ_GEOM, g);
+    if (name == nullptr || std::string(name).find("thumb") != std::string::npos) continue;
+    // A capsule's end points: its centre plus or minus half its length along its local z.
+    const Eigen::Map<const Eigen::Vector3d> pos(m->geom_pos + 3 * g);
+    const Eigen::Quaterniond q(m->geom_quat[4 * g], m->geom_quat[4 * g + 1],
+                               m->geom_quat[4 * g + 2], m->geom_quat[4 * g + 3]);
+    const Eigen::Vector3d half = q * Eigen::Vector3d(0, 0, m->geom_size[3 * g + 1]);
+    for (const Eigen::Vector3d& end : {Eigen::Vector3d(pos + half), Eigen::Vector3d(pos - half)}) {
+      lo = std::min(lo, end.y() - m->geom_size[3 * g]);
+      hi = std::max(hi, end.y() + m->geom_size[3 * g]);
+    }
+  }
+  return hi - lo;
+}
+
+// A clenched fist is deeper than the flat hand (the curled fingers under the palm) and shorter.
+TEST_F(Scene, AFistIsDeeperThanAFlatHand) {
+  SimConfig c = DefaultConfig();
+  c.sleeve.model = "tube";
+  ModelPtr flat;
+  AssembleScene(c, ResolvePosture(c), nullptr, &flat);
+  c.person.fist = true;
+  ModelPtr fist;
+  AssembleScene(c, ResolvePosture(c), nullptr, &fist);
+  EXPECT_GT(HandDepth(fist.get()), 1.6 * HandDepth(flat.get()));
+  EXPECT_LT(mj_name2id(fist.get(), mjOBJ_GEOM, "person_hand_finger0"), 0);
+  EXPECT_GE(mj_name2id(fist.get(), mjOBJ_GEOM, "person_hand_fingers0"), 0);
 }
 
 }  // namespace
