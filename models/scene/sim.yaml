@@ -54,13 +54,13 @@ person:
   wrist_stiffness_nm_per_rad: 40
   skin_friction: 0.45
 sleeve:
-  model: hoops               # tube: the tapered jacket sleeve below; hoops: six equal rings
+  model: hoops               # hoops: six equal rings; tube: the tapered jacket sleeve below
   tube:
     segments: 12
     ring_sides: 8
     length_m: 0.60
     armhole_circumference_m: 0.47   # ring 0, held by the gripper
-    cuff_circumference_m: 0.29      # the last ring; a flat hand only just passes
+    cuff_circumference_m: 0.27      # the last ring; a flat hand only just passes
     thread_radius_m: 0.003
     mass_kg: 0.15
     start_spacing_m: 0.006   # gathered on the hand at start (0: laid out at length_m)

@@ -146,12 +146,38 @@ bool Session::Step() {
   Converse(state_.time_s);
   ApplyAndSample(state_);
   if (hooks_ != nullptr) hooks_->BeforeWrite(state_.time_s);
-  if (command.motion_finished) return false;
+  if (command.motion_finished) {
+    if (controller_.state() == ControllerState::kEmergencyStopped) BrakeTail();
+    return false;
+  }
   if (faults_.Write(command) == BackendStatus::kFault) {
     throw std::runtime_error("simulator fault at t = " + std::to_string(state_.time_s) +
                              " s: " + faults_.LastError());
   }
   return true;
+}
+
+// After an emergency stop the trial's log goes on while the brakes bring the arm to rest (the
+// robot writes nothing: the plant brakes), so that it shows where and how the arm stopped.
+void Session::BrakeTail() {
+  constexpr double kMaxTailS = 1.0;     // the brakes stop the arm well within this [s]
+  constexpr double kAtRestMps = 0.005;  // TCP speed below which the arm counts as stopped [m/s]
+  constexpr double kQuietS = 0.05;      // ...for this long [s]
+  const int max_ticks = static_cast<int>(kMaxTailS / sim_.ControlPeriod());
+  double quiet_since_s = state_.time_s;
+  for (int k = 0; k < max_ticks && state_.time_s - quiet_since_s < kQuietS; ++k) {
+    const double before_s = state_.time_s;
+    if (faults_.Write(ArmCommand{}) == BackendStatus::kFault) return;
+    faults_.Read(&state_);
+    if (state_.time_s <= before_s) return;  // a backend that no longer steps (a reflex): done
+    // The controller stays stopped; its tick keeps the telemetry (speed, force) current.
+    controller_.Tick(state_, faults_.pose_source().Latest(state_.time_s), nullptr);
+    for (const Event& e : controller_.events()) Deliver(e);
+    controller_.ClearEvents();
+    Report(state_);
+    ApplyAndSample(state_);
+    if (controller_.telemetry().ee_speed_mps >= kAtRestMps) quiet_since_s = state_.time_s;
+  }
 }
 
 void Session::BeforeWrite(const ArmState& state, const ArmCommand& /*command*/) noexcept {

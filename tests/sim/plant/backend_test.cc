@@ -149,7 +149,7 @@ TEST_F(Backend, RobotAnchoredSnagPullAppearsInTheWrenchEstimate) {
   const int site = mj_name2id(m, mjOBJ_SITE, "snag0_anchor");
   const int link4 = mj_name2id(m, mjOBJ_BODY, "panda_link4");
   const Eigen::Map<const Eigen::Vector3d> anchor(d->site_xpos + 3 * site);
-  const double rc = c.sleeve.ring_radius_m * std::cos(M_PI / c.sleeve.ring_sides);
+  const double rc = LayoutSleeve(c.sleeve).EdgeRadius(1);
   const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> ring_r(
       d->xmat + 9 * mj_name2id(m, mjOBJ_BODY, "sleeve1"));
   const Eigen::Vector3d ring_point = sim.RingPosition(1) + ring_r * Eigen::Vector3d(0, 0, rc);

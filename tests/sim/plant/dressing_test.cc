@@ -72,6 +72,25 @@ TEST_F(Dressing, TubeGoesOnToTheShoulderInTheNormalBand) {
   EXPECT_EQ(r.warnings, 0);
 }
 
+// A hand the cuff does not fit over catches it: the force rises past the potential-snag band
+// (15 N) from the contact alone, with no injected snag.
+TEST_F(Dressing, TubeCuffCatchesOnAFist) {
+  const TubeDressing r = DressWithTube(1, 10.0, [](PersonConfig* p) { p->fist = true; });
+  std::printf("fist: peak %.2f N, progress %.3f, cuff %.3f m\n", r.peak_n, r.final_progress,
+              r.cuff_arc_m);
+  EXPECT_GT(r.peak_n, 15.0);
+  EXPECT_EQ(r.warnings, 0);
+}
+
+TEST_F(Dressing, TubeCuffCatchesOnAThumbPointingOut) {
+  const TubeDressing r =
+      DressWithTube(1, 10.0, [](PersonConfig* p) { p->thumb_along_palm = false; });
+  std::printf("thumb out: peak %.2f N, progress %.3f, cuff %.3f m\n", r.peak_n, r.final_progress,
+              r.cuff_arc_m);
+  EXPECT_GT(r.peak_n, 15.0);
+  EXPECT_EQ(r.warnings, 0);
+}
+
 class DressingEveryPosture : public MujocoTest,
                              public ::testing::WithParamInterface<const char*> {};
 

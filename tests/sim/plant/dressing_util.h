@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <functional>
 
 #include "sim_test_util.h"
 
@@ -87,10 +88,13 @@ struct TubeDressing {
 };
 
 // The tapered tube pulled from the hand to the shoulder at kSpeed, neutral posture, no snag.
-inline TubeDressing DressWithTube(std::uint64_t seed, double seconds = 10.0) {
+// `hand`: changes to the person (a fist, the thumb out), applied after the defaults.
+inline TubeDressing DressWithTube(std::uint64_t seed, double seconds = 10.0,
+                                  const std::function<void(PersonConfig*)>& hand = {}) {
   SimConfig c = DefaultConfig();
   c.sleeve.model = "tube";
   c.person.thumb_along_palm = true;  // an abducted thumb catches the cuff (a snag of its own)
+  if (hand) hand(&c.person);
   c.seed = seed;
   SimBackend sim(c);
   sim.Configure();

@@ -140,6 +140,7 @@ class Session final : public hw::TickObserver {
   };
 
   // Control side, allocation-free.
+  void BrakeTail();
   void Report(const ArmState& state) noexcept;
   void ApplyAndSample(const ArmState& state) noexcept;
   // Conversation side.

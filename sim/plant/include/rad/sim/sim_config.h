@@ -87,15 +87,15 @@ struct PersonConfig {
   double skin_friction = 0.45;  // sleeve fabric on skin or clothing
 };
 
-// The tapered jacket sleeve: `segments` rings from the armhole (ring 0, held by the gripper) to
-// the cuff, their circumference interpolated linearly between the two. It starts laid out at its
-// length beyond the hand (the hand is in the armhole) and hangs there.
+// The tapered jacket sleeve: `segments` rings from the armhole (ring 0, held by the
+// gripper) to the cuff, their circumference interpolated linearly between the two, gathered over
+// the hand at the start (`start_spacing_m`; 0: laid out at its length beyond the hand).
 struct TubeConfig {
-  int segments = 14;
+  int segments = 12;
   int ring_sides = 8;                     // capsules per ring
   double length_m = 0.60;                 // armhole to cuff, laid flat
   double armhole_circumference_m = 0.47;  // the held opening
-  double cuff_circumference_m = 0.29;     // a flat hand only just passes through
+  double cuff_circumference_m = 0.27;     // a flat hand only just passes through
   double thread_radius_m = 0.003;         // capsule radius
   double mass_kg = 0.15;                  // the whole sleeve
   double start_spacing_m = 0.006;         // ring spacing at start; 0: laid out at length_m
@@ -108,9 +108,9 @@ struct TubeConfig {
   double joint_armature = 0.0005;  // kg m^2 (bend) and kg (slide)
 };
 
-// The sleeve: a chain of rings, each a polygon of capsules, joined by ball (bending) and slide
-// (bunching, limited stretch) joints. `model` picks six equal hoops (the keys below) or the
-// tapered tube (`tube`).
+// The sleeve: a chain of rings, each a polygon of capsules, joined by two hinges (bending) and a
+// slide (bunching, limited stretch). `model` picks the first version's six equal hoops (the keys
+// below, the default) or the tapered tube (`tube`).
 struct SleeveConfig {
   std::string model = "hoops";  // hoops | tube
   TubeConfig tube;
