@@ -12,7 +12,7 @@ using Handler = std::function<int()>;
 
 void AddNluCommands(CLI::App& app, Handler* handler);    // rad nlu parse|evaluate
 void AddSceneCommands(CLI::App& app, Handler* handler);  // rad scene export
-void AddRunCommands(CLI::App& app, Handler* handler);    // rad run|paper|validate
+void AddRunCommands(CLI::App& app, Handler* handler);    // rad run|paper|diff|validate
 void AddHwCommands(CLI::App& app, Handler* handler);     // rad hw
 void AddChatCommands(CLI::App& app, Handler* handler);   // rad chat
 

@@ -1,4 +1,5 @@
-// rad run | paper | validate: the scenario runner on the command line.
+// rad run | paper | diff | validate: the scenario runner on the command line.
+#include <array>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -10,6 +11,7 @@
 #include "rad/common/config_error.h"
 #include "rad/runner/batch.h"
 #include "rad/runner/realtime_trial.h"
+#include "rad/scenarios/run_diff.h"
 #include "rad/scenarios/scenario.h"
 
 namespace rad::app {
@@ -46,7 +48,22 @@ struct RunArgs {
   bool quiet = false;
   bool realtime = false;
   int overrun_limit = 10;
+  std::string baseline;   // --baseline: a run to diff the new one against
+  std::string tolerance;  // --tolerance: the diff's bands
 };
+
+// rad diff, and --baseline after a run: 0 nothing changed beyond tolerance, 1 something did.
+// Bad input (missing folders, different sets or trials, a bad tolerance file) throws
+// ConfigError: exit 2.
+int DiffAndReport(const std::string& baseline, const std::string& run,
+                  const std::string& tolerance_file) {
+  const scenarios::DiffTolerance tolerance = tolerance_file.empty()
+                                                 ? scenarios::DiffTolerance{}
+                                                 : scenarios::LoadDiffTolerance(tolerance_file);
+  const scenarios::RunDiff diff = scenarios::DiffRuns(baseline, run, tolerance);
+  std::cout << scenarios::FormatRunDiff(diff, baseline, run);
+  return diff.changes.empty() ? 0 : 1;
+}
 
 void AddCommonOptions(CLI::App* cmd, RunArgs* a) {
   cmd->add_option("--out", a->out, "Output folder")->capture_default_str();
@@ -65,6 +82,12 @@ void AddCommonOptions(CLI::App* cmd, RunArgs* a) {
   cmd->add_option("--max-trials", a->max_trials, "Run only the first N trials of each set")
       ->check(CLI::PositiveNumber);
   cmd->add_flag("--quiet", a->quiet, "No progress display");
+  cmd->add_option("--baseline", a->baseline,
+                  "After the run, compare it with this earlier run (as rad diff; exit 1 when a "
+                  "figure changed beyond tolerance)")
+      ->check(CLI::ExistingDirectory);
+  cmd->add_option("--tolerance", a->tolerance, "With --baseline: the bands (YAML, see rad diff)")
+      ->check(CLI::ExistingFile);
 }
 
 // Hardware-in-the-loop: each selected trial in turn, paced by the wall clock through the real
@@ -98,6 +121,12 @@ int RunRealtime(const std::vector<scenarios::TrialSet>& sets, const runner::Shar
 // figure is within it), 1 when a figure is outside the reference or a trial failed.
 int RunAndReport(const std::vector<std::string>& files, const RunArgs& a,
                  const std::string& reference) {
+  if (!a.baseline.empty() &&
+      std::filesystem::weakly_canonical(a.baseline) == std::filesystem::weakly_canonical(a.out)) {
+    std::cerr << "rad: --baseline is the output folder itself; pick another --out\n";
+    return 2;
+  }
+  if (!a.tolerance.empty()) (void)scenarios::LoadDiffTolerance(a.tolerance);  // fail before running
   std::vector<scenarios::TrialSet> sets;
   sets.reserve(files.size());
   for (const auto& f : files) sets.push_back(scenarios::LoadTrialSet(f));  // ConfigError: exit 2
@@ -151,11 +180,13 @@ int RunAndReport(const std::vector<std::string>& files, const RunArgs& a,
     WritePlots(RepresentativeTrials(results, a.out), RAD_SOURCE_DIR "/scripts/plot_trial.py",
                a.jobs);
   }
+  int code = failures > 0 ? 1 : 0;
   if (!reference.empty()) {
     std::cout << "comparison with the paper: " << ComparisonTally(rows) << "\n";
-    if (!AllPass(rows)) return 1;
+    if (!AllPass(rows)) code = 1;
   }
-  return failures > 0 ? 1 : 0;
+  if (!a.baseline.empty() && DiffAndReport(a.baseline, a.out, a.tolerance) != 0) code = 1;
+  return code;
 }
 
 }  // namespace
@@ -196,6 +227,24 @@ void AddRunCommands(CLI::App& app, Handler* handler) {
       }
       return RunAndReport(files, *paper_args,
                           std::string(RAD_SOURCE_DIR) + "/results/reference/paper.yaml");
+    };
+  });
+
+  auto diff_args = std::make_shared<std::array<std::string, 3>>();  // baseline, run, tolerance
+  CLI::App* diff = app.add_subcommand(
+      "diff",
+      "Compare two runs of the same trial sets figure by figure and trial by trial; exit 0 when "
+      "nothing changed beyond tolerance, 1 when something did, 2 on bad input");
+  diff->add_option("baseline", (*diff_args)[0], "The earlier run's folder (--out of rad run/paper)")
+      ->required();
+  diff->add_option("run", (*diff_args)[1], "The run to check")->required();
+  diff->add_option("--tolerance", (*diff_args)[2],
+                   "YAML bands: force_n [N], time_s [s], relative (other numbers), figures: "
+                   "{summary key: band}; counts and outcomes are exact unless listed")
+      ->check(CLI::ExistingFile);
+  diff->callback([diff_args, handler] {
+    *handler = [diff_args] {
+      return DiffAndReport((*diff_args)[0], (*diff_args)[1], (*diff_args)[2]);
     };
   });
 

@@ -8,3 +8,9 @@ foreach(c validate run paper scene_export nlu_data nlu_stream usage hw)
                    ${PROJECT_BINARY_DIR}/test_scratch/cli ${c})
   set_tests_properties(cli_bad_input_${c} PROPERTIES LABELS cli TIMEOUT 300)
 endforeach()
+
+# rad diff and --baseline: an unchanged rerun, a changed threshold, bad input.
+add_test(NAME cli_diff
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/diff.sh $<TARGET_FILE:rad>
+                 ${PROJECT_BINARY_DIR}/test_scratch/cli/diff)
+set_tests_properties(cli_diff PROPERTIES LABELS cli TIMEOUT 600)
