@@ -98,7 +98,8 @@ class Session final : public hw::TickObserver {
   // Resets the controller on the first reading and starts the person's clock there.
   ArmState Begin();
   // One control period, both sides; false once the controller has finished its motion (nothing
-  // is written then). @throws std::runtime_error when the backend faults.
+  // is written then; after an emergency stop the braking is stepped and logged first, up to
+  // 1 s, until the arm is still). @throws std::runtime_error when the backend faults.
   bool Step();
   // The conversation side: events, reports, samples, the person's actions, the time limit.
   // `time_s` < 0: the time of the newest report.
