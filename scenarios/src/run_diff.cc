@@ -83,7 +83,9 @@ class Comparer {
       for (const auto& [k, v] : a.items()) keys.insert(k);
       for (const auto& [k, v] : b.items()) keys.insert(k);
       for (const auto& k : keys) {
-        const std::string name = figure.empty() ? k : figure + "." + k;
+        std::string name = figure;
+        if (!name.empty()) name += ".";
+        name += k;
         if (!a.contains(k) || !b.contains(k)) {
           Change(where, name, a.contains(k) ? a[k] : json(), b.contains(k) ? b[k] : json(),
                  "present in both");
@@ -238,7 +240,10 @@ RunDiff DiffRuns(const fs::path& baseline, const fs::path& run, const DiffTolera
     for (const auto& trial : base_trials) {
       const json a = ReadJson(baseline / name / trial / "summary.json");
       const json b = ReadJson(run / name / trial / "summary.json");
-      compare.Compare(name + "/" + trial, "", "", a, b);
+      std::string where = name;
+      where += "/";
+      where += trial;
+      compare.Compare(where, "", "", a, b);
       ++diff.trials_compared;
     }
   }

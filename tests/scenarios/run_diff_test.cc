@@ -27,7 +27,7 @@ class RunDiffTest : public ::testing::Test {
 
   fs::path Run(const std::string& name, const std::string& set_figures,
                const std::string& trial_summary) {
-    const fs::path dir = root_ / name;
+    fs::path dir = root_ / name;
     fs::create_directories(dir / "s" / "t1");
     std::ofstream(dir / "summary.json") << "{\"s\": " << set_figures << "}";
     std::ofstream(dir / "s" / "t1" / "summary.json") << trial_summary;
