@@ -96,7 +96,8 @@ sim::SnagConfig ToSimSnag(const SnagSpec& spec, int index, const std::array<doub
 // Deep merge: mappings key by key, anything else replaced.
 YAML::Node Merge(const YAML::Node& base, const YAML::Node& over) {
   if (!over.IsDefined() || over.IsNull()) return YAML::Clone(base);
-  if (!base.IsMap() || !over.IsMap()) return YAML::Clone(over);
+  // A key the shipped file leaves to its default: base is an invalid node (IsMap would throw).
+  if (!base.IsDefined() || !base.IsMap() || !over.IsMap()) return YAML::Clone(over);
   YAML::Node out = YAML::Clone(base);
   for (const auto& kv : over) {
     const std::string key = kv.first.Scalar();

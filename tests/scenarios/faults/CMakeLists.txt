@@ -19,3 +19,8 @@ rad_add_test(robot_reflex_test
 rad_add_test(felt_force_test
   SOURCES felt_force_test.cc
   LIBS rad::runner)
+
+# A set's sim: overrides merged into the shipped scene.
+rad_add_test(sim_overrides_test
+  SOURCES sim_overrides_test.cc
+  LIBS rad::runner)
