@@ -1,15 +1,16 @@
 #include "rad/scenarios/run_diff.h"
 
-#include <yaml-cpp/yaml.h>
-
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
 
 #include "rad/common/config_error.h"
+#include "rad/common/field_table.h"
+#include "rad/common/yaml_reader.h"
 
 namespace rad::scenarios {
 namespace {
@@ -153,48 +154,24 @@ class Comparer {
 }  // namespace
 
 DiffTolerance LoadDiffTolerance(const std::string& path) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    throw ConfigError(path, 0, 0, "cannot open the tolerance file");
-  } catch (const YAML::Exception& e) {
-    throw ConfigError(path, e.mark.line + 1, e.mark.column + 1, e.msg);
-  }
+  constexpr double kMax = std::numeric_limits<double>::max();
+  FieldTable<DiffTolerance> table;
+  table.Double("force_n", &DiffTolerance::force_n, 0.0, kMax, "N", "band for keys ending _n")
+      .Double("time_s", &DiffTolerance::time_s, 0.0, kMax, "s", "band for keys ending _s")
+      .Double("relative", &DiffTolerance::relative, 0.0, kMax, "",
+              "band for any other number, as a share of the baseline");
+  YamlMap map(LoadYamlFile(path), path);
   DiffTolerance t;
-  if (root.IsNull()) return t;
-  auto fail = [&path](const YAML::Node& n, const std::string& what) {
-    throw ConfigError(path, n.Mark().line + 1, n.Mark().column + 1, what);
-  };
-  if (!root.IsMap()) fail(root, "expected a map of force_n, time_s, relative and figures");
-  auto band = [&fail](const YAML::Node& n, const std::string& name) {
-    double v = 0.0;
-    try {
-      v = n.as<double>();
-    } catch (const YAML::Exception&) {
-      fail(n, name + ": expected a number");
-    }
-    if (!std::isfinite(v) || v < 0.0) fail(n, name + ": a band is a finite number >= 0");
-    return v;
-  };
-  for (const auto& kv : root) {
-    const std::string key = kv.first.as<std::string>();
-    if (key == "force_n") {
-      t.force_n = band(kv.second, key);
-    } else if (key == "time_s") {
-      t.time_s = band(kv.second, key);
-    } else if (key == "relative") {
-      t.relative = band(kv.second, key);
-    } else if (key == "figures") {
-      if (!kv.second.IsMap()) fail(kv.second, "figures: expected a map of summary key to band");
-      for (const auto& f : kv.second) {
-        const std::string name = f.first.as<std::string>();
-        t.figures[name] = band(f.second, "figures." + name);
-      }
-    } else {
-      fail(kv.first, "unknown key '" + key + "' (known: force_n, time_s, relative, figures)");
+  table.ReadFields(map, &t);
+  // figures: {summary key: band}, any key a summary may hold.
+  YamlMap figures = map.Map("figures");
+  if (figures.node().IsMap()) {
+    for (const auto& kv : figures.node()) {
+      const std::string key = kv.first.Scalar();
+      t.figures[key] = figures.Double(key, 0.0, 0.0, kMax);
     }
   }
+  map.Finish();
   return t;
 }
 
