@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <string>
 
 #include "rad/runner/session.h"
 #include "rad/runner/trial_runner.h"
@@ -31,11 +32,15 @@ trials:
       - {at: {path_fraction: 0.4}, kind: direct_force, force_n: 40, duration_s: 3}
 )";
 
-TEST(FeltForce, BaselineParticipantStopsOnTheForceOnTheArmNotTheRobotsEstimate) {
+// The set's only trial, run in a fresh scratch folder named `name`.
+TrialResult RunOnlyTrial(const char* yaml, const std::string& name) {
   const auto models = SharedModels::Load(RAD_MODELS_DIR);
-  const RunOptions options = testing::FreshRunOptions("felt_force");
-  const scenarios::TrialSet set = scenarios::ParseTrialSet(kSet, "felt.yaml");
-  const TrialResult r = RunTrial(set, set.trials[0], *models, options);
+  const scenarios::TrialSet set = scenarios::ParseTrialSet(yaml, name + ".yaml");
+  return RunTrial(set, set.trials[0], *models, testing::FreshRunOptions(name));
+}
+
+TEST(FeltForce, BaselineParticipantStopsOnTheForceOnTheArmNotTheRobotsEstimate) {
+  const TrialResult r = RunOnlyTrial(kSet, "felt_force");
   ASSERT_TRUE(r.error.empty()) << r.error;
   const auto& samples = r.record.samples;
   ASSERT_FALSE(samples.empty());
@@ -71,10 +76,7 @@ trials:
 )";
 
 TEST(FeltForce, BaselineParticipantLetsBeAPullTheArmDoesNotFeel) {
-  const auto models = SharedModels::Load(RAD_MODELS_DIR);
-  const RunOptions options = testing::FreshRunOptions("unfelt_force");
-  const scenarios::TrialSet set = scenarios::ParseTrialSet(kCaughtSet, "unfelt.yaml");
-  const TrialResult r = RunTrial(set, set.trials[0], *models, options);
+  const TrialResult r = RunOnlyTrial(kCaughtSet, "unfelt_force");
   ASSERT_TRUE(r.error.empty()) << r.error;
   double stop_s = 1e9;
   for (const Event& e : r.record.events) {
