@@ -7,29 +7,19 @@ if [ $# -ne 3 ]; then
   echo "usage: $0 RAD SCRATCH_DIR CASE" >&2
   exit 2
 fi
-rad=$(cd "$(dirname "$1")" && pwd)/$(basename "$1")
-scratch=$2/$3
 models=$(cd "$(dirname "$0")/../../models" && pwd)
-rm -rf "$scratch"
-mkdir -p "$scratch"
-cd "$scratch"
-
-fail() {
-  echo "FAIL: $*" >&2
-  exit 1
-}
+# shellcheck source=cli_lib.sh
+source "$(dirname "$0")/cli_lib.sh"
+scratch=$2/$3
+cli_setup "$1" "$scratch"
 
 # expect CODE PATTERN CMD...: runs CMD, checks its exit code and that stderr matches PATTERN
 # (an extended regular expression); a sanitizer report or a signal fails the case.
 expect() {
   local want=$1 pattern=$2
   shift 2
-  local code=0
-  "$@" >out.txt 2>err.txt </dev/null || code=$?
-  if grep -qE 'Sanitizer|runtime error:|terminate called' err.txt; then
-    cat err.txt >&2
-    fail "$* reported a sanitizer error or an uncaught exception"
-  fi
+  local code
+  code=$(exit_code "$@")
   [ "$code" -eq "$want" ] || { cat err.txt >&2; fail "$* exited $code, expected $want"; }
   grep -qE -- "$pattern" err.txt || { cat err.txt >&2; fail "$*: stderr does not match '$pattern'"; }
 }
