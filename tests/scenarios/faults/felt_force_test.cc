@@ -60,6 +60,22 @@ TEST(FeltForce, BaselineParticipantStopsOnTheForceOnTheArmNotTheRobotsEstimate) 
             1);
 }
 
+// After the stop the log goes on while the brakes bring the arm to rest, so it ends with the
+// arm still rather than at the instant of the stop.
+TEST(FeltForce, TheLogShowsTheArmBrakedToRestAfterTheStop) {
+  const TrialResult r = RunOnlyTrial(kSet, "felt_force_braking");
+  ASSERT_TRUE(r.error.empty()) << r.error;
+  const auto stop =
+      std::find_if(r.record.events.begin(), r.record.events.end(),
+                   [](const Event& e) { return e.type() == EventType::kEmergencyStop; });
+  ASSERT_NE(stop, r.record.events.end());
+  ASSERT_FALSE(r.record.samples.empty());
+  const auto& last = r.record.samples.back();
+  EXPECT_GE(last.time_s, stop->time_s + 0.05);  // at least the 50 ms at rest [s]
+  EXPECT_LT(last.ee_speed_mps, 0.005);
+  EXPECT_GE(r.summary.duration_s, last.time_s - 1e-9);
+}
+
 constexpr const char* kCaughtSet = R"(
 set: unfelt
 description: "baseline: the tube caught on the chair, pulling on the robot, hardly on the arm"
