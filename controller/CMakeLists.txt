@@ -1,7 +1,8 @@
 # rad::controller: pure control logic. It links only Eigen, urdfdom and yaml-cpp; every source is
 # compiled with forbid_backends.h force-included, so MuJoCo, OSMesa and libfranka declarations
 # cannot compile inside it.
-file(GLOB rad_controller_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cc)
+file(GLOB rad_controller_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cc
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/verification/*.cc)
 add_library(rad_controller ${rad_controller_sources})
 add_library(rad::controller ALIAS rad_controller)
 target_include_directories(rad_controller PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

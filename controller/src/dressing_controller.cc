@@ -1,7 +1,10 @@
 #include "rad/controller/dressing_controller.h"
 
+#include "rad/verification/controller_frame.h"
+
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace rad {
@@ -33,6 +36,7 @@ DressingController::DressingController(const ControllerConfig& config,
       force_sensor_(force_, sink_, stops_for_hazards_),
       force_bands_(force_sensor_, snags_, sink_, stops_for_hazards_),
       pain_reports_(config.pain) {
+  person_force_n_.fill(std::numeric_limits<double>::quiet_NaN());
   ValidateControllerConfig(config_, "<controller config>");
   q_home_ = ToVector(config_.motion.q_home);
   home_position_ = kinematics_.Forward(q_home_).translation();
@@ -80,6 +84,26 @@ void DressingController::Reset(const ArmState& state) {
   pose_.Reset();
   for (std::size_t i = 0; i < num_hazards_; ++i) hazards_[i]->Reset();
   telemetry_ = ControllerTelemetry{};
+  path_progress_m_ = 0.0;
+  hazardous_last_tick_ = false;
+  if (monitor_ != nullptr) monitor_->Reset();
+}
+
+void DressingController::AttachMonitor(verification::Monitor* monitor) {
+  monitor_ = monitor;
+  if (monitor_ != nullptr) monitor_->Reset();
+}
+
+bool DressingController::MutantIgnoresHazard() const {
+  switch (mutation_) {
+    case Mutation::kPauseOneTickLate:
+      return !hazardous_last_tick_;
+    case Mutation::kAdvanceDuringHazard:
+      return state_ == ControllerState::kAligning || state_ == ControllerState::kDressing ||
+             state_ == ControllerState::kReapproaching;
+    default:
+      return false;
+  }
 }
 
 void DressingController::EnterState(ControllerState next) {
@@ -158,6 +182,7 @@ bool DressingController::MoveTo(const Eigen::Vector3d& target, double speed) {
 }
 
 void DressingController::StartSnagResponse() {
+  if (MutantIgnoresHazard()) return;
   if (!snags_.current().active) {
     snags_.Begin(now_,
                  force_.force_n());  // hazardous again after the last snag was over: a new one
@@ -235,6 +260,7 @@ void DressingController::StartAbort(AbortReason reason) {
 }
 
 void DressingController::StartFinish() {
+  autonomous_active_ = false;  // the sleeve is on: nothing is left to recover
   exit_is_abort_ = false;
   exit_phase_ = ExitPhase::kOpening;
   gripper_ = GripperAction::kOpen;
@@ -258,6 +284,7 @@ bool DressingController::HazardBlocksPath() {
   // Level-triggered as well as edge-triggered: the path never advances into a hazardous force,
   // even when the force was already hazardous as the motion (re)started.
   if (!stops_for_hazards_ || force_.band() != ForceBand::kHazardous) return false;
+  if (MutantIgnoresHazard()) return false;
   StartSnagResponse();
   return true;
 }
@@ -265,6 +292,19 @@ bool DressingController::HazardBlocksPath() {
 void DressingController::StepState() {
   const auto& mo = config_.motion;
   const bool pose_fresh = pose_.Fresh(now_);
+  // The recovery clock runs through every pause of an autonomous recovery (a pain report, a
+  // waypoint, the person's pause), not only through its own states: it gives up on time.
+  switch (state_) {
+    case ControllerState::kWaypointPause:
+    case ControllerState::kUserPaused:
+    case ControllerState::kSnagHold:
+    case ControllerState::kPainPrompt:
+    case ControllerState::kSpeedCheck:
+      CheckRecoveryTimeout();
+      break;
+    default:
+      break;
+  }
   switch (state_) {
     case ControllerState::kUserPaused:
       if (TimeInState() > mo.pause_timeout_s) StartAbort(AbortReason::kNoReply);
@@ -378,7 +418,9 @@ void DressingController::StepExit() {
     case ExitPhase::kSafe:
       if (MoveTo(safe_position_, mo.transit_speed_mps)) {
         Emit(ev::SafePoseReached{});
-        exit_phase_ = ExitPhase::kHome;
+        exit_phase_ = exit_is_abort_ && mutation_ == Mutation::kSkipHomeOnAbort
+                          ? ExitPhase::kSettling
+                          : ExitPhase::kHome;
         if (exit_is_abort_) EnterState(ControllerState::kAbortHome);
       }
       break;
@@ -398,6 +440,11 @@ void DressingController::StepExit() {
 
 ArmCommand DressingController::Tick(const ArmState& state, const PersonPose& pose,
                                     RequestQueue* requests) {
+  const std::size_t first_event = events_.size();
+  const Eigen::Vector3d reference_before = motion_.position();
+  const bool on_path_before = state_ == ControllerState::kAligning ||
+                              state_ == ControllerState::kDressing ||
+                              state_ == ControllerState::kReapproaching;
   now_ = state.time_s;
   dt_ = last_time_ < 0.0 ? 1e-3 : std::clamp(now_ - last_time_, 1e-6, 0.1);
   last_time_ = now_;
@@ -452,6 +499,17 @@ ArmCommand DressingController::Tick(const ArmState& state, const PersonPose& pos
     gripper_sent_ = gripper_;
   }
 
+  const bool on_path = state_ == ControllerState::kAligning ||
+                       state_ == ControllerState::kDressing ||
+                       state_ == ControllerState::kReapproaching;
+  if (on_path_before || on_path) path_progress_m_ += (motion_.position() - reference_before).norm();
+  hazardous_last_tick_ = force_.band() == ForceBand::kHazardous;
+  UpdateTelemetry(command);
+  if (monitor_ != nullptr) RunMonitor(first_event);
+  return command;
+}
+
+void DressingController::UpdateTelemetry(const ArmCommand& command) {
   telemetry_.time_s = now_;
   telemetry_.state = state_;
   telemetry_.band = force_.band();
@@ -469,7 +527,26 @@ ArmCommand DressingController::Tick(const ArmState& state, const PersonPose& pos
   telemetry_.mode = compliant_ ? ImpedanceMode::kCompliance : ImpedanceMode::kTrajectory;
   telemetry_.ee_position = tip_.translation();
   telemetry_.reference_position = motion_.position();
-  return command;
+  telemetry_.path_progress_m = path_progress_m_;
+  telemetry_.home_distance_m = (motion_.position() - home_position_).norm();
+  telemetry_.command_torque_nm = ToVector(command.tau_J_d).norm();
+  telemetry_.recovering = autonomous_active_;
+}
+
+void DressingController::RunMonitor(std::size_t first_event) {
+  verification::Frame& f = frame_;
+  f = verification::Frame{};
+  verification::FillFrame(telemetry_, person_force_n_, &f);
+  for (std::size_t i = first_event; i < events_.size(); ++i) f.Add(events_[i]);
+  if (monitor_->Step(f) == 0) return;
+  bool stop = false;
+  for (int k = 0; k < monitor_->new_count(); ++k) {
+    const int p = monitor_->new_violations()[k];
+    const bool stops = monitor_->property(p).on_violation == verification::OnViolation::kStop;
+    Emit(ev::PropertyViolated{p, stops});
+    stop = stop || stops;
+  }
+  if (stop) StartAbort(AbortReason::kPropertyViolated);
 }
 
 }  // namespace rad

@@ -108,6 +108,13 @@ struct LogText {
   std::string operator()(const ev::RobotStopped& p) const {
     return "the robot stopped itself (mode " + Name(p.mode) + ")";
   }
+  std::string operator()(const ev::PropertyViolated& p) const {
+    const bool named = p.property >= 0 && p.property < static_cast<int>(c.property_names.size());
+    std::string out = "property ";
+    out += named ? c.property_names[p.property] : "#" + std::to_string(p.property);
+    out += p.stops ? " violated: safe stop" : " violated";
+    return out;
+  }
 };
 
 // The person's line of each payload; empty for the rest.

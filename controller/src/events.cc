@@ -140,6 +140,8 @@ std::string_view ToString(AbortReason r) {
       return "sensor_fault";
     case AbortReason::kPoseLost:
       return "pose_lost";
+    case AbortReason::kPropertyViolated:
+      return "property_violated";
   }
   return "unknown";
 }
@@ -190,6 +192,8 @@ std::string_view ToString(EventType t) {
       return "sensor_fault";
     case EventType::kRobotStopped:
       return "robot_stopped";
+    case EventType::kPropertyViolated:
+      return "property_violated";
   }
   return "unknown";
 }

@@ -10,6 +10,7 @@
 
 #include "controller_rig.h"
 #include "rad/controller/request_table.h"
+#include "rad/verification/monitor.h"
 
 namespace rad::testing {
 namespace {
@@ -155,10 +156,13 @@ int PropertyTraces() {
 }
 
 // Random snags, random requests, random modes: the path never advances into a hazardous force
-// (every mode but the baseline), and every run ends in a terminal state, at rest.
+// (every mode but the baseline), every run ends in a terminal state, at rest, and the online
+// monitors of every shipped safety property (models/verification/properties.yaml) stay silent.
 TEST(StrategyProperty, RandomTracesNeverAdvanceWhileHazardousAndAlwaysEnd) {
   const char* const modes[] = {"human", "autonomous", "hybrid"};
   const int traces = PropertyTraces();
+  const verification::PropertySet properties = verification::LoadPropertySet(
+      std::string(RAD_MODELS_DIR) + "/" + verification::kShippedPropertiesFile);
   int completed = 0;
   int aborted = 0;
   int stopped = 0;
@@ -177,6 +181,8 @@ TEST(StrategyProperty, RandomTracesNeverAdvanceWhileHazardousAndAlwaysEnd) {
     cfg.gripper.grasp_time_s = 0.02;
     cfg.gripper.open_time_s = 0.02;
     Rig rig(cfg);
+    verification::Monitor monitor(properties, verification::ConfigConstants(cfg));
+    rig.controller().AttachMonitor(&monitor);
     // Up to three force bumps of random height, start and length.
     std::uniform_real_distribution<double> u(0.0, 1.0);
     struct Bump {
@@ -221,6 +227,12 @@ TEST(StrategyProperty, RandomTracesNeverAdvanceWhileHazardousAndAlwaysEnd) {
     const bool ended = rig.RunToEnd(60.0);
     ASSERT_TRUE(ended) << "seed " << seed << " stuck in " << ToString(rig.controller().state());
     ASSERT_EQ(violations, 0u) << "seed " << seed;
+    for (const Event& e : rig.events()) {
+      if (const auto* v = e.As<ev::PropertyViolated>()) {
+        ADD_FAILURE() << "seed " << seed << " (" << modes[seed % 3] << ") t=" << e.time_s
+                      << ": property " << monitor.property(v->property).name << " violated";
+      }
+    }
     ASSERT_TRUE(IsTerminal(rig.controller().state()));
     completed += rig.controller().state() == S::kCompleted;
     aborted += rig.controller().state() == S::kAborted;

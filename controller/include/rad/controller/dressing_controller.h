@@ -46,6 +46,7 @@
 #include "rad/controller/snag_strategy.h"
 #include "rad/controller/snag_tracker.h"
 #include "rad/controller/waypoints.h"
+#include "rad/verification/monitor.h"
 
 namespace rad {
 
@@ -65,6 +66,20 @@ struct ControllerTelemetry {
   ImpedanceMode mode = ImpedanceMode::kTrajectory;
   Eigen::Vector3d ee_position = Eigen::Vector3d::Zero();         // [m]
   Eigen::Vector3d reference_position = Eigen::Vector3d::Zero();  // [m]
+  double path_progress_m = 0.0;    // distance the reference advanced in path states [m]
+  double home_distance_m = 0.0;    // the reference (commanded point) to home [m]
+  double command_torque_nm = 0.0;  // norm of the commanded joint torques [Nm]
+  bool recovering = false;         // autonomous recovery is running (its clock runs)
+};
+
+// Faults planted in the controller on purpose, for proving that the safety properties catch
+// them (tests/verification). Never set by a configuration file or the command line.
+enum class Mutation : std::uint8_t {
+  kNone = 0,
+  kPauseOneTickLate,     // the hazardous force stops the path one tick after it is seen
+  kAdvanceDuringHazard,  // the path goes on through a hazardous force
+  kRaiseSpeedAfterPain,  // "more gentle" raises the speed by the step instead of lowering it
+  kSkipHomeOnAbort,      // the abort ends at the safe pose, never going home
 };
 
 class DressingController final : private HazardResponse {
@@ -87,6 +102,17 @@ class DressingController final : private HazardResponse {
   // @pre `hazard` outlives the controller. @throws std::length_error beyond kMaxHazards.
   void AddHazard(Hazard* hazard);
   static constexpr std::size_t kMaxHazards = 8;
+
+  // Runs `monitor` at the end of every tick on the tick's frame (verification/signals.h): a
+  // property that turns false emits ev::PropertyViolated, and one marked `stop` starts the abort
+  // (AbortReason::kPropertyViolated). Allocation-free per tick. @pre `monitor` outlives the
+  // controller (or is detached with null); Reset resets it.
+  void AttachMonitor(verification::Monitor* monitor);
+  // The force on the person per body region [N] for the monitors, where the backend measures it
+  // (the simulator); NaN (unknown) otherwise.
+  void SetPersonForces(const RegionForces& force_n) { person_force_n_ = force_n; }
+  // Plants a fault for the verification tests (Mutation); kNone is the real controller.
+  void SetMutationForTesting(Mutation mutation) { mutation_ = mutation; }
 
   [[nodiscard]] const EventBuffer& events() const { return events_; }
   void ClearEvents() { events_.Clear(); }
@@ -135,6 +161,10 @@ class DressingController final : private HazardResponse {
   [[nodiscard]] bool AtRest() const;
   [[nodiscard]] double TimeInState() const { return now_ - state_since_; }
   [[nodiscard]] Eigen::Vector3d PathDirection() const;
+  // Whether a mutation keeps the path going at a hazard this tick.
+  [[nodiscard]] bool MutantIgnoresHazard() const;
+  void UpdateTelemetry(const ArmCommand& command);
+  void RunMonitor(std::size_t first_event);
 
   ControllerConfig config_;
   const PandaKinematics& kinematics_;
@@ -188,6 +218,14 @@ class DressingController final : private HazardResponse {
   Eigen::Vector3d path_offset_ = Eigen::Vector3d::Zero();  // autonomous adjustment [m]
   bool autonomous_active_ = false;                         // the recovery clock runs
   double recovery_clock_s_ = 0.0;                          // when autonomous recovery began [s]
+
+  // Verification.
+  verification::Monitor* monitor_ = nullptr;
+  verification::Frame frame_;
+  RegionForces person_force_n_;
+  double path_progress_m_ = 0.0;  // [m]
+  Mutation mutation_ = Mutation::kNone;
+  bool hazardous_last_tick_ = false;
 };
 
 }  // namespace rad

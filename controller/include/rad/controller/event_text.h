@@ -4,6 +4,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "rad/controller/events.h"
 
@@ -13,6 +14,7 @@ namespace rad {
 struct EventTextContext {
   double potential_snag_n = 15.0;  // [N]
   double hazardous_n = 35.0;       // [N]
+  std::vector<std::string> property_names;  // the trial's safety properties, by index
 };
 
 // The log line of an event, without its time: every field, with units.

@@ -86,6 +86,7 @@ enum class AbortReason : std::uint8_t {
   kNoReply,          // the person did not answer in time
   kSensorFault,      // the force reading was invalid for too long
   kPoseLost,         // the person's pose was lost for too long while moving
+  kPropertyViolated,  // a safety property marked `stop` turned false (verification/)
 };
 std::string_view ToString(AbortReason r);
 
@@ -123,8 +124,9 @@ enum class EventType : std::uint8_t {
   kEmergencyStop,
   kSensorFault,
   kRobotStopped,
+  kPropertyViolated,
 };
-inline constexpr int kNumEventTypes = 22;
+inline constexpr int kNumEventTypes = 23;
 std::string_view ToString(EventType t);
 
 // The payload of each event type. Every payload lists its fields once, in `Fields`, as
@@ -338,6 +340,19 @@ struct RobotStopped {
   bool operator==(const RobotStopped&) const = default;
 };
 
+// A safety property turned false at this tick (the online monitor, rad/verification).
+struct PropertyViolated {
+  static constexpr EventType kType = EventType::kPropertyViolated;
+  int property = -1;   // index in the trial's property set (EventTextContext names it)
+  bool stops = false;  // the property is marked `stop`: the abort started
+  template <class Self, class V>
+  static void Fields(Self& p, V&& v) {
+    v("property", p.property);
+    v("stops", p.stops);
+  }
+  bool operator==(const PropertyViolated&) const = default;
+};
+
 }  // namespace ev
 
 // In EventType order: the variant's index is the type.
@@ -347,7 +362,7 @@ using EventData =
                  ev::PromptRequested, ev::RequestReceived, ev::RecoveryAttempt, ev::RecoveryTimeout,
                  ev::Resumed, ev::SpeedChanged, ev::WaypointReached, ev::Gripper, ev::AbortStarted,
                  ev::SafePoseReached, ev::HomeReached, ev::EmergencyStop, ev::SensorFault,
-                 ev::RobotStopped>;
+                 ev::RobotStopped, ev::PropertyViolated>;
 
 namespace detail {
 template <std::size_t... I>
