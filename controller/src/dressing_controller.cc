@@ -506,6 +506,7 @@ ArmCommand DressingController::Tick(const ArmState& state, const PersonPose& pos
   hazardous_last_tick_ = force_.band() == ForceBand::kHazardous;
   UpdateTelemetry(command);
   if (monitor_ != nullptr) RunMonitor(first_event);
+  telemetry_.events = static_cast<int>(events_.size() - first_event);
   return command;
 }
 

@@ -15,5 +15,6 @@ void AddSceneCommands(CLI::App& app, Handler* handler);  // rad scene export
 void AddRunCommands(CLI::App& app, Handler* handler);    // rad run|paper|diff|validate
 void AddHwCommands(CLI::App& app, Handler* handler);     // rad hw
 void AddChatCommands(CLI::App& app, Handler* handler);   // rad chat
+void AddVerifyCommands(CLI::App& app, Handler* handler);  // rad verify
 
 }  // namespace rad::app

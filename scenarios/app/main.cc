@@ -17,6 +17,7 @@ int Run(int argc, char** argv) {
   rad::app::AddRunCommands(app, &handler);
   rad::app::AddHwCommands(app, &handler);
   rad::app::AddChatCommands(app, &handler);
+  rad::app::AddVerifyCommands(app, &handler);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

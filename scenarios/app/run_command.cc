@@ -50,6 +50,7 @@ struct RunArgs {
   int overrun_limit = 10;
   std::string baseline;   // --baseline: a run to diff the new one against
   std::string tolerance;  // --tolerance: the diff's bands
+  std::string properties;  // --properties: the safety properties (default: the shipped ones)
 };
 
 // rad diff, and --baseline after a run: 0 nothing changed beyond tolerance, 1 something did.
@@ -87,6 +88,10 @@ void AddCommonOptions(CLI::App* cmd, RunArgs* a) {
                   "figure changed beyond tolerance)")
       ->check(CLI::ExistingDirectory);
   cmd->add_option("--tolerance", a->tolerance, "With --baseline: the bands (YAML, see rad diff)")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--properties", a->properties,
+                  "Safety properties monitored in every trial's tick and checked over its logs "
+                  "(YAML; default models/verification/properties.yaml)")
       ->check(CLI::ExistingFile);
 }
 
@@ -152,7 +157,7 @@ int RunAndReport(const std::vector<std::string>& files, const RunArgs& a,
   options.only_trial = a.trial;
   options.max_trials_per_set = a.max_trials;
   options.progress = !a.quiet;
-  const auto models = runner::SharedModels::Load(RAD_MODELS_DIR);
+  const auto models = runner::SharedModels::Load(RAD_MODELS_DIR, a.properties);
   if (a.realtime) return RunRealtime(sets, *models, options);
   const auto results = runner::RunSets(sets, *models, options);
   int failures = 0;
@@ -169,10 +174,22 @@ int RunAndReport(const std::vector<std::string>& files, const RunArgs& a,
       }
     }
   }
-  const auto rows = runner::WriteRun(results, a.out, reference);
+  const auto rows = runner::WriteRun(results, a.out, reference, models->properties);
   std::cout << "results in " << std::filesystem::path(a.out).string()
-            << "/ (tables.md, summary.json" << (reference.empty() ? "" : ", comparison.md")
-            << ", one folder per set and trial)\n";
+            << "/ (tables.md, summary.json, verification.md"
+            << (reference.empty() ? "" : ", comparison.md") << ", one folder per set and trial)\n";
+  int verified = 0;
+  int violating = 0;
+  for (const auto& s : results) {
+    for (const auto& r : s.results) {
+      if (!r.error.empty()) continue;
+      ++verified;
+      violating += r.verdict.Holds() ? 0 : 1;
+    }
+  }
+  std::cout << "safety properties: " << verified - violating << " of " << verified
+            << " trials satisfy all " << models->properties.properties.size()
+            << (violating > 0 ? " (see verification.md)" : "") << "\n";
   for (const auto& s : results) {
     std::cout << "  " << s.set->name << ": " << s.results.size() << " trials\n";
   }

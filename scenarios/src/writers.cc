@@ -168,7 +168,9 @@ std::string FormatEventsJsonl(const std::vector<Event>& events, const std::vecto
 }
 
 std::string FormatTimeseriesCsv(const std::vector<TimeSample>& samples, int num_snags) {
-  std::string out = "time_s,fx_n,fy_n,fz_n,force_n,ee_speed_mps,speed_factor,state,waypoint";
+  std::string out =
+      "time_s,fx_n,fy_n,fz_n,force_n,ee_speed_mps,speed_factor,state,waypoint,band,compliant,"
+      "recovering,path_progress_m,reference_speed_mps,command_torque_nm,home_distance_m";
   for (int i = 0; i < num_snags; ++i) out += Printf(",snag_%d_tension_n", i + 1);
   for (const BodyRegionInfo& r : kBodyRegions) {
     out += ",person_" + std::string(r.name) + "_force_n";
@@ -179,6 +181,9 @@ std::string FormatTimeseriesCsv(const std::vector<TimeSample>& samples, int num_
         Printf("%s,%.4f,%.4f,%.4f,%.4f,%.5f,%.3f,%s,%s", FormatTime(s.time_s).c_str(),
                s.force_xyz_n[0], s.force_xyz_n[1], s.force_xyz_n[2], s.force_n, s.ee_speed_mps,
                s.speed_factor, std::string(ToString(s.state)).c_str(), WaypointLabel(s.waypoint));
+    out += Printf(",%s,%d,%d,%.6f,%.5f,%.4f,%.6f", std::string(ToString(s.band)).c_str(),
+                  s.compliant ? 1 : 0, s.recovering ? 1 : 0, s.path_progress_m,
+                  s.reference_speed_mps, s.command_torque_nm, s.home_distance_m);
     for (int i = 0; i < num_snags; ++i) {
       const double t = i < static_cast<int>(s.snag_tensions_n.size()) ? s.snag_tensions_n[i] : 0.0;
       out += Printf(",%.4f", t);
@@ -458,17 +463,38 @@ bool AllPass(const std::vector<ComparisonRow>& rows) {
 }
 
 TrialSummary WriteTrialOutputs(const std::filesystem::path& dir, const TrialSet& set,
-                               const TrialSpec& trial, const TrialRecord& record) {
+                               const TrialSpec& trial, const TrialRecord& record,
+                               const verification::PropertySet* properties, bool online,
+                               TrialVerdict* verdict) {
   const std::filesystem::path out = dir / set.name / trial.id;
-  const EventTextContext context{trial.controller.force.potential_snag_n,
-                                 trial.controller.force.hazardous_n};
+  EventTextContext context{trial.controller.force.potential_snag_n,
+                           trial.controller.force.hazardous_n, {}};
+  if (properties != nullptr) {
+    for (const auto& p : properties->properties) context.property_names.push_back(p.name);
+  }
+  const std::string csv = FormatTimeseriesCsv(record.samples, static_cast<int>(trial.snags.size()));
   WriteFileAtomic(out / "events.log", FormatEventsLog(record.events, record.chat, context));
   WriteFileAtomic(out / "events.jsonl", FormatEventsJsonl(record.events, record.chat, context));
-  WriteFileAtomic(out / "timeseries.csv",
-                  FormatTimeseriesCsv(record.samples, static_cast<int>(trial.snags.size())));
+  WriteFileAtomic(out / "timeseries.csv", csv);
   WriteFileAtomic(out / "scenario.resolved.yaml", EmitYaml(ResolvedTrialYaml(set, trial)));
   TrialSummary summary = SummarizeTrial(trial.id, trial.mode, record.events, record.samples);
-  WriteFileAtomic(out / "summary.json", TrialSummaryJson(summary).dump(2) + "\n");
+  nlohmann::json json = TrialSummaryJson(summary);
+  if (properties != nullptr) {
+    // The logs as written, read back: the same frames `rad verify` checks later.
+    TrialVerdict v = CheckFrames(*properties, verification::ConfigConstants(trial.controller),
+                                 FramesFromLogs(csv, (out / "timeseries.csv").string(), record.events),
+                                 record.events, online);
+    v.set = set.name;
+    v.trial = trial.id;
+    WriteFileAtomic(out / "verification.json", VerdictJson(v).dump(2) + "\n");
+    nlohmann::json counts = nlohmann::json::object();
+    for (const PropertyVerdict& p : v.properties) {
+      counts[p.name] = std::max(p.violations, p.online_violations);
+    }
+    json["property_violations"] = counts;
+    if (verdict != nullptr) *verdict = std::move(v);
+  }
+  WriteFileAtomic(out / "summary.json", json.dump(2) + "\n");
   return summary;
 }
 

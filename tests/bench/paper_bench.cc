@@ -36,7 +36,8 @@ void Replay(benchmark::State& state, int max_trials_per_set, const char* name) {
     const auto start = std::chrono::steady_clock::now();
     const auto results = rad::runner::RunSets(sets, *models, options);
     rad::runner::WriteRun(results, options.run.out_dir,
-                          std::string(RAD_SOURCE_DIR) + "/results/reference/paper.yaml");
+                          std::string(RAD_SOURCE_DIR) + "/results/reference/paper.yaml",
+                          models->properties);
     wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     trials = 0;
     sim_s = 0.0;

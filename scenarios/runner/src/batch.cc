@@ -85,7 +85,16 @@ std::vector<SetResult> RunSets(const std::vector<scenarios::TrialSet>& sets,
 
 std::vector<scenarios::ComparisonRow> WriteRun(const std::vector<SetResult>& sets,
                                                const std::filesystem::path& out_dir,
-                                               const std::string& reference) {
+                                               const std::string& reference,
+                                               const verification::PropertySet& properties) {
+  std::vector<scenarios::TrialVerdict> verdicts;
+  for (const auto& s : sets) {
+    for (const auto& r : s.results) {
+      if (r.error.empty()) verdicts.push_back(r.verdict);
+    }
+  }
+  scenarios::WriteFileAtomic(out_dir / "verification.md",
+                             scenarios::FormatVerificationTable(verdicts, properties));
   std::vector<scenarios::SetSummary> summaries;
   scenarios::FirstSnagEvents first;
   for (const auto& s : sets) {

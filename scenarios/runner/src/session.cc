@@ -110,12 +110,17 @@ Session::Session(const scenarios::TrialSet& set, const scenarios::TrialSpec& tri
       faults_(robot_ ? static_cast<ArmBackend*>(robot_.get()) : &sim_, &sim_.pose_source(),
               BackendFaults(trial_.faults), [this] { sim_.PressEmergencyStop(); }),
       controller_(trial_.controller, models.kinematics),
+      properties_(models.properties),
+      monitor_(std::make_unique<verification::Monitor>(
+          models.properties,
+          verification::ConfigConstants(trial_.controller, sim_.ControlPeriod()))),
       chat_(models.classifier, models.dialogue.domain, &queue_),
       person_(std::move(person)),
       hooks_(hooks),
       reports_(std::make_unique<SpscQueue<WorldReport, 4096>>()),
       samples_(std::make_unique<SpscQueue<WorldSample, 4096>>()),
       commands_(std::make_unique<SpscQueue<WorldCommand, 256>>()) {
+  controller_.AttachMonitor(monitor_.get());
   sim_.Configure();
   sim_.Start();
   num_snags_ = sim_.SnagCount();
@@ -204,8 +209,7 @@ void Session::ApplyAndSample(const ArmState& state) noexcept {
       sim_.ReleaseSnag(c.snag);
     }
   }
-  if (state.time_s + 1e-9 < next_sample_s_) return;
-  next_sample_s_ += options_.sample_period_s;
+  controller_.SetPersonForces(sim_.PersonForces());  // what the monitors see at the next tick
   WorldSample w;
   const ControllerTelemetry& t = controller_.telemetry();
   w.head.time_s = state.time_s;
@@ -215,9 +219,25 @@ void Session::ApplyAndSample(const ArmState& state) noexcept {
   w.head.speed_factor = t.speed_factor;
   w.head.state = t.state;
   w.head.waypoint = t.last_waypoint;
+  w.head.band = t.band;
+  w.head.compliant = t.mode == ImpedanceMode::kCompliance;
+  w.head.recovering = t.recovering;
+  w.head.path_progress_m = t.path_progress_m;
+  w.head.reference_speed_mps = t.reference_speed_mps;
+  w.head.command_torque_nm = t.command_torque_nm;
+  w.head.home_distance_m = t.home_distance_m;
   for (int i = 0; i < num_snags_; ++i) w.tensions[i] = sim_.Snag(i).tension_n;
   w.head.person_force_n = sim_.PersonForces();
-  samples_->Push(w);  // a full queue drops the sample, never blocks
+  // A row every sample period, and at every tick with an event and the tick before it, so the
+  // log has the signals exactly where the events happened (the offline check reads them there).
+  const bool due = state.time_s + 1e-9 >= next_sample_s_;
+  const bool event_tick = t.events > 0;
+  if (due) next_sample_s_ += options_.sample_period_s;
+  if (event_tick && previous_valid_ && !previous_logged_) samples_->Push(previous_);
+  if (due || event_tick) samples_->Push(w);  // a full queue drops the sample, never blocks
+  previous_ = w;
+  previous_valid_ = true;
+  previous_logged_ = due || event_tick;
 }
 
 void Session::RobotSays(double time_s, const std::vector<std::string>& lines) {
@@ -307,7 +327,8 @@ void Session::End() {
 void Session::WriteOutputs(const scenarios::TrialSet& set, TrialResult* result) {
   result->mujoco_warnings = sim_.WarningCount();
   result->record = record_;
-  result->summary = scenarios::WriteTrialOutputs(options_.out_dir, set, trial_, record_);
+  result->summary = scenarios::WriteTrialOutputs(options_.out_dir, set, trial_, record_,
+                                                 &properties_, true, &result->verdict);
   scenarios::WriteFileAtomic(options_.out_dir / set.name / trial_.id / "dialogue.jsonl",
                              FormatDialogueJsonl(chat_.log()));
 }

@@ -35,12 +35,16 @@ RenderMode ParseRenderMode(const std::string& name) {
   throw std::invalid_argument("--render must be none, stills or video, not '" + name + "'");
 }
 
-std::shared_ptr<const SharedModels> SharedModels::Load(const std::string& models_dir) {
+std::shared_ptr<const SharedModels> SharedModels::Load(const std::string& models_dir,
+                                                       const std::string& properties_file) {
+  auto properties = verification::LoadPropertySet(
+      properties_file.empty() ? models_dir + "/" + verification::kShippedPropertiesFile
+                              : properties_file);
   auto data = dialogue::LoadDialogueData(models_dir + "/dialogue");
   auto classifier = dialogue::IntentClassifier::Train(data.nlu, data.config);
   return std::make_shared<const SharedModels>(
       SharedModels{PandaKinematics::FromUrdfFile(models_dir + "/panda.urdf"), std::move(data),
-                   std::move(classifier)});
+                   std::move(classifier), std::move(properties)});
 }
 
 namespace {

@@ -70,6 +70,7 @@ struct ControllerTelemetry {
   double home_distance_m = 0.0;    // the reference (commanded point) to home [m]
   double command_torque_nm = 0.0;  // norm of the commanded joint torques [Nm]
   bool recovering = false;         // autonomous recovery is running (its clock runs)
+  int events = 0;                  // events emitted in this tick
 };
 
 // Faults planted in the controller on purpose, for proving that the safety properties catch

@@ -18,7 +18,8 @@
 
 namespace rad::scenarios {
 
-// One row of timeseries.csv, recorded by the runner once per logged tick.
+// One row of timeseries.csv, recorded by the runner every sample period and at every tick with
+// an event (so the signals are exact where events happened: rad verify reads them).
 struct TimeSample {
   double time_s = 0.0;                  // [s]
   std::array<double, 3> force_xyz_n{};  // external force at the end effector, base frame [N]
@@ -27,6 +28,13 @@ struct TimeSample {
   double speed_factor = 1.0;            // [fraction of the dressing speed]
   ControllerState state = ControllerState::kIdle;
   int waypoint = -1;                    // last waypoint reached, -1 none
+  ForceBand band = ForceBand::kNormal;
+  bool compliant = false;               // compliance mode
+  bool recovering = false;              // autonomous recovery running
+  double path_progress_m = 0.0;         // reference advance along the path so far [m]
+  double reference_speed_mps = 0.0;     // [m/s]
+  double command_torque_nm = 0.0;       // norm of the commanded joint torques [Nm]
+  double home_distance_m = 0.0;         // reference to home [m]
   std::vector<double> snag_tensions_n;  // tension of each scheduled snag, 0 when slack [N]
   RegionForces person_force_n{};        // force on the person per body region (kBodyRegions) [N]
 };

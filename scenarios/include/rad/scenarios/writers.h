@@ -14,6 +14,7 @@
 #include "rad/controller/events.h"
 #include "rad/scenarios/metrics.h"
 #include "rad/scenarios/scenario.h"
+#include "rad/scenarios/verify.h"
 
 namespace rad::scenarios {
 
@@ -83,9 +84,14 @@ struct TrialRecord {
 };
 
 // Writes DIR/SET/TRIAL/{events.log, events.jsonl, timeseries.csv, scenario.resolved.yaml,
-// summary.json} and returns the trial's figures.
+// summary.json} and returns the trial's figures. With `properties`, also checks the logs just
+// written against them (rad/scenarios/verify.h), writes verification.json, adds each property's
+// violations to summary.json (`property_violations`) and fills `verdict`; `online` says the
+// trial ran with the same properties monitored in its tick.
 TrialSummary WriteTrialOutputs(const std::filesystem::path& dir, const TrialSet& set,
-                               const TrialSpec& trial, const TrialRecord& record);
+                               const TrialSpec& trial, const TrialRecord& record,
+                               const verification::PropertySet* properties = nullptr,
+                               bool online = false, TrialVerdict* verdict = nullptr);
 
 // Writes DIR/{tables.md, tables.csv, tables.tex, summary.json} and, when `reference_path` is not
 // empty, DIR/comparison.md. Returns the comparison rows (empty without a reference).

@@ -30,10 +30,11 @@ struct SetResult {
 std::vector<SetResult> RunSets(const std::vector<scenarios::TrialSet>& sets,
                                const SharedModels& models, const BatchOptions& options);
 
-// Writes the run-level outputs (tables, summary.json, comparison.md when `reference` is set)
-// and returns the comparison rows.
+// Writes the run-level outputs (tables, summary.json, verification.md over `properties`,
+// comparison.md when `reference` is set) and returns the comparison rows.
 std::vector<scenarios::ComparisonRow> WriteRun(const std::vector<SetResult>& sets,
                                                const std::filesystem::path& out_dir,
-                                               const std::string& reference);
+                                               const std::string& reference,
+                                               const verification::PropertySet& properties);
 
 }  // namespace rad::runner

@@ -23,6 +23,7 @@
 #include "rad/hw/lossy_backend.h"
 #include "rad/hw/realtime_loop.h"
 #include "rad/runner/trial_runner.h"
+#include "rad/verification/monitor.h"
 #include "rad/scenarios/participant.h"
 #include "rad/scenarios/writers.h"
 #include "rad/sim/sim_backend.h"
@@ -156,6 +157,8 @@ class Session final : public hw::TickObserver {
   std::unique_ptr<hw::LossyBackend> robot_;  // null: the simulator is the robot
   hw::FaultInjectingBackend faults_;
   DressingController controller_;
+  const verification::PropertySet& properties_;
+  std::unique_ptr<verification::Monitor> monitor_;  // in the controller's tick
   RequestQueue queue_;
   dialogue::DialogueManager chat_;
   std::unique_ptr<Person> person_;
@@ -166,6 +169,11 @@ class Session final : public hw::TickObserver {
   // Control side.
   ArmState state_{};
   double next_sample_s_ = 0.0;
+  // The last tick's sample, logged too when the next tick has an event and it was not, so the
+  // log shows every event's tick and the tick before it (prev() in a property reads that).
+  WorldSample previous_;
+  bool previous_valid_ = false;
+  bool previous_logged_ = false;
   // Between the sides.
   std::unique_ptr<SpscQueue<WorldReport, 4096>> reports_;
   std::unique_ptr<SpscQueue<WorldSample, 4096>> samples_;

@@ -17,9 +17,11 @@
 #include "rad/dialogue/training_data.h"
 #include "rad/scenarios/participant.h"
 #include "rad/scenarios/scenario.h"
+#include "rad/scenarios/verify.h"
 #include "rad/scenarios/writers.h"
 #include "rad/sim/sim_backend.h"
 #include "rad/sim/sim_config.h"
+#include "rad/verification/property.h"
 
 namespace rad::runner {
 
@@ -44,8 +46,13 @@ struct SharedModels {
   PandaKinematics kinematics;
   dialogue::DialogueData dialogue;
   dialogue::IntentClassifier classifier;
+  // The safety properties every trial's controller monitors in its tick and its logs are
+  // checked against afterwards.
+  verification::PropertySet properties;
+  // `properties_file` empty: the shipped models/verification/properties.yaml.
   // @throws ConfigError when a model file is missing or malformed.
-  static std::shared_ptr<const SharedModels> Load(const std::string& models_dir);
+  static std::shared_ptr<const SharedModels> Load(const std::string& models_dir,
+                                                  const std::string& properties_file = "");
 };
 
 // The simulator configuration for `trial`: the shipped scene, the set's `sim:` overrides, the
@@ -60,6 +67,7 @@ std::array<double, 3> SegmentLengths(const sim::SimConfig& config);
 struct TrialResult {
   scenarios::TrialRecord record;
   scenarios::TrialSummary summary;
+  scenarios::TrialVerdict verdict;  // the safety properties over the trial's logs
   std::string error;         // non-empty when the trial could not run (the run goes on)
   double wall_time_s = 0.0;  // [s]
   int mujoco_warnings = 0;
