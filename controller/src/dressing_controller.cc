@@ -108,6 +108,8 @@ bool DressingController::MutantIgnoresHazard() const {
 
 void DressingController::EnterState(ControllerState next) {
   if (next == state_) return;
+  // Stopped, the brakes hold the arm: no impedance mode, compliant or stiff, applies any more.
+  if (next == ControllerState::kEmergencyStopped) compliant_ = false;
   Emit(ev::StateChanged{next, state_});
   state_ = next;
   state_since_ = now_;
@@ -248,8 +250,12 @@ void DressingController::StartAbort(AbortReason reason) {
   Emit(ev::AbortStarted{reason});
   if (compliant_) SetCompliance(false);
   HoldHere();
-  if (state_ == ControllerState::kIdle || state_ == ControllerState::kAwaitGarment) {
-    EnterState(ControllerState::kAborted);  // still at home, holding nothing
+  // Before the garment is held the arm may still be home; if it is not (a simulated scene
+  // starts it at the hand), it goes home like any other abort.
+  constexpr double kAtHomeM = 0.01;  // [m]
+  if ((state_ == ControllerState::kIdle || state_ == ControllerState::kAwaitGarment) &&
+      (motion_.position() - home_position_).norm() <= kAtHomeM) {
+    EnterState(ControllerState::kAborted);  // at home, holding nothing
     return;
   }
   exit_is_abort_ = true;

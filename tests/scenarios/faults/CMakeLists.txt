@@ -24,3 +24,9 @@ rad_add_test(felt_force_test
 rad_add_test(sim_overrides_test
   SOURCES sim_overrides_test.cc
   LIBS rad::runner)
+
+# Planted controller faults, each caught by its safety property online and offline.
+rad_add_test(mutants_test
+  SOURCES mutants_test.cc
+  LIBS rad::runner
+  LABELS faults)

@@ -62,6 +62,11 @@ TEST(FaultMatrix, EveryFaultEndsSafeWithTheLogComplete) {
     SCOPED_TRACE(trial.id);
     ASSERT_TRUE(res.error.empty()) << res.error;
     EXPECT_EQ(res.mujoco_warnings, 0);
+    // Every shipped safety property holds, in the tick and over the logs, whatever the fault.
+    for (const auto& p : res.verdict.properties) {
+      EXPECT_EQ(p.violations, 0) << p.name;
+      EXPECT_EQ(p.online_violations, 0) << p.name;
+    }
     // Terminal, and the last state change says so.
     const Event* last_state = nullptr;
     for (const Event& e : res.record.events) {

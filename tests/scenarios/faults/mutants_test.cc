@@ -1,0 +1,131 @@
+// Proof that the safety properties catch what they are for: each planted fault in the controller
+// (Mutation) is caught by the property written for it, both online (a property_violated event
+// from the tick) and offline (rad verify's check of the trial's folder), while the unmodified
+// controller violates none on the same trials.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "rad/runner/session.h"
+#include "rad/scenarios/verify.h"
+#include "severe_snag_trial.h"
+
+namespace rad::runner {
+namespace {
+
+using testing::FreshRunOptions;
+
+// A short human-strategy trial with a severe snag the person frees (the fault tests' trial) or,
+// with `abort`, one where the person asks to abort instead.
+scenarios::TrialSet SnagSet(bool abort) {
+  const std::string yaml = std::string(R"(
+set: mutant_snag
+description: "one severe snag"
+defaults:
+  mode: human
+  time_limit_s: 150
+  participant: {reaction_delay_s: 0.5, typing_speed_cps: 40, fixing_time_s: 2.0}
+trials:
+  - id: base
+    seed: 7
+    snags:
+      - {at: {path_fraction: 0.4}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 1100, slack_m: 0.005, release: person, response: )") +
+                           (abort ? "abort" : "assist") + R"(, fixing_time_s: 2.0}
+)";
+  return scenarios::ParseTrialSet(yaml, "mutant_snag.yaml");
+}
+
+// A pain trial: one report before LELB, one gentler step, then "the speed is fine".
+scenarios::TrialSet PainSet() {
+  return scenarios::ParseTrialSet(R"(
+set: mutant_pain
+description: "one pain report, one gentler step"
+defaults:
+  mode: pain
+  time_limit_s: 150
+  participant: {reaction_delay_s: 0.5, typing_speed_cps: 40}
+trials:
+  - id: base
+    seed: 11
+    pain:
+      - {at: {segment: LELB, segment_fraction: 0.5}, gentler_requests: 1, finally: speed_ok}
+)",
+                                  "mutant_pain.yaml");
+}
+
+struct Verdicts {
+  int online = 0;   // property_violated events of `property` from the tick
+  int offline = 0;  // violations of `property` in rad verify's check of the folder
+  int others = 0;   // violations of every other property, either way
+};
+
+// Runs the set's trial with `mutation` planted and checks its folder as rad verify does.
+Verdicts RunMutated(const scenarios::TrialSet& set, Mutation mutation, const std::string& property,
+             const std::string& folder) {
+  static const auto models = SharedModels::Load(RAD_MODELS_DIR);
+  const RunOptions options = FreshRunOptions(folder);
+  TrialResult result;
+  Session session(set, set.trials[0], *models, options);
+  session.controller().SetMutationForTesting(mutation);
+  session.Begin();
+  while (session.Step()) {
+  }
+  session.End();
+  session.WriteOutputs(set, &result);
+  int index = -1;
+  for (std::size_t i = 0; i < models->properties.properties.size(); ++i) {
+    if (models->properties.properties[i].name == property) index = static_cast<int>(i);
+  }
+  EXPECT_GE(index, 0) << property << " is not a shipped property";
+  Verdicts v;
+  for (const Event& e : result.record.events) {
+    if (const auto* pv = e.As<ev::PropertyViolated>()) {
+      (pv->property == index ? v.online : v.others) += 1;
+    }
+  }
+  const scenarios::TrialVerdict offline = scenarios::VerifyTrialDir(
+      options.out_dir / set.name / set.trials[0].id, models->properties);
+  for (const auto& p : offline.properties) (p.name == property ? v.offline : v.others) += p.violations;
+  return v;
+}
+
+struct Case {
+  const char* name;
+  Mutation mutation;
+  const char* property;  // the one written for it
+  int set;               // 0 the snag trial, 1 the pain trial, 2 the snag trial aborted
+};
+
+class Mutants : public ::testing::TestWithParam<Case> {};
+
+scenarios::TrialSet SetFor(int which) { return which == 1 ? PainSet() : SnagSet(which == 2); }
+
+TEST_P(Mutants, TheirPropertyCatchesThemOnlineAndOffline) {
+  const Case& c = GetParam();
+  const Verdicts v = RunMutated(SetFor(c.set), c.mutation, c.property, std::string("mutants_") + c.name);
+  EXPECT_GT(v.online, 0) << c.property << " missed " << c.name << " in the tick";
+  EXPECT_GT(v.offline, 0) << c.property << " missed " << c.name << " in the logs";
+}
+
+TEST_P(Mutants, TheRealControllerViolatesNothingOnTheSameTrial) {
+  const Case& c = GetParam();
+  const Verdicts v =
+      RunMutated(SetFor(c.set), Mutation::kNone, c.property, std::string("mutants_none_") + c.name);
+  EXPECT_EQ(v.online, 0);
+  EXPECT_EQ(v.offline, 0);
+  EXPECT_EQ(v.others, 0);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Planted, Mutants,
+    ::testing::Values(
+        Case{"pause_one_tick_late", Mutation::kPauseOneTickLate, "pause_on_hazardous_force", 0},
+        Case{"advance_during_hazard", Mutation::kAdvanceDuringHazard, "no_advance_while_hazardous",
+             0},
+        Case{"raise_speed_after_pain", Mutation::kRaiseSpeedAfterPain, "no_speed_rise_after_pain",
+             1},
+        Case{"skip_home_on_abort", Mutation::kSkipHomeOnAbort, "abort_reaches_home", 2}),
+    [](const ::testing::TestParamInfo<Case>& info) { return std::string(info.param.name); });
+
+}  // namespace
+}  // namespace rad::runner
