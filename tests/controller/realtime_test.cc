@@ -3,6 +3,7 @@
 
 #include "controller_rig.h"
 #include "counting_new.h"
+#include "rad/verification/monitor.h"
 
 namespace rad::testing {
 namespace {
@@ -15,12 +16,18 @@ TEST(RealTime, CounterSeesAllocations) {
   EXPECT_EQ(AllocationCount() - before, 1);
 }
 
-// 100,000 ticks through dressing, a snag with autonomous recovery, pain, pause and abort,
-// counting only inside DressingController::Tick.
+// 100,000 ticks through dressing, a snag with autonomous recovery, pain, pause and abort, with
+// every shipped safety property monitored in the tick, counting only inside
+// DressingController::Tick.
 TEST(RealTime, ControllerTickAllocatesNothingOver100000Ticks) {
   ControllerConfig cfg = FastConfig("hybrid");
   FakeArm arm(cfg.motion.q_home);
   DressingController controller(cfg, TestKinematics());
+  verification::Monitor monitor(
+      verification::LoadPropertySet(std::string(RAD_MODELS_DIR) + "/" +
+                                    verification::kShippedPropertiesFile),
+      verification::ConfigConstants(cfg));
+  controller.AttachMonitor(&monitor);
   SpringSnag snag;
   snag.arm_at = TestPose(0).wrist + Eigen::Vector3d(0, 0, 0.075);
   arm.SetForce([&](double, const Eigen::Vector3d& ee) { return snag.Force(ee); });

@@ -377,10 +377,15 @@ class Parser {
     if (l == ValueKind::kUnknown && r == ValueKind::kUnknown) {
       Fail(n.lhs.offset, "unknown signal or constant '" + n.lhs.name + "'");
     }
-    if (l == ValueKind::kUnknown) return CheckWord(n.lhs.name, r, n.lhs.offset);
-    if (r == ValueKind::kUnknown) return CheckWord(n.rhs.name, l, n.rhs.offset);
-    if (l != r) Fail(n.rhs.offset, "these two sides cannot be compared (a number and a name)");
-    if (l != ValueKind::kNumber && n.cmp != Cmp::kEq && n.cmp != Cmp::kNe) {
+    if (l == ValueKind::kUnknown) {
+      CheckWord(n.lhs.name, r, n.lhs.offset);
+    } else if (r == ValueKind::kUnknown) {
+      CheckWord(n.rhs.name, l, n.rhs.offset);
+    } else if (l != r) {
+      Fail(n.rhs.offset, "these two sides cannot be compared (a number and a name)");
+    }
+    const ValueKind kind = l == ValueKind::kUnknown ? r : l;
+    if (kind != ValueKind::kNumber && n.cmp != Cmp::kEq && n.cmp != Cmp::kNe) {
       Fail(n.offset, "states, bands and strategies compare with == and != only");
     }
   }
