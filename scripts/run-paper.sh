@@ -44,9 +44,10 @@ if [ "$code" -eq 0 ] || [ "$code" -eq 1 ]; then
   row "$out/tables.md (.csv, .tex)" "the paper's Tables 2, 4, 5, 6 and 7, computed from the logs"
   row "$out/comparison.md" "every figure beside the paper's, with its rule, origin (protocol or measured) and pass/fail"
   row "$out/summary.json" "the same figures, machine-readable"
+  row "$out/verification.md" "every safety property over every trial, in the tick and over the logs"
   row "$out/plots/" "one plot per representative trial (scripts/plot_trial.py)"
   row "$out/SET/TRIAL/" "events.log, events.jsonl, timeseries.csv, scenario.resolved.yaml,"
-  row "" "summary.json (and stills/ or video.mp4 with --render)"
+  row "" "summary.json, verification.json (and stills/ or video.mp4 with --render)"
 fi
 case "$code" in
   0) echo "run-paper: every figure is within the paper's reference (exit 0)" ;;

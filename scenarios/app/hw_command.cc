@@ -30,6 +30,7 @@
 #include "rad/dialogue/training_data.h"
 #include "rad/hw/franka_backend.h"
 #include "rad/hw/realtime_loop.h"
+#include "rad/verification/monitor.h"
 #endif
 
 namespace rad::app {
@@ -165,6 +166,13 @@ int RunSession(const HwArgs& a) {
   dialogue::DialogueManager chat(dialogue::IntentClassifier::Train(data.nlu, data.config),
                                  data.domain, &requests);
   DressingController controller(input.controller, kin);
+  // The shipped safety properties run in the arm's tick too (the force on the person is not
+  // measured here: those atoms read as unknown); violations are events in events.jsonl.
+  verification::Monitor monitor(
+      verification::LoadPropertySet(std::string(RAD_MODELS_DIR) + "/" +
+                                    verification::kShippedPropertiesFile),
+      verification::ConfigConstants(input.controller));
+  controller.AttachMonitor(&monitor);
   hw::FixedPoseSource pose(input.pose);
   hw::FrankaBackend robot(input.robot, &kin);
   std::cout << "Connecting to the Panda at " << input.robot.robot_ip << " ...\n";

@@ -1,5 +1,7 @@
 // BM_ControllerTick: one DressingController tick while dressing (target: median <= 2 us,
-// p99.9 <= 10 us, zero allocations). A closed-loop dressing against the fake arm is recorded
+// p99.9 <= 10 us, zero allocations); /0 without the safety monitors, /1 with every shipped
+// property of models/verification/properties.yaml monitored in the tick (target: within 1.5x of
+// /0, compared in one run; counters monitor_bytes and properties). A closed-loop dressing against the fake arm is recorded
 // first; the timed loop replays its states into the controller, which then takes exactly the
 // recorded path, so nothing but the tick is timed and no PauseTiming (about 2 us a pair, more
 // than the tick) sits inside the loop. The latency counters come from a second pass that times
@@ -12,6 +14,7 @@
 #include <vector>
 
 #include "fake_arm.h"
+#include "rad/verification/monitor.h"
 
 namespace rad::testing {
 namespace {
@@ -55,6 +58,12 @@ void BM_ControllerTick(benchmark::State& bench) {
   const ControllerConfig cfg;
   const std::vector<TickInput> ticks = RecordDressing(cfg);
   DressingController controller(cfg, TestKinematics());
+  verification::Monitor monitor(
+      verification::LoadPropertySet(std::string(RAD_MODELS_DIR) + "/" +
+                                    verification::kShippedPropertiesFile),
+      verification::ConfigConstants(cfg));
+  const bool monitored = bench.range(0) != 0;
+  if (monitored) controller.AttachMonitor(&monitor);
   RequestQueue queue;
   auto restart = [&] {
     controller.Reset(ticks.front().state);
@@ -93,8 +102,22 @@ void BM_ControllerTick(benchmark::State& bench) {
   bench.counters["p999_us"] = at(0.999);
   bench.counters["ticks_per_dressing"] = static_cast<double>(ticks.size());
   bench.counters["latency_samples"] = static_cast<double>(samples_us.size());
+  bench.counters["properties"] = monitored ? monitor.size() : 0;
+  bench.counters["monitor_bytes"] = monitored ? static_cast<double>(monitor.StateBytes()) : 0.0;
+  if (monitored) {
+    // Per property: its nodes' and rings' state, the figure verification.md reports.
+    for (int p = 0; p < monitor.size(); ++p) {
+      bench.counters["bytes_" + monitor.property(p).name] =
+          static_cast<double>(monitor.StateBytes(p));
+    }
+  }
 }
-BENCHMARK(BM_ControllerTick)->Iterations(200000);
+BENCHMARK(BM_ControllerTick)
+    ->Arg(0)
+    ->Arg(1)
+    ->Iterations(200000)
+    ->Repetitions(5)
+    ->ReportAggregatesOnly(true);
 
 }  // namespace
 }  // namespace rad::testing

@@ -12,6 +12,7 @@
 
 #include "rad/runner/batch.h"
 #include "rad/scenarios/scenario.h"
+#include "rad/scenarios/verify.h"
 
 namespace {
 
@@ -56,11 +57,32 @@ void Replay(benchmark::State& state, int max_trials_per_set, const char* name) {
 }
 
 void BM_PaperReplay(benchmark::State& state) { Replay(state, -1, "paper_replay"); }
+
+// rad verify over the full replay BM_PaperReplay just wrote (target: at most 2 s): every trial's
+// logs read back and every shipped property checked. Counters: trials, frames.
+void BM_VerifyPaperReplay(benchmark::State& state) {
+  const fs::path dir = fs::path(RAD_BINARY_DIR) / "bench" / "paper_replay";
+  const auto properties = rad::verification::LoadPropertySet(
+      std::string(RAD_MODELS_DIR) + "/" + rad::verification::kShippedPropertiesFile);
+  const auto dirs = rad::scenarios::FindTrialDirs(dir);
+  if (dirs.empty()) {
+    state.SkipWithError("no replay to verify: run BM_PaperReplay first");
+    return;
+  }
+  double frames = 0.0;
+  for (auto _ : state) {
+    frames = 0.0;
+    for (const auto& d : dirs) frames += rad::scenarios::VerifyTrialDir(d, properties).frames;
+  }
+  state.counters["trials"] = static_cast<double>(dirs.size());
+  state.counters["frames"] = frames;
+}
 void BM_PaperReplayQuick(benchmark::State& state) { Replay(state, 1, "paper_replay_quick"); }
 
 }  // namespace
 
 BENCHMARK(BM_PaperReplayQuick)->Iterations(1)->UseRealTime()->Unit(benchmark::kSecond);
 BENCHMARK(BM_PaperReplay)->Iterations(1)->UseRealTime()->Unit(benchmark::kSecond);
+BENCHMARK(BM_VerifyPaperReplay)->Iterations(3)->UseRealTime()->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();

@@ -14,3 +14,9 @@ add_test(NAME cli_diff
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/diff.sh $<TARGET_FILE:rad>
                  ${PROJECT_BINARY_DIR}/test_scratch/cli/diff)
 set_tests_properties(cli_diff PROPERTIES LABELS cli TIMEOUT 600)
+
+# rad verify: a good run, a violated property, bad input.
+add_test(NAME cli_verify
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/verify.sh $<TARGET_FILE:rad>
+                 ${PROJECT_BINARY_DIR}/test_scratch/cli/verify)
+set_tests_properties(cli_verify PROPERTIES LABELS cli TIMEOUT 600)
