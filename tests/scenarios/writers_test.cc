@@ -10,6 +10,7 @@
 #include "rad/common/config_error.h"
 #include "rad/common/yaml_reader.h"
 #include "rad/scenarios/event_json.h"
+#include "rad/scenarios/verify.h"
 
 namespace rad::scenarios {
 namespace {
@@ -122,15 +123,45 @@ TEST(WritersTest, TimeseriesHeaderHasUnits) {
   s.speed_factor = 0.75;
   s.state = ControllerState::kDressing;
   s.waypoint = 1;
+  s.band = ForceBand::kPotential;
+  s.compliant = true;
+  s.path_progress_m = 0.125;
+  s.reference_speed_mps = 0.06;
+  s.command_torque_nm = 2.5;
+  s.home_distance_m = 0.25;
   s.snag_tensions_n = {4.5};
   s.person_force_n[RegionIndex(BodyRegion::kForearm)] = 6.125;
   const std::string csv = FormatTimeseriesCsv({s}, 2);
   EXPECT_EQ(csv,
-            "time_s,fx_n,fy_n,fz_n,force_n,ee_speed_mps,speed_factor,state,waypoint,"
-            "snag_1_tension_n,snag_2_tension_n,person_hand_force_n,person_forearm_force_n,"
-            "person_elbow_force_n,person_upper_arm_force_n,person_shoulder_torso_force_n\n"
-            "0.500,1.0000,-2.0000,3.0000,12.2500,0.05000,0.750,dressing,LWRS,4.5000,0.0000,"
-            "0.0000,6.1250,0.0000,0.0000,0.0000\n");
+            "time_s,fx_n,fy_n,fz_n,force_n,ee_speed_mps,speed_factor,state,waypoint,band,"
+            "compliant,recovering,path_progress_m,reference_speed_mps,command_torque_nm,"
+            "home_distance_m,snag_1_tension_n,snag_2_tension_n,person_hand_force_n,"
+            "person_forearm_force_n,person_elbow_force_n,person_upper_arm_force_n,"
+            "person_shoulder_torso_force_n\n"
+            "0.500,1.0000,-2.0000,3.0000,12.2500,0.05000,0.750,dressing,LWRS,potential,1,0,"
+            "0.125000,0.06000,2.5000,0.250000,4.5000,0.0000,0.0000,6.1250,0.0000,0.0000,0.0000\n");
+}
+
+// rad verify finds every signal a property can read by its column name, and reads the row back
+// as the values written.
+TEST(WritersTest, TimeseriesHasAColumnForEverySignalAndReadsBack) {
+  TimeSample s = Sample(0.5, 12.25);
+  s.state = ControllerState::kSnagHold;
+  s.band = ForceBand::kHazardous;
+  s.waypoint = 2;
+  s.recovering = true;
+  s.path_progress_m = 0.3;
+  const std::string csv = FormatTimeseriesCsv({s}, 0);
+  EXPECT_EQ(LoggedSignals(csv).size(), static_cast<std::size_t>(verification::kNumSignals));
+  const auto frames = FramesFromLogs(csv, "t.csv", {});
+  ASSERT_EQ(frames.size(), 1u);
+  using verification::Signal;
+  EXPECT_EQ(frames[0][Signal::kState], static_cast<double>(ControllerState::kSnagHold));
+  EXPECT_EQ(frames[0][Signal::kBand], static_cast<double>(ForceBand::kHazardous));
+  EXPECT_EQ(frames[0][Signal::kWaypoint], 2.0);
+  EXPECT_EQ(frames[0][Signal::kRecovering], 1.0);
+  EXPECT_DOUBLE_EQ(frames[0][Signal::kPathProgress], 0.3);
+  EXPECT_DOUBLE_EQ(frames[0][Signal::kForce], 12.25);
 }
 
 TEST(WritersTest, TablesCarryComputedFiguresAndDefineEveryColumn) {
