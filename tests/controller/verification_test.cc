@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "controller_rig.h"
 #include "counting_new.h"
 #include "rad/common/config_error.h"
 #include "rad/common/yaml_reader.h"
@@ -377,6 +378,35 @@ TEST(Monitor, ABoundedWindowWithManyRunsStaysBounded) {
   }
   EXPECT_EQ(m.StateBytes(), bytes);
   EXPECT_EQ(violations, 1);  // true from 0.5 s on, never false again
+}
+
+// In the tick: a property marked `stop` that turns false starts the safe abort; one marked
+// `record` only logs its event.
+TEST(OnlineMonitor, AStopPropertyStartsTheSafeAbortAndARecordOneOnlyLogs) {
+  for (const bool stop : {true, false}) {
+    const PropertySet set = FromText(
+        std::string("properties:\n  - name: short_path\n    on_violation: ") +
+        (stop ? "stop" : "record") + "\n    holds: path_progress_m < 0.05\n");
+    const ControllerConfig cfg = testing::FastConfig();
+    testing::Rig rig(cfg);
+    Monitor monitor(set, ConfigConstants(cfg));
+    rig.controller().AttachMonitor(&monitor);
+    rig.Begin();
+    ASSERT_TRUE(rig.RunToEnd(60.0));
+    ASSERT_EQ(rig.Count(EventType::kPropertyViolated), 1);
+    const Event* v = rig.First(EventType::kPropertyViolated);
+    EXPECT_EQ(v->As<ev::PropertyViolated>()->property, 0);
+    EXPECT_EQ(v->As<ev::PropertyViolated>()->stops, stop);
+    if (stop) {
+      ASSERT_NE(rig.First(EventType::kAbortStarted), nullptr);
+      EXPECT_EQ(rig.First(EventType::kAbortStarted)->As<ev::AbortStarted>()->reason,
+                AbortReason::kPropertyViolated);
+      EXPECT_EQ(rig.controller().state(), ControllerState::kAborted);
+    } else {
+      EXPECT_EQ(rig.First(EventType::kAbortStarted), nullptr);
+      EXPECT_EQ(rig.controller().state(), ControllerState::kCompleted);
+    }
+  }
 }
 
 }  // namespace

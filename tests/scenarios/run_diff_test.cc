@@ -51,6 +51,18 @@ TEST_F(RunDiffTest, TheSameRunShowsNothing) {
   EXPECT_NE(FormatRunDiff(d, "a", "b").find("nothing changed beyond tolerance"), std::string::npos);
 }
 
+// A safety property that held before and is violated now is a change, exactly.
+TEST_F(RunDiffTest, APropertyVerdictThatChangedShows) {
+  const auto a = Run("a", R"({"snags": 2})",
+                     R"({"outcome": "completed", "property_violations": {"p": 0, "q": 0}})");
+  const auto b = Run("b", R"({"snags": 2})",
+                     R"({"outcome": "completed", "property_violations": {"p": 0, "q": 1}})");
+  const RunDiff d = DiffRuns(a, b, DiffTolerance{});
+  ASSERT_EQ(d.changes.size(), 1u);
+  EXPECT_NE(d.changes[0].figure.find("q"), std::string::npos) << d.changes[0].figure;
+  EXPECT_EQ(d.changes[0].band, "exact");
+}
+
 TEST_F(RunDiffTest, CountsAreExactForcesAndTimesWithinTheirBands) {
   const auto a = Run("a", R"({"snags": 2})", kTrial);
   const auto b = Run("b", R"({"snags": 3})",
