@@ -1,11 +1,11 @@
 #include "rad/controller/dressing_controller.h"
 
-#include "rad/verification/controller_frame.h"
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+
+#include "rad/verification/controller_frame.h"
 
 namespace rad {
 namespace {

@@ -44,7 +44,8 @@ void DressingController::AskGentlerOrAbort() {
 }
 
 void DressingController::SlowDown(double speed_factor) {
-  if (mutation_ == Mutation::kRaiseSpeedAfterPain) speed_factor = 2.0 * speed_factor_ - speed_factor;
+  if (mutation_ == Mutation::kRaiseSpeedAfterPain)
+    speed_factor = 2.0 * speed_factor_ - speed_factor;
   Emit(ev::SpeedChanged{speed_factor, speed_factor_});
   speed_factor_ = speed_factor;
   EnterState(ControllerState::kSpeedCheck);

@@ -10,11 +10,11 @@ namespace rad::app {
 // Set by a subcommand's callback; main() runs it after parsing.
 using Handler = std::function<int()>;
 
-void AddNluCommands(CLI::App& app, Handler* handler);    // rad nlu parse|evaluate
-void AddSceneCommands(CLI::App& app, Handler* handler);  // rad scene export
-void AddRunCommands(CLI::App& app, Handler* handler);    // rad run|paper|diff|validate
-void AddHwCommands(CLI::App& app, Handler* handler);     // rad hw
-void AddChatCommands(CLI::App& app, Handler* handler);   // rad chat
+void AddNluCommands(CLI::App& app, Handler* handler);     // rad nlu parse|evaluate
+void AddSceneCommands(CLI::App& app, Handler* handler);   // rad scene export
+void AddRunCommands(CLI::App& app, Handler* handler);     // rad run|paper|diff|validate
+void AddHwCommands(CLI::App& app, Handler* handler);      // rad hw
+void AddChatCommands(CLI::App& app, Handler* handler);    // rad chat
 void AddVerifyCommands(CLI::App& app, Handler* handler);  // rad verify
 
 }  // namespace rad::app

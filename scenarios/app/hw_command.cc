@@ -168,10 +168,9 @@ int RunSession(const HwArgs& a) {
   DressingController controller(input.controller, kin);
   // The shipped safety properties run in the arm's tick too (the force on the person is not
   // measured here: those atoms read as unknown); violations are events in events.jsonl.
-  verification::Monitor monitor(
-      verification::LoadPropertySet(std::string(RAD_MODELS_DIR) + "/" +
-                                    verification::kShippedPropertiesFile),
-      verification::ConfigConstants(input.controller));
+  verification::Monitor monitor(verification::LoadPropertySet(std::string(RAD_MODELS_DIR) + "/" +
+                                                              verification::kShippedPropertiesFile),
+                                verification::ConfigConstants(input.controller));
   controller.AttachMonitor(&monitor);
   hw::FixedPoseSource pose(input.pose);
   hw::FrankaBackend robot(input.robot, &kin);

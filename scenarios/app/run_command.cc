@@ -48,8 +48,8 @@ struct RunArgs {
   bool quiet = false;
   bool realtime = false;
   int overrun_limit = 10;
-  std::string baseline;   // --baseline: a run to diff the new one against
-  std::string tolerance;  // --tolerance: the diff's bands
+  std::string baseline;    // --baseline: a run to diff the new one against
+  std::string tolerance;   // --tolerance: the diff's bands
   std::string properties;  // --properties: the safety properties (default: the shipped ones)
 };
 

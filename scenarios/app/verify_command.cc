@@ -19,10 +19,9 @@ struct VerifyArgs {
 
 // 0 when every property holds in every trial, 1 on a violation; bad input throws (exit 2).
 int RunVerify(const VerifyArgs& a) {
-  const std::string file = a.properties.empty()
-                               ? std::string(RAD_MODELS_DIR) + "/" +
-                                     verification::kShippedPropertiesFile
-                               : a.properties;
+  const std::string file = a.properties.empty() ? std::string(RAD_MODELS_DIR) + "/" +
+                                                      verification::kShippedPropertiesFile
+                                                : a.properties;
   const verification::PropertySet properties = verification::LoadPropertySet(file);
   if (!std::filesystem::is_directory(a.dir)) {
     std::cerr << "rad: " << a.dir << " is not a folder (a run, a set or a trial of rad run)\n";
@@ -58,18 +57,16 @@ int RunVerify(const VerifyArgs& a) {
               << (violations > 0 ? " in " + std::to_string(trials) + " trials" : "") << "\n";
     for (const auto& v : verdicts) {
       for (const auto& d : v.properties[i].details) {
-        std::cout << "    " << v.set << "/" << v.trial << " at " << FormatTime(d.time_s)
-                  << " s:\n";
+        std::cout << "    " << v.set << "/" << v.trial << " at " << FormatTime(d.time_s) << " s:\n";
         for (const std::string& line : d.trace) std::cout << "      " << line << "\n";
       }
     }
   }
   if (!a.json) {
-    std::cout << (failing == 0 ? "all " + std::to_string(properties.properties.size()) +
-                                     " properties hold"
-                               : std::to_string(failing) + " of " +
-                                     std::to_string(properties.properties.size()) +
-                                     " properties violated")
+    std::cout << (failing == 0
+                      ? "all " + std::to_string(properties.properties.size()) + " properties hold"
+                      : std::to_string(failing) + " of " +
+                            std::to_string(properties.properties.size()) + " properties violated")
               << " over " << verdicts.size() << " trials (" << file << ")\n";
   }
   return failing == 0 ? 0 : 1;
@@ -85,8 +82,9 @@ void AddVerifyCommands(CLI::App& app, Handler* handler) {
       "violation, 2 on bad input");
   verify->add_option("dir", args->dir, "A run's folder (--out of rad run/paper), a set or a trial")
       ->required();
-  verify->add_option("--properties", args->properties,
-                     "Properties file (YAML; default models/verification/properties.yaml)")
+  verify
+      ->add_option("--properties", args->properties,
+                   "Properties file (YAML; default models/verification/properties.yaml)")
       ->check(CLI::ExistingFile);
   verify->add_flag("--json", args->json, "Print the verdicts as JSON (one object per trial)");
   verify->callback([args, handler] { *handler = [args] { return RunVerify(*args); }; });

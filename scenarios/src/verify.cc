@@ -124,7 +124,8 @@ std::string TraceLine(const Frame& f, const verification::Property& p) {
   }
   for (int i = 0; i < kNumRequests; ++i) {
     if ((f.requests & (1U << i)) != 0) {
-      events += (events.empty() ? "" : ", ") + verification::RequestAtomName(static_cast<Request>(i));
+      events +=
+          (events.empty() ? "" : ", ") + verification::RequestAtomName(static_cast<Request>(i));
     }
   }
   if (!events.empty()) line += " | " + events;
@@ -247,9 +248,8 @@ std::vector<Frame> FramesFromLogs(const std::string& timeseries_csv, const std::
 }
 
 TrialVerdict CheckFrames(const verification::PropertySet& properties,
-                         const verification::Constants& constants,
-                         const std::vector<Frame>& frames, const std::vector<Event>& events,
-                         bool online_monitored) {
+                         const verification::Constants& constants, const std::vector<Frame>& frames,
+                         const std::vector<Event>& events, bool online_monitored) {
   verification::Monitor monitor(properties, constants);
   TrialVerdict v;
   v.frames = static_cast<int>(frames.size());
@@ -378,8 +378,9 @@ std::string FormatVerificationTable(const std::vector<TrialVerdict>& verdicts,
   for (const TrialVerdict& v : verdicts) holding += v.Holds() ? 1 : 0;
   out += std::to_string(holding) + " of " + std::to_string(verdicts.size()) +
          " trials satisfy every property (" + properties.file + ").\n\n";
-  out += "| Property | On violation | Trials checked | Trials violating | Violations (logs) | "
-         "Violations (online) |\n|---|---|---|---|---|---|\n";
+  out +=
+      "| Property | On violation | Trials checked | Trials violating | Violations (logs) | "
+      "Violations (online) |\n|---|---|---|---|---|---|\n";
   std::vector<std::string> firsts;
   for (std::size_t i = 0; i < properties.properties.size(); ++i) {
     const verification::Property& p = properties.properties[i];
@@ -398,8 +399,8 @@ std::string FormatVerificationTable(const std::vector<TrialVerdict>& verdicts,
       violating += (pv.violations > 0 || pv.online_violations > 0) ? 1 : 0;
       if (!pv.details.empty() && firsts.size() < 10) {
         firsts.push_back("- `" + p.name + "` in " + v.set + "/" + v.trial + " at " +
-                         FormatTime(pv.details.front().time_s) + " s: " +
-                         pv.details.front().trace.back());
+                         FormatTime(pv.details.front().time_s) +
+                         " s: " + pv.details.front().trace.back());
       }
     }
     out += "| " + p.name + " | " + std::string(ToString(p.on_violation)) + " | " +

@@ -467,8 +467,8 @@ TrialSummary WriteTrialOutputs(const std::filesystem::path& dir, const TrialSet&
                                const verification::PropertySet* properties, bool online,
                                TrialVerdict* verdict) {
   const std::filesystem::path out = dir / set.name / trial.id;
-  EventTextContext context{trial.controller.force.potential_snag_n,
-                           trial.controller.force.hazardous_n, {}};
+  EventTextContext context{
+      trial.controller.force.potential_snag_n, trial.controller.force.hazardous_n, {}};
   if (properties != nullptr) {
     for (const auto& p : properties->properties) context.property_names.push_back(p.name);
   }
@@ -481,9 +481,10 @@ TrialSummary WriteTrialOutputs(const std::filesystem::path& dir, const TrialSet&
   nlohmann::json json = TrialSummaryJson(summary);
   if (properties != nullptr) {
     // The logs as written, read back: the same frames `rad verify` checks later.
-    TrialVerdict v = CheckFrames(*properties, verification::ConfigConstants(trial.controller),
-                                 FramesFromLogs(csv, (out / "timeseries.csv").string(), record.events),
-                                 record.events, online);
+    TrialVerdict v =
+        CheckFrames(*properties, verification::ConfigConstants(trial.controller),
+                    FramesFromLogs(csv, (out / "timeseries.csv").string(), record.events),
+                    record.events, online);
     v.set = set.name;
     v.trial = trial.id;
     WriteFileAtomic(out / "verification.json", VerdictJson(v).dump(2) + "\n");

@@ -1,12 +1,12 @@
 // BM_ControllerTick: one DressingController tick while dressing (target: median <= 2 us,
 // p99.9 <= 10 us, zero allocations); /0 without the safety monitors, /1 with every shipped
 // property of models/verification/properties.yaml monitored in the tick (target: within 1.5x of
-// /0, compared in one run; counters monitor_bytes and properties). A closed-loop dressing against the fake arm is recorded
-// first; the timed loop replays its states into the controller, which then takes exactly the
-// recorded path, so nothing but the tick is timed and no PauseTiming (about 2 us a pair, more
-// than the tick) sits inside the loop. The latency counters come from a second pass that times
-// each tick on its own over kLatencyDressings replays of the recording (about 200,000 ticks, so
-// p99.9 rests on some 200 samples above it, not on 25).
+// /0, compared in one run; counters monitor_bytes and properties). A closed-loop dressing against
+// the fake arm is recorded first; the timed loop replays its states into the controller, which then
+// takes exactly the recorded path, so nothing but the tick is timed and no PauseTiming (about 2 us
+// a pair, more than the tick) sits inside the loop. The latency counters come from a second pass
+// that times each tick on its own over kLatencyDressings replays of the recording (about 200,000
+// ticks, so p99.9 rests on some 200 samples above it, not on 25).
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -58,10 +58,9 @@ void BM_ControllerTick(benchmark::State& bench) {
   const ControllerConfig cfg;
   const std::vector<TickInput> ticks = RecordDressing(cfg);
   DressingController controller(cfg, TestKinematics());
-  verification::Monitor monitor(
-      verification::LoadPropertySet(std::string(RAD_MODELS_DIR) + "/" +
-                                    verification::kShippedPropertiesFile),
-      verification::ConfigConstants(cfg));
+  verification::Monitor monitor(verification::LoadPropertySet(std::string(RAD_MODELS_DIR) + "/" +
+                                                              verification::kShippedPropertiesFile),
+                                verification::ConfigConstants(cfg));
   const bool monitored = bench.range(0) != 0;
   if (monitored) controller.AttachMonitor(&monitor);
   RequestQueue queue;

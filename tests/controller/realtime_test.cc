@@ -23,10 +23,9 @@ TEST(RealTime, ControllerTickAllocatesNothingOver100000Ticks) {
   ControllerConfig cfg = FastConfig("hybrid");
   FakeArm arm(cfg.motion.q_home);
   DressingController controller(cfg, TestKinematics());
-  verification::Monitor monitor(
-      verification::LoadPropertySet(std::string(RAD_MODELS_DIR) + "/" +
-                                    verification::kShippedPropertiesFile),
-      verification::ConfigConstants(cfg));
+  verification::Monitor monitor(verification::LoadPropertySet(std::string(RAD_MODELS_DIR) + "/" +
+                                                              verification::kShippedPropertiesFile),
+                                verification::ConfigConstants(cfg));
   controller.AttachMonitor(&monitor);
   SpringSnag snag;
   snag.arm_at = TestPose(0).wrist + Eigen::Vector3d(0, 0, 0.075);

@@ -82,22 +82,20 @@ INSTANTIATE_TEST_SUITE_P(
                 "lower bound is above its upper"},
         BadCase{"properties:\n  - name: p\n    holds: once[0, soon] paused\n", 3, 20,
                 "unknown constant 'soon'"},
-        BadCase{"properties:\n  - name: p\n    holds: force_n\n", 3, 12,
-                "not a true/false signal"},
+        BadCase{"properties:\n  - name: p\n    holds: force_n\n", 3, 12, "not a true/false signal"},
         BadCase{"properties:\n  - name: p\n    holds: band > hazardous\n", 3, 17,
                 "compare with == and != only"},
         BadCase{"properties:\n  - name: p\n    holds: (paused\n", 3, 19, "expected ')'"},
         BadCase{"properties:\n  - name: p\n    holds: paused @ 3\n", 3, 19,
                 "unexpected character '@'"},
-        BadCase{"properties:\n  - name: p\n    holds: paused\n    when: always\n", 4, 0,
-                "when"},
-        BadCase{"properties:\n  - name: p\n    holds: paused\n  - name: p\n    holds: paused\n",
-                4, 0, "defined twice"},
+        BadCase{"properties:\n  - name: p\n    holds: paused\n    when: always\n", 4, 0, "when"},
+        BadCase{"properties:\n  - name: p\n    holds: paused\n  - name: p\n    holds: paused\n", 4,
+                0, "defined twice"},
         BadCase{"properties:\n  - name: p\n    on_violation: panic\n    holds: paused\n", 3, 0,
                 "on_violation"},
         BadCase{"properties:\n  - name: p\n", 2, 0, "holds"},
-        BadCase{"constants: {hazardous_n: 3}\nproperties:\n  - name: p\n    holds: paused\n", 1,
-                0, "already defined"},
+        BadCase{"constants: {hazardous_n: 3}\nproperties:\n  - name: p\n    holds: paused\n", 1, 0,
+                "already defined"},
         BadCase{"constants: {limit: high}\nproperties:\n  - name: p\n    holds: paused\n", 1, 0,
                 "limit"},
         BadCase{"properties: []\n", 1, 0, "non-empty list"}));
@@ -128,7 +126,11 @@ std::vector<bool> Verdicts(const std::string& formula, const std::vector<Frame>&
 TEST(Semantics, OnceWithABoundLooksBackThatFar) {
   // paused (an event) at 1.0 only; frames every 0.5 s.
   std::vector<Frame> f;
-  for (int i = 0; i <= 8; ++i) f.push_back(At(0.5 * i, {}, i == 2 ? std::initializer_list<EventType>{EventType::kPaused} : std::initializer_list<EventType>{}));
+  for (int i = 0; i <= 8; ++i) {
+    f.push_back(At(0.5 * i, {},
+                   i == 2 ? std::initializer_list<EventType>{EventType::kPaused}
+                          : std::initializer_list<EventType>{}));
+  }
   EXPECT_EQ(Verdicts("once[0, 1] paused", f),
             (std::vector<bool>{false, false, true, true, true, false, false, false, false}));
   EXPECT_EQ(Verdicts("once[1, 2] paused", f),
@@ -139,6 +141,7 @@ TEST(Semantics, OnceWithABoundLooksBackThatFar) {
 
 TEST(Semantics, HistoricallySinceAndPreviously) {
   std::vector<Frame> f;
+  f.reserve(6);
   const double force[] = {10, 40, 40, 40, 10, 40};
   for (int i = 0; i < 6; ++i) f.push_back(At(0.1 * i, {{Signal::kForce, force[i]}}));
   EXPECT_EQ(Verdicts("historically[0, 0.2] force_n > 35", f),
@@ -155,8 +158,9 @@ TEST(Semantics, HistoricallySinceAndPreviously) {
 }
 
 TEST(Semantics, UnknownValuesSatisfyNoComparisonAndSetsNameStates) {
-  std::vector<Frame> f = {At(0.0, {{Signal::kPersonHand, std::nan("")},
-                                   {Signal::kState, static_cast<double>(ControllerState::kSnagHold)}})};
+  std::vector<Frame> f = {
+      At(0.0, {{Signal::kPersonHand, std::nan("")},
+               {Signal::kState, static_cast<double>(ControllerState::kSnagHold)}})};
   EXPECT_EQ(Verdicts("person_hand_force_n > 1", f), std::vector<bool>{false});
   EXPECT_EQ(Verdicts("person_hand_force_n != 1", f), std::vector<bool>{false});
   EXPECT_EQ(Verdicts("state in {snag_hold, snag_prompt}", f), std::vector<bool>{true});
@@ -181,7 +185,8 @@ std::string RandomFormula(std::mt19937& rng, int depth) {
     const int lo = a(rng);
     const int hi = lo + b(rng);
     const bool inf = b(rng) == 0;
-    return "[" + std::to_string(lo / 10.0) + ", " + (inf ? std::string("inf") : std::to_string(hi / 10.0)) + "]";
+    return "[" + std::to_string(lo / 10.0) + ", " +
+           (inf ? std::string("inf") : std::to_string(hi / 10.0)) + "]";
   };
   switch (pick(rng)) {
     case 0:
@@ -300,7 +305,8 @@ TEST(Semantics, RandomFormulasAgreeWithTheDefinitionsOnEveryFrame) {
     const Reference ref(frames);
     for (int i = 0; i < static_cast<int>(frames.size()); ++i) {
       m.Step(frames[i]);
-      const bool expected = ref.Eval(set.properties[0].formula, set.properties[0].formula.root(), i);
+      const bool expected =
+          ref.Eval(set.properties[0].formula, set.properties[0].formula.root(), i);
       ASSERT_EQ(m.holds(0), expected) << "seed " << seed << " frame " << i << ": " << formula;
       ++checked;
     }
@@ -321,7 +327,8 @@ TEST(Semantics, OneSidedWindowsAreExactOnIrregularFrames) {
     t += dt(rng);
     x = flip(rng) ? !x : x;
     y = flip(rng) ? !y : y;
-    frames.push_back(At(t, {{Signal::kCompliant, x ? 1.0 : 0.0}, {Signal::kRecovering, y ? 1.0 : 0.0}}));
+    frames.push_back(
+        At(t, {{Signal::kCompliant, x ? 1.0 : 0.0}, {Signal::kRecovering, y ? 1.0 : 0.0}}));
   }
   for (const char* formula :
        {"once[0, 0.37] compliant", "once[0.55, inf] compliant", "historically[0, 0.41] recovering",
@@ -332,7 +339,8 @@ TEST(Semantics, OneSidedWindowsAreExactOnIrregularFrames) {
     const Reference ref(frames);
     for (int i = 0; i < static_cast<int>(frames.size()); ++i) {
       m.Step(frames[i]);
-      ASSERT_EQ(m.holds(0), ref.Eval(set.properties[0].formula, set.properties[0].formula.root(), i))
+      ASSERT_EQ(m.holds(0),
+                ref.Eval(set.properties[0].formula, set.properties[0].formula.root(), i))
           << formula << " at frame " << i;
     }
   }
@@ -384,9 +392,9 @@ TEST(Monitor, ABoundedWindowWithManyRunsStaysBounded) {
 // `record` only logs its event.
 TEST(OnlineMonitor, AStopPropertyStartsTheSafeAbortAndARecordOneOnlyLogs) {
   for (const bool stop : {true, false}) {
-    const PropertySet set = FromText(
-        std::string("properties:\n  - name: short_path\n    on_violation: ") +
-        (stop ? "stop" : "record") + "\n    holds: path_progress_m < 0.05\n");
+    const PropertySet set =
+        FromText(std::string("properties:\n  - name: short_path\n    on_violation: ") +
+                 (stop ? "stop" : "record") + "\n    holds: path_progress_m < 0.05\n");
     const ControllerConfig cfg = testing::FastConfig();
     testing::Rig rig(cfg);
     Monitor monitor(set, ConfigConstants(cfg));

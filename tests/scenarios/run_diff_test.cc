@@ -59,7 +59,7 @@ TEST_F(RunDiffTest, APropertyVerdictThatChangedShows) {
                      R"({"outcome": "completed", "property_violations": {"p": 0, "q": 1}})");
   const RunDiff d = DiffRuns(a, b, DiffTolerance{});
   ASSERT_EQ(d.changes.size(), 1u);
-  EXPECT_NE(d.changes[0].figure.find("q"), std::string::npos) << d.changes[0].figure;
+  EXPECT_NE(d.changes[0].figure.find('q'), std::string::npos) << d.changes[0].figure;
   EXPECT_EQ(d.changes[0].band, "exact");
 }
 

@@ -125,8 +125,11 @@ void Monitor::Compile(const Property& p, const Constants& constants) {
     }
     if (other.kind == Operand::Kind::kSignal || other.kind == Operand::Kind::kPrevSignal) {
       const int index = EnumIndex(o.name, kSignals[static_cast<int>(other.signal)].kind);
-      if (index < 0) Fail(p, o.offset, "'" + o.name + "' is not a value of " +
-                                           std::string(kSignals[static_cast<int>(other.signal)].name));
+      if (index < 0) {
+        Fail(p, o.offset,
+             "'" + o.name + "' is not a value of " +
+                 std::string(kSignals[static_cast<int>(other.signal)].name));
+      }
       s->value = index;
       return true;
     }
@@ -187,7 +190,8 @@ void Monitor::Compile(const Property& p, const Constants& constants) {
         op.lo = Resolve(p, n.lo, constants);
         op.hi = Resolve(p, n.hi, constants);
         op.hi_infinite = n.hi.infinite;
-        if (op.hi < op.lo) Fail(p, n.lo.offset, "the interval is empty (its lower bound is above its upper)");
+        if (op.hi < op.lo)
+          Fail(p, n.lo.offset, "the interval is empty (its lower bound is above its upper)");
         if (op.lo > 0.0 && !op.hi_infinite) {
           op.ring = static_cast<int>(rings_.size());
           rings_.emplace_back();
@@ -336,7 +340,8 @@ int Monitor::Step(const Frame& frame) {
 
 std::size_t Monitor::StateBytes(int i) const {
   const Compiled& c = properties_[i];
-  const std::size_t nodes = static_cast<std::size_t>(c.root - c.first + 1);
+  const std::size_t nodes =
+      static_cast<std::size_t>(c.root) - static_cast<std::size_t>(c.first) + 1;
   return nodes * (sizeof(Op) + sizeof(char)) + static_cast<std::size_t>(c.rings) * sizeof(Ring);
 }
 

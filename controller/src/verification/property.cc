@@ -26,6 +26,7 @@ bool IsWordChar(char c) { return std::isalnum(static_cast<unsigned char>(c)) != 
 template <class Enum, int kCount>
 std::vector<std::string> EnumNames() {
   std::vector<std::string> out;
+  out.reserve(kCount);
   for (int i = 0; i < kCount; ++i) out.emplace_back(ToString(static_cast<Enum>(i)));
   return out;
 }
@@ -206,8 +207,8 @@ class Parser {
       } else if (t.kind == Token::Kind::kWord && Contains(constants_, t.text)) {
         b.names.emplace_back(sign, t.text);
       } else if (t.kind == Token::Kind::kWord) {
-        Fail(t.offset, "unknown constant '" + t.text + "' in a time bound (constants: " +
-                           Join(constants_) + ")");
+        Fail(t.offset, "unknown constant '" + t.text +
+                           "' in a time bound (constants: " + Join(constants_) + ")");
       } else {
         Fail(t.offset, "expected a number or a constant in a time bound");
       }
@@ -228,7 +229,8 @@ class Parser {
     Expect(",");
     n->hi = ParseBound(true);
     Expect("]");
-    if (n->lo.names.empty() && n->hi.names.empty() && !n->hi.infinite && n->hi.number < n->lo.number) {
+    if (n->lo.names.empty() && n->hi.names.empty() && !n->hi.infinite &&
+        n->hi.number < n->lo.number) {
       Fail(n->lo.offset, "the interval's lower bound is above its upper bound");
     }
     if (n->lo.names.empty() && n->lo.number < 0.0) {
@@ -464,9 +466,10 @@ class Parser {
       }
     }
     if (!found) {
-      Fail(op.offset, op.kind == Token::Kind::kEnd
-                          ? "the formula ends where a comparison belongs"
-                          : "expected a comparison (<, <=, >, >=, ==, !=), found '" + op.text + "'");
+      Fail(op.offset,
+           op.kind == Token::Kind::kEnd
+               ? "the formula ends where a comparison belongs"
+               : "expected a comparison (<, <=, >, >=, ==, !=), found '" + op.text + "'");
     }
     n.op = Node::Op::kCompare;
     n.offset = op.offset;
@@ -479,8 +482,8 @@ class Parser {
   [[nodiscard]] bool IsCompareAhead(int ahead) const {
     const Token& t = Peek(ahead);
     if (t.kind == Token::Kind::kSymbol) {
-      return t.text == "<" || t.text == "<=" || t.text == ">" || t.text == ">=" ||
-             t.text == "==" || t.text == "!=" || t.text == "(";
+      return t.text == "<" || t.text == "<=" || t.text == ">" || t.text == ">=" || t.text == "==" ||
+             t.text == "!=" || t.text == "(";
     }
     return (t.kind == Token::Kind::kWord && t.text == "in") ||
            (t.kind == Token::Kind::kWord && t.text == "not" && IsWord("in", ahead + 1));
@@ -517,14 +520,14 @@ void CollectSignals(const Formula& f, std::vector<Signal>* out) {
 std::string_view ToString(OnViolation v) { return v == OnViolation::kStop ? "stop" : "record"; }
 
 const std::vector<std::string>& BuiltInConstantNames() {
-  static const std::vector<std::string> names = [] {
-    std::vector<std::string> n = {"potential_snag_n",   "hazardous_n",     "recovery_timeout_s",
-                                  "reply_timeout_s",    "pause_timeout_s", "min_speed_factor",
-                                  "control_period_s",   "pain_enabled",    "strategy"};
+  static const std::vector<std::string> kNames = [] {
+    std::vector<std::string> n = {"potential_snag_n", "hazardous_n",     "recovery_timeout_s",
+                                  "reply_timeout_s",  "pause_timeout_s", "min_speed_factor",
+                                  "control_period_s", "pain_enabled",    "strategy"};
     for (const BodyRegionInfo& r : kBodyRegions) n.push_back(std::string(r.name) + "_limit_n");
     return n;
   }();
-  return names;
+  return kNames;
 }
 
 Formula ParseFormula(const std::string& text, const std::vector<std::string>& known_constants,
@@ -542,12 +545,14 @@ PropertySet ParsePropertySet(const YAML::Node& root, const std::string& file) {
     for (const auto& kv : node) {
       const std::string key = kv.first.Scalar();
       if (Contains(names, key)) {
-        throw YamlError(file, kv.first,
-                        "constant '" + key + "' is already defined (from the trial's configuration)");
+        throw YamlError(
+            file, kv.first,
+            "constant '" + key + "' is already defined (from the trial's configuration)");
       }
       if (FindSignal(key)) throw YamlError(file, kv.first, "'" + key + "' is a signal's name");
       const double v = constants.Double(key, 0.0);
-      if (!std::isfinite(v)) throw YamlError(file, kv.second, "constant '" + key + "' must be finite");
+      if (!std::isfinite(v))
+        throw YamlError(file, kv.second, "constant '" + key + "' must be finite");
       set.constants[key] = v;
       names.push_back(key);
     }
@@ -571,9 +576,9 @@ PropertySet ParsePropertySet(const YAML::Node& root, const std::string& file) {
       throw YamlError(file, m.Node("name"), "property '" + p.name + "' is defined twice");
     }
     p.source = m.String("source", "");
-    p.on_violation =
-        m.Choice("on_violation", "record", {"record", "stop"}) == "stop" ? OnViolation::kStop
-                                                                          : OnViolation::kRecord;
+    p.on_violation = m.Choice("on_violation", "record", {"record", "stop"}) == "stop"
+                         ? OnViolation::kStop
+                         : OnViolation::kRecord;
     const YAML::Node holds = m.Required("holds");
     if (!holds.IsScalar()) throw YamlError(file, holds, "'holds' must be a formula (a string)");
     p.holds = holds.Scalar();

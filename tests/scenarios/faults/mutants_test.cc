@@ -61,11 +61,11 @@ struct Verdicts {
 
 // Runs the set's trial with `mutation` planted and checks its folder as rad verify does.
 Verdicts RunMutated(const scenarios::TrialSet& set, Mutation mutation, const std::string& property,
-             const std::string& folder) {
-  static const auto models = SharedModels::Load(RAD_MODELS_DIR);
+                    const std::string& folder) {
+  static const auto kModels = SharedModels::Load(RAD_MODELS_DIR);
   const RunOptions options = FreshRunOptions(folder);
   TrialResult result;
-  Session session(set, set.trials[0], *models, options);
+  Session session(set, set.trials[0], *kModels, options);
   session.controller().SetMutationForTesting(mutation);
   session.Begin();
   while (session.Step()) {
@@ -73,8 +73,8 @@ Verdicts RunMutated(const scenarios::TrialSet& set, Mutation mutation, const std
   session.End();
   session.WriteOutputs(set, &result);
   int index = -1;
-  for (std::size_t i = 0; i < models->properties.properties.size(); ++i) {
-    if (models->properties.properties[i].name == property) index = static_cast<int>(i);
+  for (std::size_t i = 0; i < kModels->properties.properties.size(); ++i) {
+    if (kModels->properties.properties[i].name == property) index = static_cast<int>(i);
   }
   EXPECT_GE(index, 0) << property << " is not a shipped property";
   Verdicts v;
@@ -83,9 +83,10 @@ Verdicts RunMutated(const scenarios::TrialSet& set, Mutation mutation, const std
       (pv->property == index ? v.online : v.others) += 1;
     }
   }
-  const scenarios::TrialVerdict offline = scenarios::VerifyTrialDir(
-      options.out_dir / set.name / set.trials[0].id, models->properties);
-  for (const auto& p : offline.properties) (p.name == property ? v.offline : v.others) += p.violations;
+  const scenarios::TrialVerdict offline =
+      scenarios::VerifyTrialDir(options.out_dir / set.name / set.trials[0].id, kModels->properties);
+  for (const auto& p : offline.properties)
+    (p.name == property ? v.offline : v.others) += p.violations;
   return v;
 }
 
@@ -102,7 +103,8 @@ scenarios::TrialSet SetFor(int which) { return which == 1 ? PainSet() : SnagSet(
 
 TEST_P(Mutants, TheirPropertyCatchesThemOnlineAndOffline) {
   const Case& c = GetParam();
-  const Verdicts v = RunMutated(SetFor(c.set), c.mutation, c.property, std::string("mutants_") + c.name);
+  const Verdicts v =
+      RunMutated(SetFor(c.set), c.mutation, c.property, std::string("mutants_") + c.name);
   EXPECT_GT(v.online, 0) << c.property << " missed " << c.name << " in the tick";
   EXPECT_GT(v.offline, 0) << c.property << " missed " << c.name << " in the logs";
 }

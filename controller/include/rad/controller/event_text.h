@@ -12,8 +12,8 @@ namespace rad {
 
 // Thresholds the texts quote [N] (the trial's controller.force).
 struct EventTextContext {
-  double potential_snag_n = 15.0;  // [N]
-  double hazardous_n = 35.0;       // [N]
+  double potential_snag_n = 15.0;           // [N]
+  double hazardous_n = 35.0;                // [N]
   std::vector<std::string> property_names;  // the trial's safety properties, by index
 };
 

@@ -80,12 +80,12 @@ std::string_view ToString(PromptKind p);
 
 enum class AbortReason : std::uint8_t {
   kNone = 0,
-  kUserRequest,      // the person asked
-  kRecoveryTimeout,  // autonomous recovery gave up (40 s by default)
-  kMinimumSpeed,     // a gentler speed was asked below the minimum
-  kNoReply,          // the person did not answer in time
-  kSensorFault,      // the force reading was invalid for too long
-  kPoseLost,         // the person's pose was lost for too long while moving
+  kUserRequest,       // the person asked
+  kRecoveryTimeout,   // autonomous recovery gave up (40 s by default)
+  kMinimumSpeed,      // a gentler speed was asked below the minimum
+  kNoReply,           // the person did not answer in time
+  kSensorFault,       // the force reading was invalid for too long
+  kPoseLost,          // the person's pose was lost for too long while moving
   kPropertyViolated,  // a safety property marked `stop` turned false (verification/)
 };
 std::string_view ToString(AbortReason r);

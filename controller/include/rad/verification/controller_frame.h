@@ -8,7 +8,8 @@
 
 namespace rad::verification {
 
-// Sets the time and every signal of `frame` (not its events or requests) from `telemetry` and the force on the person `person_force_n` [N] (NaN where unknown).
+// Sets the time and every signal of `frame` (not its events or requests) from `telemetry` and the
+// force on the person `person_force_n` [N] (NaN where unknown).
 void FillFrame(const ControllerTelemetry& telemetry, const RegionForces& person_force_n,
                Frame* frame);
 

@@ -24,21 +24,21 @@ enum class SignalKind : std::uint8_t {
 };
 
 enum class Signal : std::uint8_t {
-  kForce = 0,        // force_n: filtered end-effector force magnitude [N]
-  kBand,             // band: normal, potential, hazardous
-  kState,            // state: the controller state after the tick
-  kCompliant,        // compliant: the impedance is in compliance mode
-  kSpeedFactor,      // speed_factor [fraction of the dressing speed]
-  kPathProgress,     // path_progress_m: distance the reference has advanced along the path [m]
-  kEeSpeed,          // ee_speed_mps: measured end-effector speed [m/s]
-  kReferenceSpeed,   // reference_speed_mps [m/s]
-  kCommandTorque,    // command_torque_nm: norm of the commanded joint torques [Nm]
-  kHomeDistance,     // home_distance_m: the reference (commanded point) to home [m]
-  kRecovering,       // recovering: autonomous recovery is running (its 40 s clock runs)
-  kWaypoint,         // waypoint: last waypoint reached, -1 none
-  kPersonHand,       // person_hand_force_n ... person_shoulder_torso_force_n: force on the
-  kPersonForearm,    //   person per body region (kBodyRegions' order) [N]; NaN when unknown
-  kPersonElbow,      //   (the real arm does not measure it)
+  kForce = 0,       // force_n: filtered end-effector force magnitude [N]
+  kBand,            // band: normal, potential, hazardous
+  kState,           // state: the controller state after the tick
+  kCompliant,       // compliant: the impedance is in compliance mode
+  kSpeedFactor,     // speed_factor [fraction of the dressing speed]
+  kPathProgress,    // path_progress_m: distance the reference has advanced along the path [m]
+  kEeSpeed,         // ee_speed_mps: measured end-effector speed [m/s]
+  kReferenceSpeed,  // reference_speed_mps [m/s]
+  kCommandTorque,   // command_torque_nm: norm of the commanded joint torques [Nm]
+  kHomeDistance,    // home_distance_m: the reference (commanded point) to home [m]
+  kRecovering,      // recovering: autonomous recovery is running (its 40 s clock runs)
+  kWaypoint,        // waypoint: last waypoint reached, -1 none
+  kPersonHand,      // person_hand_force_n ... person_shoulder_torso_force_n: force on the
+  kPersonForearm,   //   person per body region (kBodyRegions' order) [N]; NaN when unknown
+  kPersonElbow,     //   (the real arm does not measure it)
   kPersonUpperArm,
   kPersonShoulderTorso,
 };

@@ -27,7 +27,7 @@ struct TimeSample {
   double ee_speed_mps = 0.0;            // measured end-effector speed [m/s]
   double speed_factor = 1.0;            // [fraction of the dressing speed]
   ControllerState state = ControllerState::kIdle;
-  int waypoint = -1;                    // last waypoint reached, -1 none
+  int waypoint = -1;  // last waypoint reached, -1 none
   ForceBand band = ForceBand::kNormal;
   bool compliant = false;               // compliance mode
   bool recovering = false;              // autonomous recovery running

@@ -23,10 +23,10 @@
 #include "rad/hw/lossy_backend.h"
 #include "rad/hw/realtime_loop.h"
 #include "rad/runner/trial_runner.h"
-#include "rad/verification/monitor.h"
 #include "rad/scenarios/participant.h"
 #include "rad/scenarios/writers.h"
 #include "rad/sim/sim_backend.h"
+#include "rad/verification/monitor.h"
 
 namespace rad::runner {
 

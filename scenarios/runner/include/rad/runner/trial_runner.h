@@ -68,8 +68,8 @@ struct TrialResult {
   scenarios::TrialRecord record;
   scenarios::TrialSummary summary;
   scenarios::TrialVerdict verdict;  // the safety properties over the trial's logs
-  std::string error;         // non-empty when the trial could not run (the run goes on)
-  double wall_time_s = 0.0;  // [s]
+  std::string error;                // non-empty when the trial could not run (the run goes on)
+  double wall_time_s = 0.0;         // [s]
   int mujoco_warnings = 0;
 };
 
