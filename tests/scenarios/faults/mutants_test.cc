@@ -109,13 +109,15 @@ TEST_P(Mutants, TheirPropertyCatchesThemOnlineAndOffline) {
   EXPECT_GT(v.offline, 0) << c.property << " missed " << c.name << " in the logs";
 }
 
-TEST_P(Mutants, TheRealControllerViolatesNothingOnTheSameTrial) {
-  const Case& c = GetParam();
-  const Verdicts v =
-      RunMutated(SetFor(c.set), Mutation::kNone, c.property, std::string("mutants_none_") + c.name);
-  EXPECT_EQ(v.online, 0);
-  EXPECT_EQ(v.offline, 0);
-  EXPECT_EQ(v.others, 0);
+// The same trials, nothing planted: no property is violated, either way (each trial once).
+TEST(UnplantedController, ViolatesNothingOnTheMutantsTrials) {
+  for (int which = 0; which < 3; ++which) {
+    SCOPED_TRACE(which);
+    const Verdicts v = RunMutated(SetFor(which), Mutation::kNone, "pause_on_hazardous_force",
+                                  "mutants_none_" + std::to_string(which));
+    EXPECT_EQ(v.online + v.others, 0);
+    EXPECT_EQ(v.offline, 0);
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(
