@@ -2,8 +2,9 @@
 # Sets up the machine, builds rad and runs every test. Exits non-zero on any failure.
 #   ./scripts/test.sh                     the whole suite (Release build in build/)
 #   ./scripts/test.sh --sanitize          the same under AddressSanitizer + UBSan (build-asan/),
-#                                         but for the two wall-clock timing runs, and with 200
-#                                         random traces in the property test instead of 1,000
+#                                         but for the two wall-clock timing runs and the two long
+#                                         physics runs (label long), and with 120 random traces
+#                                         in the property test instead of 1,000
 #   ./scripts/test.sh --sanitize --subset under the sanitizers, only the controller, dialogue,
 #                                         scenarios (without the runner), fuzz-corpus and CLI tests
 set -euo pipefail
@@ -26,15 +27,15 @@ fi
 
 ./scripts/setup.sh
 # Per-test limit [s]: the longest test, the random-trace property test, takes about 1 min (1,000
-# traces) and about 2 min instrumented (200 traces) here.
+# traces) and about 1 min instrumented (120 traces) here.
 timeout_s=600
 [ "$sanitize" -eq 0 ] || timeout_s=1200
 ctest_args=(--output-on-failure -j "$(nproc)" --timeout "$timeout_s")
 if [ "$sanitize" -eq 1 ]; then
   export BUILD_DIR=build-asan
-  # The instrumentation makes each random trace about 15 times slower; 200 of them still reach
-  # every ending, and the normal suite runs 1,000.
-  export RAD_PROPERTY_TRACES=${RAD_PROPERTY_TRACES:-200}
+  # The instrumentation makes each random trace about 15 times slower; 120 of them still reach
+  # every ending (the test checks it), and the normal suite runs 1,000.
+  export RAD_PROPERTY_TRACES=${RAD_PROPERTY_TRACES:-120}
   # A leak at exit is a finding too; UBSan stops at the first report with a stack.
   export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=0}
   export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
@@ -54,8 +55,9 @@ if [ "$sanitize" -eq 1 ]; then
   fi
   ./scripts/build.sh -DRAD_SANITIZE=ON -DRAD_BUILD_BENCHMARKS=OFF
   # The two 10 s wall-clock runs (label realtime) measure timing, which the instrumentation
-  # changes; they run in the normal suite.
-  ctest_args+=(-LE realtime)
+  # changes, and the two long physics runs (label long: 20 tube dressings, 100 s of stepping)
+  # repeat at length what shorter instrumented tests cover; all four run in the normal suite.
+  ctest_args+=(-LE "realtime|long")
 else
   ./scripts/build.sh
 fi
