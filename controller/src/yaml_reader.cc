@@ -228,4 +228,16 @@ void YamlMap::Finish() const {
   }
 }
 
+YAML::Node MergeYaml(const YAML::Node& base, const YAML::Node& over) {
+  if (!over.IsDefined() || over.IsNull()) return YAML::Clone(base);
+  // A key the base leaves to its default: an invalid node (IsMap would throw).
+  if (!base.IsDefined() || !base.IsMap() || !over.IsMap()) return YAML::Clone(over);
+  YAML::Node out = YAML::Clone(base);
+  for (const auto& kv : over) {
+    const std::string key = kv.first.Scalar();
+    out[key] = MergeYaml(base[key], kv.second);
+  }
+  return out;
+}
+
 }  // namespace rad

@@ -16,5 +16,6 @@ void AddRunCommands(CLI::App& app, Handler* handler);     // rad run|paper|diff|
 void AddHwCommands(CLI::App& app, Handler* handler);      // rad hw
 void AddChatCommands(CLI::App& app, Handler* handler);    // rad chat
 void AddVerifyCommands(CLI::App& app, Handler* handler);  // rad verify
+void AddStudyCommands(CLI::App& app, Handler* handler);   // rad study
 
 }  // namespace rad::app

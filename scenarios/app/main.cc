@@ -18,6 +18,7 @@ int Run(int argc, char** argv) {
   rad::app::AddHwCommands(app, &handler);
   rad::app::AddChatCommands(app, &handler);
   rad::app::AddVerifyCommands(app, &handler);
+  rad::app::AddStudyCommands(app, &handler);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

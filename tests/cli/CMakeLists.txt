@@ -20,3 +20,9 @@ add_test(NAME cli_verify
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/verify.sh $<TARGET_FILE:rad>
                  ${PROJECT_BINARY_DIR}/test_scratch/cli/verify)
 set_tests_properties(cli_verify PROPERTIES LABELS cli TIMEOUT 600)
+
+# rad study: a small paired study, its resume after a lost trial, bad input.
+add_test(NAME cli_study
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/study.sh $<TARGET_FILE:rad>
+                 ${PROJECT_BINARY_DIR}/test_scratch/cli/study)
+set_tests_properties(cli_study PROPERTIES LABELS cli TIMEOUT 600)

@@ -22,8 +22,8 @@ class Progress {
     const double elapsed =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
     const double eta = done_ > 0 ? elapsed / done_ * (total_ - done_) : 0.0;
-    std::fprintf(stderr, "\r[%d/%d] %-40s elapsed %5.0f s, about %4.0f s left   ", done_, total_,
-                 label.c_str(), elapsed, eta);
+    std::fprintf(stderr, "\r[%d/%d] %-40s %5.2f trials/s, elapsed %5.0f s, about %4.0f s left   ",
+                 done_, total_, label.c_str(), elapsed > 0.0 ? done_ / elapsed : 0.0, elapsed, eta);
     if (done_ == total_) std::fprintf(stderr, "\n");
     std::fflush(stderr);
   }
@@ -64,7 +64,9 @@ std::vector<SetResult> RunSets(const std::vector<scenarios::TrialSet>& sets,
     for (std::size_t j = next++; j < jobs.size(); j = next++) {
       const Job& job = jobs[j];
       const auto* trial = out[job.set].trials[job.slot];
-      out[job.set].results[job.slot] = RunTrial(sets[job.set], *trial, models, options.run);
+      TrialResult& r = out[job.set].results[job.slot];
+      r = RunTrial(sets[job.set], *trial, models, options.run);
+      if (!options.keep_records) r.record = scenarios::TrialRecord{};  // on disk already
       progress.Done(sets[job.set].name + "/" + trial->id);
     }
   };

@@ -97,19 +97,6 @@ sim::SnagConfig ToSimSnag(const SnagSpec& spec, int index, const std::array<doub
   return s;
 }
 
-// Deep merge: mappings key by key, anything else replaced.
-YAML::Node Merge(const YAML::Node& base, const YAML::Node& over) {
-  if (!over.IsDefined() || over.IsNull()) return YAML::Clone(base);
-  // A key the shipped file leaves to its default: base is an invalid node (IsMap would throw).
-  if (!base.IsDefined() || !base.IsMap() || !over.IsMap()) return YAML::Clone(over);
-  YAML::Node out = YAML::Clone(base);
-  for (const auto& kv : over) {
-    const std::string key = kv.first.Scalar();
-    out[key] = Merge(base[key], kv.second);
-  }
-  return out;
-}
-
 }  // namespace
 
 std::array<double, 3> SegmentLengths(const sim::SimConfig& c) {
@@ -119,7 +106,7 @@ std::array<double, 3> SegmentLengths(const sim::SimConfig& c) {
 sim::SimConfig BuildSimConfig(const TrialSet& set, const TrialSpec& trial,
                               const std::string& models_dir) {
   const std::string shipped = models_dir + "/scene/sim.yaml";
-  YAML::Node node = Merge(LoadYamlFile(shipped), set.sim);
+  YAML::Node node = MergeYaml(LoadYamlFile(shipped), set.sim);
   sim::SimConfig c =
       sim::SimConfigFromString(scenarios::EmitYaml(node), set.source_file + " (sim)", models_dir);
   c.seed = trial.seed;

@@ -19,6 +19,10 @@ YAML::Node LoadYamlFile(const std::string& path);
 // Parses `text`; `source_name` stands for the file in messages. @throws ConfigError.
 YAML::Node LoadYamlString(const std::string& text, const std::string& source_name);
 
+// Deep merge: `over`'s mappings key by key into `base`'s, anything else replaced; a null or
+// missing `over` keeps `base`. Both are left unchanged.
+YAML::Node MergeYaml(const YAML::Node& base, const YAML::Node& over);
+
 // An error located at `node` in `file`.
 ConfigError YamlError(const std::string& file, const YAML::Node& node, const std::string& what);
 

@@ -16,6 +16,9 @@ struct BatchOptions {
   std::string only_trial;       // run just this trial id (empty: all)
   int max_trials_per_set = -1;  // > 0: the first N trials of each set (a quick subset)
   bool progress = true;         // print progress on stderr when it is a terminal
+  // Keep each trial's record (events, samples) in memory after its files are written; a study
+  // of thousands of trials does not, so its memory stays flat.
+  bool keep_records = true;
 };
 
 struct SetResult {

@@ -1,0 +1,50 @@
+#!/usr/bin/env bash
+# rad study end to end: a small study runs and writes study.json and report.md; run again after
+# losing a trial (as after a kill) it runs only that trial and study.json is byte-identical;
+# another study in the same folder and a malformed study file exit 2 with a message.
+# usage: study.sh RAD SCRATCH_DIR
+set -euo pipefail
+if [ $# -ne 2 ]; then
+  echo "usage: $0 RAD SCRATCH_DIR" >&2
+  exit 2
+fi
+study=$(cd "$(dirname "$0")/data" && pwd)/tiny_study.yaml
+# shellcheck source=cli_lib.sh
+source "$(dirname "$0")/cli_lib.sh"
+cli_setup "$1" "$2"
+
+[ "$(exit_code "$rad" study "$study" --out s --jobs 2 --quiet)" = 0 ] || { cat err.txt; fail "the study"; }
+grep -q "0 already done, 6 to run" out.txt || fail "first run: $(cat out.txt)"
+test -s s/study.json && test -s s/report.md || fail "no study.json or report.md"
+python3 - <<'PY' || fail "study.json: $(head -c 400 s/study.json)"
+import json
+d = json.load(open("s/study.json"))
+assert [a["name"] for a in d["arms"]] == ["ask", "alone"]
+assert d["paired_differences"][0]["arm"] == "alone"
+assert len(d["paired_differences"][0]["completion_rate"]["ci95"]) == 2
+assert d["arms"][0]["snags_mean"] >= 1.0, d["arms"][0]["snags_mean"]  # every trial has a snag
+PY
+# Trial 2 of every arm meets the same participant (common random numbers).
+for key in posture reaction_delay_s fixing_time_s; do
+  a=$(grep -m1 "      $key:" s/ask/t0002/scenario.resolved.yaml)
+  b=$(grep -m1 "      $key:" s/alone/t0002/scenario.resolved.yaml)
+  [ "$a" = "$b" ] || fail "arms differ in $key: '$a' vs '$b'"
+done
+cp s/study.json first.json
+rm -rf s/alone/t0002
+[ "$(exit_code "$rad" study "$study" --out s --quiet)" = 0 ] || { cat err.txt; fail "the resumed study"; }
+grep -q "5 already done, 1 to run" out.txt || fail "resume: $(cat out.txt)"
+cmp -s first.json s/study.json || fail "the resumed study.json differs from the uninterrupted one"
+
+# Bad input: exit 2, the file or the folder named.
+sed 's/^seed: 11/seed: 12/' "$study" >other.yaml
+[ "$(exit_code "$rad" study other.yaml --out s)" = 2 ] || fail "another study in the same folder"
+grep -q "holds another study" err.txt || fail "other study message: $(cat err.txt)"
+sed 's/^  reaction_delay_s:/  reaction_time_s:/' "$study" >bad.yaml
+[ "$(exit_code "$rad" study bad.yaml --out b)" = 2 ] || fail "an unknown population key"
+grep -q "bad.yaml:9:3: unknown key 'population.reaction_time_s'" err.txt ||
+  fail "unknown key message: $(cat err.txt)"
+sed 's/{uniform: \[0.5, 1.0\]}/{uniform: [1.0, 0.5]}/' "$study" >bad2.yaml
+[ "$(exit_code "$rad" study bad2.yaml --out b)" = 2 ] || fail "lo above hi"
+grep -q "bad2.yaml:9:" err.txt || fail "lo above hi message: $(cat err.txt)"
+echo "study.sh: all checks passed"
