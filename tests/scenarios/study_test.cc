@@ -1,0 +1,167 @@
+// Studies: the file's strictness, common random numbers across arms, the distributions, and the
+// bootstrap against known answers.
+#include "rad/scenarios/study.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "rad/common/config_error.h"
+#include "rad/common/yaml_reader.h"
+
+namespace rad::scenarios {
+namespace {
+
+StudySpec Parse(const std::string& yaml) {
+  return ParseStudy(LoadYamlString(yaml, "study.yaml"), "study.yaml");
+}
+
+constexpr const char* kStudy = R"(study: s
+seed: 5
+trials_per_arm: 40
+population:
+  posture: {choice: {neutral: 0.5, elbow_flexion: 0.5}}
+  reaction_delay_s: {uniform: [0.5, 3.0]}
+  typing_speed_cps: {normal: {mean: 6, sd: 2, min: 2, max: 12}}
+hazards:
+  snags_per_trial: {uniform_int: [0, 3]}
+  snag:
+    stiffness_n_per_m: {uniform: [500, 1500]}
+    release: retract
+    retract_distance_m: 0.05
+    response: assist
+arms:
+  - {name: ask, mode: human}
+  - {name: alone, mode: autonomous}
+  - {name: none, mode: baseline}
+)";
+
+TEST(Study, EveryArmMeetsTheSameParticipantsAndSnags) {
+  const StudySpec spec = Parse(kStudy);
+  const std::vector<TrialSet> sets = StudySets(spec);
+  ASSERT_EQ(sets.size(), 3u);
+  int snags = 0;
+  for (int i = 0; i < spec.trials_per_arm; ++i) {
+    const TrialSpec& a = sets[0].trials[i];
+    for (const TrialSet& other : sets) {
+      const TrialSpec& b = other.trials[i];
+      EXPECT_EQ(a.id, b.id);
+      EXPECT_EQ(a.seed, b.seed);
+      EXPECT_EQ(a.participant.posture, b.participant.posture);
+      EXPECT_EQ(a.participant.reaction_delay_s, b.participant.reaction_delay_s);
+      ASSERT_EQ(a.snags.size(), b.snags.size());
+      for (std::size_t k = 0; k < a.snags.size(); ++k) {
+        EXPECT_EQ(a.snags[k].stiffness_n_per_m, b.snags[k].stiffness_n_per_m);
+        EXPECT_EQ(a.snags[k].where.path_fraction, b.snags[k].where.path_fraction);
+      }
+    }
+    snags += static_cast<int>(a.snags.size());
+    // The person frees it in the arms that never retract; a retraction does where one happens.
+    for (const SnagSpec& s : sets[0].trials[i].snags) EXPECT_EQ(s.release, ReleaseRule::kPerson);
+    for (const SnagSpec& s : sets[1].trials[i].snags) EXPECT_EQ(s.release, ReleaseRule::kRetract);
+  }
+  EXPECT_GT(snags, spec.trials_per_arm / 2);  // the hazards were sampled, not all empty
+  // And the same file gives the same study.
+  const std::vector<TrialSet> again = StudySets(Parse(kStudy));
+  EXPECT_EQ(EmitYaml(ToYaml(again[1])), EmitYaml(ToYaml(sets[1])));
+}
+
+TEST(Study, DistributionsStayInTheirBoundsAndHonourTheirWeights) {
+  std::mt19937_64 rng(1);
+  const StudySpec spec = Parse(kStudy);
+  const Distribution& speed = spec.participant.at("typing_speed_cps");
+  const Distribution& posture = spec.participant.at("posture");
+  int neutral = 0;
+  double sum = 0.0;
+  for (int i = 0; i < 4000; ++i) {
+    const double v = speed.Sample(rng);
+    ASSERT_GE(v, 2.0);
+    ASSERT_LE(v, 12.0);
+    sum += v;
+    neutral += posture.SampleName(rng) == "neutral" ? 1 : 0;
+  }
+  EXPECT_NEAR(sum / 4000.0, 6.0, 0.15);
+  EXPECT_NEAR(neutral / 4000.0, 0.5, 0.03);
+}
+
+struct BadStudy {
+  const char* replace;  // text in kStudy
+  const char* with;
+  int line;
+  const char* message;
+};
+
+class BadStudies : public ::testing::TestWithParam<BadStudy> {};
+
+TEST_P(BadStudies, AreRejectedAtFileAndLine) {
+  std::string text = kStudy;
+  const BadStudy& c = GetParam();
+  const auto at = text.find(c.replace);
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, std::string(c.replace).size(), c.with);
+  try {
+    Parse(text);
+    FAIL() << "accepted:\n" << text;
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.line(), c.line) << e.what();
+    EXPECT_NE(std::string(e.what()).find(c.message), std::string::npos) << e.what();
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Cases, BadStudies,
+    ::testing::Values(
+        BadStudy{"  reaction_delay_s:", "  reaction_time_s:", 6, "unknown key"},
+        BadStudy{"[0.5, 3.0]", "[3.0, 0.5]", 6, "lo above hi"},
+        BadStudy{"neutral: 0.5, elbow_flexion: 0.5", "neutral: 0, elbow_flexion: 0", 5,
+                 "sum to zero"},
+        BadStudy{"{uniform_int: [0, 3]}", "{poisson: 2}", 9, "must be a number"},
+        BadStudy{"    stiffness_n_per_m:", "    stiffness:", 11, "unknown key"},
+        BadStudy{"mode: baseline", "mode: reckless", 18, "mode"},
+        BadStudy{"name: none", "name: ask", 18, "unique"},
+        BadStudy{"trials_per_arm: 40", "trials_per_arm: 0", 3, "trials_per_arm"}));
+
+// The bootstrap against known answers.
+TEST(Bootstrap, IdenticalArmsShowNoDifference) {
+  const std::vector<double> zero(100, 0.0);
+  const Interval ci = BootstrapMean(zero, 2000, 3);
+  EXPECT_EQ(ci.estimate, 0.0);
+  EXPECT_EQ(ci.lo, 0.0);
+  EXPECT_EQ(ci.hi, 0.0);
+}
+
+TEST(Bootstrap, FindsAKnownDifferenceAndCoversTheTruthAtAboutTheStatedRate) {
+  // Paired differences drawn around a true mean of 0.5: the interval excludes 0 and, over many
+  // repetitions, covers 0.5 about 95 % of the time.
+  int covered = 0;
+  int excludes_zero = 0;
+  constexpr int kRepeats = 200;
+  for (int r = 0; r < kRepeats; ++r) {
+    std::mt19937_64 rng(100 + r);
+    std::normal_distribution<double> d(0.5, 1.0);
+    std::vector<double> x(80);
+    for (double& v : x) v = d(rng);
+    const Interval ci = BootstrapMean(x, 1000, r);
+    covered += ci.lo <= 0.5 && 0.5 <= ci.hi ? 1 : 0;
+    excludes_zero += ci.lo > 0.0 ? 1 : 0;
+  }
+  EXPECT_GE(covered, static_cast<int>(0.90 * kRepeats));
+  EXPECT_LE(covered, static_cast<int>(0.99 * kRepeats));
+  EXPECT_GE(excludes_zero, static_cast<int>(0.95 * kRepeats));  // power at n = 80, d = 0.5
+}
+
+TEST(Bootstrap, IsReproducibleForItsSeed) {
+  const std::vector<double> x = {1, 2, 3, 4, 5, 6, 7, 8};
+  const Interval a = BootstrapMean(x, 500, 9);
+  const Interval b = BootstrapMean(x, 500, 9);
+  EXPECT_EQ(a.lo, b.lo);
+  EXPECT_EQ(a.hi, b.hi);
+  EXPECT_LT(a.lo, 4.5);
+  EXPECT_GT(a.hi, 4.5);
+}
+
+}  // namespace
+}  // namespace rad::scenarios
