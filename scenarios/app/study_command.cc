@@ -35,13 +35,13 @@ std::string ReadText(const std::string& path) {
 int RunStudy(const StudyArgs& a) {
   scenarios::StudySpec spec = scenarios::LoadStudy(a.file);
   if (a.trials > 0) spec.trials_per_arm = a.trials;
-  const std::filesystem::path out =
-      a.out.empty() ? std::filesystem::path("results/studies") / spec.name
-                    : std::filesystem::path(a.out);
+  const std::filesystem::path out = a.out.empty()
+                                        ? std::filesystem::path("results/studies") / spec.name
+                                        : std::filesystem::path(a.out);
   // The folder remembers its study: resuming with another file (or another --trials) would mix
   // two studies' trials.
-  const std::string text = ReadText(a.file) + "# trials_per_arm used: " +
-                           std::to_string(spec.trials_per_arm) + "\n";
+  const std::string text =
+      ReadText(a.file) + "# trials_per_arm used: " + std::to_string(spec.trials_per_arm) + "\n";
   const std::filesystem::path stamp = out / "study.yaml";
   if (std::filesystem::exists(stamp) && ReadText(stamp.string()) != text) {
     std::cerr << "rad: " << out.string() << " holds another study (or other --trials): "

@@ -61,9 +61,10 @@ Distribution ParseDistribution(const YAML::Node& node, const std::string& file,
   for (const char* k : kinds) found += m.Has(k) ? 1 : 0;
   if (found != 1) {
     throw YamlError(file, node,
-                    "'" + key + "' must be a number, a name, or one of {uniform: [lo, hi]}, "
-                    "{normal: {mean, sd, min, max}}, {uniform_int: [lo, hi]}, "
-                    "{choice: {name: weight, ...}}");
+                    "'" + key +
+                        "' must be a number, a name, or one of {uniform: [lo, hi]}, "
+                        "{normal: {mean, sd, min, max}}, {uniform_int: [lo, hi]}, "
+                        "{choice: {name: weight, ...}}");
   }
   if (m.Has("uniform") || m.Has("uniform_int")) {
     const bool integer = m.Has("uniform_int");
@@ -126,7 +127,8 @@ std::map<std::string, Distribution> ParseFactors(const YAML::Node& node, const s
     if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
       std::string list;
       for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-      throw YamlError(file, kv.first, "unknown key '" + where + "." + key + "' (known: " + list + ")");
+      throw YamlError(file, kv.first,
+                      "unknown key '" + where + "." + key + "' (known: " + list + ")");
     }
     out[key] = ParseDistribution(kv.second, file, where + "." + key);
   }
@@ -348,12 +350,12 @@ StudySpec ParseStudy(const YAML::Node& root, const std::string& file) {
     throw YamlError(file, s.controller, "'controller' must be a mapping");
   }
   s.sim = YAML::Clone(m.Node("sim"));
-  s.participant = ParseFactors(m.Node("population"), file, "population",
-                               Keys(ParticipantFields(), {}, {}));
+  s.participant =
+      ParseFactors(m.Node("population"), file, "population", Keys(ParticipantFields(), {}, {}));
   YamlMap hazards = m.Map("hazards");
   const YAML::Node count = hazards.Node("snags_per_trial");
-  s.snags_per_trial = count ? ParseDistribution(count, file, "hazards.snags_per_trial")
-                            : Distribution{};
+  s.snags_per_trial =
+      count ? ParseDistribution(count, file, "hazards.snags_per_trial") : Distribution{};
   s.snag = ParseFactors(hazards.Node("snag"), file, "hazards.snag",
                         Keys(SnagFields(), {"path_fraction"}, {}));
   if (!s.snag.contains("path_fraction")) {
@@ -403,8 +405,9 @@ std::vector<TrialSet> StudySets(const StudySpec& spec) {
     n["set"] = arm.name;
     n["description"] = spec.name + ": arm " + arm.name;
     YAML::Node controller = MergeYaml(spec.controller, arm.controller);
-    n["controller"] = controller.IsDefined() && !controller.IsNull() ? controller
-                                                                     : YAML::Node(YAML::NodeType::Map);
+    n["controller"] = controller.IsDefined() && !controller.IsNull()
+                          ? controller
+                          : YAML::Node(YAML::NodeType::Map);
     if (spec.sim.IsDefined() && !spec.sim.IsNull()) n["sim"] = YAML::Clone(spec.sim);
     n["defaults"]["mode"] = std::string(ToString(arm.mode));
     n["defaults"]["time_limit_s"] = spec.time_limit_s;
@@ -418,7 +421,8 @@ std::vector<TrialSet> StudySets(const StudySpec& spec) {
       for (const auto& [key, value] : d.participant) t["participant"][key] = Scalar(value);
       // A strategy that never retracts (human, pain, baseline): the same snag is one the person
       // frees (when asked, or on their own without prompts), as a retraction would elsewhere.
-      const bool retracts = arm.mode == StrategyMode::kAutonomous || arm.mode == StrategyMode::kHybrid;
+      const bool retracts =
+          arm.mode == StrategyMode::kAutonomous || arm.mode == StrategyMode::kHybrid;
       YAML::Node snags(YAML::NodeType::Sequence);
       for (auto snag : d.snags) {
         if (!retracts && snag.contains("release") && snag["release"] == "retract") {
@@ -520,10 +524,12 @@ nlohmann::ordered_json StudyResults(const StudySpec& spec, const std::filesystem
     arm["above_limit_s_mean"] = Mean(column(v, &TrialOutcome::above_limit_s));
     arm["snags_mean"] = Mean(column(v, &TrialOutcome::snags));
     const std::vector<double> res = column(v, &TrialOutcome::resolution_s);
-    arm["resolution_s_median"] = res.empty() ? nlohmann::ordered_json() : nlohmann::ordered_json(Quantile(res, 0.5));
+    arm["resolution_s_median"] =
+        res.empty() ? nlohmann::ordered_json() : nlohmann::ordered_json(Quantile(res, 0.5));
     arm["prompts_mean"] = Mean(column(v, &TrialOutcome::prompts));
     arm["task_time_s_median"] = Quantile(column(v, &TrialOutcome::duration_s), 0.5);
-    arm["property_violations"] = std::accumulate(v.begin(), v.end(), 0.0, [](double s, const TrialOutcome& o) { return s + o.violations; });
+    arm["property_violations"] = std::accumulate(
+        v.begin(), v.end(), 0.0, [](double s, const TrialOutcome& o) { return s + o.violations; });
     j["arms"].push_back(arm);
   }
   // Paired differences with the first arm: trial i against trial i.
@@ -605,13 +611,15 @@ nlohmann::ordered_json StudyResults(const StudySpec& spec, const std::filesystem
 std::string FormatStudyReport(const StudySpec& spec, const nlohmann::ordered_json& r) {
   std::string out = "# Study " + spec.name + "\n\n";
   if (!spec.description.empty()) out += spec.description + "\n\n";
-  out += std::to_string(spec.trials_per_arm) + " paired trials per arm (trial i of every arm "
+  out += std::to_string(spec.trials_per_arm) +
+         " paired trials per arm (trial i of every arm "
          "meets the same sampled participant and snags; study seed " +
          std::to_string(spec.seed) + ").\n\n";
-  out += "| Arm | Mode | Completed | Aborted | E-stop | Person peak median / p95 / max (N) | "
-         "Above limit (s, mean) | Snags (mean) | Resolution (s, median) | Prompts (mean) | "
-         "Task time (s, median) | Property violations |\n"
-         "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  out +=
+      "| Arm | Mode | Completed | Aborted | E-stop | Person peak median / p95 / max (N) | "
+      "Above limit (s, mean) | Snags (mean) | Resolution (s, median) | Prompts (mean) | "
+      "Task time (s, median) | Property violations |\n"
+      "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& a : r["arms"]) {
     const auto& p = a["person_peak_n"];
     out += "| " + a["name"].get<std::string>() + " | " + a["mode"].get<std::string>() + " | " +
@@ -621,8 +629,8 @@ std::string FormatStudyReport(const StudySpec& spec, const nlohmann::ordered_jso
            Fixed(a["above_limit_s_mean"], 2) + " | " + Fixed(a["snags_mean"], 2) + " | " +
            (a["resolution_s_median"].is_null() ? std::string("-")
                                                : Fixed(a["resolution_s_median"], 1)) +
-           " | " + Fixed(a["prompts_mean"], 2) + " | " + Fixed(a["task_time_s_median"], 1) +
-           " | " + Fixed(a["property_violations"], 0) + " |\n";
+           " | " + Fixed(a["prompts_mean"], 2) + " | " + Fixed(a["task_time_s_median"], 1) + " | " +
+           Fixed(a["property_violations"], 0) + " |\n";
   }
   out += "\nAborts by cause: ";
   std::string causes;
@@ -657,18 +665,22 @@ std::string FormatStudyReport(const StudySpec& spec, const nlohmann::ordered_jso
            line("prompts", d["prompts"], 1.0, " per trial", 2) + "; " +
            line("task time", d["task_time_s"], 1.0, " s", 1) + ".\n";
   }
-  out += "\n## Pareto front\n\nArms no other arm beats on all of lower peak force on the person, "
-         "fewer prompts and more completed dressings: ";
+  out +=
+      "\n## Pareto front\n\nArms no other arm beats on all of lower peak force on the person, "
+      "fewer prompts and more completed dressings: ";
   std::string front;
-  for (const auto& n : r["pareto_front"]) front += (front.empty() ? "" : ", ") + n.get<std::string>();
-  out += front + ".\n\n## Sensitivity\n\nSpearman's rank correlation of each sampled factor with "
+  for (const auto& n : r["pareto_front"])
+    front += (front.empty() ? "" : ", ") + n.get<std::string>();
+  out += front +
+         ".\n\n## Sensitivity\n\nSpearman's rank correlation of each sampled factor with "
          "the peak force on the person and with completion, pooled over the arms:\n\n"
          "| Factor | rho (person peak) | rho (completed) |\n|---|---|---|\n";
   for (const auto& f : r["sensitivity"]) {
-    out += "| " + f["factor"].get<std::string>() + " | " +
-           (f["rho_person_peak_n"].is_null() ? std::string("-") : Fixed(f["rho_person_peak_n"], 2)) +
-           " | " + (f["rho_completed"].is_null() ? std::string("-") : Fixed(f["rho_completed"], 2)) +
-           " |\n";
+    out +=
+        "| " + f["factor"].get<std::string>() + " | " +
+        (f["rho_person_peak_n"].is_null() ? std::string("-") : Fixed(f["rho_person_peak_n"], 2)) +
+        " | " + (f["rho_completed"].is_null() ? std::string("-") : Fixed(f["rho_completed"], 2)) +
+        " |\n";
   }
   return out;
 }

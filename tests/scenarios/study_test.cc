@@ -113,16 +113,15 @@ TEST_P(BadStudies, AreRejectedAtFileAndLine) {
 
 INSTANTIATE_TEST_SUITE_P(
     Cases, BadStudies,
-    ::testing::Values(
-        BadStudy{"  reaction_delay_s:", "  reaction_time_s:", 6, "unknown key"},
-        BadStudy{"[0.5, 3.0]", "[3.0, 0.5]", 6, "lo above hi"},
-        BadStudy{"neutral: 0.5, elbow_flexion: 0.5", "neutral: 0, elbow_flexion: 0", 5,
-                 "sum to zero"},
-        BadStudy{"{uniform_int: [0, 3]}", "{poisson: 2}", 9, "must be a number"},
-        BadStudy{"    stiffness_n_per_m:", "    stiffness:", 11, "unknown key"},
-        BadStudy{"mode: baseline", "mode: reckless", 18, "mode"},
-        BadStudy{"name: none", "name: ask", 18, "unique"},
-        BadStudy{"trials_per_arm: 40", "trials_per_arm: 0", 3, "trials_per_arm"}));
+    ::testing::Values(BadStudy{"  reaction_delay_s:", "  reaction_time_s:", 6, "unknown key"},
+                      BadStudy{"[0.5, 3.0]", "[3.0, 0.5]", 6, "lo above hi"},
+                      BadStudy{"neutral: 0.5, elbow_flexion: 0.5", "neutral: 0, elbow_flexion: 0",
+                               5, "sum to zero"},
+                      BadStudy{"{uniform_int: [0, 3]}", "{poisson: 2}", 9, "must be a number"},
+                      BadStudy{"    stiffness_n_per_m:", "    stiffness:", 11, "unknown key"},
+                      BadStudy{"mode: baseline", "mode: reckless", 18, "mode"},
+                      BadStudy{"name: none", "name: ask", 18, "unique"},
+                      BadStudy{"trials_per_arm: 40", "trials_per_arm: 0", 3, "trials_per_arm"}));
 
 // The bootstrap against known answers.
 TEST(Bootstrap, IdenticalArmsShowNoDifference) {

@@ -43,9 +43,9 @@ struct Distribution {
 };
 
 struct StudyArm {
-  std::string name;                 // [A-Za-z0-9_-]: the arm's folder and set name
+  std::string name;  // [A-Za-z0-9_-]: the arm's folder and set name
   StrategyMode mode = StrategyMode::kHuman;
-  YAML::Node controller;            // overrides over the study's controller
+  YAML::Node controller;  // overrides over the study's controller
 };
 
 struct StudySpec {
@@ -54,9 +54,9 @@ struct StudySpec {
   std::string file;
   std::uint64_t seed = 1;
   int trials_per_arm = 10;
-  double time_limit_s = 200.0;  // [s]
-  YAML::Node controller;        // for every arm
-  YAML::Node sim;               // simulator overrides for every arm
+  double time_limit_s = 200.0;                      // [s]
+  YAML::Node controller;                            // for every arm
+  YAML::Node sim;                                   // simulator overrides for every arm
   std::map<std::string, Distribution> participant;  // participant keys
   Distribution snags_per_trial;                     // count of snags
   std::map<std::string, Distribution> snag;         // snag keys, and path_fraction
