@@ -14,7 +14,7 @@ source "$(dirname "$0")/cli_lib.sh"
 cli_setup "$1" "$2"
 
 [ "$(exit_code "$rad" study "$study" --out s --jobs 2 --quiet)" = 0 ] || { cat err.txt; fail "the study"; }
-grep -q "0 already done, 6 to run" out.txt || fail "first run: $(cat out.txt)"
+grep -q "0 already done or in other shards, 6 to run" out.txt || fail "first run: $(cat out.txt)"
 test -s s/study.json && test -s s/report.md || fail "no study.json or report.md"
 python3 - <<'PY' || fail "study.json: $(head -c 400 s/study.json)"
 import json
@@ -33,8 +33,19 @@ done
 cp s/study.json first.json
 rm -rf s/alone/t0002
 [ "$(exit_code "$rad" study "$study" --out s --quiet)" = 0 ] || { cat err.txt; fail "the resumed study"; }
-grep -q "5 already done, 1 to run" out.txt || fail "resume: $(cat out.txt)"
+grep -q "5 already done or in other shards, 1 to run" out.txt || fail "resume: $(cat out.txt)"
 cmp -s first.json s/study.json || fail "the resumed study.json differs from the uninterrupted one"
+
+# Two shards in their own folders, merged: the same study.json as the single run.
+for k in 1 2; do
+  [ "$(exit_code "$rad" study "$study" --out "shard$k" --shard "$k/2" --quiet)" = 0 ] ||
+    { cat err.txt; fail "shard $k/2"; }
+done
+grep -q "shard 2/2 done" out.txt || fail "a shard wrote results: $(cat out.txt)"
+[ "$(exit_code "$rad" study merge merged shard1 shard2)" = 0 ] || { cat err.txt; fail "merge"; }
+grep -q "merged 6 trials" out.txt || fail "merge: $(cat out.txt)"
+cmp -s first.json merged/study.json || fail "the merged study.json differs from the single run's"
+[ "$(exit_code "$rad" study "$study" --shard 3/2)" = 2 ] || fail "--shard 3/2"
 
 # Bad input: exit 2, the file or the folder named.
 sed 's/^seed: 11/seed: 12/' "$study" >other.yaml
