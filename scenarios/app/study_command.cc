@@ -154,7 +154,9 @@ int RunStudy(const StudyArgs& a) {
     std::cerr << "rad: study takes a study file (or: rad study merge OUT DIR...)\n";
     return 2;
   }
-  const auto [shard_k, shard_n] = ParseShard(a.shard);
+  const std::pair<int, int> shard = ParseShard(a.shard);
+  const int shard_k = shard.first;
+  const int shard_n = shard.second;
   scenarios::StudySpec spec = scenarios::LoadStudy(a.file);
   if (a.trials > 0) spec.trials_per_arm = a.trials;
   const std::filesystem::path out = a.out.empty()

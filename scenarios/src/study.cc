@@ -127,10 +127,13 @@ std::map<std::string, Distribution> ParseFactors(const YAML::Node& node, const s
     if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
       std::string list;
       for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-      throw YamlError(file, kv.first,
-                      "unknown key '" + where + "." + key + "' (known: " + list + ")");
+      std::string what = "unknown key '";
+      what.append(where).append(".").append(key).append("' (known: ").append(list).append(")");
+      throw YamlError(file, kv.first, what);
     }
-    out[key] = ParseDistribution(kv.second, file, where + "." + key);
+    std::string name = where;
+    name.append(".").append(key);
+    out[key] = ParseDistribution(kv.second, file, name);
   }
   return out;
 }
@@ -549,6 +552,7 @@ nlohmann::ordered_json StudyResults(const StudySpec& spec, const std::filesystem
     d["against"] = spec.arms[0].name;
     for (std::size_t k = 0; k < std::size(metrics); ++k) {
       std::vector<double> diff;
+      diff.reserve(spec.trials_per_arm);
       for (int i = 0; i < spec.trials_per_arm; ++i) {
         diff.push_back(outcomes[a][i].*metrics[k].field - outcomes[0][i].*metrics[k].field);
       }
@@ -578,8 +582,8 @@ nlohmann::ordered_json StudyResults(const StudySpec& spec, const std::filesystem
   }
   // Sensitivity: which sampled factors move the outcome, pooled over the arms (Spearman's rank
   // correlation of each factor with the peak force on the person and with completion).
-  std::map<std::string, std::vector<double>> factor_values;
   std::vector<std::map<std::string, double>> per_trial;
+  per_trial.reserve(spec.trials_per_arm);
   for (int i = 0; i < spec.trials_per_arm; ++i) per_trial.push_back(StudyFactors(spec, i));
   std::set<std::string> factor_names;
   for (const auto& f : per_trial) {
