@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "commands.h"
+#include "plots.h"
 #include "rad/common/yaml_reader.h"
 #include "rad/runner/batch.h"
 #include "rad/scenarios/study.h"
@@ -88,8 +89,11 @@ int WriteResults(const scenarios::StudySpec& spec, const std::filesystem::path& 
   const nlohmann::ordered_json results = scenarios::StudyResults(spec, out);
   scenarios::WriteFileAtomic(out / "study.json", results.dump(2) + "\n");
   scenarios::WriteFileAtomic(out / "report.md", scenarios::FormatStudyReport(spec, results));
-  std::cout << "results in " << out.string() << "/ (study.json, report.md, one folder per arm "
-            << "and trial)\n";
+  // The picture: per-arm distributions, the Pareto scatter, resolution times (a warning, not an
+  // error, without python3-matplotlib).
+  WritePlots({{out, out / "plots" / "study.png"}}, RAD_SOURCE_DIR "/scripts/plot_study.py", 1);
+  std::cout << "results in " << out.string() << "/ (study.json, report.md, plots/study.png, one "
+            << "folder per arm and trial)\n";
   for (const auto& arm : results["arms"]) {
     std::cout << "  " << arm["name"].get<std::string>() << ": completed "
               << 100.0 * arm["completion_rate"].get<double>() << " %, person peak median "

@@ -619,6 +619,7 @@ std::string FormatStudyReport(const StudySpec& spec, const nlohmann::ordered_jso
          " paired trials per arm (trial i of every arm "
          "meets the same sampled participant and snags; study seed " +
          std::to_string(spec.seed) + ").\n\n";
+  out += "![Force on the person, the Pareto scatter and resolution times](plots/study.png)\n\n";
   out +=
       "| Arm | Mode | Completed | Aborted | E-stop | Person peak median / p95 / max (N) | "
       "Above limit (s, mean) | Snags (mean) | Resolution (s, median) | Prompts (mean) | "

@@ -16,6 +16,9 @@ cli_setup "$1" "$2"
 [ "$(exit_code "$rad" study "$study" --out s --jobs 2 --quiet)" = 0 ] || { cat err.txt; fail "the study"; }
 grep -q "0 already done or in other shards, 6 to run" out.txt || fail "first run: $(cat out.txt)"
 test -s s/study.json && test -s s/report.md || fail "no study.json or report.md"
+if /usr/bin/python3 -c 'import matplotlib' 2>/dev/null; then
+  test -s s/plots/study.png || fail "no plots/study.png: $(cat out.txt err.txt)"
+fi
 python3 - <<'PY' || fail "study.json: $(head -c 400 s/study.json)"
 import json
 d = json.load(open("s/study.json"))
