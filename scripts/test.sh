@@ -2,9 +2,10 @@
 # Sets up the machine, builds rad and runs every test. Exits non-zero on any failure.
 #   ./scripts/test.sh                     the whole suite (Release build in build/)
 #   ./scripts/test.sh --sanitize          the same under AddressSanitizer + UBSan (build-asan/),
-#                                         but for the two wall-clock timing runs and the two long
-#                                         physics runs (label long), and with 120 random traces
-#                                         in the property test instead of 1,000
+#                                         but for the two wall-clock timing runs, the two long
+#                                         physics runs (label long) and two repeats (label
+#                                         repeat), and with 120 random traces in the property
+#                                         test instead of 1,000
 #   ./scripts/test.sh --sanitize --subset under the sanitizers, only the controller, dialogue,
 #                                         scenarios (without the runner), fuzz-corpus and CLI tests
 set -euo pipefail
@@ -16,7 +17,7 @@ for arg in "$@"; do
   case "$arg" in
     --sanitize) sanitize=1 ;;
     --subset) subset=1 ;;
-    -h|--help) sed -n '2,7p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,10p' "$0"; exit 0 ;;
     *) echo "test.sh: unknown option '$arg' (try --help)" >&2; exit 2 ;;
   esac
 done
@@ -57,7 +58,9 @@ if [ "$sanitize" -eq 1 ]; then
   # The two 10 s wall-clock runs (label realtime) measure timing, which the instrumentation
   # changes, and the two long physics runs (label long: 20 tube dressings, 100 s of stepping)
   # repeat at length what shorter instrumented tests cover; all four run in the normal suite.
-  ctest_args+=(-LE "realtime|long")
+  # Label repeat: runs whose instrumented form only repeats code other instrumented tests cover
+  # (byte-identical outputs across --jobs, rad diff of four runs).
+  ctest_args+=(-LE "realtime|long|repeat")
 else
   ./scripts/build.sh
 fi

@@ -13,7 +13,9 @@ endforeach()
 add_test(NAME cli_diff
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/diff.sh $<TARGET_FILE:rad>
                  ${PROJECT_BINARY_DIR}/test_scratch/cli/diff)
-set_tests_properties(cli_diff PROPERTIES LABELS cli TIMEOUT 600)
+# Label repeat: four runs of a set to compare; rad diff's code runs instrumented in
+# run_diff_test, so the sanitizer suite leaves this one out.
+set_tests_properties(cli_diff PROPERTIES LABELS "cli;repeat" TIMEOUT 600)
 
 # rad verify: a good run, a violated property, bad input.
 add_test(NAME cli_verify

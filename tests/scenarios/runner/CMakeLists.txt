@@ -5,10 +5,16 @@ if(NOT TARGET rad)
   return()
 endif()
 
+# One label per test: gtest_discover_tests hands a list of labels on as separate words, so a
+# second label would be lost. LABELS replaces the default, runner.
 function(rad_runner_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  set(label runner)
+  if(ARG_LABELS)
+    set(label ${ARG_LABELS})
+  endif()
   rad_add_test(${name} SOURCES ${ARG_SOURCES}
-    LIBS nlohmann_json::nlohmann_json ${ARG_LIBS} LABELS runner ${ARG_LABELS})
+    LIBS nlohmann_json::nlohmann_json ${ARG_LIBS} LABELS ${label})
   target_compile_definitions(${name} PRIVATE
     RAD_EXE="$<TARGET_FILE:rad>"
     RAD_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
@@ -18,7 +24,9 @@ function(rad_runner_test name)
 endfunction()
 
 rad_runner_test(runner_end_to_end_test SOURCES end_to_end_test.cc LIBS rad::scenarios)
-rad_runner_test(runner_determinism_test SOURCES determinism_test.cc)
+# Label repeat: byte-identical outputs are a Release-build question; the sanitizer suite leaves it
+# out (the same code paths run instrumented in the other runner tests).
+rad_runner_test(runner_determinism_test SOURCES determinism_test.cc LABELS repeat)
 rad_runner_test(runner_cli_errors_test SOURCES cli_errors_test.cc)
 rad_runner_test(runner_chat_test SOURCES chat_test.cc)
 # Two seconds of wall-clock time on the real-time loop; nothing about timing is asserted.
