@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # rad study end to end: a small study runs and writes study.json and report.md; run again after
-# losing a trial (as after a kill) it runs only that trial and study.json is byte-identical;
+# losing a trial, or after kill -9 in the middle, it runs only what is missing and study.json is
+# byte-identical; two shards merged give the same study.json;
 # another study in the same folder and a malformed study file exit 2 with a message.
 # usage: study.sh RAD SCRATCH_DIR
 set -euo pipefail
@@ -38,6 +39,23 @@ rm -rf s/alone/t0002
 [ "$(exit_code "$rad" study "$study" --out s --quiet)" = 0 ] || { cat err.txt; fail "the resumed study"; }
 grep -q "5 already done or in other shards, 1 to run" out.txt || fail "resume: $(cat out.txt)"
 cmp -s first.json s/study.json || fail "the resumed study.json differs from the uninterrupted one"
+
+# Killed (kill -9) once a first trial is written, then run again: it finishes only what is
+# missing, and study.json is the uninterrupted run's.
+"$rad" study "$study" --out k --jobs 2 --quiet >/dev/null 2>&1 </dev/null &
+pid=$!
+for _ in $(seq 1 1200); do
+  [ "$(find k -name dialogue.jsonl 2>/dev/null | wc -l)" -ge 1 ] && break
+  sleep 0.05
+done
+kill -9 "$pid" 2>/dev/null || true
+wait "$pid" 2>/dev/null || true
+finished=$(find k -name dialogue.jsonl | wc -l)
+[ "$finished" -ge 1 ] && [ "$finished" -lt 6 ] || fail "the kill came at $finished finished trials"
+[ "$(exit_code "$rad" study "$study" --out k --quiet)" = 0 ] || { cat err.txt; fail "after the kill"; }
+grep -q "$finished already done or in other shards, $((6 - finished)) to run" out.txt ||
+  fail "after the kill: $(cat out.txt)"
+cmp -s first.json k/study.json || fail "study.json after a kill differs from the uninterrupted one"
 
 # Two shards in their own folders, merged: the same study.json as the single run.
 for k in 1 2; do
