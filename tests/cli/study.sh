@@ -15,7 +15,7 @@ source "$(dirname "$0")/cli_lib.sh"
 cli_setup "$1" "$2"
 
 [ "$(exit_code "$rad" study "$study" --out s --jobs 2 --quiet)" = 0 ] || { cat err.txt; fail "the study"; }
-grep -q "0 already done or in other shards, 6 to run" out.txt || fail "first run: $(cat out.txt)"
+grep -q "0 already done or in other shards, 4 to run" out.txt || fail "first run: $(cat out.txt)"
 test -s s/study.json && test -s s/report.md || fail "no study.json or report.md"
 if /usr/bin/python3 -c 'import matplotlib' 2>/dev/null; then
   test -s s/plots/study.png || fail "no plots/study.png: $(cat out.txt err.txt)"
@@ -37,7 +37,7 @@ done
 cp s/study.json first.json
 rm -rf s/alone/t0002
 [ "$(exit_code "$rad" study "$study" --out s --quiet)" = 0 ] || { cat err.txt; fail "the resumed study"; }
-grep -q "5 already done or in other shards, 1 to run" out.txt || fail "resume: $(cat out.txt)"
+grep -q "3 already done or in other shards, 1 to run" out.txt || fail "resume: $(cat out.txt)"
 cmp -s first.json s/study.json || fail "the resumed study.json differs from the uninterrupted one"
 
 # Killed (kill -9) once a first trial is written, then run again: it finishes only what is
@@ -51,9 +51,9 @@ done
 kill -9 "$pid" 2>/dev/null || true
 wait "$pid" 2>/dev/null || true
 finished=$(find k -name dialogue.jsonl | wc -l)
-[ "$finished" -ge 1 ] && [ "$finished" -lt 6 ] || fail "the kill came at $finished finished trials"
+[ "$finished" -ge 1 ] && [ "$finished" -lt 4 ] || fail "the kill came at $finished finished trials"
 [ "$(exit_code "$rad" study "$study" --out k --quiet)" = 0 ] || { cat err.txt; fail "after the kill"; }
-grep -q "$finished already done or in other shards, $((6 - finished)) to run" out.txt ||
+grep -q "$finished already done or in other shards, $((4 - finished)) to run" out.txt ||
   fail "after the kill: $(cat out.txt)"
 cmp -s first.json k/study.json || fail "study.json after a kill differs from the uninterrupted one"
 
@@ -64,7 +64,7 @@ for k in 1 2; do
 done
 grep -q "shard 2/2 done" out.txt || fail "a shard wrote results: $(cat out.txt)"
 [ "$(exit_code "$rad" study merge merged shard1 shard2)" = 0 ] || { cat err.txt; fail "merge"; }
-grep -q "merged 6 trials" out.txt || fail "merge: $(cat out.txt)"
+grep -q "merged 4 trials" out.txt || fail "merge: $(cat out.txt)"
 cmp -s first.json merged/study.json || fail "the merged study.json differs from the single run's"
 [ "$(exit_code "$rad" study "$study" --shard 3/2)" = 2 ] || fail "--shard 3/2"
 

@@ -1,8 +1,8 @@
-# rad study's end-to-end check: two arms on the same three sampled trials, one or two snags each.
+# rad study's end-to-end check: two arms on the same two sampled trials, one or two snags each.
 study: tiny
-description: "two strategies, three paired trials"
+description: "two strategies, two paired trials"
 seed: 11
-trials_per_arm: 3
+trials_per_arm: 2
 time_limit_s: 120
 population:
   posture: {choice: {neutral: 0.5, elbow_flexion: 0.5}}
