@@ -49,13 +49,6 @@ std::pair<int, int> ParseShard(const std::string& text) {
   return {k, n};
 }
 
-std::string ReadText(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 // Trial NNNN of tNNNN.
 int TrialIndex(const std::string& id) { return std::stoi(id.substr(1)) - 1; }
 
@@ -76,7 +69,7 @@ scenarios::StudySpec StudyOfFolder(const std::filesystem::path& dir, std::string
   if (!std::filesystem::is_regular_file(stamp)) {
     throw std::runtime_error(dir.string() + ": no study.yaml (not a rad study folder)");
   }
-  *text = ReadText(stamp.string());
+  *text = scenarios::ReadFileText(stamp.string());
   scenarios::StudySpec spec =
       scenarios::ParseStudy(LoadYamlString(*text, stamp.string()), stamp.string());
   const std::string mark = "# trials_per_arm used: ";
@@ -121,7 +114,7 @@ int RunMerge(const std::vector<std::string>& dirs) {
     }
   }
   if (std::filesystem::exists(out / "study.yaml") &&
-      ReadText((out / "study.yaml").string()) != text) {
+      scenarios::ReadFileText((out / "study.yaml").string()) != text) {
     std::cerr << "rad: " << out.string() << " holds another study\n";
     return 2;
   }
@@ -168,10 +161,10 @@ int RunStudy(const StudyArgs& a) {
                                         : std::filesystem::path(a.out);
   // The folder remembers its study: resuming with another file (or another --trials) would mix
   // two studies' trials.
-  const std::string text =
-      ReadText(a.file) + "# trials_per_arm used: " + std::to_string(spec.trials_per_arm) + "\n";
+  const std::string text = scenarios::ReadFileText(a.file) +
+                           "# trials_per_arm used: " + std::to_string(spec.trials_per_arm) + "\n";
   const std::filesystem::path stamp = out / "study.yaml";
-  if (std::filesystem::exists(stamp) && ReadText(stamp.string()) != text) {
+  if (std::filesystem::exists(stamp) && scenarios::ReadFileText(stamp.string()) != text) {
     std::cerr << "rad: " << out.string() << " holds another study (or other --trials): "
               << "pick another --out, or remove it to start over\n";
     return 2;

@@ -564,18 +564,18 @@ nlohmann::ordered_json StudyResults(const StudySpec& spec, const std::filesystem
   // The Pareto front of safety (lower peak force on the person), burden (fewer prompts) and
   // completion (higher).
   j["pareto_front"] = nlohmann::ordered_json::array();
+  std::vector<double> safety;  // mean peak force on the person per arm [N]
+  for (const auto& v : outcomes) safety.push_back(Mean(column(v, &TrialOutcome::person_peak_n)));
   for (std::size_t a = 0; a < spec.arms.size(); ++a) {
     const auto& x = j["arms"][a];
     bool dominated = false;
     for (std::size_t b = 0; b < spec.arms.size() && !dominated; ++b) {
       if (b == a) continue;
       const auto& y = j["arms"][b];
-      const double xs = Mean(column(outcomes[a], &TrialOutcome::person_peak_n));
-      const double ys = Mean(column(outcomes[b], &TrialOutcome::person_peak_n));
       const double xp = x["prompts_mean"], yp = y["prompts_mean"];
       const double xc = x["completion_rate"], yc = y["completion_rate"];
-      const bool no_worse = ys <= xs && yp <= xp && yc >= xc;
-      const bool better = ys < xs || yp < xp || yc > xc;
+      const bool no_worse = safety[b] <= safety[a] && yp <= xp && yc >= xc;
+      const bool better = safety[b] < safety[a] || yp < xp || yc > xc;
       dominated = no_worse && better;
     }
     if (!dominated) j["pareto_front"].push_back(spec.arms[a].name);

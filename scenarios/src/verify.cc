@@ -14,6 +14,7 @@
 #include "rad/controller/controller_config.h"
 #include "rad/controller/waypoints.h"
 #include "rad/scenarios/event_json.h"
+#include "rad/scenarios/writers.h"
 
 namespace rad::scenarios {
 namespace {
@@ -28,14 +29,6 @@ using verification::SignalKind;
 constexpr double kHalfTickS = 5e-4;
 // Frames of context printed before a violation, and the violation's own.
 constexpr int kTraceFrames = 4;
-
-std::string ReadFile(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(path.string() + ": cannot be read (missing?)");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 std::vector<std::string> SplitCsv(const std::string& line) {
   std::vector<std::string> out;
@@ -66,19 +59,10 @@ std::array<int, kNumSignals> SignalColumns(const std::vector<std::string>& heade
 
 double ParseCell(const std::string& cell, const verification::SignalInfo& info, bool* ok) {
   *ok = true;
-  if (info.kind == SignalKind::kState) {
-    for (int i = 0; i < kNumControllerStates; ++i) {
-      if (cell == ToString(static_cast<ControllerState>(i))) return i;
-    }
-    *ok = false;
-    return 0.0;
-  }
-  if (info.kind == SignalKind::kBand) {
-    for (int i = 0; i < 3; ++i) {
-      if (cell == ToString(static_cast<ForceBand>(i))) return i;
-    }
-    *ok = false;
-    return 0.0;
+  if (info.kind == SignalKind::kState || info.kind == SignalKind::kBand) {
+    const int v = verification::EnumValue(info.kind, cell);
+    *ok = v >= 0;
+    return v;
   }
   if (info.signal == Signal::kWaypoint) {
     if (cell == "none") return -1.0;
@@ -312,8 +296,8 @@ TrialVerdict VerifyTrialDir(const std::filesystem::path& dir,
   YamlMap controller_map = top.Map("controller");
   const ControllerConfig config = ParseControllerConfig(controller_map);
   const std::vector<Event> events =
-      ParseEventsJsonl(ReadFile(dir / "events.jsonl"), (dir / "events.jsonl").string());
-  const std::string csv = ReadFile(dir / "timeseries.csv");
+      ParseEventsJsonl(ReadFileText(dir / "events.jsonl"), (dir / "events.jsonl").string());
+  const std::string csv = ReadFileText(dir / "timeseries.csv");
   const std::vector<Signal> logged = LoggedSignals(csv);
   for (const verification::Property& p : properties.properties) {
     for (Signal s : p.signals) {
@@ -329,7 +313,7 @@ TrialVerdict VerifyTrialDir(const std::filesystem::path& dir,
   bool same_set = false;
   if (std::filesystem::is_regular_file(dir / "verification.json")) {
     try {
-      const nlohmann::json j = nlohmann::json::parse(ReadFile(dir / "verification.json"));
+      const nlohmann::json j = nlohmann::json::parse(ReadFileText(dir / "verification.json"));
       std::vector<std::string> names;
       for (const auto& p : j.at("properties")) names.push_back(p.at("name").get<std::string>());
       same_set = names.size() == properties.properties.size();

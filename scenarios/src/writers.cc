@@ -115,6 +115,14 @@ std::string YamlText(const YAML::Node& n) {
 
 }  // namespace
 
+std::string ReadFileText(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error(path.string() + ": cannot be read (missing?)");
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
 void WriteFileAtomic(const std::filesystem::path& path, const std::string& content) {
   if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
   const std::filesystem::path tmp = path.string() + ".tmp";

@@ -1,8 +1,13 @@
 # Shared by the command-line tests (sourced): set-up of the scratch folder and running a command
 # with its exit code, output and a check for sanitizer reports.
 
-# cli_setup RAD SCRATCH_DIR: sets $rad to RAD's absolute path, empties SCRATCH_DIR and enters it.
+# cli_setup RAD SCRATCH_DIR: sets $rad to RAD's absolute path, empties SCRATCH_DIR and enters it;
+# any other number of arguments prints the script's usage and exits 2.
 cli_setup() {
+  if [ $# -ne 2 ]; then
+    echo "usage: $0 RAD SCRATCH_DIR" >&2
+    exit 2
+  fi
   rad=$(cd "$(dirname "$1")" && pwd)/$(basename "$1")
   rm -rf "$2"
   mkdir -p "$2"

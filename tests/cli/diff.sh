@@ -4,14 +4,10 @@
 # bad input (a missing folder, a run of other sets, a bad tolerance file) exits 2 with a message.
 # usage: diff.sh RAD SCRATCH_DIR
 set -euo pipefail
-if [ $# -ne 2 ]; then
-  echo "usage: $0 RAD SCRATCH_DIR" >&2
-  exit 2
-fi
 set_file=$(cd "$(dirname "$0")/data" && pwd)/diff_set.yaml
 # shellcheck source=cli_lib.sh
 source "$(dirname "$0")/cli_lib.sh"
-cli_setup "$1" "$2"
+cli_setup "$@"
 
 [ "$(exit_code "$rad" run "$set_file" --out base --jobs 1 --quiet)" = 0 ] || fail "the baseline run"
 [ "$(exit_code "$rad" run "$set_file" --out again --jobs 2 --quiet)" = 0 ] || fail "the rerun"

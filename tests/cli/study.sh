@@ -5,14 +5,10 @@
 # another study in the same folder and a malformed study file exit 2 with a message.
 # usage: study.sh RAD SCRATCH_DIR
 set -euo pipefail
-if [ $# -ne 2 ]; then
-  echo "usage: $0 RAD SCRATCH_DIR" >&2
-  exit 2
-fi
 study=$(cd "$(dirname "$0")/data" && pwd)/tiny_study.yaml
 # shellcheck source=cli_lib.sh
 source "$(dirname "$0")/cli_lib.sh"
-cli_setup "$1" "$2"
+cli_setup "$@"
 
 [ "$(exit_code "$rad" study "$study" --out s --jobs 2 --quiet)" = 0 ] || { cat err.txt; fail "the study"; }
 grep -q "0 already done or in other shards, 4 to run" out.txt || fail "first run: $(cat out.txt)"

@@ -6,14 +6,10 @@
 # bad --properties file before running.
 # usage: verify.sh RAD SCRATCH_DIR
 set -euo pipefail
-if [ $# -ne 2 ]; then
-  echo "usage: $0 RAD SCRATCH_DIR" >&2
-  exit 2
-fi
 set_file=$(cd "$(dirname "$0")/data" && pwd)/diff_set.yaml
 # shellcheck source=cli_lib.sh
 source "$(dirname "$0")/cli_lib.sh"
-cli_setup "$1" "$2"
+cli_setup "$@"
 
 [ "$(exit_code "$rad" run "$set_file" --trial one --out run --quiet)" = 0 ] ||
   { cat err.txt; fail "the run"; }

@@ -31,19 +31,6 @@ double Resolve(const Property& p, const Bound& b, const Constants& constants) {
   return v;
 }
 
-int EnumIndex(const std::string& word, SignalKind kind) {
-  if (kind == SignalKind::kState) {
-    for (int i = 0; i < kNumControllerStates; ++i) {
-      if (word == ToString(static_cast<ControllerState>(i))) return i;
-    }
-  } else if (kind == SignalKind::kBand) {
-    for (int i = 0; i < 3; ++i) {
-      if (word == ToString(static_cast<ForceBand>(i))) return i;
-    }
-  }
-  return -1;
-}
-
 bool CompareValues(double l, Cmp cmp, double r) {
   if (std::isnan(l) || std::isnan(r)) return false;  // an unknown value satisfies no comparison
   switch (cmp) {
@@ -124,7 +111,7 @@ void Monitor::Compile(const Property& p, const Constants& constants) {
       return false;  // a word constant: folded by the caller
     }
     if (other.kind == Operand::Kind::kSignal || other.kind == Operand::Kind::kPrevSignal) {
-      const int index = EnumIndex(o.name, kSignals[static_cast<int>(other.signal)].kind);
+      const int index = EnumValue(kSignals[static_cast<int>(other.signal)].kind, o.name);
       if (index < 0) {
         Fail(p, o.offset,
              "'" + o.name + "' is not a value of " +
@@ -180,7 +167,7 @@ void Monitor::Compile(const Property& p, const Constants& constants) {
         op.lhs.signal = static_cast<int>(n.lhs.signal);
         op.lhs.prev = n.lhs.kind == Operand::Kind::kPrevSignal;
         for (const std::string& w : n.names) {
-          op.mask |= 1U << static_cast<unsigned>(EnumIndex(w, kSignals[op.lhs.signal].kind));
+          op.mask |= 1U << static_cast<unsigned>(EnumValue(kSignals[op.lhs.signal].kind, w));
         }
         break;
       }

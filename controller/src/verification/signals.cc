@@ -29,6 +29,19 @@ std::optional<Signal> FindSignal(std::string_view name) {
   return std::nullopt;
 }
 
+int EnumValue(SignalKind kind, std::string_view name) {
+  if (kind == SignalKind::kState) {
+    for (int i = 0; i < kNumControllerStates; ++i) {
+      if (name == ToString(static_cast<ControllerState>(i))) return i;
+    }
+  } else if (kind == SignalKind::kBand) {
+    for (int i = 0; i < 3; ++i) {
+      if (name == ToString(static_cast<ForceBand>(i))) return i;
+    }
+  }
+  return -1;
+}
+
 void Frame::Add(const Event& e) {
   AddEvent(e.type());
   if (const auto* r = e.As<ev::RequestReceived>()) AddRequest(r->request, r->acted);

@@ -15,24 +15,10 @@ namespace {
 
 using testing::FreshRunOptions;
 
-// A short human-strategy trial with a severe snag the person frees (the fault tests' trial) or,
-// with `abort`, one where the person asks to abort instead.
+// The fault tests' trial: a short human-strategy dressing with a severe snag the person frees,
+// or, with `abort`, one where the person asks to abort instead.
 scenarios::TrialSet SnagSet(bool abort) {
-  const std::string yaml = std::string(R"(
-set: mutant_snag
-description: "one severe snag"
-defaults:
-  mode: human
-  time_limit_s: 150
-  participant: {reaction_delay_s: 0.5, typing_speed_cps: 40, fixing_time_s: 2.0}
-trials:
-  - id: base
-    seed: 7
-    snags:
-      - {at: {path_fraction: 0.4}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 1100, slack_m: 0.005, release: person, response: )") +
-                           (abort ? "abort" : "assist") + R"(, fixing_time_s: 2.0}
-)";
-  return scenarios::ParseTrialSet(yaml, "mutant_snag.yaml");
+  return testing::SevereSnagSet("mutant_snag", "one severe snag", "", abort ? "abort" : "assist");
 }
 
 // A pain trial: one report before LELB, one gentler step, then "the speed is fine".

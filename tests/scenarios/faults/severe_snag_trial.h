@@ -11,11 +11,13 @@
 namespace rad::runner::testing {
 
 // The set `name` with its one trial `base`; `sections` (YAML, e.g. a `controller:` or `sim:`
-// block) go between the description and the defaults.
+// block) go between the description and the defaults; `response` is the person's answer when
+// asked about the snag.
 inline scenarios::TrialSet SevereSnagSet(const std::string& name, const std::string& description,
-                                         const std::string& sections) {
-  const std::string yaml =
-      "set: " + name + "\ndescription: \"" + description + "\"\n" + sections + R"(
+                                         const std::string& sections,
+                                         const std::string& response = "assist") {
+  const std::string yaml = "set: " + name + "\ndescription: \"" + description + "\"\n" + sections +
+                           R"(
 defaults:
   mode: human
   time_limit_s: 150
@@ -24,7 +26,8 @@ trials:
   - id: base
     seed: 7
     snags:
-      - {at: {path_fraction: 0.4}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 1100, slack_m: 0.005, release: person, response: assist, fixing_time_s: 2.0}
+      - {at: {path_fraction: 0.4}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 1100, slack_m: 0.005, release: person, response: )" +
+                           response + R"(, fixing_time_s: 2.0}
 )";
   return scenarios::ParseTrialSet(yaml, name + ".yaml");
 }

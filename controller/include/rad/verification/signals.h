@@ -53,6 +53,9 @@ struct SignalInfo {
 // Every signal, in Signal's order.
 extern const std::array<SignalInfo, kNumSignals> kSignals;
 std::optional<Signal> FindSignal(std::string_view name);
+// The number a state or band name stands for in a frame (its ControllerState or ForceBand), -1
+// when `name` is none of `kind`'s names (or `kind` has no names).
+int EnumValue(SignalKind kind, std::string_view name);
 
 // One frame. Values are doubles (enums as their number, booleans 0 or 1); `events` has bit
 // (1 << EventType) set for every event of that tick, `requests` bit (1 << Request) for every

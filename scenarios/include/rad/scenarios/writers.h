@@ -21,6 +21,8 @@ namespace rad::scenarios {
 // Writes `content` to `path` through `path`.tmp and a rename, creating parent folders; readers
 // never see half a file. @throws std::runtime_error naming the path.
 void WriteFileAtomic(const std::filesystem::path& path, const std::string& content);
+// The whole file at `path`. @throws std::runtime_error naming the path when it cannot be read.
+std::string ReadFileText(const std::filesystem::path& path);
 
 // A line of the conversation, for the logs.
 struct ChatLine {
