@@ -565,6 +565,7 @@ nlohmann::ordered_json StudyResults(const StudySpec& spec, const std::filesystem
   // completion (higher).
   j["pareto_front"] = nlohmann::ordered_json::array();
   std::vector<double> safety;  // mean peak force on the person per arm [N]
+  safety.reserve(outcomes.size());
   for (const auto& v : outcomes) safety.push_back(Mean(column(v, &TrialOutcome::person_peak_n)));
   for (std::size_t a = 0; a < spec.arms.size(); ++a) {
     const auto& x = j["arms"][a];
