@@ -98,7 +98,10 @@ def draw(study_dir, out_png):
     fig.suptitle(f"Study {study.get('study', '')}: {trials} paired trials per arm")
     fig.tight_layout()
     os.makedirs(os.path.dirname(os.path.abspath(out_png)), exist_ok=True)
-    fig.savefig(out_png, dpi=110, metadata={"Software": None})
+    # Through a temporary file: shards sharing a folder may draw the same picture at once.
+    tmp = "%s.tmp.%d.png" % (out_png, os.getpid())
+    fig.savefig(tmp, dpi=110, metadata={"Software": None})
+    os.replace(tmp, out_png)
     plt.close(fig)
     return 0
 

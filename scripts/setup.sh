@@ -12,6 +12,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libcli11-dev nlohmann-json3-dev libfmt-dev
   ffmpeg python3 python3-matplotlib
+  slurmctld slurmd slurm-client munge iproute2 util-linux
 )
 
 missing=()

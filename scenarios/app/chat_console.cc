@@ -106,8 +106,8 @@ void PrintEvent(Console& out, const Event& e, const ControllerTelemetry& tm,
     if (!what.empty()) out.Line(e.time_s, Console::Style::kNote, "", "· " + what);
     return;
   }
-  const EventTextContext context{trial.controller.force.potential_snag_n,
-                                 trial.controller.force.hazardous_n};
+  const EventTextContext context{
+      trial.controller.force.potential_snag_n, trial.controller.force.hazardous_n, {}};
   const std::string line = FormatEventForPerson(e, context);
   if (!line.empty()) {
     out.Line(e.time_s, IsWarning(e) ? Console::Style::kWarn : Console::Style::kNote, "", line);

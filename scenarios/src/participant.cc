@@ -24,6 +24,7 @@ SimulatedParticipant::SimulatedParticipant(const TrialSpec& trial)
     : trial_(trial),
       rng_state_(trial.seed ^ 0x5CE7A210D0C0FFEEull),
       snag_handled_(trial.snags.size(), false),
+      handed_over_(trial.snags.size(), false),
       pain_done_(trial.pain.size(), false) {}
 
 double SimulatedParticipant::Uniform() {
@@ -123,13 +124,18 @@ void SimulatedParticipant::OnPrompt(double t, PromptKind kind) {
       if (current_snag_ >= 0) snag_handled_[current_snag_] = true;
       const SnagResponse r =
           current_snag_ >= 0 ? trial_.snags[current_snag_].response : SnagResponse::kAssist;
-      Say(t, r == SnagResponse::kAbort ? "abort" : "snag_assist", true);
+      // Asked again about a snag neither they nor the robot could free: they end the task.
+      const bool again = current_snag_ >= 0 && handed_over_[current_snag_];
+      Say(t, r == SnagResponse::kAbort || again ? "abort" : "snag_assist", true);
       break;
     }
     case PromptKind::kSnagFollowUp: {
       DropReplies();
       const SnagResponse r = current_snag_ >= 0 ? trial_.snags[current_snag_].response
                                                 : SnagResponse::kAssistThenAbort;
+      if (r == SnagResponse::kAssistThenAutonomous && current_snag_ >= 0) {
+        handed_over_[current_snag_] = true;
+      }
       Say(t, r == SnagResponse::kAssistThenAutonomous ? "try_autonomous" : "abort", true);
       break;
     }

@@ -99,6 +99,9 @@ FieldTable<ParticipantSpec> BuildParticipantFields() {
       .Double("typo_probability", &P::typo_probability, 0.0, 1.0, "",
               "per word, a chance of one swapped letter")
       .Double("fixing_time_s", &P::fixing_time_s, 0.0, 120.0, "s", "to free a snag by hand")
+      .Double("pose_error_m", &P::pose_error_m, 0.0, 0.1, "m",
+              "the pose camera's constant error of every keypoint, in a direction drawn from the "
+              "trial's seed")
       .Check([](const P& p, YamlMap& m) {
         if (p.arm_motion != "still" && p.arm_motion_amplitude_m <= 0.0 &&
             m.Has("arm_motion_amplitude_m")) {

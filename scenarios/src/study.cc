@@ -247,7 +247,8 @@ struct TrialOutcome {
   double violations = 0.0;
 };
 
-TrialOutcome ReadOutcome(const std::filesystem::path& dir) {
+// `time_limit_s`: the study's cut-off; an abort the trial was still in at it is the runner's.
+TrialOutcome ReadOutcome(const std::filesystem::path& dir, double time_limit_s) {
   const nlohmann::json s = ReadJson(dir / "summary.json");
   TrialOutcome o;
   const std::string outcome = s.value("outcome", "unfinished");
@@ -268,6 +269,11 @@ TrialOutcome ReadOutcome(const std::filesystem::path& dir) {
   }
   o.prompts = s.value("snag_prompts", 0);
   o.duration_s = s.value("duration_s", 0.0);
+  // Still running at the cut-off: the runner asked for the abort (as a person would), so the
+  // cause is the time limit, not the person.
+  if (o.aborted > 0.0 && o.abort_reason == "user_request" && o.duration_s >= time_limit_s) {
+    o.abort_reason = "time_limit";
+  }
   if (s.contains("property_violations")) {
     for (const auto& [name, n] : s["property_violations"].items()) o.violations += n.get<double>();
   }
@@ -289,6 +295,100 @@ std::string Fixed(double v, int digits) {
   s.precision(digits);
   s << v;
   return s.str();
+}
+
+// One paired difference in plain words: "12.0 points fewer completed dressings (95 % CI -18.0 to
+// -6.5)", or "no resolved difference in ..." when its interval contains 0.
+std::string DifferenceWords(const nlohmann::ordered_json& d, double scale, const std::string& unit,
+                            const std::string& what, const std::string& more,
+                            const std::string& fewer, int digits) {
+  const double e = d["difference"].get<double>() * scale;
+  const double lo = d["ci95"][0].get<double>() * scale;
+  const double hi = d["ci95"][1].get<double>() * scale;
+  const std::string ci = "95 % CI " + Fixed(lo, digits) + " to " + Fixed(hi, digits);
+  if (lo > 0.0 || hi < 0.0) {
+    return Fixed(std::abs(e), digits) + unit + " " + (e > 0.0 ? more : fewer) + " " + what + " (" +
+           ci + ")";
+  }
+  return "no resolved difference in " + what + " (" + (e >= 0.0 ? "+" : "") + Fixed(e, digits) +
+         unit + ", " + ci + ")";
+}
+
+// The report's findings, in plain words and computed from the results only: what each arm does
+// against the first arm, which arms are on the Pareto front and which factors matter most.
+std::string Findings(const StudySpec& spec, const nlohmann::ordered_json& r) {
+  std::string out = "## Findings\n\n";
+  const auto& arms = r["arms"];
+  auto best = [&](const char* key, bool highest) {
+    std::size_t k = 0;
+    for (std::size_t a = 1; a < arms.size(); ++a) {
+      const double x = arms[a][key], y = arms[k][key];
+      if (highest ? x > y : x < y) k = a;
+    }
+    return k;
+  };
+  const std::size_t most_done = best("completion_rate", true);
+  const std::size_t least_done = best("completion_rate", false);
+  const std::size_t least_asked = best("prompts_mean", false);
+  const double lo = arms[least_done]["completion_rate"], hi = arms[most_done]["completion_rate"];
+  out += "- **Completion** " +
+         (lo == hi ? "is " + Percent(hi) + " in every arm"
+                   : "ranges from " + Percent(lo) + " (" +
+                         arms[least_done]["name"].get<std::string>() + ") to " + Percent(hi) +
+                         " (" + arms[most_done]["name"].get<std::string>() + ")") +
+         "; the fewest prompts per trial: " + arms[least_asked]["name"].get<std::string>() + " (" +
+         Fixed(arms[least_asked]["prompts_mean"], 2) + ").\n";
+  for (const auto& a : arms) {
+    const double estop = a["emergency_stop_rate"];
+    if (estop > 0.0) {
+      out += "- **" + a["name"].get<std::string>() + "** needed the emergency stop in " +
+             Percent(estop) + " of its trials.\n";
+    }
+  }
+  for (const auto& d : r["paired_differences"]) {
+    out += "- Against **" + d["against"].get<std::string>() + "** on the same trials, **" +
+           d["arm"].get<std::string>() + "** had " +
+           DifferenceWords(d["completion_rate"], 100.0, " points", "completed dressings", "more",
+                           "fewer", 1) +
+           "; " + DifferenceWords(d["prompts"], 1.0, "", "prompts per trial", "more", "fewer", 2) +
+           "; " +
+           DifferenceWords(d["person_peak_n"], 1.0, " N", "peak force on the person", "higher",
+                           "lower", 1) +
+           "; " +
+           DifferenceWords(d["task_time_s"], 1.0, " s", "task time", "longer", "shorter", 1) +
+           ".\n";
+  }
+  std::string front, off;
+  for (const auto& a : arms) {
+    const std::string name = a["name"];
+    const bool on = std::find(r["pareto_front"].begin(), r["pareto_front"].end(), name) !=
+                    r["pareto_front"].end();
+    std::string& list = on ? front : off;
+    list += (list.empty() ? "" : ", ") + name;
+  }
+  out += "- **Pareto front** (safety, burden, completion): " + front + "." +
+         (off.empty() ? std::string()
+                      : " Off it: " + off +
+                            " (for each, another arm is at least as good on all three and better"
+                            " on one).") +
+         "\n";
+  auto strongest = [&](const char* key) -> std::string {
+    std::string name;
+    double rho = 0.0;
+    for (const auto& f : r["sensitivity"]) {
+      if (f[key].is_null() || std::abs(f[key].get<double>()) <= std::abs(rho)) continue;
+      rho = f[key];
+      name = f["factor"];
+    }
+    return name.empty() ? "no sampled factor" : name + " (rho " + Fixed(rho, 2) + ")";
+  };
+  out += "- The sampled factor most associated with the peak force on the person is " +
+         strongest("rho_person_peak_n") + "; with completion, " + strongest("rho_completed") +
+         ".\n";
+  out += "\nAn interval is a 95 % paired bootstrap interval over the " +
+         std::to_string(spec.trials_per_arm) +
+         " trials; a difference whose interval contains 0 is not resolved by this study.\n\n";
+  return out;
 }
 
 }  // namespace
@@ -357,8 +457,9 @@ StudySpec ParseStudy(const YAML::Node& root, const std::string& file) {
       ParseFactors(m.Node("population"), file, "population", Keys(ParticipantFields(), {}, {}));
   YamlMap hazards = m.Map("hazards");
   const YAML::Node count = hazards.Node("snags_per_trial");
-  s.snags_per_trial =
-      count ? ParseDistribution(count, file, "hazards.snags_per_trial") : Distribution{};
+  s.snags_per_trial = count.IsDefined() && !count.IsNull()
+                          ? ParseDistribution(count, file, "hazards.snags_per_trial")
+                          : Distribution{};  // no hazards: no snags
   s.snag = ParseFactors(hazards.Node("snag"), file, "hazards.snag",
                         Keys(SnagFields(), {"path_fraction"}, {}));
   if (!s.snag.contains("path_fraction")) {
@@ -491,7 +592,7 @@ nlohmann::ordered_json StudyResults(const StudySpec& spec, const std::filesystem
     for (int i = 0; i < spec.trials_per_arm; ++i) {
       char id[16];
       std::snprintf(id, sizeof id, "t%04d", i + 1);
-      v.push_back(ReadOutcome(dir / arm.name / id));
+      v.push_back(ReadOutcome(dir / arm.name / id, spec.time_limit_s));
     }
     outcomes.push_back(std::move(v));
   }
@@ -621,6 +722,8 @@ std::string FormatStudyReport(const StudySpec& spec, const nlohmann::ordered_jso
          "meets the same sampled participant and snags; study seed " +
          std::to_string(spec.seed) + ").\n\n";
   out += "![Force on the person, the Pareto scatter and resolution times](plots/study.png)\n\n";
+  out += Findings(spec, r);
+  out += "## Per arm\n\n";
   out +=
       "| Arm | Mode | Completed | Aborted | E-stop | Person peak median / p95 / max (N) | "
       "Above limit (s, mean) | Snags (mean) | Resolution (s, median) | Prompts (mean) | "

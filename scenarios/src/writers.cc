@@ -1,6 +1,9 @@
 #include "rad/scenarios/writers.h"
 
+#include <unistd.h>
+
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdarg>
 #include <cstdio>
@@ -125,7 +128,11 @@ std::string ReadFileText(const std::filesystem::path& path) {
 
 void WriteFileAtomic(const std::filesystem::path& path, const std::string& content) {
   if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
-  const std::filesystem::path tmp = path.string() + ".tmp";
+  // A temporary name of this process and call: processes sharing a folder (a study's shards as
+  // a job array) may write the same file at the same time, and each rename must find its own.
+  static std::atomic<unsigned> counter{0};
+  const std::filesystem::path tmp = path.string() + ".tmp." + std::to_string(::getpid()) + "." +
+                                    std::to_string(counter.fetch_add(1));
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
     out << content;

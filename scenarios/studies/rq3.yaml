@@ -3,7 +3,7 @@
 # alone (autonomous), try alone then ask (hybrid, one or three attempts), and no strategy
 # (baseline: only the emergency stop). Run it with
 #   build/bin/rad study scenarios/studies/rq3.yaml --jobs 2
-# (results/studies/rq3/report.md; scenarios/studies/README.md explains how to read it).
+# (results/studies/rq3/report.md; results/studies/README.md explains how to read it).
 study: rq3
 description: "When to act autonomously, when to ask and when to abort: five strategies on the same 200 sampled participants and snags"
 seed: 2025
@@ -17,6 +17,7 @@ population:
   fixing_time_s: {uniform: [1.5, 8.0]}
   force_tolerance_n: {normal: {mean: 42.0, sd: 6.0, min: 30.0, max: 60.0}}
   tolerance_time_s: {uniform: [0.5, 2.0]}
+  pose_error_m: {uniform: [0.0, 0.03]}      # the pose camera's constant error for this person
 hazards:
   snags_per_trial: {uniform_int: [0, 3]}
   snag:
@@ -26,8 +27,9 @@ hazards:
     stiffness_n_per_m: {uniform: [600, 1500]}
     slack_m: {uniform: [0.0, 0.015]}
     breakaway_n: {choice: {"0": 0.6, "30": 0.2, "60": 0.2}}
-    release: retract                        # a retraction long enough frees it; the person can too
+    release: retract                        # a retraction long enough may free it; the person can too
     retract_distance_m: {uniform: [0.02, 0.09]}
+    release_probability: {uniform: [0.2, 0.9]}  # chance a retraction frees it: fabric catches again
     response: {choice: {assist: 0.75, abort: 0.1, assist_then_autonomous: 0.15}}
     give_up_after_s: {uniform: [10, 30]}
 arms:

@@ -28,3 +28,12 @@ add_test(NAME cli_study
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/study.sh $<TARGET_FILE:rad>
                  ${PROJECT_BINARY_DIR}/test_scratch/cli/study)
 set_tests_properties(cli_study PROPERTIES LABELS cli TIMEOUT 600)
+
+# rad study as a Slurm job array on a one-node Slurm the test brings up and stops (skipped, with
+# the reason, where the daemons cannot start). Label repeat: under the sanitizers it would only
+# repeat cli_study's shard code.
+add_test(NAME cli_slurm_study
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm_study.sh $<TARGET_FILE:rad>
+                 ${PROJECT_BINARY_DIR}/test_scratch/cli/slurm_study)
+set_tests_properties(cli_slurm_study PROPERTIES LABELS "cli;repeat" TIMEOUT 900
+                     SKIP_RETURN_CODE 77)

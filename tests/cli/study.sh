@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # rad study end to end: a small study runs and writes study.json and report.md; run again after
 # losing a trial, or after kill -9 in the middle, it runs only what is missing and study.json is
-# byte-identical; two shards merged give the same study.json;
+# byte-identical; three shards (one job each) merged give the same study.json as two jobs;
 # another study in the same folder and a malformed study file exit 2 with a message.
 # usage: study.sh RAD SCRATCH_DIR
 set -euo pipefail
@@ -53,13 +53,15 @@ grep -q "$finished already done or in other shards, $((4 - finished)) to run" ou
   fail "after the kill: $(cat out.txt)"
 cmp -s first.json k/study.json || fail "study.json after a kill differs from the uninterrupted one"
 
-# Two shards in their own folders, merged: the same study.json as the single run.
-for k in 1 2; do
-  [ "$(exit_code "$rad" study "$study" --out "shard$k" --shard "$k/2" --quiet)" = 0 ] ||
-    { cat err.txt; fail "shard $k/2"; }
+# Three shards in their own folders, one job each (the third has no trial of this study: two per
+# arm), merged: the same study.json as the single run with two jobs.
+for k in 1 2 3; do
+  [ "$(exit_code "$rad" study "$study" --out "shard$k" --shard "$k/3" --jobs 1 --quiet)" = 0 ] ||
+    { cat err.txt; fail "shard $k/3"; }
 done
-grep -q "shard 2/2 done" out.txt || fail "a shard wrote results: $(cat out.txt)"
-[ "$(exit_code "$rad" study merge merged shard1 shard2)" = 0 ] || { cat err.txt; fail "merge"; }
+grep -q "shard 3/3 done" out.txt || fail "a shard wrote results: $(cat out.txt)"
+grep -q "4 already done or in other shards, 0 to run" out.txt || fail "shard 3/3: $(cat out.txt)"
+[ "$(exit_code "$rad" study merge merged shard1 shard2 shard3)" = 0 ] || { cat err.txt; fail "merge"; }
 grep -q "merged 4 trials" out.txt || fail "merge: $(cat out.txt)"
 cmp -s first.json merged/study.json || fail "the merged study.json differs from the single run's"
 [ "$(exit_code "$rad" study "$study" --shard 3/2)" = 2 ] || fail "--shard 3/2"

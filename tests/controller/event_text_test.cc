@@ -44,7 +44,7 @@ TEST(EventText, EveryTypeHasItsOwnLine) {
 }
 
 TEST(EventText, LinesQuoteTheFields) {
-  const EventTextContext c{15.0, 35.0};
+  const EventTextContext c{15.0, 35.0, {}};
   Event e{22.258, 12.3, ev::SnagResolved{2, 4.1, 3, 37.2, true}};
   EXPECT_EQ(FormatEvent(e, c),
             "snag 2 resolved | force 12.3000 N | recovery duration 4.100 s (3 attempts)");

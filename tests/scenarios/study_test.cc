@@ -5,6 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
 #include <random>
 #include <string>
 #include <vector>
@@ -150,6 +153,95 @@ TEST(Bootstrap, FindsAKnownDifferenceAndCoversTheTruthAtAboutTheStatedRate) {
   EXPECT_GE(covered, static_cast<int>(0.90 * kRepeats));
   EXPECT_LE(covered, static_cast<int>(0.99 * kRepeats));
   EXPECT_GE(excludes_zero, static_cast<int>(0.95 * kRepeats));  // power at n = 80, d = 0.5
+}
+
+// A synthetic study on disk: two arms' trial summaries with a known paired difference in the
+// peak force on the person (+2 N, with noise shared by the pair), in completion (the second arm
+// aborts every fourth trial the first completes) and none in prompts.
+class SyntheticStudy : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = std::filesystem::path(::testing::TempDir()) /
+           ("synthetic_study_" +
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    std::filesystem::remove_all(dir_);
+  }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+
+  StudySpec Write(double peak_shift_n, bool second_aborts) {
+    const StudySpec spec = Parse(R"(study: synthetic
+seed: 3
+trials_per_arm: 60
+population:
+  reaction_delay_s: {uniform: [0.5, 3.0]}
+arms:
+  - {name: ask, mode: human}
+  - {name: alone, mode: autonomous}
+)");
+    std::mt19937_64 rng(17);
+    std::normal_distribution<double> noise(0.0, 0.5);
+    for (int i = 0; i < spec.trials_per_arm; ++i) {
+      const double base = 20.0 + 5.0 * std::sin(i) + noise(rng);
+      for (int a = 0; a < 2; ++a) {
+        char id[16];
+        std::snprintf(id, sizeof id, "t%04d", i + 1);
+        const auto trial = dir_ / spec.arms[a].name / id;
+        std::filesystem::create_directories(trial);
+        const bool aborts = a == 1 && second_aborts && i % 4 == 0;
+        nlohmann::json j;
+        j["outcome"] = aborts ? "aborted" : "completed";
+        j["abort_reason"] = aborts ? "recovery_timeout" : "none";
+        const double jitter = peak_shift_n != 0.0 ? 0.2 * noise(rng) : 0.0;
+        j["person_peak_n"] = base + (a == 1 ? peak_shift_n + jitter : 0.0);
+        j["snags"] = 1;
+        j["snag_prompts"] = i % 3;
+        j["duration_s"] = 60.0;
+        std::ofstream(trial / "summary.json") << j.dump();
+      }
+    }
+    return spec;
+  }
+  std::filesystem::path dir_;
+};
+
+TEST_F(SyntheticStudy, FindsTheKnownDifferenceAndSaysSoInWords) {
+  const StudySpec spec = Write(2.0, true);
+  const auto r = StudyResults(spec, dir_);
+  const auto& d = r["paired_differences"][0];
+  const double peak = d["person_peak_n"]["difference"];
+  EXPECT_NEAR(peak, 2.0, 0.1);
+  EXPECT_GT(d["person_peak_n"]["ci95"][0].get<double>(), 1.8);
+  EXPECT_LT(d["person_peak_n"]["ci95"][1].get<double>(), 2.2);
+  EXPECT_NEAR(d["completion_rate"]["difference"].get<double>(), -0.25, 1e-12);
+  EXPECT_LT(d["completion_rate"]["ci95"][1].get<double>(), 0.0);
+  EXPECT_EQ(d["prompts"]["difference"].get<double>(), 0.0);
+  EXPECT_EQ(r["arms"][1]["aborts_by_cause"]["recovery_timeout"].get<int>(), 15);
+  const std::string report = FormatStudyReport(spec, r);
+  EXPECT_NE(report.find("25.0 points fewer completed dressings"), std::string::npos) << report;
+  EXPECT_NE(report.find("N higher peak force on the person"), std::string::npos) << report;
+  EXPECT_NE(report.find("no resolved difference in prompts per trial"), std::string::npos)
+      << report;
+  EXPECT_NE(report.find("Pareto front** (safety, burden, completion): ask. Off it: alone"),
+            std::string::npos)
+      << report;
+}
+
+TEST_F(SyntheticStudy, IdenticalArmsResolveNoDifference) {
+  const StudySpec spec = Write(0.0, false);
+  const auto r = StudyResults(spec, dir_);
+  for (const char* metric : {"completion_rate", "person_peak_n", "prompts", "task_time_s"}) {
+    const auto& d = r["paired_differences"][0][metric];
+    EXPECT_EQ(d["difference"].get<double>(), 0.0) << metric;
+    EXPECT_LE(d["ci95"][0].get<double>(), 0.0) << metric;
+    EXPECT_GE(d["ci95"][1].get<double>(), 0.0) << metric;
+  }
+  const std::string report = FormatStudyReport(spec, r);
+  EXPECT_NE(report.find("no resolved difference in completed dressings"), std::string::npos);
+  EXPECT_NE(report.find("no resolved difference in peak force on the person"), std::string::npos);
+  EXPECT_NE(report.find("Completion** is 100.0 % in every arm"), std::string::npos) << report;
+  EXPECT_NE(report.find("Pareto front** (safety, burden, completion): ask, alone."),
+            std::string::npos)
+      << report;
 }
 
 TEST(Bootstrap, IsReproducibleForItsSeed) {

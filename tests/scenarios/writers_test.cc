@@ -4,7 +4,9 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <sstream>
+#include <thread>
 
 #include "event_script.h"
 #include "rad/common/config_error.h"
@@ -36,7 +38,17 @@ TEST(WritersTest, AtomicWriteReplacesWholeFilesAndLeavesNoTemporary) {
   EXPECT_EQ(Slurp(file), "first\n");
   WriteFileAtomic(file, "second\n");
   EXPECT_EQ(Slurp(file), "second\n");
-  EXPECT_FALSE(fs::exists(file.string() + ".tmp"));
+  // Only the file itself is left in its folder.
+  EXPECT_EQ(std::distance(fs::directory_iterator(file.parent_path()), fs::directory_iterator()), 1);
+  // Two threads writing the same file at once: each write lands whole, neither fails.
+  std::thread other([&] {
+    for (int i = 0; i < 200; ++i) WriteFileAtomic(file, "other\n");
+  });
+  for (int i = 0; i < 200; ++i) WriteFileAtomic(file, "mine\n");
+  other.join();
+  const std::string last = Slurp(file);
+  EXPECT_TRUE(last == "mine\n" || last == "other\n") << last;
+  EXPECT_EQ(std::distance(fs::directory_iterator(file.parent_path()), fs::directory_iterator()), 1);
   // A folder where the file should go: the write fails and the folder is left as it was.
   fs::create_directories(dir / "taken");
   EXPECT_THROW(WriteFileAtomic(dir / "taken", "x"), std::exception);
@@ -48,7 +60,7 @@ TEST(WritersTest, EventsLogReadsLikeTheTrial) {
   const Log l = HumanTrial();
   const std::vector<ChatLine> chat{{12.4, "robot", "A snag: will you help, or shall I abort?"},
                                    {15.0, "participant", "yes, I'll sort the sleeve out"}};
-  const std::string log = FormatEventsLog(l.events, chat, {15.0, 35.0});
+  const std::string log = FormatEventsLog(l.events, chat, {15.0, 35.0, {}});
   EXPECT_TRUE(Contains(log, "potential snag 1 detected (15 N) | force 15.1000 N")) << log;
   EXPECT_TRUE(Contains(log, "35 N crossed | force 35.2000 N"));
   EXPECT_TRUE(Contains(log, "robot paused (was dressing)") || Contains(log, "robot paused (was "))

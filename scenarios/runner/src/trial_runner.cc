@@ -1,5 +1,6 @@
 #include "rad/runner/trial_runner.h"
 
+#include <Eigen/Core>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -18,6 +19,7 @@
 #include "rad/render/png_writer.h"
 #include "rad/runner/session.h"
 #include "rad/scenarios/participant.h"
+#include "rad/sim/rng.h"
 #include "rad/sim/sim_backend.h"
 
 namespace rad::runner {
@@ -123,6 +125,13 @@ sim::SimConfig BuildSimConfig(const TrialSet& set, const TrialSpec& trial,
   } else if (trial.participant.arm_motion == "sway" && amp != 0.0) {
     c.motions.push_back({"shoulder_horizontal_flexion", 4.0, 2.0, amp});
     c.motions.push_back({"shoulder_horizontal_flexion", 12.0, 2.0, -amp});
+  }
+  if (trial.participant.pose_error_m > 0.0) {
+    // Its own stream of the trial's seed: the direction never shifts the simulator's draws.
+    sim::Rng rng(trial.seed ^ 0x5A17E5C0FFEEULL);
+    Eigen::Vector3d dir(rng.Normal(), rng.Normal(), rng.Normal());
+    dir = dir.norm() > 1e-9 ? dir.normalized() : Eigen::Vector3d::UnitX();
+    for (int k = 0; k < 3; ++k) c.pose_sensor.bias_m[k] = trial.participant.pose_error_m * dir[k];
   }
   c.models_dir = models_dir;
   return c;

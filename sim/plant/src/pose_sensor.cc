@@ -32,8 +32,9 @@ void SimPoseSource::Capture(double time_s, const Keypoints& truth) {
   f.stamp_s = time_s;
   auto noisy = [this](const Eigen::Vector3d& p) {
     const double s = config_.noise_std_m;
-    return Eigen::Vector3d(p.x() + s * rng_.Normal(), p.y() + s * rng_.Normal(),
-                           p.z() + s * rng_.Normal());
+    const auto& b = config_.bias_m;
+    return Eigen::Vector3d(p.x() + b[0] + s * rng_.Normal(), p.y() + b[1] + s * rng_.Normal(),
+                           p.z() + b[2] + s * rng_.Normal());
   };
   // Noise is drawn for every frame so that dropouts do not shift the random sequence.
   f.hand = noisy(truth.hand);

@@ -115,7 +115,7 @@ INSTANTIATE_TEST_SUITE_P(
         Case{"raise_speed_after_pain", Mutation::kRaiseSpeedAfterPain, "no_speed_rise_after_pain",
              1},
         Case{"skip_home_on_abort", Mutation::kSkipHomeOnAbort, "abort_reaches_home", 2}),
-    [](const ::testing::TestParamInfo<Case>& info) { return std::string(info.param.name); });
+    [](const ::testing::TestParamInfo<Case>& p) { return std::string(p.param.name); });
 
 }  // namespace
 }  // namespace rad::runner

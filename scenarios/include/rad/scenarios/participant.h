@@ -80,6 +80,7 @@ class SimulatedParticipant {
   std::uint64_t rng_state_;
   std::vector<ParticipantAction> pending_;
   std::vector<bool> snag_handled_;
+  std::vector<bool> handed_over_;  // snags the participant has handed over to the robot
   std::vector<bool> pain_done_;
   int holding_snag_ = -1;
   int last_holding_snag_ = -1;  // the last snag reported holding, -1 none yet

@@ -109,6 +109,7 @@ struct ParticipantSpec {
   double typing_speed_cps = 6.0;        // characters per second [1/s]
   double typo_probability = 0.0;        // per word, a letter swapped [0, 1]
   double fixing_time_s = 3.0;           // freeing a snag by hand [s]
+  double pose_error_m = 0.0;  // the pose camera's constant error for this person, any direction [m]
 };
 
 // Situation keys for phrases; each has one or more alternatives.

@@ -58,6 +58,9 @@ struct PoseSensorConfig {
   double latency_s = 0.07;            // capture-to-delivery delay [s]
   double noise_std_m = 0.004;         // per-axis Gaussian noise per keypoint [m]
   double dropout_probability = 0.02;  // probability that a frame loses the person
+  // A constant error of every keypoint for the whole trial (calibration, the person's clothing),
+  // base frame [m]; set per trial from the participant's pose_error_m, not from sim.yaml.
+  std::array<double, 3> bias_m{0.0, 0.0, 0.0};
 };
 
 // Adult dimensions (FACTS.md) and where the person sits in the robot base frame.
