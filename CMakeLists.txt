@@ -19,9 +19,7 @@ option(RAD_FUZZ "Build the libFuzzer programs in tests/fuzz/ (clang only)" OFF)
 set(RAD_MODELS_DIR ${PROJECT_SOURCE_DIR}/models)
 
 if(RAD_SANITIZE)
-  # -O1 after the build type's -O3: a third less compile time, and the instrumented code is slow
-  # whatever the level; the sanitizers still see every access.
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined -O1)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
 if(RAD_FUZZ)

@@ -3,7 +3,7 @@
 #   ./scripts/test.sh                     the whole suite (Release build in build/)
 #   ./scripts/test.sh --sanitize          the same under AddressSanitizer + UBSan (build-asan/),
 #                                         but for the two wall-clock timing runs, the two long
-#                                         physics runs (label long) and two repeats (label
+#                                         physics runs (label long) and three repeats (label
 #                                         repeat), and with 120 random traces in the property
 #                                         test instead of 1,000
 #   ./scripts/test.sh --sanitize --subset under the sanitizers, only the controller, dialogue,
@@ -59,7 +59,7 @@ if [ "$sanitize" -eq 1 ]; then
   # changes, and the two long physics runs (label long: 20 tube dressings, 100 s of stepping)
   # repeat at length what shorter instrumented tests cover; all four run in the normal suite.
   # Label repeat: runs whose instrumented form only repeats code other instrumented tests cover
-  # (byte-identical outputs across --jobs, rad diff of four runs).
+  # (byte-identical outputs across --jobs, rad diff of four runs, the study as a Slurm job array).
   ctest_args+=(-LE "realtime|long|repeat")
 else
   ./scripts/build.sh

@@ -169,7 +169,7 @@ class SyntheticStudy : public ::testing::Test {
   void TearDown() override { std::filesystem::remove_all(dir_); }
 
   StudySpec Write(double peak_shift_n, bool second_aborts) {
-    const StudySpec spec = Parse(R"(study: synthetic
+    StudySpec spec = Parse(R"(study: synthetic
 seed: 3
 trials_per_arm: 60
 population:

@@ -1,5 +1,6 @@
 #include "rad/runner/batch.h"
 
+#include <malloc.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -12,9 +13,12 @@ namespace rad::runner {
 
 namespace {
 
+// On a terminal, one line redrawn per finished trial; otherwise (a log file, a cluster job's
+// output) a plain line at most every kLogPeriodS and at the end, so long runs show progress
+// without flooding the log.
 class Progress {
  public:
-  Progress(int total, bool enabled) : total_(total), enabled_(enabled && isatty(2) != 0) {}
+  Progress(int total, bool enabled) : total_(total), enabled_(enabled), terminal_(isatty(2) != 0) {}
   void Done(const std::string& label) {
     std::lock_guard<std::mutex> lock(mutex_);
     ++done_;
@@ -22,19 +26,43 @@ class Progress {
     const double elapsed =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
     const double eta = done_ > 0 ? elapsed / done_ * (total_ - done_) : 0.0;
-    std::fprintf(stderr, "\r[%d/%d] %-40s %5.2f trials/s, elapsed %5.0f s, about %4.0f s left   ",
-                 done_, total_, label.c_str(), elapsed > 0.0 ? done_ / elapsed : 0.0, elapsed, eta);
-    if (done_ == total_) std::fprintf(stderr, "\n");
+    const double rate = elapsed > 0.0 ? done_ / elapsed : 0.0;
+    if (terminal_) {
+      std::fprintf(stderr, "\r[%d/%d] %-40s %5.2f trials/s, elapsed %5.0f s, about %4.0f s left   ",
+                   done_, total_, label.c_str(), rate, elapsed, eta);
+      if (done_ == total_) std::fprintf(stderr, "\n");
+    } else if (done_ == total_ || elapsed - last_line_s_ >= kLogPeriodS) {
+      last_line_s_ = elapsed;
+      std::fprintf(stderr, "[%d/%d] %.2f trials/s, elapsed %.0f s, about %.0f s left\n", done_,
+                   total_, rate, elapsed, eta);
+    }
     std::fflush(stderr);
   }
 
  private:
+  static constexpr double kLogPeriodS = 30.0;  // [s] between lines in a log
   int total_;
   bool enabled_;
+  bool terminal_;
   int done_ = 0;
+  double last_line_s_ = 0.0;
   std::mutex mutex_;
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
 };
+
+#ifdef __GLIBC__
+// A trial frees its simulator and logs (tens of MB) at its end, and glibc keeps such blocks in
+// its heaps (its mmap threshold grows after the first large free): without this, a long batch's
+// memory creeps up with the trial count (rq3: 188 MB after 100 trials, 332 MB after 1,000).
+// Trimming after every trial costs a quarter of the throughput here (the next trial faults its
+// pages in again), so only once more than kHeldLimitBytes lie freed in the heaps.
+void ReturnFreedMemory() {
+  constexpr std::size_t kHeldLimitBytes = std::size_t{96} << 20;  // [B]
+  static std::mutex mutex;
+  const std::lock_guard<std::mutex> lock(mutex);
+  if (mallinfo2().fordblks > kHeldLimitBytes) malloc_trim(0);
+}
+#endif
 
 }  // namespace
 
@@ -67,6 +95,9 @@ std::vector<SetResult> RunSets(const std::vector<scenarios::TrialSet>& sets,
       TrialResult& r = out[job.set].results[job.slot];
       r = RunTrial(sets[job.set], *trial, models, options.run);
       if (!options.keep_records) r.record = scenarios::TrialRecord{};  // on disk already
+#ifdef __GLIBC__
+      ReturnFreedMemory();
+#endif
       progress.Done(sets[job.set].name + "/" + trial->id);
     }
   };

@@ -1,4 +1,4 @@
-// Runs trial sets on N threads (one simulation each), with progress on a terminal, and turns the
+// Runs trial sets on N threads (one simulation each), with progress on stderr, and turns the
 // logged trials into the run's tables, summary and comparison with the paper.
 #pragma once
 
@@ -15,7 +15,7 @@ struct BatchOptions {
   int jobs = 1;                 // worker threads
   std::string only_trial;       // run just this trial id (empty: all)
   int max_trials_per_set = -1;  // > 0: the first N trials of each set (a quick subset)
-  bool progress = true;         // print progress on stderr when it is a terminal
+  bool progress = true;         // progress on stderr: redrawn on a terminal, a line per 30 s else
   // Keep each trial's record (events, samples) in memory after its files are written; a study
   // of thousands of trials does not, so its memory stays flat.
   bool keep_records = true;
