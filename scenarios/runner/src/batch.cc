@@ -54,13 +54,12 @@ class Progress {
 // A trial frees its simulator and logs (tens of MB) at its end, and glibc keeps such blocks in
 // its heaps (its mmap threshold grows after the first large free): without this, a long batch's
 // memory creeps up with the trial count (rq3: 188 MB after 100 trials, 332 MB after 1,000).
-// Trimming after every trial costs a quarter of the throughput here (the next trial faults its
-// pages in again), so only once more than kHeldLimitBytes lie freed in the heaps.
+// Trimming only once 96 MB lay idle still gave 153 MB against 193 MB; after every trial the next
+// trial faults its pages in again, which stayed within the VM's spread of the study's rate.
 void ReturnFreedMemory() {
-  constexpr std::size_t kHeldLimitBytes = std::size_t{96} << 20;  // [B]
   static std::mutex mutex;
   const std::lock_guard<std::mutex> lock(mutex);
-  if (mallinfo2().fordblks > kHeldLimitBytes) malloc_trim(0);
+  malloc_trim(0);
 }
 #endif
 
