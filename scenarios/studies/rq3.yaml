@@ -3,7 +3,7 @@
 # alone (autonomous), try alone then ask (hybrid, one or three attempts), and no strategy
 # (baseline: only the emergency stop). Run it with
 #   build/bin/rad study scenarios/studies/rq3.yaml --jobs 2
-# (results/studies/rq3/report.md; results/studies/README.md explains how to read it).
+# (results/studies/rq3/report.md; scenarios/studies/README.md explains how to read it).
 study: rq3
 description: "When to act autonomously, when to ask and when to abort: five strategies on the same 200 sampled participants and snags"
 seed: 2025

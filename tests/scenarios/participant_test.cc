@@ -101,6 +101,32 @@ TEST(ParticipantTest, GivesUpThenAborts) {
   EXPECT_DOUBLE_EQ(a[0].time_s, 43.6 + 1.5 + 0.5);
 }
 
+// Handed over to the robot, which could not free it either: asked about it again, the
+// participant stops the task instead of handing it over once more.
+TEST(ParticipantTest, HandsOverOnceThenAbortsWhenAskedAgain) {
+  SimulatedParticipant p(Trial("hybrid",
+                               "    snags:\n      - {at: {path_fraction: 0.5}, release: never, "
+                               "breakaway_n: 60, response: assist_then_autonomous, "
+                               "give_up_after_s: 20}\n"));
+  p.SetHoldingSnag(9.0, 0);
+  p.OnEvent(PromptAt(10.0, PromptKind::kSnagAssistOrAbort));
+  auto a = p.Poll(100.0);
+  ASSERT_EQ(a.size(), 1u);
+  EXPECT_EQ(a[0].situation, "snag_assist");
+  p.OnEvent(Ack(13.0, Request::kSnagAssist));
+  a = p.Poll(1000.0);
+  ASSERT_EQ(a.size(), 1u);
+  EXPECT_EQ(a[0].situation, "cannot_resolve");
+  p.OnEvent(PromptAt(34.0, PromptKind::kSnagFollowUp));
+  a = p.Poll(1000.0);
+  ASSERT_EQ(a.size(), 1u);
+  EXPECT_EQ(a[0].situation, "try_autonomous");
+  p.OnEvent(PromptAt(60.0, PromptKind::kSnagAssistOrAbort));  // the robot's attempts failed
+  a = p.Poll(1000.0);
+  ASSERT_EQ(a.size(), 1u);
+  EXPECT_EQ(a[0].situation, "abort");
+}
+
 TEST(ParticipantTest, PainAtWaypointUntilMinimum) {
   SimulatedParticipant p(Trial(
       "pain", "    pain: [{at_waypoint: LELB, gentler_requests: 0, finally: until_minimum}]\n"));
