@@ -36,6 +36,7 @@ endif()
 add_library(rad_warnings INTERFACE)
 target_compile_options(rad_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor)
 
+include(GNUInstallDirs)
 include(cmake/RadDependencies.cmake)
 
 add_subdirectory(controller)
@@ -45,6 +46,7 @@ foreach(folder sim hw)
   endif()
 endforeach()
 add_subdirectory(scenarios)
+include(cmake/RadInstall.cmake)
 
 if(RAD_BUILD_TESTS)
   enable_testing()

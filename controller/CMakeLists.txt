@@ -5,7 +5,9 @@ file(GLOB rad_controller_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/s
   ${CMAKE_CURRENT_SOURCE_DIR}/src/verification/*.cc)
 add_library(rad_controller ${rad_controller_sources})
 add_library(rad::controller ALIAS rad_controller)
-target_include_directories(rad_controller PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(rad_controller PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_options(rad_controller PRIVATE -include ${CMAKE_CURRENT_SOURCE_DIR}/forbid_backends.h)
 target_link_libraries(rad_controller
   PUBLIC Eigen3::Eigen yaml-cpp

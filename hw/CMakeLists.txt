@@ -14,12 +14,14 @@ add_library(rad_hw
   src/dry_run.cc
   src/hil.cc)
 add_library(rad::hw ALIAS rad_hw)
-target_include_directories(rad_hw PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(rad_hw PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(rad_hw
   PUBLIC rad::controller Threads::Threads
   PRIVATE nlohmann_json::nlohmann_json rad_warnings)
-# The shipped robot settings and pose, as the default of `rad hw`.
-target_compile_definitions(rad_hw PUBLIC RAD_HW_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/config")
+# The shipped robot settings and pose, the default of `rad hw` (scenarios/CMakeLists.txt).
+set(RAD_HW_CONFIG_DIR ${CMAKE_CURRENT_SOURCE_DIR}/config PARENT_SCOPE)
 
 set(rad_franka_found FALSE)
 if(NOT RAD_WITH_FRANKA STREQUAL "OFF")
@@ -34,10 +36,13 @@ if(NOT RAD_WITH_FRANKA STREQUAL "OFF")
   endif()
 endif()
 
+set(RAD_HW_WITH_FRANKA ${rad_franka_found} PARENT_SCOPE)  # for radConfig.cmake
 if(rad_franka_found)
   # The backend is part of rad_hw itself, so everything that links rad::hw gets it.
   target_sources(rad_hw PRIVATE franka/src/franka_backend.cc)
-  target_include_directories(rad_hw PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/franka/include)
+  target_include_directories(rad_hw PUBLIC
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/franka/include>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   target_link_libraries(rad_hw PRIVATE Franka::Franka)
   target_compile_definitions(rad_hw PUBLIC RAD_HW_WITH_FRANKA=1)
   message(STATUS "rad: libfranka ${Franka_VERSION} found: building the libfranka backend")

@@ -2,7 +2,9 @@
 file(GLOB rad_scenarios_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cc)
 add_library(rad_scenarios ${rad_scenarios_sources})
 add_library(rad::scenarios ALIAS rad_scenarios)
-target_include_directories(rad_scenarios PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(rad_scenarios PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(rad_scenarios
   PUBLIC rad::controller yaml-cpp nlohmann_json::nlohmann_json
   PRIVATE rad_warnings)
@@ -20,4 +22,5 @@ foreach(lib rad::dialogue rad::sim rad::render rad::scenarios rad::runner rad::h
     target_link_libraries(rad PRIVATE ${lib})
   endif()
 endforeach()
-target_compile_definitions(rad PRIVATE RAD_MODELS_DIR="${RAD_MODELS_DIR}" RAD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(rad PRIVATE RAD_MODELS_DIR="${RAD_MODELS_DIR}" RAD_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  RAD_HW_CONFIG_DIR="${RAD_HW_CONFIG_DIR}")

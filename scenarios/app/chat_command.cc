@@ -25,6 +25,7 @@
 
 #include "chat_console.h"
 #include "commands.h"
+#include "data_paths.h"
 #include "rad/controller/dressing_controller.h"
 #include "rad/dialogue/dialogue_manager.h"
 #include "rad/dialogue/text.h"
@@ -219,9 +220,9 @@ int RunChat(const ChatArgs& args) {
     }
   }
 
-  const auto models = runner::SharedModels::Load(RAD_MODELS_DIR);
+  const auto models = runner::SharedModels::Load(Data().models);
   runner::RunOptions options;
-  options.models_dir = RAD_MODELS_DIR;
+  options.models_dir = Data().models;
   options.out_dir = args.out;
   options.sample_period_s = kSampleS;
   options.abort_grace_s = kAbortGraceS;

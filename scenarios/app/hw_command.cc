@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "commands.h"
+#include "data_paths.h"
 #include "rad/common/config_error.h"
 #include "rad/controller/controller_config.h"
 #include "rad/controller/kinematics.h"
@@ -41,10 +42,10 @@ struct HwArgs {
   std::string scenario;
   std::string controller_file;  // instead of a scenario: a bare controller YAML
   std::string trial;
-  std::string pose_file = RAD_HW_CONFIG_DIR "/seated_pose.yaml";
-  std::string robot_file = RAD_HW_CONFIG_DIR "/franka.yaml";
+  std::string pose_file = Data().hw_config + "/seated_pose.yaml";
+  std::string robot_file = Data().hw_config + "/franka.yaml";
   std::string out_dir = "results/hw";
-  std::string dialogue_dir = RAD_MODELS_DIR "/dialogue";
+  std::string dialogue_dir = Data().models + "/dialogue";
   bool dry_run = false;
 };
 
@@ -83,7 +84,7 @@ hw::DryRunInput MakeInput(const HwArgs& a, const ControllerConfig& controller) {
 }
 
 int RunDryRun(const HwArgs& a) {
-  const PandaKinematics kin = PandaKinematics::FromUrdfFile(RAD_MODELS_DIR "/panda.urdf");
+  const PandaKinematics kin = PandaKinematics::FromUrdfFile(Data().models + "/panda.urdf");
   const std::vector<Setup> setups = LoadSetups(a);
   std::cout << "rad hw --dry-run: nothing moves. Pose " << a.pose_file << ", robot settings "
             << a.robot_file << "\n";
@@ -137,7 +138,7 @@ class TerminalInput {
 };
 
 int RunSession(const HwArgs& a) {
-  const PandaKinematics kin = PandaKinematics::FromUrdfFile(RAD_MODELS_DIR "/panda.urdf");
+  const PandaKinematics kin = PandaKinematics::FromUrdfFile(Data().models + "/panda.urdf");
   const std::vector<Setup> setups = LoadSetups(a);
   if (setups.size() > 1) {
     std::cerr << "rad hw: the scenario has " << setups.size()
@@ -168,9 +169,9 @@ int RunSession(const HwArgs& a) {
   DressingController controller(input.controller, kin);
   // The shipped safety properties run in the arm's tick too (the force on the person is not
   // measured here: those atoms read as unknown); violations are events in events.jsonl.
-  verification::Monitor monitor(verification::LoadPropertySet(std::string(RAD_MODELS_DIR) + "/" +
-                                                              verification::kShippedPropertiesFile),
-                                verification::ConfigConstants(input.controller));
+  verification::Monitor monitor(
+      verification::LoadPropertySet(Data().models + "/" + verification::kShippedPropertiesFile),
+      verification::ConfigConstants(input.controller));
   controller.AttachMonitor(&monitor);
   hw::FixedPoseSource pose(input.pose);
   hw::FrankaBackend robot(input.robot, &kin);

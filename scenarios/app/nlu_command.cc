@@ -9,6 +9,7 @@
 #include <string>
 
 #include "commands.h"
+#include "data_paths.h"
 #include "rad/dialogue/evaluation.h"
 #include "rad/dialogue/intent_classifier.h"
 #include "rad/dialogue/rasa_json.h"
@@ -18,7 +19,7 @@ namespace rad::app {
 namespace {
 
 struct NluOptions {
-  std::string data_dir = RAD_MODELS_DIR "/dialogue";
+  std::string data_dir = Data().models + "/dialogue";
   std::string test_file;
   std::string json_file;
 };

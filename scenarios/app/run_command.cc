@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "commands.h"
+#include "data_paths.h"
 #include "plots.h"
 #include "rad/common/config_error.h"
 #include "rad/runner/batch.h"
@@ -146,7 +147,7 @@ int RunAndReport(const std::vector<std::string>& files, const RunArgs& a,
     }
   }
   runner::BatchOptions options;
-  options.run.models_dir = RAD_MODELS_DIR;
+  options.run.models_dir = Data().models;
   options.run.out_dir = a.out;
   options.run.render = runner::ParseRenderMode(a.render);
   options.run.camera = a.camera;
@@ -157,7 +158,7 @@ int RunAndReport(const std::vector<std::string>& files, const RunArgs& a,
   options.only_trial = a.trial;
   options.max_trials_per_set = a.max_trials;
   options.progress = !a.quiet;
-  const auto models = runner::SharedModels::Load(RAD_MODELS_DIR, a.properties);
+  const auto models = runner::SharedModels::Load(Data().models, a.properties);
   if (a.realtime) return RunRealtime(sets, *models, options);
   const auto results = runner::RunSets(sets, *models, options);
   int failures = 0;
@@ -194,8 +195,7 @@ int RunAndReport(const std::vector<std::string>& files, const RunArgs& a,
     std::cout << "  " << s.set->name << ": " << s.results.size() << " trials\n";
   }
   if (!reference.empty()) {  // rad paper: plots of representative trials into DIR/plots/
-    WritePlots(RepresentativeTrials(results, a.out), RAD_SOURCE_DIR "/scripts/plot_trial.py",
-               a.jobs);
+    WritePlots(RepresentativeTrials(results, a.out), Data().scripts + "/plot_trial.py", a.jobs);
   }
   int code = failures > 0 ? 1 : 0;
   if (!reference.empty()) {
@@ -237,13 +237,12 @@ void AddRunCommands(CLI::App& app, Handler* handler) {
   AddCommonOptions(paper, paper_args.get());
   paper->callback([paper_args, handler] {
     *handler = [paper_args] {
-      const std::string dir = std::string(RAD_SOURCE_DIR) + "/scenarios/paper/";
+      const std::string dir = Data().paper + "/";
       std::vector<std::string> files;
       for (const char* name : {"human_intervention", "autonomous_recovery", "pain", "baseline"}) {
         files.push_back(dir + name + ".yaml");
       }
-      return RunAndReport(files, *paper_args,
-                          std::string(RAD_SOURCE_DIR) + "/results/reference/paper.yaml");
+      return RunAndReport(files, *paper_args, Data().reference);
     };
   });
 

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "commands.h"
+#include "data_paths.h"
 #include "rad/common/config_error.h"
 #include "rad/sim/scene_builder.h"
 #include "rad/sim/sim_config.h"
@@ -19,8 +20,8 @@ namespace {
 struct SceneOptions {
   std::string out_file;
   std::string posture;
-  std::string config_file = RAD_MODELS_DIR "/scene/sim.yaml";
-  std::string models_dir = RAD_MODELS_DIR;
+  std::string config_file = Data().models + "/scene/sim.yaml";
+  std::string models_dir = Data().models;
 };
 
 int RunExport(const SceneOptions& o) {

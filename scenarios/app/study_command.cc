@@ -1,5 +1,7 @@
 // rad study: many randomized, paired trials per arm, resumable, with the answer and its
 // uncertainty (study.json, report.md).
+#include <algorithm>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -11,6 +13,7 @@
 #include <vector>
 
 #include "commands.h"
+#include "data_paths.h"
 #include "plots.h"
 #include "rad/common/yaml_reader.h"
 #include "rad/runner/batch.h"
@@ -49,6 +52,9 @@ std::pair<int, int> ParseShard(const std::string& text) {
   return {k, n};
 }
 
+// Trials of this shard planned and run at once, per thread (see RunStudy).
+constexpr int kTrialsPerChunk = 50;
+
 // Trial NNNN of tNNNN.
 int TrialIndex(const std::string& id) { return std::stoi(id.substr(1)) - 1; }
 
@@ -84,7 +90,7 @@ int WriteResults(const scenarios::StudySpec& spec, const std::filesystem::path& 
   scenarios::WriteFileAtomic(out / "report.md", scenarios::FormatStudyReport(spec, results));
   // The picture: per-arm distributions, the Pareto scatter, resolution times (a warning, not an
   // error, without python3-matplotlib).
-  WritePlots({{out, out / "plots" / "study.png"}}, RAD_SOURCE_DIR "/scripts/plot_study.py", 1);
+  WritePlots({{out, out / "plots" / "study.png"}}, Data().scripts + "/plot_study.py", 1);
   std::cout << "results in " << out.string() << "/ (study.json, report.md, plots/study.png, one "
             << "folder per arm and trial)\n";
   for (const auto& arm : results["arms"]) {
@@ -169,16 +175,16 @@ int RunStudy(const StudyArgs& a) {
               << "pick another --out, or remove it to start over\n";
     return 2;
   }
-  std::vector<scenarios::TrialSet> sets = scenarios::StudySets(spec);
+  // What is left to run: this shard's trial indices whose trial folder is not finished in any arm.
   int total = 0;
   int missing = 0;
-  for (auto& set : sets) {
-    total += static_cast<int>(set.trials.size());
-    std::erase_if(set.trials, [&](const scenarios::TrialSpec& t) {
-      return TrialIndex(t.id) % shard_n != shard_k - 1 ||
-             scenarios::TrialFinished(out / set.name / t.id);
-    });
-    missing += static_cast<int>(set.trials.size());
+  for (int i = 0; i < spec.trials_per_arm; ++i) {
+    for (const auto& arm : spec.arms) {
+      ++total;
+      char id[16];
+      std::snprintf(id, sizeof id, "t%04d", i + 1);
+      if (i % shard_n == shard_k - 1 && !scenarios::TrialFinished(out / arm.name / id)) ++missing;
+    }
   }
   const int done = total - missing;  // with a shard: the other shards' trials count as done
   scenarios::WriteFileAtomic(stamp, text);
@@ -188,19 +194,34 @@ int RunStudy(const StudyArgs& a) {
   int failures = 0;
   if (missing > 0) {
     runner::BatchOptions options;
-    options.run.models_dir = RAD_MODELS_DIR;
+    options.run.models_dir = Data().models;
     options.run.out_dir = out;
     options.jobs = a.jobs;
-    options.progress = !a.quiet;
     options.keep_records = false;
-    const auto models = runner::SharedModels::Load(RAD_MODELS_DIR);
-    const auto results = runner::RunSets(sets, *models, options);
-    for (const auto& s : results) {
-      for (std::size_t i = 0; i < s.results.size(); ++i) {
-        if (!s.results[i].error.empty()) {
-          std::cerr << "rad: " << s.set->name << "/" << s.trials[i]->id
-                    << " failed: " << s.results[i].error << "\n";
-          ++failures;
+    runner::ProgressMeter meter(missing, !a.quiet);
+    options.meter = &meter;
+    const auto models = runner::SharedModels::Load(Data().models);
+    // Planned and run a chunk of trial indices at a time, so memory stays flat however many
+    // trials a study has (planning all 1,000 x 5 of rq3 up front held 50 MB more than 100 x 5);
+    // a chunk keeps every thread busy but for its last trials (~1 % of a chunk's time).
+    const int chunk =
+        std::max(1, kTrialsPerChunk * a.jobs * shard_n / static_cast<int>(spec.arms.size()));
+    for (int first = 0; first < spec.trials_per_arm; first += chunk) {
+      std::vector<scenarios::TrialSet> sets = scenarios::StudySets(spec, first, chunk);
+      for (auto& set : sets) {
+        std::erase_if(set.trials, [&](const scenarios::TrialSpec& t) {
+          return TrialIndex(t.id) % shard_n != shard_k - 1 ||
+                 scenarios::TrialFinished(out / set.name / t.id);
+        });
+      }
+      const auto results = runner::RunSets(sets, *models, options);
+      for (const auto& s : results) {
+        for (std::size_t i = 0; i < s.results.size(); ++i) {
+          if (!s.results[i].error.empty()) {
+            std::cerr << "rad: " << s.set->name << "/" << s.trials[i]->id
+                      << " failed: " << s.results[i].error << "\n";
+            ++failures;
+          }
         }
       }
     }

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "commands.h"
+#include "data_paths.h"
 #include "rad/scenarios/verify.h"
 #include "rad/verification/property.h"
 
@@ -19,9 +20,9 @@ struct VerifyArgs {
 
 // 0 when every property holds in every trial, 1 on a violation; bad input throws (exit 2).
 int RunVerify(const VerifyArgs& a) {
-  const std::string file = a.properties.empty() ? std::string(RAD_MODELS_DIR) + "/" +
-                                                      verification::kShippedPropertiesFile
-                                                : a.properties;
+  const std::string file = a.properties.empty()
+                               ? Data().models + "/" + verification::kShippedPropertiesFile
+                               : a.properties;
   const verification::PropertySet properties = verification::LoadPropertySet(file);
   if (!std::filesystem::is_directory(a.dir)) {
     std::cerr << "rad: " << a.dir << " is not a folder (a run, a set or a trial of rad run)\n";

@@ -499,10 +499,12 @@ StudySpec ParseStudy(const YAML::Node& root, const std::string& file) {
 
 StudySpec LoadStudy(const std::string& path) { return ParseStudy(LoadYamlFile(path), path); }
 
-std::vector<TrialSet> StudySets(const StudySpec& spec) {
+std::vector<TrialSet> StudySets(const StudySpec& spec, int first, int count) {
+  first = std::clamp(first, 0, spec.trials_per_arm);
+  const int last = count < 0 ? spec.trials_per_arm : std::min(spec.trials_per_arm, first + count);
   std::vector<Draw> draws;
-  draws.reserve(spec.trials_per_arm);
-  for (int i = 0; i < spec.trials_per_arm; ++i) draws.push_back(DrawTrial(spec, i));
+  draws.reserve(last - first);
+  for (int i = first; i < last; ++i) draws.push_back(DrawTrial(spec, i));
   std::vector<TrialSet> sets;
   for (const StudyArm& arm : spec.arms) {
     YAML::Node n;
@@ -515,8 +517,8 @@ std::vector<TrialSet> StudySets(const StudySpec& spec) {
     if (spec.sim.IsDefined() && !spec.sim.IsNull()) n["sim"] = YAML::Clone(spec.sim);
     n["defaults"]["mode"] = std::string(ToString(arm.mode));
     n["defaults"]["time_limit_s"] = spec.time_limit_s;
-    for (int i = 0; i < spec.trials_per_arm; ++i) {
-      const Draw& d = draws[i];
+    for (int i = first; i < last; ++i) {
+      const Draw& d = draws[i - first];
       YAML::Node t;
       char id[16];
       std::snprintf(id, sizeof id, "t%04d", i + 1);

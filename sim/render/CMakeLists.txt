@@ -8,7 +8,9 @@ endif()
 file(GLOB rad_render_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cc)
 add_library(rad_render ${rad_render_sources})
 add_library(rad::render ALIAS rad_render)
-target_include_directories(rad_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(rad_render PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_definitions(rad_render PRIVATE RAD_MODELS_DIR="${RAD_MODELS_DIR}")
 target_link_libraries(rad_render
   PUBLIC mujoco::mujoco

@@ -37,3 +37,10 @@ add_test(NAME cli_slurm_study
                  ${PROJECT_BINARY_DIR}/test_scratch/cli/slurm_study)
 set_tests_properties(cli_slurm_study PROPERTIES LABELS "cli;repeat" TIMEOUT 900
                      SKIP_RETURN_CODE 77)
+
+# rad as an installed CMake package used by a project outside rad. Label repeat: under the
+# sanitizers it would only rebuild the same code.
+add_test(NAME cli_cmake_package
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cmake_package.sh ${PROJECT_BINARY_DIR}
+                 ${PROJECT_BINARY_DIR}/test_scratch/cli/cmake_package)
+set_tests_properties(cli_cmake_package PROPERTIES LABELS "cli;repeat" TIMEOUT 600)

@@ -72,6 +72,22 @@ TEST(Study, EveryArmMeetsTheSameParticipantsAndSnags) {
   EXPECT_EQ(EmitYaml(ToYaml(again[1])), EmitYaml(ToYaml(sets[1])));
 }
 
+TEST(Study, AChunkOfTrialsIsTheSameAsThoseTrialsOfTheWholeStudy) {
+  const StudySpec spec = Parse(kStudy);
+  const std::vector<TrialSet> whole = StudySets(spec);
+  const std::vector<TrialSet> chunk = StudySets(spec, 17, 5);
+  ASSERT_EQ(chunk.size(), whole.size());
+  for (std::size_t a = 0; a < whole.size(); ++a) {
+    ASSERT_EQ(chunk[a].trials.size(), 5u);
+    TrialSet slice = whole[a];
+    slice.trials.assign(whole[a].trials.begin() + 17, whole[a].trials.begin() + 22);
+    EXPECT_EQ(EmitYaml(ToYaml(chunk[a])), EmitYaml(ToYaml(slice)));
+  }
+  // The last chunk stops at the study's end.
+  EXPECT_EQ(StudySets(spec, 38, 10)[0].trials.size(), 2u);
+  EXPECT_EQ(StudySets(spec, 38, 10)[0].trials.back().id, "t0040");
+}
+
 TEST(Study, DistributionsStayInTheirBoundsAndHonourTheirWeights) {
   std::mt19937_64 rng(1);
   const StudySpec spec = Parse(kStudy);

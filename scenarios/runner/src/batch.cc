@@ -13,43 +13,6 @@ namespace rad::runner {
 
 namespace {
 
-// On a terminal, one line redrawn per finished trial; otherwise (a log file, a cluster job's
-// output) a plain line at most every kLogPeriodS and at the end, so long runs show progress
-// without flooding the log.
-class Progress {
- public:
-  Progress(int total, bool enabled) : total_(total), enabled_(enabled), terminal_(isatty(2) != 0) {}
-  void Done(const std::string& label) {
-    std::lock_guard<std::mutex> lock(mutex_);
-    ++done_;
-    if (!enabled_) return;
-    const double elapsed =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-    const double eta = done_ > 0 ? elapsed / done_ * (total_ - done_) : 0.0;
-    const double rate = elapsed > 0.0 ? done_ / elapsed : 0.0;
-    if (terminal_) {
-      std::fprintf(stderr, "\r[%d/%d] %-40s %5.2f trials/s, elapsed %5.0f s, about %4.0f s left   ",
-                   done_, total_, label.c_str(), rate, elapsed, eta);
-      if (done_ == total_) std::fprintf(stderr, "\n");
-    } else if (done_ == total_ || elapsed - last_line_s_ >= kLogPeriodS) {
-      last_line_s_ = elapsed;
-      std::fprintf(stderr, "[%d/%d] %.2f trials/s, elapsed %.0f s, about %.0f s left\n", done_,
-                   total_, rate, elapsed, eta);
-    }
-    std::fflush(stderr);
-  }
-
- private:
-  static constexpr double kLogPeriodS = 30.0;  // [s] between lines in a log
-  int total_;
-  bool enabled_;
-  bool terminal_;
-  int done_ = 0;
-  double last_line_s_ = 0.0;
-  std::mutex mutex_;
-  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
-};
-
 #ifdef __GLIBC__
 // A trial frees its simulator and logs (tens of MB) at its end, and glibc keeps such blocks in
 // its heaps (its mmap threshold grows after the first large free): without this, a long batch's
@@ -64,6 +27,29 @@ void ReturnFreedMemory() {
 #endif
 
 }  // namespace
+
+ProgressMeter::ProgressMeter(int total, bool enabled)
+    : total_(total), enabled_(enabled), terminal_(isatty(2) != 0) {}
+
+void ProgressMeter::Done(const std::string& label) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  ++done_;
+  if (!enabled_) return;
+  const double elapsed =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  const double eta = done_ > 0 ? elapsed / done_ * (total_ - done_) : 0.0;
+  const double rate = elapsed > 0.0 ? done_ / elapsed : 0.0;
+  if (terminal_) {
+    std::fprintf(stderr, "\r[%d/%d] %-40s %5.2f trials/s, elapsed %5.0f s, about %4.0f s left   ",
+                 done_, total_, label.c_str(), rate, elapsed, eta);
+    if (done_ == total_) std::fprintf(stderr, "\n");
+  } else if (done_ == total_ || elapsed - last_line_s_ >= kLogPeriodS) {
+    last_line_s_ = elapsed;
+    std::fprintf(stderr, "[%d/%d] %.2f trials/s, elapsed %.0f s, about %.0f s left\n", done_,
+                 total_, rate, elapsed, eta);
+  }
+  std::fflush(stderr);
+}
 
 std::vector<SetResult> RunSets(const std::vector<scenarios::TrialSet>& sets,
                                const SharedModels& models, const BatchOptions& options) {
@@ -85,7 +71,8 @@ std::vector<SetResult> RunSets(const std::vector<scenarios::TrialSet>& sets,
     out[s].results.resize(out[s].trials.size());
     for (std::size_t i = 0; i < out[s].trials.size(); ++i) jobs.push_back({s, i});
   }
-  Progress progress(static_cast<int>(jobs.size()), options.progress);
+  ProgressMeter own(static_cast<int>(jobs.size()), options.progress && options.meter == nullptr);
+  ProgressMeter& progress = options.meter != nullptr ? *options.meter : own;
   std::atomic<std::size_t> next{0};
   auto worker = [&] {
     for (std::size_t j = next++; j < jobs.size(); j = next++) {

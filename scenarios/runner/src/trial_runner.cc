@@ -166,7 +166,8 @@ class Renders {
   Renders(const RunOptions& o, const sim::SimBackend& sim, const fs::path& dir)
       : mode_(o.render), dir_(dir) {
     if (mode_ == RenderMode::kNone) return;
-    const auto presets = render::LoadCameraPresets(render::DefaultCameraFile());
+    const auto presets = render::LoadCameraPresets(
+        o.models_dir.empty() ? render::DefaultCameraFile() : o.models_dir + "/render/cameras.yaml");
     camera_ = render::FindCamera(presets, o.camera);
     render::RenderOptions ro;
     ro.quality = render::ParseRenderQuality(o.quality);

@@ -69,8 +69,10 @@ StudySpec LoadStudy(const std::string& path);
 StudySpec ParseStudy(const YAML::Node& root, const std::string& file);
 
 // One trial set per arm, in the study's order; trial i of every arm has the same id, seed,
-// participant and snags. @throws ConfigError (an arm's controller override rejected).
-std::vector<TrialSet> StudySets(const StudySpec& spec);
+// participant and snags. Only trials [first, first + count) (count < 0: to the last), so a long
+// study plans and runs a chunk at a time in flat memory; trial i is the same in any chunk.
+// @throws ConfigError (an arm's controller override rejected).
+std::vector<TrialSet> StudySets(const StudySpec& spec, int first = 0, int count = -1);
 
 // What the participant and hazards of trial `index` are (the factors drawn), for the
 // sensitivity view: factor name -> value (numbers; names as their index in the choice list).
