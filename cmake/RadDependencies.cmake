@@ -26,6 +26,11 @@ if(NOT OSMesa_FOUND)
   message(FATAL_ERROR "rad: OSMesa was not found. Install the Debian package 'libosmesa6-dev'.")
 endif()
 
+pkg_check_modules(HTTPLIB QUIET IMPORTED_TARGET cpp-httplib)
+if(NOT HTTPLIB_FOUND)
+  message(FATAL_ERROR "rad: cpp-httplib was not found. Install the Debian package 'libcpp-httplib-dev'.")
+endif()
+
 if(RAD_BUILD_TESTS)
   rad_require(GTest libgtest-dev)
 endif()

@@ -8,7 +8,7 @@
 include(CMakePackageConfigHelpers)
 
 set(rad_install_cmakedir ${CMAKE_INSTALL_LIBDIR}/cmake/rad)
-set(rad_exported rad_controller rad_dialogue rad_sim rad_render rad_scenarios rad_runner rad_hw)
+set(rad_exported rad_controller rad_dialogue rad_nlu_server rad_sim rad_render rad_scenarios rad_runner rad_hw)
 foreach(target IN LISTS rad_exported)
   if(TARGET ${target})
     string(REPLACE "rad_" "" short ${target})
@@ -28,8 +28,9 @@ if(TARGET rad)
   install(TARGETS rad RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()
 
-foreach(dir controller/include controller/dialogue/include sim/plant/include sim/render/include
-            scenarios/include scenarios/runner/include hw/include)
+foreach(dir controller/include controller/dialogue/include controller/dialogue/server/include
+            sim/plant/include sim/render/include scenarios/include scenarios/runner/include
+            hw/include)
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/${dir}/rad DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 endforeach()
 if(RAD_HW_WITH_FRANKA)

@@ -23,4 +23,6 @@ foreach(lib rad::dialogue rad::sim rad::render rad::scenarios rad::runner rad::h
   endif()
 endforeach()
 target_compile_definitions(rad PRIVATE RAD_MODELS_DIR="${RAD_MODELS_DIR}" RAD_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  RAD_HW_CONFIG_DIR="${RAD_HW_CONFIG_DIR}")
+  RAD_HW_CONFIG_DIR="${RAD_HW_CONFIG_DIR}" RAD_VERSION="${PROJECT_VERSION}")
+# rad nlu serve: Rasa's HTTP API (rad::nlu_server, on Debian's cpp-httplib).
+target_link_libraries(rad PRIVATE rad::nlu_server)

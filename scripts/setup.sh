@@ -10,7 +10,7 @@ packages=(
   libeigen3-dev liburdfdom-dev libyaml-cpp-dev
   libosmesa6-dev libgl-dev zlib1g-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  libcli11-dev nlohmann-json3-dev libfmt-dev
+  libcli11-dev nlohmann-json3-dev libfmt-dev libcpp-httplib-dev
   ffmpeg python3 python3-matplotlib
   slurmctld slurmd slurm-client munge iproute2 util-linux
 )

@@ -10,3 +10,7 @@ target_include_directories(rad_dialogue PUBLIC
 target_link_libraries(rad_dialogue
   PUBLIC rad::controller yaml-cpp nlohmann_json::nlohmann_json
   PRIVATE rad_warnings)
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/server/CMakeLists.txt)
+  add_subdirectory(server)
+endif()

@@ -10,7 +10,7 @@ namespace {
 int Run(int argc, char** argv) {
   CLI::App app{"rad: simulation and evaluation harness for robot-assisted dressing"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", "rad 0.1.0");
+  app.set_version_flag("--version", "rad " RAD_VERSION);
   rad::app::Handler handler;
   rad::app::AddNluCommands(app, &handler);
   rad::app::AddSceneCommands(app, &handler);

@@ -1,17 +1,24 @@
-// rad nlu parse | evaluate: the NLU pipeline of any Rasa 3 project folder on the command line, as
-// `rasa shell nlu` and `rasa test nlu`.
+// rad nlu parse | evaluate | serve: the NLU pipeline of any Rasa 3 project folder on the command
+// line, as `rasa shell nlu` and `rasa test nlu`, and behind Rasa's HTTP API, as `rasa run`.
+#include <pthread.h>
+
+#include <atomic>
 #include <cerrno>
+#include <csignal>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <memory>
 #include <string>
+#include <thread>
 
 #include "commands.h"
 #include "data_paths.h"
 #include "rad/dialogue/evaluation.h"
 #include "rad/dialogue/intent_classifier.h"
+#include "rad/dialogue/nlu_server.h"
+#include "rad/dialogue/rasa_api.h"
 #include "rad/dialogue/rasa_json.h"
 #include "rad/dialogue/training_data.h"
 
@@ -22,7 +29,63 @@ struct NluOptions {
   std::string data_dir = Data().models + "/dialogue";
   std::string test_file;
   std::string json_file;
+  // rad nlu serve
+  std::string bind = "127.0.0.1";          // loopback unless told otherwise
+  int port = 5005;                         // Rasa's default; 0 picks a free one (printed)
+  int threads = 8;                         // connections served at once
+  std::size_t max_body_bytes = 64 * 1024;  // larger requests get 413
+  int timeout_s = 5;                       // per read or write on a connection [s]
 };
+
+// Serves until SIGINT or SIGTERM (then exit 0); exit 2 when the data is malformed or the address
+// cannot be bound.
+int RunServe(const NluOptions& o) {
+  const dialogue::DialogueData data = dialogue::LoadDialogueData(o.data_dir);
+  dialogue::RasaApiOptions api_options;
+  api_options.version = RAD_VERSION;
+  dialogue::RasaApi api(data, o.data_dir, api_options);
+
+  dialogue::NluServerOptions server_options;
+  server_options.bind = o.bind;
+  server_options.port = o.port;
+  server_options.threads = o.threads;
+  server_options.max_body_bytes = o.max_body_bytes;
+  server_options.timeout_s = o.timeout_s;
+  dialogue::NluServer server(&api, server_options);
+  const int port = server.Bind();
+  if (port <= 0) {
+    std::cerr << "rad nlu serve: cannot listen on " << o.bind << ":" << o.port
+              << " (in use, or not an address of this machine)\n";
+    return 2;
+  }
+  // SIGINT and SIGTERM stop the server from a thread of their own (stop() is not safe in a
+  // signal handler).
+  sigset_t stop_signals;
+  sigemptyset(&stop_signals);
+  sigaddset(&stop_signals, SIGINT);
+  sigaddset(&stop_signals, SIGTERM);
+  pthread_sigmask(SIG_BLOCK, &stop_signals, nullptr);
+  std::atomic<bool> done{false};
+  std::thread stopper([&] {
+    const timespec poll{0, 100'000'000};  // 0.1 s: how soon the thread sees that serving ended
+    bool stopping = false;
+    while (!done) {
+      stopping = stopping || sigtimedwait(&stop_signals, nullptr, &poll) > 0;
+      // Once it runs (a signal may come before Listen() has started), and only once.
+      if (stopping && server.IsRunning()) {
+        server.Stop();
+        break;
+      }
+    }
+  });
+  std::cout << "rad nlu serve: listening on http://" << o.bind << ":" << port << " (model "
+            << api.model_id() << ", " << o.threads << " threads; Ctrl-C stops)" << std::endl;
+  const bool served = server.Listen();
+  done = true;
+  stopper.join();
+  std::cout << "rad nlu serve: stopped" << std::endl;
+  return served ? 0 : 2;
+}
 
 dialogue::IntentClassifier TrainFrom(const std::string& dir) {
   const dialogue::DialogueData data = dialogue::LoadNluProject(dir);
@@ -90,6 +153,31 @@ void AddNluCommands(CLI::App& app, Handler* handler) {
   evaluate->add_option("--json", options->json_file, "Also write the report as JSON here");
   evaluate->callback(
       [options, handler] { *handler = [options] { return RunEvaluate(*options); }; });
+
+  CLI::App* serve = nlu->add_subcommand(
+      "serve",
+      "A Rasa-compatible HTTP server: POST /model/parse, POST /webhooks/rest/webhook, GET "
+      "/status, /version");
+  serve
+      ->add_option("--data", options->data_dir,
+                   "Rasa 3 project with the dialogue's domain (responses)")
+      ->capture_default_str();
+  serve->add_option("--bind", options->bind, "Address to listen on")->capture_default_str();
+  serve->add_option("--port", options->port, "Port (0: a free one, printed)")
+      ->check(CLI::Range(0, 65535))
+      ->capture_default_str();
+  serve->add_option("--threads", options->threads, "Connections served at once")
+      ->check(CLI::Range(1, 256))
+      ->capture_default_str();
+  serve
+      ->add_option("--max-body", options->max_body_bytes,
+                   "Largest request body [bytes] (413 beyond)")
+      ->check(CLI::Range(16, 16 * 1024 * 1024))
+      ->capture_default_str();
+  serve->add_option("--timeout", options->timeout_s, "Per read or write on a connection [s]")
+      ->check(CLI::Range(1, 600))
+      ->capture_default_str();
+  serve->callback([options, handler] { *handler = [options] { return RunServe(*options); }; });
 }
 
 }  // namespace rad::app

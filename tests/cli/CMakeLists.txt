@@ -44,3 +44,9 @@ add_test(NAME cli_cmake_package
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cmake_package.sh ${PROJECT_BINARY_DIR}
                  ${PROJECT_BINARY_DIR}/test_scratch/cli/cmake_package)
 set_tests_properties(cli_cmake_package PROPERTIES LABELS "cli;repeat" TIMEOUT 600)
+
+# rad nlu serve: Rasa's HTTP API over loopback, hostile requests, concurrent clients, shutdown.
+add_test(NAME cli_nlu_serve
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/nlu_serve.sh $<TARGET_FILE:rad>
+                 ${PROJECT_BINARY_DIR}/test_scratch/cli/nlu_serve)
+set_tests_properties(cli_nlu_serve PROPERTIES LABELS cli TIMEOUT 300)

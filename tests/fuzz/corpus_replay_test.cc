@@ -132,6 +132,7 @@ TEST(FuzzCorpus, ControllerConfig) { Replay("controller_config", FuzzControllerC
 TEST(FuzzCorpus, NluData) { Replay("nlu_data", FuzzNluData); }
 TEST(FuzzCorpus, NluParse) { Replay("nlu_parse", FuzzNluParse); }
 TEST(FuzzCorpus, SimConfig) { Replay("sim_config", FuzzSimConfig); }
+TEST(FuzzCorpus, RasaApi) { Replay("rasa_api", FuzzRasaApi); }
 
 }  // namespace
 }  // namespace rad::fuzz

@@ -20,5 +20,6 @@ int FuzzControllerConfig(const std::uint8_t* data, std::size_t size);
 int FuzzNluData(const std::uint8_t* data, std::size_t size);
 int FuzzNluParse(const std::uint8_t* data, std::size_t size);
 int FuzzSimConfig(const std::uint8_t* data, std::size_t size);
+int FuzzRasaApi(const std::uint8_t* data, std::size_t size);
 
 }  // namespace rad::fuzz

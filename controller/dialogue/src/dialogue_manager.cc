@@ -135,6 +135,11 @@ bool DialogueManager::IsMoving(ControllerState s) {
 }
 
 DialogueManager::DialogueManager(IntentClassifier model, Domain domain, RequestQueue* queue)
+    : DialogueManager(std::make_shared<const IntentClassifier>(std::move(model)), std::move(domain),
+                      queue) {}
+
+DialogueManager::DialogueManager(std::shared_ptr<const IntentClassifier> model, Domain domain,
+                                 RequestQueue* queue)
     : model_(std::move(model)), domain_(std::move(domain)), queue_(queue) {}
 
 std::optional<PromptKind> DialogueManager::context() const {
@@ -246,7 +251,7 @@ Interpretation DialogueManager::Interpret(const ParseResult& parsed) const {
 }
 
 Turn DialogueManager::OnUserText(double time_s, std::string_view text) {
-  const ParseResult parsed = model_.Parse(text);
+  const ParseResult parsed = model_->Parse(text);
   const Interpretation in = Interpret(parsed);
   Turn t;
   t.speaker = Turn::Speaker::kPerson;

@@ -1,7 +1,8 @@
+find_package(Threads REQUIRED)
 file(GLOB dialogue_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc)
 rad_add_test(dialogue_test
   SOURCES ${dialogue_test_sources}
-  LIBS rad::dialogue nlohmann_json::nlohmann_json)
+  LIBS rad::dialogue nlohmann_json::nlohmann_json Threads::Threads)
 
 # The command line: `rad nlu parse` reads stdin lines and answers one JSON object per line.
 if(TARGET rad)

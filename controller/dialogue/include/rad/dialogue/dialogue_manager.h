@@ -7,6 +7,7 @@
 #pragma once
 
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -44,6 +45,9 @@ class DialogueManager {
  public:
   // @pre `queue` outlives the manager; `domain` passed CheckConsistency().
   DialogueManager(IntentClassifier model, Domain domain, RequestQueue* queue);
+  // One trained model shared by many conversations (a server's), read-only.
+  DialogueManager(std::shared_ptr<const IntentClassifier> model, Domain domain,
+                  RequestQueue* queue);
 
   // Feeds one controller event; returns the replies it deserves (often none).
   std::vector<std::string> OnEvent(const Event& event);
@@ -60,7 +64,7 @@ class DialogueManager {
   [[nodiscard]] ControllerState state() const { return state_; }
   [[nodiscard]] double speed_factor() const { return speed_factor_; }
   [[nodiscard]] const std::vector<Turn>& log() const { return log_; }
-  [[nodiscard]] const IntentClassifier& model() const { return model_; }
+  [[nodiscard]] const IntentClassifier& model() const { return *model_; }
   [[nodiscard]] const Domain& domain() const { return domain_; }
 
   // True in the states where the arm is moving toward or along the person.
@@ -70,7 +74,7 @@ class DialogueManager {
   std::string Say(const std::string& response, const std::map<std::string, std::string>& vars = {});
   void RobotTurn(double time_s, const std::string& response, const std::string& reply);
 
-  IntentClassifier model_;
+  std::shared_ptr<const IntentClassifier> model_;
   Domain domain_;
   RequestQueue* queue_;
   ControllerState state_ = ControllerState::kIdle;
