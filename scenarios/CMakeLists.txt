@@ -12,6 +12,7 @@ target_link_libraries(rad_scenarios
 if(TARGET rad::sim AND TARGET rad::dialogue AND TARGET rad::render AND TARGET rad::hw)
   add_subdirectory(runner)
 endif()
+add_subdirectory(ros)  # rad::ros, when ROS 1's bag library is installed
 
 # The `rad` program (build/bin/rad). Each command group lives in app/<group>_command.cc.
 file(GLOB rad_app_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*.cc)
@@ -26,3 +27,7 @@ target_compile_definitions(rad PRIVATE RAD_MODELS_DIR="${RAD_MODELS_DIR}" RAD_SO
   RAD_HW_CONFIG_DIR="${RAD_HW_CONFIG_DIR}" RAD_VERSION="${PROJECT_VERSION}")
 # rad nlu serve: Rasa's HTTP API (rad::nlu_server, on Debian's cpp-httplib).
 target_link_libraries(rad PRIVATE rad::nlu_server)
+if(TARGET rad::ros)
+  target_link_libraries(rad PRIVATE rad::ros)
+  target_compile_definitions(rad PRIVATE RAD_HAVE_ROS=1)
+endif()

@@ -13,6 +13,8 @@ packages=(
   libcli11-dev nlohmann-json3-dev libfmt-dev libcpp-httplib-dev
   ffmpeg python3 python3-matplotlib
   slurmctld slurmd slurm-client munge iproute2 util-linux
+  libroscpp-core-dev libsensor-msgs-dev libgeometry-msgs-dev libstd-msgs-dev libtf2-msgs-dev
+  python3-rosbag
 )
 
 missing=()

@@ -14,6 +14,9 @@
 #include "rad/runner/realtime_trial.h"
 #include "rad/scenarios/run_diff.h"
 #include "rad/scenarios/scenario.h"
+#ifdef RAD_HAVE_ROS
+#include "rad/ros/trial_bag.h"
+#endif
 
 namespace rad::app {
 namespace {
@@ -52,6 +55,7 @@ struct RunArgs {
   std::string baseline;    // --baseline: a run to diff the new one against
   std::string tolerance;   // --tolerance: the diff's bands
   std::string properties;  // --properties: the safety properties (default: the shipped ones)
+  bool rosbag = false;     // --rosbag: each trial's trial.bag beside its other outputs
 };
 
 // rad diff, and --baseline after a run: 0 nothing changed beyond tolerance, 1 something did.
@@ -84,6 +88,9 @@ void AddCommonOptions(CLI::App* cmd, RunArgs* a) {
   cmd->add_option("--max-trials", a->max_trials, "Run only the first N trials of each set")
       ->check(CLI::PositiveNumber);
   cmd->add_flag("--quiet", a->quiet, "No progress display");
+  cmd->add_flag("--rosbag", a->rosbag,
+                "Also write each trial as a ROS 1 bag (trial.bag: joint states, wrench, force on "
+                "the person, keypoints, tf, state, events, chat; simulated time stamps)");
   cmd->add_option("--baseline", a->baseline,
                   "After the run, compare it with this earlier run (as rad diff; exit 1 when a "
                   "figure changed beyond tolerance)")
@@ -158,6 +165,18 @@ int RunAndReport(const std::vector<std::string>& files, const RunArgs& a,
   options.only_trial = a.trial;
   options.max_trials_per_set = a.max_trials;
   options.progress = !a.quiet;
+  if (a.rosbag) {
+#ifdef RAD_HAVE_ROS
+    options.run.extra_output = [](const std::filesystem::path& dir,
+                                  const scenarios::TrialRecord& record) {
+      ros::WriteTrialBag(dir / "trial.bag", record);
+    };
+#else
+    std::cerr << "rad: --rosbag needs rad built with ROS 1 (Debian's ROS 1 message packages: "
+                 "./scripts/setup.sh installs them; then rebuild)\n";
+    return 2;
+#endif
+  }
   const auto models = runner::SharedModels::Load(Data().models, a.properties);
   if (a.realtime) return RunRealtime(sets, *models, options);
   const auto results = runner::RunSets(sets, *models, options);

@@ -50,3 +50,10 @@ add_test(NAME cli_nlu_serve
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/nlu_serve.sh $<TARGET_FILE:rad>
                  ${PROJECT_BINARY_DIR}/test_scratch/cli/nlu_serve)
 set_tests_properties(cli_nlu_serve PROPERTIES LABELS cli TIMEOUT 300)
+
+# rad run --rosbag: the bag read back with rosbag info and Python's rosbag against the trial's
+# CSV and event log (skipped, with the reason, when rad was built without ROS 1).
+add_test(NAME cli_rosbag
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/rosbag.sh $<TARGET_FILE:rad>
+                 ${PROJECT_BINARY_DIR}/test_scratch/cli/rosbag)
+set_tests_properties(cli_rosbag PROPERTIES LABELS cli TIMEOUT 300 SKIP_RETURN_CODE 77)

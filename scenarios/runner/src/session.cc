@@ -143,8 +143,8 @@ ArmState Session::Begin() {
 
 bool Session::Step() {
   faults_.Read(&state_);
-  const ArmCommand command =
-      controller_.Tick(state_, faults_.pose_source().Latest(state_.time_s), &queue_);
+  pose_ = faults_.pose_source().Latest(state_.time_s);
+  const ArmCommand command = controller_.Tick(state_, pose_, &queue_);
   for (const Event& e : controller_.events()) Deliver(e);
   controller_.ClearEvents();
   Report(state_);
@@ -228,6 +228,16 @@ void Session::ApplyAndSample(const ArmState& state) noexcept {
   w.head.home_distance_m = t.home_distance_m;
   for (int i = 0; i < num_snags_; ++i) w.tensions[i] = sim_.Snag(i).tension_n;
   w.head.person_force_n = sim_.PersonForces();
+  w.head.q = state.q;
+  w.head.dq = state.dq;
+  w.head.tau_j = state.tau_J;
+  w.head.torque_xyz_nm = {state.O_F_ext_hat_K[3], state.O_F_ext_hat_K[4], state.O_F_ext_hat_K[5]};
+  w.head.o_t_ee = state.O_T_EE;
+  w.head.pose_valid = pose_.valid;
+  const Eigen::Vector3d* points[4] = {&pose_.hand, &pose_.wrist, &pose_.elbow, &pose_.shoulder};
+  for (int k = 0; k < 4; ++k) {
+    for (int a = 0; a < 3; ++a) w.head.keypoints_m[3 * k + a] = (*points[k])[a];
+  }
   // A row every sample period, and at every tick with an event and the tick before it, so the
   // log has the signals exactly where the events happened (the offline check reads them there).
   const bool due = state.time_s + 1e-9 >= next_sample_s_;
@@ -331,6 +341,8 @@ void Session::WriteOutputs(const scenarios::TrialSet& set, TrialResult* result) 
                                                  &properties_, true, &result->verdict);
   scenarios::WriteFileAtomic(options_.out_dir / set.name / trial_.id / "dialogue.jsonl",
                              FormatDialogueJsonl(chat_.log()));
+  if (options_.extra_output)
+    options_.extra_output(options_.out_dir / set.name / trial_.id, record_);
 }
 
 }  // namespace rad::runner

@@ -37,6 +37,14 @@ struct TimeSample {
   double home_distance_m = 0.0;         // reference to home [m]
   std::vector<double> snag_tensions_n;  // tension of each scheduled snag, 0 when slack [N]
   RegionForces person_force_n{};        // force on the person per body region (kBodyRegions) [N]
+  // The robot and the person as the controller saw them (rosbags; not in timeseries.csv).
+  std::array<double, 7> q{};              // joint positions [rad]
+  std::array<double, 7> dq{};             // joint velocities [rad/s]
+  std::array<double, 7> tau_j{};          // measured joint torques [N m]
+  std::array<double, 3> torque_xyz_nm{};  // external torque at the end effector, base frame [N m]
+  std::array<double, 16> o_t_ee{};        // end-effector pose, base frame, column-major [m]
+  bool pose_valid = false;                // the camera saw the person
+  std::array<double, 12> keypoints_m{};   // hand, wrist, elbow, shoulder (x, y, z), base frame [m]
 };
 
 // A closed interval of observed values; empty until the first Add.

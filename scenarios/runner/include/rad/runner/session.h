@@ -168,6 +168,7 @@ class Session final : public hw::TickObserver {
 
   // Control side.
   ArmState state_{};
+  PersonPose pose_{};  // the pose the controller was last given
   double next_sample_s_ = 0.0;
   // The last tick's sample, logged too when the next tick has an event and it was not, so the
   // log shows every event's tick and the tick before it (prev() in a property reads that).

@@ -39,6 +39,10 @@ struct RunOptions {
   long long seed_override = -1;   // >= 0: replaces every trial's seed
   // Real-time mode: missed deadlines within 0.1 s that stop the run (the robot's rule: 10).
   int overrun_limit = 10;  // [count]
+  // Called with each trial's folder and record once its outputs are written (a rosbag, say);
+  // what it throws fails that trial.
+  std::function<void(const std::filesystem::path& trial_dir, const scenarios::TrialRecord&)>
+      extra_output;
 };
 
 // Shared, read-only across threads: the robot model and the trained chatbot.
