@@ -32,8 +32,11 @@ for key in posture reaction_delay_s fixing_time_s; do
 done
 cp s/study.json first.json
 rm -rf s/alone/t0002
-[ "$(exit_code "$rad" study "$study" --out s --quiet)" = 0 ] || { cat err.txt; fail "the resumed study"; }
+# Without --quiet and with stderr in a file (a log): plain progress lines, the last at the end.
+[ "$(exit_code "$rad" study "$study" --out s)" = 0 ] || { cat err.txt; fail "the resumed study"; }
 grep -q "3 already done or in other shards, 1 to run" out.txt || fail "resume: $(cat out.txt)"
+grep -qE '^\[1/1\] [0-9.]+ trials/s, elapsed [0-9]+ s' err.txt || fail "no progress line in a log: $(cat err.txt)"
+grep -q $'\r' err.txt && fail "a log got terminal redraws (carriage returns)"
 cmp -s first.json s/study.json || fail "the resumed study.json differs from the uninterrupted one"
 
 # Killed (kill -9) once a first trial is written, then run again: it finishes only what is

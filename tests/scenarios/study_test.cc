@@ -242,6 +242,26 @@ TEST_F(SyntheticStudy, FindsTheKnownDifferenceAndSaysSoInWords) {
       << report;
 }
 
+TEST_F(SyntheticStudy, AnAbortStillRunningAtTheTimeLimitCountsAsTheLimitNotThePerson) {
+  const StudySpec spec = Write(0.0, false);  // time_limit_s: the default 200 s
+  auto abort = [&](int trial, double duration_s) {
+    char id[16];
+    std::snprintf(id, sizeof id, "t%04d", trial);
+    nlohmann::json j;
+    j["outcome"] = "aborted";
+    j["abort_reason"] = "user_request";
+    j["person_peak_n"] = 20.0;
+    j["duration_s"] = duration_s;
+    std::ofstream(dir_ / "ask" / id / "summary.json") << j.dump();
+  };
+  abort(1, 215.0);  // the runner's abort after the limit
+  abort(2, 200.0);  // exactly at it
+  abort(3, 120.0);  // the person's own
+  const auto r = StudyResults(spec, dir_);
+  EXPECT_EQ(r["arms"][0]["aborts_by_cause"]["time_limit"].get<int>(), 2);
+  EXPECT_EQ(r["arms"][0]["aborts_by_cause"]["user_request"].get<int>(), 1);
+}
+
 TEST_F(SyntheticStudy, IdenticalArmsResolveNoDifference) {
   const StudySpec spec = Write(0.0, false);
   const auto r = StudyResults(spec, dir_);
