@@ -2,7 +2,7 @@
 # Builds the libFuzzer programs (clang, ASan + UBSan) into build-fuzz/ and runs each target for
 # SECONDS with its seed corpus from tests/fuzz/corpus/<target>/; prints executions and crashes.
 # usage: ./scripts/fuzz.sh [SECONDS] [TARGET...]   (default 60 s, every target; 0: build only)
-#   targets: scenario controller_config nlu_data nlu_parse sim_config
+#   targets: scenario controller_config nlu_data nlu_parse sim_config rasa_api
 # New inputs the fuzzer finds go to build-fuzz/fuzz/corpus/<target>/ (not the source tree);
 # crash inputs are written as build-fuzz/fuzz/crash-<target>-*. Exit code 1 when any target crashed.
 set -euo pipefail
@@ -12,7 +12,7 @@ seconds=${1:-60}
 [[ "$seconds" =~ ^[0-9]+$ ]] || { echo "fuzz.sh: SECONDS must be a whole number" >&2; exit 2; }
 shift $(( $# > 0 ? 1 : 0 ))
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(scenario controller_config nlu_data nlu_parse sim_config)
+[ ${#targets[@]} -gt 0 ] || targets=(scenario controller_config nlu_data nlu_parse sim_config rasa_api)
 
 build_dir=build-fuzz
 CC=clang CXX=clang++ cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DRAD_FUZZ=ON \
