@@ -175,6 +175,9 @@ int RunStudy(const StudyArgs& a) {
               << "pick another --out, or remove it to start over\n";
     return 2;
   }
+  // The arms' overrides are checked before the folder is claimed: a file rejected here can be
+  // fixed and run again into the same folder (the chunks below plan the rest as they go).
+  (void)scenarios::StudySets(spec, 0, 1);
   // What is left to run: this shard's trial indices whose trial folder is not finished in any arm.
   int total = 0;
   int missing = 0;

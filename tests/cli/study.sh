@@ -80,4 +80,11 @@ grep -q "bad.yaml:9:3: unknown key 'population.reaction_time_s'" err.txt ||
 sed 's/{uniform: \[0.5, 1.0\]}/{uniform: [1.0, 0.5]}/' "$study" >bad2.yaml
 [ "$(exit_code "$rad" study bad2.yaml --out b)" = 2 ] || fail "lo above hi"
 grep -q "bad2.yaml:9:" err.txt || fail "lo above hi message: $(cat err.txt)"
+# An arm's controller override out of range: refused before the folder is claimed, so the fixed
+# file runs into the same folder.
+sed 's/  - {name: alone, mode: autonomous}/  - {name: alone, mode: autonomous, controller: {snag: {hybrid_max_attempts: 0}}}/' \
+  "$study" >bad3.yaml
+[ "$(exit_code "$rad" study bad3.yaml --out b3 --quiet)" = 2 ] || fail "an arm's bad override"
+grep -q "hybrid_max_attempts" err.txt || fail "bad override message: $(cat err.txt)"
+test ! -e b3/study.yaml || fail "a refused study claimed its folder"
 echo "study.sh: all checks passed"
