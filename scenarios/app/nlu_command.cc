@@ -29,12 +29,7 @@ struct NluOptions {
   std::string data_dir = Data().models + "/dialogue";
   std::string test_file;
   std::string json_file;
-  // rad nlu serve
-  std::string bind = "127.0.0.1";          // loopback unless told otherwise
-  int port = 5005;                         // Rasa's default; 0 picks a free one (printed)
-  int threads = 8;                         // connections served at once
-  std::size_t max_body_bytes = 64 * 1024;  // larger requests get 413
-  int timeout_s = 5;                       // per read or write on a connection [s]
+  dialogue::NluServerOptions server;  // rad nlu serve
 };
 
 // Serves until SIGINT or SIGTERM (then exit 0); exit 2 when the data is malformed or the address
@@ -45,16 +40,10 @@ int RunServe(const NluOptions& o) {
   api_options.version = RAD_VERSION;
   dialogue::RasaApi api(data, o.data_dir, api_options);
 
-  dialogue::NluServerOptions server_options;
-  server_options.bind = o.bind;
-  server_options.port = o.port;
-  server_options.threads = o.threads;
-  server_options.max_body_bytes = o.max_body_bytes;
-  server_options.timeout_s = o.timeout_s;
-  dialogue::NluServer server(&api, server_options);
+  dialogue::NluServer server(&api, o.server);
   const int port = server.Bind();
   if (port <= 0) {
-    std::cerr << "rad nlu serve: cannot listen on " << o.bind << ":" << o.port
+    std::cerr << "rad nlu serve: cannot listen on " << o.server.bind << ":" << o.server.port
               << " (in use, or not an address of this machine)\n";
     return 2;
   }
@@ -78,8 +67,8 @@ int RunServe(const NluOptions& o) {
       }
     }
   });
-  std::cout << "rad nlu serve: listening on http://" << o.bind << ":" << port << " (model "
-            << api.model_id() << ", " << o.threads << " threads; Ctrl-C stops)" << std::endl;
+  std::cout << "rad nlu serve: listening on http://" << o.server.bind << ":" << port << " (model "
+            << api.model_id() << ", " << o.server.threads << " threads; Ctrl-C stops)" << std::endl;
   const bool served = server.Listen();
   done = true;
   stopper.join();
@@ -162,19 +151,19 @@ void AddNluCommands(CLI::App& app, Handler* handler) {
       ->add_option("--data", options->data_dir,
                    "Rasa 3 project with the dialogue's domain (responses)")
       ->capture_default_str();
-  serve->add_option("--bind", options->bind, "Address to listen on")->capture_default_str();
-  serve->add_option("--port", options->port, "Port (0: a free one, printed)")
+  serve->add_option("--bind", options->server.bind, "Address to listen on")->capture_default_str();
+  serve->add_option("--port", options->server.port, "Port (0: a free one, printed)")
       ->check(CLI::Range(0, 65535))
       ->capture_default_str();
-  serve->add_option("--threads", options->threads, "Connections served at once")
+  serve->add_option("--threads", options->server.threads, "Connections served at once")
       ->check(CLI::Range(1, 256))
       ->capture_default_str();
   serve
-      ->add_option("--max-body", options->max_body_bytes,
+      ->add_option("--max-body", options->server.max_body_bytes,
                    "Largest request body [bytes] (413 beyond)")
       ->check(CLI::Range(16, 16 * 1024 * 1024))
       ->capture_default_str();
-  serve->add_option("--timeout", options->timeout_s, "Per read or write on a connection [s]")
+  serve->add_option("--timeout", options->server.timeout_s, "Per read or write on a connection [s]")
       ->check(CLI::Range(1, 600))
       ->capture_default_str();
   serve->callback([options, handler] { *handler = [options] { return RunServe(*options); }; });

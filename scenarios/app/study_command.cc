@@ -61,8 +61,7 @@ int TrialIndex(const std::string& id) { return std::stoi(id.substr(1)) - 1; }
 bool AllFinished(const scenarios::StudySpec& spec, const std::filesystem::path& out) {
   for (const auto& arm : spec.arms) {
     for (int i = 0; i < spec.trials_per_arm; ++i) {
-      char id[16];
-      std::snprintf(id, sizeof id, "t%04d", i + 1);
+      const std::string id = scenarios::StudyTrialId(i);
       if (!scenarios::TrialFinished(out / arm.name / id)) return false;
     }
   }
@@ -129,8 +128,7 @@ int RunMerge(const std::vector<std::string>& dirs) {
   for (std::size_t d = 1; d < dirs.size(); ++d) {
     for (const auto& arm : spec.arms) {
       for (int i = 0; i < spec.trials_per_arm; ++i) {
-        char id[16];
-        std::snprintf(id, sizeof id, "t%04d", i + 1);
+        const std::string id = scenarios::StudyTrialId(i);
         const std::filesystem::path from = std::filesystem::path(dirs[d]) / arm.name / id;
         const std::filesystem::path to = out / arm.name / id;
         if (!scenarios::TrialFinished(from) || scenarios::TrialFinished(to)) continue;
@@ -184,8 +182,7 @@ int RunStudy(const StudyArgs& a) {
   for (int i = 0; i < spec.trials_per_arm; ++i) {
     for (const auto& arm : spec.arms) {
       ++total;
-      char id[16];
-      std::snprintf(id, sizeof id, "t%04d", i + 1);
+      const std::string id = scenarios::StudyTrialId(i);
       if (i % shard_n == shard_k - 1 && !scenarios::TrialFinished(out / arm.name / id)) ++missing;
     }
   }

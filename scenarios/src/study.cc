@@ -499,6 +499,12 @@ StudySpec ParseStudy(const YAML::Node& root, const std::string& file) {
 
 StudySpec LoadStudy(const std::string& path) { return ParseStudy(LoadYamlFile(path), path); }
 
+std::string StudyTrialId(int index) {
+  char id[16];
+  std::snprintf(id, sizeof id, "t%04d", index + 1);
+  return id;
+}
+
 std::vector<TrialSet> StudySets(const StudySpec& spec, int first, int count) {
   first = std::clamp(first, 0, spec.trials_per_arm);
   const int last = count < 0 ? spec.trials_per_arm : std::min(spec.trials_per_arm, first + count);
@@ -520,8 +526,7 @@ std::vector<TrialSet> StudySets(const StudySpec& spec, int first, int count) {
     for (int i = first; i < last; ++i) {
       const Draw& d = draws[i - first];
       YAML::Node t;
-      char id[16];
-      std::snprintf(id, sizeof id, "t%04d", i + 1);
+      const std::string id = StudyTrialId(i);
       t["id"] = id;
       t["seed"] = SplitMix(spec.seed + 7919ULL * static_cast<std::uint64_t>(i + 1)) % 1000000007ULL;
       for (const auto& [key, value] : d.participant) t["participant"][key] = Scalar(value);
@@ -592,8 +597,7 @@ nlohmann::ordered_json StudyResults(const StudySpec& spec, const std::filesystem
   for (const StudyArm& arm : spec.arms) {
     std::vector<TrialOutcome> v;
     for (int i = 0; i < spec.trials_per_arm; ++i) {
-      char id[16];
-      std::snprintf(id, sizeof id, "t%04d", i + 1);
+      const std::string id = StudyTrialId(i);
       v.push_back(ReadOutcome(dir / arm.name / id, spec.time_limit_s));
     }
     outcomes.push_back(std::move(v));

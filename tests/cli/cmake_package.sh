@@ -5,19 +5,11 @@
 # moved to another prefix, replays the paper from the data installed beside it.
 # usage: cmake_package.sh BUILD_DIR SCRATCH_DIR
 set -euo pipefail
-if [ $# -ne 2 ]; then
-  echo "usage: $0 BUILD_DIR SCRATCH_DIR" >&2
-  exit 2
-fi
-build=$(cd "$1" && pwd)
 source_dir=$(cd "$(dirname "$0")/../package" && pwd)
-rm -rf "$2"
-mkdir -p "$2"
-cd "$2"
-fail() {
-  echo "FAIL: $*" >&2
-  exit 1
-}
+# shellcheck source=cli_lib.sh
+source "$(dirname "$0")/cli_lib.sh"
+cli_setup "$@"  # its first argument, here the build folder, as an absolute path in $rad
+build=$rad
 
 cmake --install "$build" --prefix "$PWD/prefix" >install.txt 2>&1 || { cat install.txt; fail "cmake --install"; }
 for f in lib/cmake/rad/radConfig.cmake lib/cmake/rad/radConfigVersion.cmake lib/librad_controller.a \

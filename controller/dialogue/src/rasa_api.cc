@@ -23,22 +23,6 @@ namespace {
 
 using Json = nlohmann::ordered_json;
 
-// Rasa's error object (rasa/server.py ErrorResponse): version, status, message, reason, details,
-// help, code.
-ApiResponse Error(int code, const std::string& reason, const std::string& message,
-                  const std::string& version) {
-  Json j;
-  j["version"] = version;
-  j["status"] = "failure";
-  j["message"] = message;
-  j["reason"] = reason;
-  j["details"] = Json::object();
-  j["help"] = nullptr;
-  j["code"] = code;
-  // The message may quote the client's bytes: never let them break the answer.
-  return {code, j.dump(-1, ' ', false, Json::error_handler_t::replace)};
-}
-
 ApiResponse Ok(const Json& j) {
   return {200, j.dump(-1, ' ', false, Json::error_handler_t::replace)};
 }
@@ -59,17 +43,17 @@ std::string Fingerprint(const IntentClassifier& model) {
 // strings that are not UTF-8.
 bool ParseObject(std::string_view body, Json* out, ApiResponse* error, const std::string& version) {
   if (body.empty()) {
-    *error = Error(400, "BadRequest", "the request has no body: send a JSON object", version);
+    *error = RasaError(400, "BadRequest", "the request has no body: send a JSON object", version);
     return false;
   }
   try {
     *out = Json::parse(body.begin(), body.end());
   } catch (const Json::exception& e) {
-    *error = Error(400, "BadRequest", std::string("malformed JSON: ") + e.what(), version);
+    *error = RasaError(400, "BadRequest", std::string("malformed JSON: ") + e.what(), version);
     return false;
   }
   if (!out->is_object()) {
-    *error = Error(400, "BadRequest", "the body must be a JSON object", version);
+    *error = RasaError(400, "BadRequest", "the body must be a JSON object", version);
     return false;
   }
   return true;
@@ -80,22 +64,36 @@ bool StringField(const Json& j, const char* key, std::size_t max_bytes, std::str
                  ApiResponse* error, const std::string& version) {
   const auto it = j.find(key);
   if (it == j.end() || !it->is_string()) {
-    *error = Error(400, "BadRequest", std::string("the body needs \"") + key + "\" as a string",
-                   version);
+    *error = RasaError(400, "BadRequest", std::string("the body needs \"") + key + "\" as a string",
+                       version);
     return false;
   }
   *out = it->get<std::string>();
   if (out->size() > max_bytes) {
-    *error =
-        Error(400, "BadRequest",
-              std::string("\"") + key + "\" is longer than " + std::to_string(max_bytes) + " bytes",
-              version);
+    *error = RasaError(
+        400, "BadRequest",
+        std::string("\"") + key + "\" is longer than " + std::to_string(max_bytes) + " bytes",
+        version);
     return false;
   }
   return true;
 }
 
 }  // namespace
+
+ApiResponse RasaError(int code, const std::string& reason, const std::string& message,
+                      const std::string& version) {
+  Json j;
+  j["version"] = version;
+  j["status"] = "failure";
+  j["message"] = message;
+  j["reason"] = reason;
+  j["details"] = Json::object();
+  j["help"] = nullptr;
+  j["code"] = code;
+  // The message may quote the client's bytes: never let them break the answer.
+  return {code, j.dump(-1, ' ', false, Json::error_handler_t::replace)};
+}
 
 RasaApi::RasaApi(const DialogueData& data, std::string model_file, RasaApiOptions options)
     : options_(std::move(options)),
@@ -117,19 +115,19 @@ ApiResponse RasaApi::Handle(std::string_view method, std::string_view path, std:
     const bool get = method == "GET" || method == "HEAD";
     const bool post = method == "POST";
     if (path == "/") {
-      if (!get) return Error(405, "MethodNotAllowed", "GET / only", options_.version);
+      if (!get) return RasaError(405, "MethodNotAllowed", "GET / only", options_.version);
       return {200, "Hello from rad " + options_.version + " (a Rasa-compatible NLU server)\n",
               "text/plain"};
     }
     if (path == "/version") {
-      if (!get) return Error(405, "MethodNotAllowed", "GET /version only", options_.version);
+      if (!get) return RasaError(405, "MethodNotAllowed", "GET /version only", options_.version);
       Json j;
       j["version"] = options_.version;
       j["minimum_compatible_version"] = options_.version;
       return Ok(j);
     }
     if (path == "/status") {
-      if (!get) return Error(405, "MethodNotAllowed", "GET /status only", options_.version);
+      if (!get) return RasaError(405, "MethodNotAllowed", "GET /status only", options_.version);
       Json j;
       j["model_file"] = model_file_;
       j["model_id"] = model_id_;
@@ -138,21 +136,23 @@ ApiResponse RasaApi::Handle(std::string_view method, std::string_view path, std:
       return Ok(j);
     }
     if (path == "/model/parse") {
-      if (!post) return Error(405, "MethodNotAllowed", "POST /model/parse only", options_.version);
+      if (!post)
+        return RasaError(405, "MethodNotAllowed", "POST /model/parse only", options_.version);
       return Parse(body);
     }
     if (path == "/webhooks/rest/webhook") {
       if (!post) {
-        return Error(405, "MethodNotAllowed", "POST /webhooks/rest/webhook only", options_.version);
+        return RasaError(405, "MethodNotAllowed", "POST /webhooks/rest/webhook only",
+                         options_.version);
       }
       return Webhook(body);
     }
-    return Error(404, "NotFound",
-                 "no such endpoint; this server answers GET /, /version, /status and POST "
-                 "/model/parse, /webhooks/rest/webhook",
-                 options_.version);
+    return RasaError(404, "NotFound",
+                     "no such endpoint; this server answers GET /, /version, /status and POST "
+                     "/model/parse, /webhooks/rest/webhook",
+                     options_.version);
   } catch (const std::exception& e) {  // a bug, not the client's: still an answer
-    return Error(500, "InternalError", e.what(), options_.version);
+    return RasaError(500, "InternalError", e.what(), options_.version);
   }
 }
 

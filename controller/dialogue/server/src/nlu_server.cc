@@ -3,7 +3,6 @@
 #include <httplib.h>
 #include <sys/socket.h>
 
-#include <nlohmann/json.hpp>
 #include <utility>
 
 namespace rad::dialogue {
@@ -58,15 +57,11 @@ NluServer::NluServer(RasaApi* api, NluServerOptions options)
   const std::string version = api->version();
   s.set_error_handler([version](const httplib::Request&, httplib::Response& res) {
     if (!res.body.empty()) return;
-    nlohmann::ordered_json j;
-    j["version"] = version;
-    j["status"] = "failure";
-    j["message"] = res.status == 413 ? "the request body is too large" : "the request was refused";
-    j["reason"] = res.status == 413 ? "PayloadTooLarge" : "BadRequest";
-    j["details"] = nlohmann::ordered_json::object();
-    j["help"] = nullptr;
-    j["code"] = res.status;
-    res.set_content(j.dump(), "application/json");
+    const bool too_large = res.status == 413;
+    const ApiResponse r =
+        RasaError(res.status, too_large ? "PayloadTooLarge" : "BadRequest",
+                  too_large ? "the request body is too large" : "the request was refused", version);
+    res.set_content(r.body, r.content_type);
   });
 }
 

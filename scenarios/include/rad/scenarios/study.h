@@ -74,6 +74,9 @@ StudySpec ParseStudy(const YAML::Node& root, const std::string& file);
 // @throws ConfigError (an arm's controller override rejected).
 std::vector<TrialSet> StudySets(const StudySpec& spec, int first = 0, int count = -1);
 
+// The id of trial `index` (0-based) in every arm's folder: t0001, t0002, ...
+std::string StudyTrialId(int index);
+
 // What the participant and hazards of trial `index` are (the factors drawn), for the
 // sensitivity view: factor name -> value (numbers; names as their index in the choice list).
 std::map<std::string, double> StudyFactors(const StudySpec& spec, int index);

@@ -24,6 +24,11 @@ struct ApiResponse {
   std::string content_type = "application/json";
 };
 
+// Rasa's error object (status "failure", message, reason, details, help, code) with `code` as
+// the HTTP status; the message may quote a client's invalid bytes (they are replaced).
+ApiResponse RasaError(int code, const std::string& reason, const std::string& message,
+                      const std::string& version);
+
 struct RasaApiOptions {
   std::string version = "0.1.0";        // rad's, in GET / and /version
   std::size_t max_text_bytes = 2000;    // a longer message is refused (400)
