@@ -13,8 +13,9 @@ packages=(
   libcli11-dev nlohmann-json3-dev libfmt-dev libcpp-httplib-dev
   ffmpeg python3 python3-matplotlib
   slurmctld slurmd slurm-client munge iproute2 util-linux
-  libroscpp-core-dev libsensor-msgs-dev libgeometry-msgs-dev libstd-msgs-dev libtf2-msgs-dev
-  python3-rosbag
+  libroscpp-dev libroscpp-core-dev libsensor-msgs-dev libgeometry-msgs-dev libstd-msgs-dev
+  libtf2-msgs-dev ros-core python3-rosbag python3-rospy python3-geometry-msgs python3-sensor-msgs
+  python3-tf2-msgs
 )
 
 missing=()

@@ -41,26 +41,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// The session used without --scenario: a light snag on the forearm that slips free, and one at
-// the elbow that the person frees by hand when asked.
-constexpr const char* kDefaultSession = R"(set: chat
-description: "An interactive session: a light snag on the forearm, a severe one near the elbow"
-defaults:
-  mode: human
-  time_limit_s: 1800
-  phrases:
-    start: "could you help me with my jacket"
-    garment_ready: "it's in"
-    snag_assist: "I'll free it"
-    snag_fixed: "done, carry on"
-trials:
-  - id: session
-    seed: 1
-    snags:
-      - {at: {path_fraction: 0.2}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 350, slack_m: 0.01, breakaway_n: 20.0}
-      - {at: {path_fraction: 0.52}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 1300, slack_m: 0.005, release: person, response: assist, fixing_time_s: 4}
-)";
-
 constexpr double kChunkS = 0.01;          // simulated time advanced between clock checks [s]
 constexpr double kScriptReactionS = 1.0;  // script mode: from a question to the next line [s]
 constexpr double kSampleS = 0.01;         // time-series sampling for --out [s]
@@ -89,23 +69,6 @@ std::string Lower(std::string s) {
   return s;
 }
 
-// True while the robot waits for the person (a script's next line goes in then).
-bool WaitsForPerson(ControllerState s) {
-  switch (s) {
-    case ControllerState::kIdle:
-    case ControllerState::kAwaitGarment:
-    case ControllerState::kUserPaused:
-    case ControllerState::kSnagPrompt:
-    case ControllerState::kSnagAssisting:
-    case ControllerState::kSnagFollowUp:
-    case ControllerState::kPainPrompt:
-    case ControllerState::kSpeedCheck:
-      return true;
-    default:
-      return false;
-  }
-}
-
 // The person at the console: what they typed, handed to the session when it asks.
 class ConsolePerson final : public runner::Person {
  public:
@@ -127,57 +90,11 @@ class ConsolePerson final : public runner::Person {
   std::vector<std::string> lines_;
 };
 
-// The session's words on the console.
-class ConsoleHooks final : public runner::SessionHooks {
- public:
-  ConsoleHooks(Console* out, const runner::Session* session, bool echo_person)
-      : out_(out), session_(session), echo_person_(echo_person) {}
-  void OnEvent(const Event& e) override {
-    PrintEvent(*out_, e, session_->controller().telemetry(), session_->trial());
-  }
-  void AfterEvent(const Event& e) override {
-    if (const auto* p = e.As<ev::PromptRequested>()) {
-      out_->Line(e.time_s, Console::Style::kNote, "",
-                 std::string("(you could say: ") + Hint(p->prompt) + ")");
-    }
-  }
-  void OnChat(const scenarios::ChatLine& line) override {
-    if (line.speaker == "robot") {
-      out_->Line(line.time_s, Console::Style::kRobot, "robot:", line.text);
-    } else if (echo_person_) {
-      out_->Line(line.time_s, Console::Style::kPerson, "you:", line.text);
-    }
-  }
-  void OnTurn(const dialogue::Turn& turn) override {
-    char understood[160];
-    std::snprintf(understood, sizeof understood, "(understood: %s, %.2f%s%s)", turn.intent.c_str(),
-                  turn.confidence, turn.request ? " -> " : "",
-                  turn.request ? std::string(dialogue::RequestName(*turn.request)).c_str() : "");
-    out_->Line(turn.time_s, Console::Style::kNote, "", understood);
-  }
-  void OnTimeLimit(double time_s) override {
-    out_->Line(time_s, Console::Style::kWarn, "", "the session's time limit is reached");
-  }
-  void OnUnheard(double time_s, const std::string& text, double silent_until_s) override {
-    const std::string until = silent_until_s < 0.0
-                                  ? "for the rest of the session"
-                                  : "until t = " + FormatTime(silent_until_s) + " s";
-    out_->Line(time_s, Console::Style::kWarn, "",
-               "not heard: \"" + text + "\" was lost (a chat_silence fault cuts the link " + until +
-                   "); say it again after that");
-  }
-
- private:
-  Console* out_;
-  const runner::Session* session_;
-  bool echo_person_;
-};
-
 int RunChat(const ChatArgs& args) {
   const bool interactive = isatty(0) != 0;
   const bool paced = interactive || args.realtime;
   scenarios::TrialSet set = args.scenario.empty()
-                                ? scenarios::ParseTrialSet(kDefaultSession, "rad chat session")
+                                ? scenarios::ParseTrialSet(kChatSession, "rad chat session")
                                 : scenarios::LoadTrialSet(args.scenario);
   const scenarios::TrialSpec* chosen = &set.trials.front();
   if (!args.trial.empty()) {
@@ -257,7 +174,7 @@ int RunChat(const ChatArgs& args) {
   bool input_open = true;
   bool quitting = false;  // an abort was asked for by quit, Ctrl-D or Ctrl-C
   int interrupts_seen = 0;
-  bool helping = false;
+  HelpingHands hands;
   double waiting_since = 0.0;  // script mode: when the robot started waiting [s]
   ControllerState last_state = ControllerState::kIdle;
   const double t_start = first.time_s;
@@ -307,7 +224,7 @@ int RunChat(const ChatArgs& args) {
     const bool chunk_start = tick % chunk_ticks == 0;
     for (int i = 0; i < num_snags; ++i) {
       const bool active = sim.Snag(i).active;
-      if (!active && was_active[i] && helping) {
+      if (!active && was_active[i] && hands.helping()) {
         out.Line(t, Console::Style::kNote, "",
                  "(the fabric is free now: tell the robot, e.g. \"it's free, carry on\")");
       }
@@ -361,14 +278,9 @@ int RunChat(const ChatArgs& args) {
       }
     }
     // The person's hands work on the fabric while the robot waits for them.
-    const bool assisting = tm.state == ControllerState::kSnagAssisting;
-    if (assisting != helping) {
-      helping = assisting;
-      sim.SetPersonHelping(helping);
-      if (helping) {
-        out.Line(t, Console::Style::kNote, "",
-                 "(you start working the fabric loose: it takes a few seconds)");
-      }
+    if (hands.Update(tm.state, sim)) {
+      out.Line(t, Console::Style::kNote, "",
+               "(you start working the fabric loose: it takes a few seconds)");
     }
     if (chunk_start) out.Refresh();
     if (!session.Step()) break;

@@ -3,8 +3,86 @@
 #include <cstdio>
 
 #include "rad/controller/event_text.h"
+#include "rad/dialogue/dialogue_manager.h"
+#include "rad/sim/sim_backend.h"
 
 namespace rad::app {
+
+// The session used without --scenario: a light snag on the forearm that slips free, and one at
+// the elbow that the person frees by hand when asked.
+const char* const kChatSession = R"(set: chat
+description: "An interactive session: a light snag on the forearm, a severe one near the elbow"
+defaults:
+  mode: human
+  time_limit_s: 1800
+  phrases:
+    start: "could you help me with my jacket"
+    garment_ready: "it's in"
+    snag_assist: "I'll free it"
+    snag_fixed: "done, carry on"
+trials:
+  - id: session
+    seed: 1
+    snags:
+      - {at: {path_fraction: 0.2}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 350, slack_m: 0.01, breakaway_n: 20.0}
+      - {at: {path_fraction: 0.52}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 1300, slack_m: 0.005, release: person, response: assist, fixing_time_s: 4}
+)";
+
+// True while the robot waits for the person (a script's next line goes in then).
+bool WaitsForPerson(ControllerState s) {
+  switch (s) {
+    case ControllerState::kIdle:
+    case ControllerState::kAwaitGarment:
+    case ControllerState::kUserPaused:
+    case ControllerState::kSnagPrompt:
+    case ControllerState::kSnagAssisting:
+    case ControllerState::kSnagFollowUp:
+    case ControllerState::kPainPrompt:
+    case ControllerState::kSpeedCheck:
+      return true;
+    default:
+      return false;
+  }
+}
+
+void ConsoleHooks::OnEvent(const Event& e) {
+  PrintEvent(*out_, e, session_->controller().telemetry(), session_->trial());
+}
+
+void ConsoleHooks::AfterEvent(const Event& e) {
+  if (const auto* p = e.As<ev::PromptRequested>()) {
+    out_->Line(e.time_s, Console::Style::kNote, "",
+               std::string("(you could say: ") + Hint(p->prompt) + ")");
+  }
+}
+
+void ConsoleHooks::OnChat(const scenarios::ChatLine& line) {
+  if (line.speaker == "robot") {
+    out_->Line(line.time_s, Console::Style::kRobot, "robot:", line.text);
+  } else if (echo_person_) {
+    out_->Line(line.time_s, Console::Style::kPerson, "you:", line.text);
+  }
+}
+
+void ConsoleHooks::OnTurn(const dialogue::Turn& turn) {
+  char understood[160];
+  std::snprintf(understood, sizeof understood, "(understood: %s, %.2f%s%s)", turn.intent.c_str(),
+                turn.confidence, turn.request ? " -> " : "",
+                turn.request ? std::string(dialogue::RequestName(*turn.request)).c_str() : "");
+  out_->Line(turn.time_s, Console::Style::kNote, "", understood);
+}
+
+void ConsoleHooks::OnTimeLimit(double time_s) {
+  out_->Line(time_s, Console::Style::kWarn, "", "the session's time limit is reached");
+}
+
+void ConsoleHooks::OnUnheard(double time_s, const std::string& text, double silent_until_s) {
+  const std::string until = silent_until_s < 0.0 ? "for the rest of the session"
+                                                 : "until t = " + FormatTime(silent_until_s) + " s";
+  out_->Line(time_s, Console::Style::kWarn, "",
+             "not heard: \"" + text + "\" was lost (a chat_silence fault cuts the link " + until +
+                 "); say it again after that");
+}
 
 // What the robot is doing, in the words shown to the person; empty for states not worth a line.
 std::string Describe(ControllerState s, int target_waypoint) {

@@ -13,7 +13,9 @@
 
 #include "rad/controller/dressing_controller.h"
 #include "rad/controller/events.h"
+#include "rad/runner/session.h"
 #include "rad/scenarios/scenario.h"
+#include "rad/sim/sim_backend.h"
 
 namespace rad::app {
 
@@ -172,5 +174,47 @@ void PrintHelp(Console& out, const scenarios::TrialSpec& trial);
 // What the controller's events look like on the console; nothing for events not worth a line.
 void PrintEvent(Console& out, const Event& e, const ControllerTelemetry& tm,
                 const scenarios::TrialSpec& trial);
+
+// The session of `rad chat` and `rad ros chat` without --scenario (a scenario file's text).
+extern const char* const kChatSession;
+
+// True while the robot waits for the person (a script's next line goes in then).
+bool WaitsForPerson(ControllerState s);
+
+// The session's words on the console: events, the conversation, what the chatbot understood.
+class ConsoleHooks final : public runner::SessionHooks {
+ public:
+  // `echo_person`: also print the person's lines (a terminal shows them as typed).
+  ConsoleHooks(Console* out, const runner::Session* session, bool echo_person)
+      : out_(out), session_(session), echo_person_(echo_person) {}
+  void OnEvent(const Event& e) override;
+  void AfterEvent(const Event& e) override;
+  void OnChat(const scenarios::ChatLine& line) override;
+  void OnTurn(const dialogue::Turn& turn) override;
+  void OnTimeLimit(double time_s) override;
+  void OnUnheard(double time_s, const std::string& text, double silent_until_s) override;
+
+ private:
+  Console* out_;
+  const runner::Session* session_;
+  bool echo_person_;
+};
+
+// The person's hands on the fabric while the robot waits for them to free it: follows the
+// controller's state into the simulator; true when they have just started.
+class HelpingHands {
+ public:
+  bool Update(ControllerState state, sim::SimBackend& sim) {
+    const bool assisting = state == ControllerState::kSnagAssisting;
+    if (assisting == helping_) return false;
+    helping_ = assisting;
+    sim.SetPersonHelping(helping_);
+    return helping_;
+  }
+  [[nodiscard]] bool helping() const { return helping_; }
+
+ private:
+  bool helping_ = false;
+};
 
 }  // namespace rad::app

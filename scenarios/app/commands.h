@@ -17,5 +17,6 @@ void AddHwCommands(CLI::App& app, Handler* handler);      // rad hw
 void AddChatCommands(CLI::App& app, Handler* handler);    // rad chat
 void AddVerifyCommands(CLI::App& app, Handler* handler);  // rad verify
 void AddStudyCommands(CLI::App& app, Handler* handler);   // rad study
+void AddRosCommands(CLI::App& app, Handler* handler);     // rad ros run|chat
 
 }  // namespace rad::app

@@ -19,6 +19,7 @@ int Run(int argc, char** argv) {
   rad::app::AddChatCommands(app, &handler);
   rad::app::AddVerifyCommands(app, &handler);
   rad::app::AddStudyCommands(app, &handler);
+  rad::app::AddRosCommands(app, &handler);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

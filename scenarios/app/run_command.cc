@@ -165,11 +165,12 @@ int RunAndReport(const std::vector<std::string>& files, const RunArgs& a,
   options.only_trial = a.trial;
   options.max_trials_per_set = a.max_trials;
   options.progress = !a.quiet;
+  const auto models = runner::SharedModels::Load(Data().models, a.properties);
   if (a.rosbag) {
 #ifdef RAD_HAVE_ROS
-    options.run.extra_output = [](const std::filesystem::path& dir,
-                                  const scenarios::TrialRecord& record) {
-      ros::WriteTrialBag(dir / "trial.bag", record);
+    options.run.extra_output = [models](const std::filesystem::path& dir,
+                                        const scenarios::TrialRecord& record) {
+      ros::WriteTrialBag(dir / "trial.bag", record, models->kinematics);
     };
 #else
     std::cerr << "rad: --rosbag needs rad built with ROS 1 (Debian's ROS 1 message packages: "
@@ -177,7 +178,6 @@ int RunAndReport(const std::vector<std::string>& files, const RunArgs& a,
     return 2;
 #endif
   }
-  const auto models = runner::SharedModels::Load(Data().models, a.properties);
   if (a.realtime) return RunRealtime(sets, *models, options);
   const auto results = runner::RunSets(sets, *models, options);
   int failures = 0;

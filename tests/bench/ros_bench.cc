@@ -27,9 +27,10 @@ void BM_TrialBag(benchmark::State& state) {
   options.out_dir = fs::path(RAD_BINARY_DIR) / "bench" / (bag ? "ros_bag" : "ros_plain");
   double bag_s = 0.0;
   if (bag) {
-    options.extra_output = [&bag_s](const fs::path& dir, const rad::scenarios::TrialRecord& r) {
+    options.extra_output = [&bag_s, &models](const fs::path& dir,
+                                             const rad::scenarios::TrialRecord& r) {
       const auto start = std::chrono::steady_clock::now();
-      rad::ros::WriteTrialBag(dir / "trial.bag", r);
+      rad::ros::WriteTrialBag(dir / "trial.bag", r, models->kinematics);
       bag_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     };
   }

@@ -53,3 +53,8 @@ rad_cli_script_test(nlu_serve nlu_serve.sh LABELS cli TIMEOUT 300)
 # rad run --rosbag: the bag read back with rosbag info and Python's rosbag against the trial's
 # CSV and event log (skipped, with the reason, when rad was built without ROS 1).
 rad_cli_script_test(rosbag rosbag.sh LABELS cli TIMEOUT 300 SKIP_RETURN_CODE 77)
+
+# rad ros run|chat: a live node against the test's own roscore on a free loopback port; a rospy
+# listener checks the topics against the trial's logs and plays the person (skipped, with the
+# reason, without ROS 1, roscore or rospy).
+rad_cli_script_test(ros_node ros_node.sh LABELS cli TIMEOUT 400 SKIP_RETURN_CODE 77)

@@ -1,14 +1,7 @@
 #include "bag_writer.h"
 
-#include <geometry_msgs/PoseArray.h>
-#include <geometry_msgs/TransformStamped.h>
-#include <geometry_msgs/WrenchStamped.h>
 #include <ros/message_traits.h>
 #include <ros/serialization.h>
-#include <sensor_msgs/JointState.h>
-#include <std_msgs/Float64.h>
-#include <std_msgs/String.h>
-#include <tf2_msgs/TFMessage.h>
 
 #include <algorithm>
 #include <cerrno>
@@ -22,11 +15,10 @@
 #include <string_view>
 #include <utility>
 
+#include "messages.h"
+
 namespace rad::ros::detail {
 namespace {
-
-constexpr const char* kBaseFrame = "panda_link0";
-constexpr const char* kEeFrame = "panda_EE";
 
 // A ROS 1 bag (format 2.0, uncompressed chunks), built in memory and written to the file in one
 // go. rosbag's own writer seeks, stats and reads back the file for every message: 4 system calls
@@ -214,107 +206,17 @@ class Bag {
   std::uint32_t chunk_count_ = 0;
 };
 
-// Bags refuse time zero: the first tick is stamped one nanosecond in.
-::ros::Time Stamp(double time_s) {
-  ::ros::Time t;
-  t.fromSec(std::max(time_s, 1e-9));
-  return t;
-}
-
-// Rotation matrix (column-major 4x4 pose) to a unit quaternion (Shepperd's method).
-geometry_msgs::Quaternion Rotation(const std::array<double, 16>& m) {
-  const double r00 = m[0], r10 = m[1], r20 = m[2];
-  const double r01 = m[4], r11 = m[5], r21 = m[6];
-  const double r02 = m[8], r12 = m[9], r22 = m[10];
-  geometry_msgs::Quaternion q;
-  const double trace = r00 + r11 + r22;
-  if (trace > 0.0) {
-    const double s = 2.0 * std::sqrt(trace + 1.0);
-    q.w = 0.25 * s;
-    q.x = (r21 - r12) / s;
-    q.y = (r02 - r20) / s;
-    q.z = (r10 - r01) / s;
-  } else if (r00 > r11 && r00 > r22) {
-    const double s = 2.0 * std::sqrt(1.0 + r00 - r11 - r22);
-    q.w = (r21 - r12) / s;
-    q.x = 0.25 * s;
-    q.y = (r01 + r10) / s;
-    q.z = (r02 + r20) / s;
-  } else if (r11 > r22) {
-    const double s = 2.0 * std::sqrt(1.0 + r11 - r00 - r22);
-    q.w = (r02 - r20) / s;
-    q.x = (r01 + r10) / s;
-    q.y = 0.25 * s;
-    q.z = (r12 + r21) / s;
-  } else {
-    const double s = 2.0 * std::sqrt(1.0 + r22 - r00 - r11);
-    q.w = (r10 - r01) / s;
-    q.x = (r02 + r20) / s;
-    q.y = (r12 + r21) / s;
-    q.z = 0.25 * s;
-  }
-  return q;
-}
-
 void WriteSample(Bag& bag, const BagLayout& layout, const BagSample& s) {
   const ::ros::Time t = Stamp(s.time_s);
-  sensor_msgs::JointState js;
-  js.header.stamp = t;
-  for (int j = 0; j < 7; ++j) {
-    js.name.push_back("panda_joint" + std::to_string(j + 1));
-    js.position.push_back(s.q[j]);
-    js.velocity.push_back(s.dq[j]);
-    js.effort.push_back(s.tau[j]);
+  const SampleMessages m = ToMessages(layout, s, t);
+  bag.Write("/joint_states", t, m.joints);
+  bag.Write("/rad/wrench_estimate", t, m.wrench);
+  for (std::size_t r = 0; r < m.person.size(); ++r) {
+    bag.Write("/rad/person_force/" + layout.regions[r], t, m.person[r]);
   }
-  bag.Write("/joint_states", t, js);
-
-  geometry_msgs::WrenchStamped w;
-  w.header.stamp = t;
-  w.header.frame_id = kBaseFrame;
-  w.wrench.force.x = s.wrench[0];
-  w.wrench.force.y = s.wrench[1];
-  w.wrench.force.z = s.wrench[2];
-  w.wrench.torque.x = s.wrench[3];
-  w.wrench.torque.y = s.wrench[4];
-  w.wrench.torque.z = s.wrench[5];
-  bag.Write("/rad/wrench_estimate", t, w);
-
-  for (std::size_t r = 0; r < layout.regions.size() && r < s.person_force_n.size(); ++r) {
-    std_msgs::Float64 f;
-    f.data = s.person_force_n[r];
-    bag.Write("/rad/person_force/" + layout.regions[r], t, f);
-  }
-
-  if (s.pose_valid) {
-    geometry_msgs::PoseArray k;
-    k.header.stamp = t;
-    k.header.frame_id = kBaseFrame;
-    for (int p = 0; p < 4; ++p) {
-      geometry_msgs::Pose pose;
-      pose.position.x = s.keypoints[3 * p];
-      pose.position.y = s.keypoints[3 * p + 1];
-      pose.position.z = s.keypoints[3 * p + 2];
-      pose.orientation.w = 1.0;
-      k.poses.push_back(pose);
-    }
-    bag.Write("/rad/keypoints", t, k);
-  }
-
-  geometry_msgs::TransformStamped ee;
-  ee.header.stamp = t;
-  ee.header.frame_id = kBaseFrame;
-  ee.child_frame_id = kEeFrame;
-  ee.transform.translation.x = s.o_t_ee[12];
-  ee.transform.translation.y = s.o_t_ee[13];
-  ee.transform.translation.z = s.o_t_ee[14];
-  ee.transform.rotation = Rotation(s.o_t_ee);
-  tf2_msgs::TFMessage tf;
-  tf.transforms.push_back(ee);
-  bag.Write("/tf", t, tf);
-
-  std_msgs::String state;
-  state.data = s.state_json;
-  bag.Write("/rad/controller_state", t, state);
+  if (m.has_keypoints) bag.Write("/rad/keypoints", t, m.keypoints);
+  bag.Write("/tf", t, m.tf);
+  bag.Write("/rad/controller_state", t, m.state);
 }
 
 }  // namespace

@@ -9,11 +9,20 @@
 
 namespace rad::ros::detail {
 
+// The robot's frames from the base to the end effector (the tip of rad's kinematics), and the
+// person's keypoint frames, children of the base.
+inline constexpr const char* kChainFrames[9] = {"panda_link0", "panda_link1", "panda_link2",
+                                                "panda_link3", "panda_link4", "panda_link5",
+                                                "panda_link6", "panda_link7", "panda_EE"};
+inline constexpr const char* kArmFrames[4] = {"person_hand", "person_wrist", "person_elbow",
+                                              "person_shoulder"};
+
 struct BagSample {
   double time_s = 0.0;                     // [s] simulated
   std::array<double, 7> q{}, dq{}, tau{};  // [rad], [rad/s], [N m]
   std::array<double, 6> wrench{};          // O_F_ext_hat_K [N, N m]
-  std::array<double, 16> o_t_ee{};         // column-major [m]
+  // The robot's TF chain, each frame in its parent's (kChainFrames), column-major 4x4 [m].
+  std::array<std::array<double, 16>, 8> chain{};
   bool pose_valid = false;
   std::array<double, 12> keypoints{};  // hand, wrist, elbow, shoulder [m]
   std::vector<double> person_force_n;  // per region, as BagLayout::regions [N]

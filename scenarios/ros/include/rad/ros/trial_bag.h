@@ -4,7 +4,10 @@
 //   /rad/wrench_estimate            geometry_msgs/WrenchStamped  O_F_ext_hat_K, panda_link0
 //   /rad/person_force/<region>      std_msgs/Float64             force on the person [N]
 //   /rad/keypoints                  geometry_msgs/PoseArray      hand, wrist, elbow, shoulder
-//   /tf                             tf2_msgs/TFMessage           panda_link0 -> panda_EE
+//   /tf                             tf2_msgs/TFMessage           panda_link0 -> panda_link1 ->
+//                                                                ... -> panda_link7 -> panda_EE;
+//                                                                panda_link0 -> person_hand,
+//                                                                _wrist, _elbow, _shoulder
 //   /rad/controller_state           std_msgs/String              JSON: state, band, force, ...
 //   /rad/events                     std_msgs/String              JSON, as events.jsonl
 //   /rad/chat                       std_msgs/String              JSON: speaker, text
@@ -14,11 +17,14 @@
 
 #include <filesystem>
 
+#include "rad/controller/kinematics.h"
 #include "rad/scenarios/writers.h"
 
 namespace rad::ros {
 
+// `kinematics` gives the robot's TF from the logged joint angles.
 // @throws std::runtime_error naming the file when it cannot be written.
-void WriteTrialBag(const std::filesystem::path& file, const scenarios::TrialRecord& record);
+void WriteTrialBag(const std::filesystem::path& file, const scenarios::TrialRecord& record,
+                   const PandaKinematics& kinematics);
 
 }  // namespace rad::ros
