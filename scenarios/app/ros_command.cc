@@ -17,6 +17,7 @@
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
@@ -70,6 +71,12 @@ class TopicPerson final : public runner::Person {
  public:
   std::vector<scenarios::ParticipantAction> Poll(double /*time_s*/) override { return {}; }
 };
+
+std::string FormatNumber(double x) {
+  std::ostringstream out;
+  out << x;  // 5, 0.5, 12.5: no trailing zeros
+  return out.str();
+}
 
 std::optional<Request> RequestNamed(const std::string& name) {
   for (int i = 0; i < kNumRequests; ++i) {
@@ -134,7 +141,7 @@ int RunRos(const RosArgs& args) {
   };
   std::cerr << "rad ros: node /" << args.name << " on " << node.MasterUri() << ": "
             << (args.chat ? "chat" : "trial " + set.name + "/" + trial.id) << ", "
-            << (args.rate > 0.0 ? std::to_string(args.rate) + "x real time" : "unpaced") << "\n";
+            << (args.rate > 0.0 ? FormatNumber(args.rate) + "x real time" : "unpaced") << "\n";
 
   if (args.wait_subscribers > 0) {
     const auto deadline =

@@ -10,6 +10,7 @@
 #     (the paper's Rasa action): the robot tries once more; when it asks again, "abort" on
 #     /rad/request ends the session the safe way.
 #  3. No master: a clear error, exit 2, within the master timeout.
+#  4. `rosnode kill` and SIGTERM end a session with a safe abort (exit 0).
 # Skipped (exit 77, reason printed) when rad was built without ROS 1 or roscore/rospy are absent.
 # usage: ros_node.sh RAD SCRATCH_DIR
 set -euo pipefail
@@ -197,4 +198,25 @@ rad_pid=$!
   { tail -30 chat_out.txt; tail -5 chat_err.txt; fail "rad ros chat: the person's session failed"; }
 wait "$rad_pid" || fail "rad ros chat exit $?: $(tail -5 chat_err.txt)"
 grep -q "/snag_recovery" chat_out.txt || fail "no /snag_recovery in the transcript: $(tail -30 chat_out.txt)"
+# 4. Ended from outside: `rosnode kill` and SIGTERM each end the session the safe way (exit 0).
+for how in rosnode sigterm; do
+  "$rad" ros chat --rate 5 --name "rad_$how" --linger 0 >"${how}_out.txt" 2>"${how}_err.txt" &
+  rad_pid=$!
+  for _ in $(seq 100); do
+    rosnode list 2>/dev/null | grep -q "^/rad_$how\$" && break
+    sleep 0.1
+  done
+  sleep 1
+  if [ "$how" = rosnode ]; then
+    rosnode kill "/rad_$how" >/dev/null 2>&1 || fail "rosnode kill /rad_$how"
+  else
+    kill -TERM "$rad_pid"
+  fi
+  code=0
+  timeout 60 tail --pid="$rad_pid" -f /dev/null || fail "$how: rad ros chat did not end"
+  wait "$rad_pid" || code=$?
+  [ "$code" = 0 ] || fail "$how: exit $code: $(tail -5 "${how}_err.txt")"
+  grep -q "session over: aborted" "${how}_err.txt" || fail "$how: $(tail -5 "${how}_err.txt")"
+done
+grep -q "shut down or lost its master" rosnode_err.txt || fail "rosnode kill: $(cat rosnode_err.txt)"
 echo "ros_node: rad ros run and rad ros chat over a live roscore"
