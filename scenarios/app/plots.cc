@@ -7,6 +7,8 @@
 #include <iostream>
 #include <set>
 
+#include "rad/scenarios/html_report.h"
+
 extern char** environ;
 
 namespace rad::app {
@@ -114,6 +116,18 @@ int WritePlots(const std::vector<PlotJob>& jobs, const std::string& script, int 
     std::cout << "plots: " << written << " in " << jobs.front().png.parent_path().string() << "/\n";
   }
   return written;
+}
+
+bool WriteReport(const std::filesystem::path& dir) {
+  try {
+    const scenarios::HtmlReportStats stats = scenarios::WriteHtmlReport(dir);
+    std::cout << "report: " << (dir / "index.html").string() << " (" << stats.trial_pages
+              << " trial pages, " << stats.images << " images, " << stats.videos << " videos)\n";
+    return true;
+  } catch (const std::exception& e) {
+    std::cerr << "rad: warning: no HTML report: " << e.what() << "\n";
+    return false;
+  }
 }
 
 }  // namespace rad::app

@@ -25,4 +25,8 @@ std::vector<PlotJob> RepresentativeTrials(const std::vector<runner::SetResult>& 
 // warning when plotting is not possible; returns the number of plots written.
 int WritePlots(const std::vector<PlotJob>& jobs, const std::string& script, int parallel);
 
+// Writes DIR/index.html (and a page per trial) and says where; a failure is a warning, the
+// results stay as written. False on a failure.
+bool WriteReport(const std::filesystem::path& dir);
+
 }  // namespace rad::app

@@ -1,4 +1,4 @@
-// rad run | paper | diff | validate: the scenario runner on the command line.
+// rad run | paper | diff | validate | report: the scenario runner on the command line.
 #include <array>
 #include <filesystem>
 #include <iostream>
@@ -216,6 +216,7 @@ int RunAndReport(const std::vector<std::string>& files, const RunArgs& a,
   if (!reference.empty()) {  // rad paper: plots of representative trials into DIR/plots/
     WritePlots(RepresentativeTrials(results, a.out), Data().scripts + "/plot_trial.py", a.jobs);
   }
+  WriteReport(a.out);
   int code = failures > 0 ? 1 : 0;
   if (!reference.empty()) {
     std::cout << "comparison with the paper: " << ComparisonTally(rows) << "\n";
@@ -228,6 +229,16 @@ int RunAndReport(const std::vector<std::string>& files, const RunArgs& a,
 }  // namespace
 
 void AddRunCommands(CLI::App& app, Handler* handler) {
+  auto report_dir = std::make_shared<std::string>();
+  CLI::App* report = app.add_subcommand(
+      "report", "Write (again) the HTML report of a run, a paper replay or a study folder");
+  report->add_option("dir", *report_dir, "The results folder")
+      ->required()
+      ->check(CLI::ExistingDirectory);
+  report->callback([report_dir, handler] {
+    *handler = [report_dir] { return WriteReport(*report_dir) ? 0 : 2; };
+  });
+
   auto run_args = std::make_shared<RunArgs>();
   CLI::App* run = app.add_subcommand("run", "Replay a scenario's trials headlessly");
   run->add_option("scenario", run_args->files, "Scenario file (YAML)")

@@ -90,6 +90,7 @@ int WriteResults(const scenarios::StudySpec& spec, const std::filesystem::path& 
   // The picture: per-arm distributions, the Pareto scatter, resolution times (a warning, not an
   // error, without python3-matplotlib).
   WritePlots({{out, out / "plots" / "study.png"}}, Data().scripts + "/plot_study.py", 1);
+  WriteReport(out);
   std::cout << "results in " << out.string() << "/ (study.json, report.md, plots/study.png, one "
             << "folder per arm and trial)\n";
   for (const auto& arm : results["arms"]) {

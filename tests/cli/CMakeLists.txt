@@ -58,3 +58,7 @@ rad_cli_script_test(rosbag rosbag.sh LABELS cli TIMEOUT 300 SKIP_RETURN_CODE 77)
 # listener checks the topics against the trial's logs and plays the person (skipped, with the
 # reason, without ROS 1, roscore or rospy).
 rad_cli_script_test(ros_node ros_node.sh LABELS cli TIMEOUT 400 SKIP_RETURN_CODE 77)
+
+# The HTML report of rad paper and rad run in headless Chromium: images, video, tables, links,
+# no console message (skipped, with the reason, without Chromium).
+rad_cli_script_test(html_report html_report.sh LABELS cli;render TIMEOUT 400 SKIP_RETURN_CODE 77)
