@@ -39,6 +39,28 @@ target_compile_options(rad_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow 
 include(GNUInstallDirs)
 include(cmake/RadDependencies.cmake)
 
+# `import rad` (scenarios/python/, pybind11 from Debian): built when found, not under the
+# sanitizers (an instrumented module cannot load into Debian's python3). A Python module links
+# the static libraries, so they are position-independent then.
+set(RAD_WITH_PYTHON AUTO CACHE STRING "Build the Python module: AUTO (when pybind11 is found), ON, OFF")
+set_property(CACHE RAD_WITH_PYTHON PROPERTY STRINGS AUTO ON OFF)
+set(RAD_PYTHON OFF)
+if(NOT RAD_WITH_PYTHON STREQUAL "OFF" AND NOT RAD_SANITIZE AND NOT RAD_FUZZ)
+  # Debian's interpreter, where python3-numpy lives, whatever else is first on PATH.
+  if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(Python3 COMPONENTS Interpreter Development.Module QUIET)
+  find_package(pybind11 CONFIG QUIET)
+  if(pybind11_FOUND AND Python3_FOUND)
+    set(RAD_PYTHON ON)
+    set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+  elseif(RAD_WITH_PYTHON STREQUAL "ON")
+    message(FATAL_ERROR "rad: RAD_WITH_PYTHON=ON but pybind11 or Python 3's headers were not "
+      "found: install pybind11-dev python3-dev python3-numpy (./scripts/setup.sh does)")
+  endif()
+endif()
+
 add_subdirectory(controller)
 foreach(folder sim hw)
   if(EXISTS ${PROJECT_SOURCE_DIR}/${folder}/CMakeLists.txt)

@@ -12,7 +12,10 @@ target_link_libraries(rad_scenarios
 if(TARGET rad::sim AND TARGET rad::dialogue AND TARGET rad::render AND TARGET rad::hw)
   add_subdirectory(runner)
 endif()
-add_subdirectory(ros)  # rad::ros, when ROS 1's bag library is installed
+add_subdirectory(ros)  # rad::ros, when ROS 1 is installed
+if(RAD_PYTHON AND TARGET rad::runner)
+  add_subdirectory(python)  # import rad
+endif()
 
 # The `rad` program (build/bin/rad). Each command group lives in app/<group>_command.cc.
 file(GLOB rad_app_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*.cc)

@@ -11,7 +11,7 @@ packages=(
   libosmesa6-dev libgl-dev zlib1g-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libcli11-dev nlohmann-json3-dev libfmt-dev libcpp-httplib-dev
-  ffmpeg python3 python3-matplotlib chromium
+  ffmpeg python3 python3-matplotlib chromium pybind11-dev python3-dev python3-numpy
   slurmctld slurmd slurm-client munge iproute2 util-linux
   libroscpp-dev libroscpp-core-dev libsensor-msgs-dev libgeometry-msgs-dev libstd-msgs-dev
   libtf2-msgs-dev ros-core python3-rosbag python3-rospy python3-geometry-msgs python3-sensor-msgs

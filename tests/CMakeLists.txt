@@ -21,7 +21,7 @@ add_library(rad_test_counting_new OBJECT support/counting_new.cc)
 target_include_directories(rad_test_counting_new PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_link_libraries(rad_test_counting_new PRIVATE rad_warnings)
 
-foreach(folder controller sim hw scenarios docs bench fuzz cli)
+foreach(folder controller sim hw scenarios docs bench fuzz cli python)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/CMakeLists.txt)
     add_subdirectory(${folder})
   endif()

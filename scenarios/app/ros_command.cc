@@ -96,6 +96,9 @@ std::string RequestNames() {
 }
 
 int RunRos(const RosArgs& args) {
+  // From the start: a signal while the models load or the node registers still ends it safely.
+  std::signal(SIGINT, OnSignal);
+  std::signal(SIGTERM, OnSignal);
   scenarios::TrialSet set = args.scenario.empty()
                                 ? scenarios::ParseTrialSet(kChatSession, "rad ros chat session")
                                 : scenarios::LoadTrialSet(args.scenario);
@@ -147,6 +150,10 @@ int RunRos(const RosArgs& args) {
     const auto deadline =
         std::chrono::steady_clock::now() + std::chrono::duration<double>(args.wait_timeout_s);
     while (node.MinSubscribers() < args.wait_subscribers) {
+      if (g_signals.load() > 0) {
+        std::cerr << "rad ros: signalled while waiting for subscribers; nothing ran\n";
+        return 2;
+      }
       if (std::chrono::steady_clock::now() >= deadline) {
         std::cerr << "rad: only " << node.MinSubscribers() << " of " << args.wait_subscribers
                   << " subscriber(s) on every topic after " << args.wait_timeout_s << " s\n";
@@ -156,8 +163,6 @@ int RunRos(const RosArgs& args) {
     }
   }
 
-  std::signal(SIGINT, OnSignal);
-  std::signal(SIGTERM, OnSignal);
   const ArmState first = session.Begin();
   const double t_start = first.time_s;
   const auto wall_start = std::chrono::steady_clock::now();

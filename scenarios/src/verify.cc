@@ -98,7 +98,11 @@ std::string FormatValue(Signal s, double v) {
 std::string TraceLine(const Frame& f, const verification::Property& p) {
   std::string line = FormatTime(f.time_s) + " s:";
   for (Signal s : p.signals) {
-    line += " " + std::string(kSignals[static_cast<int>(s)].name) + "=" + FormatValue(s, f[s]);
+    // Appended piece by piece: GCC 12 warns falsely (-Wrestrict) on the chain of + here.
+    line += ' ';
+    line += kSignals[static_cast<int>(s)].name;
+    line += '=';
+    line += FormatValue(s, f[s]);
   }
   std::string events;
   for (int i = 0; i < kNumEventTypes; ++i) {
