@@ -398,6 +398,11 @@ PYBIND11_MODULE(rad, m) {
       [](const rad::scenarios::TrialSet& set, int jobs, const std::optional<std::string>& out,
          const std::optional<std::string>& trial, const std::optional<int>& max_trials,
          const std::optional<long long>& seed, const std::string& models) {
+        if (trial) {
+          bool found = false;
+          for (const auto& t : set.trials) found = found || t.id == *trial;
+          if (!found) throw py::key_error("no trial '" + *trial + "' in " + set.source_file);
+        }
         return RunSets({set}, jobs, out, trial, max_trials, seed, models).front();
       },
       py::arg("set"), py::arg("jobs") = 1, py::arg("out") = py::none(),
@@ -420,6 +425,7 @@ PYBIND11_MODULE(rad, m) {
       [](const rad::scenarios::TrialSet& set, const std::optional<std::string>& trial,
          const std::optional<std::string>& out, const std::optional<long long>& seed,
          const std::string& models) {
+        if (set.trials.empty()) throw py::value_error(set.source_file + " has no trials");
         const std::string id = trial.value_or(set.trials.front().id);
         bool found = false;
         for (const auto& t : set.trials) found = found || t.id == id;

@@ -114,6 +114,8 @@ class Trials(unittest.TestCase):
     def test_bad_arguments(self):
         with self.assertRaises(KeyError):
             rad.run_trial(self.set, "no_such_trial")
+        with self.assertRaises(KeyError):
+            rad.run_set(self.set, trial="no_such_trial")
         with self.assertRaises(ValueError):
             rad.run_set(self.set, jobs=0)
 
