@@ -41,13 +41,14 @@ if [ "$code" -eq 0 ] || [ "$code" -eq 1 ]; then
   echo "run-paper: replay finished in ${elapsed} s; outputs in $out/:"
   w=$(( ${#out} + 24 ))
   row() { printf "  %-${w}s %s\n" "$1" "$2"; }
+  row "$out/index.html" "the report to open in a browser: trials, comparison, plots, a page per trial"
   row "$out/tables.md (.csv, .tex)" "the paper's Tables 2, 4, 5, 6 and 7, computed from the logs"
   row "$out/comparison.md" "every figure beside the paper's, with its rule, origin (protocol or measured) and pass/fail"
   row "$out/summary.json" "the same figures, machine-readable"
   row "$out/verification.md" "every safety property over every trial, in the tick and over the logs"
   row "$out/plots/" "one plot per representative trial (scripts/plot_trial.py)"
   row "$out/SET/TRIAL/" "events.log, events.jsonl, timeseries.csv, scenario.resolved.yaml,"
-  row "" "summary.json, verification.json (and stills/ or video.mp4 with --render)"
+  row "" "summary.json, verification.json, index.html (and stills/ or video.mp4 with --render)"
 fi
 case "$code" in
   0) echo "run-paper: every figure is within the paper's reference (exit 0)" ;;
