@@ -7,12 +7,14 @@
 #include <pybind11/stl.h>
 #include <stdlib.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <map>
 #include <memory>
 #include <mutex>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -218,6 +220,58 @@ PyTrialResult Convert(const scenarios::TrialSet& set, const scenarios::TrialSpec
   return out;
 }
 
+// A trial folder written by rad run, paper, study or chat --out, read back in the shapes a run
+// returns. @throws std::runtime_error naming the file that is missing or malformed.
+PyTrialResult LoadTrial(const std::string& path) {
+  const fs::path dir(path);
+  const auto json_file = [&](const char* name) {
+    auto j = nlohmann::ordered_json::parse(scenarios::ReadFileText(dir / name), nullptr, false);
+    if (j.is_discarded()) throw std::runtime_error((dir / name).string() + ": not valid JSON");
+    return j;
+  };
+  PyTrialResult out;
+  out.id = dir.filename().string();
+  out.set = dir.parent_path().filename().string();
+  const auto summary = json_file("summary.json");
+  out.summary = ToPython(summary);
+  out.outcome = summary.is_object() && summary.contains("outcome") && summary["outcome"].is_string()
+                    ? summary["outcome"].get<std::string>()
+                    : "unknown";
+  py::list events, chat;
+  std::istringstream lines(scenarios::ReadFileText(dir / "events.jsonl"));
+  std::string line;
+  for (int n = 1; std::getline(lines, line); ++n) {
+    if (line.empty()) continue;
+    auto j = nlohmann::ordered_json::parse(line, nullptr, false);
+    if (!j.is_object()) {
+      throw std::runtime_error((dir / "events.jsonl").string() + ":" + std::to_string(n) +
+                               ": not a JSON object");
+    }
+    if (j.value("type", std::string()) == "chat") {
+      j.erase("type");
+      chat.append(ToPython(j));
+    } else {
+      j.erase("text");  // the log's sentence; a run's events carry the typed fields only
+      events.append(ToPython(j));
+    }
+  }
+  out.events = events;
+  out.chat = chat;
+  if (!fs::exists(dir / "timeseries.csv")) {
+    throw std::runtime_error((dir / "timeseries.csv").string() + ": cannot read it");
+  }
+  const py::module_ numpy = py::module_::import("numpy");
+  out.timeseries =
+      numpy
+          .attr("genfromtxt")((dir / "timeseries.csv").string(), py::arg("delimiter") = ",",
+                              py::arg("names") = true, py::arg("dtype") = py::none(),
+                              py::arg("encoding") = "utf-8")
+          .attr("view")(numpy.attr("recarray"));
+  out.verdict =
+      fs::exists(dir / "verification.json") ? ToPython(json_file("verification.json")) : py::none();
+  return out;
+}
+
 struct PySetResult {
   std::string name;
   std::vector<PyTrialResult> trials;
@@ -389,6 +443,25 @@ PYBIND11_MODULE(rad, m) {
         return "<rad.SetResult " + r.name + ": " + std::to_string(r.trials.size()) + " trials>";
       });
 
+  m.def("load_trial", &LoadTrial, py::arg("path"),
+        "A trial folder written by a run (OUT/SET/TRIAL), read back as a TrialResult");
+  m.def(
+      "load_run",
+      [](const std::string& path) {
+        std::vector<fs::path> dirs;
+        for (const auto& set : fs::directory_iterator(path)) {
+          if (!set.is_directory()) continue;
+          for (const auto& trial : fs::directory_iterator(set.path())) {
+            if (fs::exists(trial.path() / "summary.json")) dirs.push_back(trial.path());
+          }
+        }
+        std::sort(dirs.begin(), dirs.end());
+        std::vector<PyTrialResult> trials;
+        trials.reserve(dirs.size());
+        for (const fs::path& d : dirs) trials.push_back(LoadTrial(d.string()));
+        return trials;
+      },
+      py::arg("path"), "Every trial of a results folder (OUT/SET/TRIAL), in set and trial order");
   m.def("load_scenario", &LoadScenario, py::arg("path"),
         "Loads and validates a scenario file; a rad.ConfigError names file, line and column");
   m.def("parse_scenario", &ParseScenario, py::arg("text"), py::arg("name") = "<string>",

@@ -80,6 +80,25 @@ class Trials(unittest.TestCase):
             self.assertEqual(r.verdict["holds"], json.load(f)["holds"])
         self.assertTrue(os.path.exists(os.path.join(self.out, "index.html")))
 
+    def test_a_trial_folder_reads_back_the_same(self):
+        r = self.result
+        back = rad.load_trial(os.path.join(self.out, r.set, r.id))
+        self.assertEqual((back.set, back.id, back.outcome), (r.set, r.id, r.outcome))
+        self.assertEqual(back.summary, r.summary)
+        self.assertEqual(back.verdict["holds"], r.verdict["holds"])
+        self.assertEqual(len(back.events), len(r.events))
+        for a, b in zip(back.events, r.events):
+            self.assertEqual(a["type"], b["type"])
+            self.assertAlmostEqual(a["time_s"], b["time_s"], places=3)
+        self.assertEqual([c["text"] for c in back.chat], [c["text"] for c in r.chat])
+        self.assertEqual(back.timeseries.dtype.names, r.timeseries.dtype.names)
+        numpy.testing.assert_allclose(back.timeseries.force_n, r.timeseries.force_n, atol=1e-4)
+        self.assertEqual(list(back.timeseries.state), list(r.timeseries.state))
+        run = rad.load_run(self.out)
+        self.assertEqual([(t.set, t.id) for t in run], [(r.set, r.id)])
+        with self.assertRaises(RuntimeError):
+            rad.load_trial(os.path.join(self.out, "no_such_set", "t"))
+
     def test_same_as_the_rad_program(self):
         out = os.path.join(self.out, "cli")
         code = os.system(f"'{os.environ['RAD']}' run '{PAIN}' --trial {self.result.id} --out '{out}' --quiet >/dev/null")
