@@ -285,8 +285,8 @@ void AddOptions(CLI::App* cmd, RosArgs* a) {
   cmd->add_option("--master", a->master,
                   "The ROS master's URI (default: ROS_MASTER_URI, else http://localhost:11311)");
   cmd->add_option("--ip", a->ip,
-                  "The address the node advertises and listens on (default: ROS_IP, else "
-                  "127.0.0.1, loopback only)");
+                  "The address the node advertises, where its data connections listen "
+                  "(default: ROS_IP, else 127.0.0.1: loopback)");
   cmd->add_option("--name", a->name, "The node's name")->capture_default_str();
   cmd->add_option("--master-timeout", a->master_timeout_s,
                   "Give up when no master answers for this long at the start [s]")
