@@ -23,7 +23,8 @@ code=$(exit_code "$rad" run "$root/tests/scenarios/runner/data/e2e_pain.yaml" --
 
 # open PAGE NAME: the DOM after load (NAME.dom), the console (NAME.log), a screenshot (NAME.png).
 open_page() {
-  local flags=(--headless=new --no-sandbox --disable-gpu --hide-scrollbars --mute-audio
+  # --no-sandbox: CI runs as root; --disable-dev-shm-usage: containers have a small /dev/shm.
+  local flags=(--headless=new --no-sandbox --disable-gpu --disable-dev-shm-usage --hide-scrollbars --mute-audio
     --user-data-dir="$PWD/chrome" --window-size=1280,1600 --virtual-time-budget=10000
     --enable-logging=stderr --v=0)
   timeout 120 "$browser" "${flags[@]}" --dump-dom "file://$PWD/$1" >"$2.dom" 2>"$2.log" ||
