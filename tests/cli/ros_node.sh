@@ -1,17 +1,18 @@
 #!/usr/bin/env bash
-# rad ros: a session as a live ROS 1 node, against its own roscore on a free loopback port.
+# rad ros: a session as a live ROS 1 node, against its own ROS master on a free loopback port.
 #  1. `rad ros run`: a listener written with rospy gets one message per topic per row of the
 #     trial's timeseries.csv (--out), with its values, one /rad/events message per event and the
 #     robot's lines on /rad/robot_says; a line too long, one with control characters and an
 #     unknown /rad/request are refused on stderr and the trial goes on; the parameters
-#     /rad/force_thresholds/* and /rad/state are on the master; the data port is on loopback.
+#     /rad/force_thresholds/* and /rad/state are on the master; every port of the node is on
+#     loopback.
 #  2. `rad ros chat`: the person is the listener: it asks for help on /rad/person_says, says the
 #     jacket is in when the robot waits for it, and answers the snag question on /snag_recovery
 #     (the paper's Rasa action): the robot tries once more; when it asks again, "abort" on
 #     /rad/request ends the session the safe way.
 #  3. No master: a clear error, exit 2, within the master timeout.
 #  4. `rosnode kill` and SIGTERM end a session with a safe abort (exit 0).
-# Skipped (exit 77, reason printed) when rad was built without ROS 1 or roscore/rospy are absent.
+# Skipped (exit 77, reason printed) when rad was built without ROS 1 or rosmaster/rospy are absent.
 # usage: ros_node.sh RAD SCRATCH_DIR
 set -euo pipefail
 scenario=$(cd "$(dirname "$0")/../../scenarios/paper" && pwd)/human_intervention.yaml
@@ -24,27 +25,29 @@ if grep -q "needs rad built with ROS 1" err.txt; then
   echo "SKIP: $(cat err.txt)"
   exit 77
 fi
-command -v roscore >/dev/null || { echo "SKIP: roscore not installed (Debian's ros-core)"; exit 77; }
+command -v rosmaster >/dev/null || { echo "SKIP: rosmaster not installed (Debian's ros-core)"; exit 77; }
 /usr/bin/python3 -c 'import rospy' 2>/dev/null || { echo "SKIP: python3-rospy not installed"; exit 77; }
 
 # 3. No master answers: exit 2 with the reason (the check above asked port 1).
 [ "$code" = 2 ] || fail "no master: exit $code, expected 2: $(cat err.txt)"
 grep -q "no ROS master answers at http://127.0.0.1:1" err.txt || fail "no master: $(cat err.txt)"
 
-# A master of our own, on loopback, with its logs here.
+# A master of our own, on loopback, with its logs here: roscore's master alone (`rosmaster
+# --core`, what roscore starts first), because roscore's rosout node, a roscpp program, would
+# listen on every interface.
 export ROS_HOME=$PWD/ros_home ROS_LOG_DIR=$PWD/ros_log ROS_IP=127.0.0.1
 unset ROS_HOSTNAME
 port=$(/usr/bin/python3 -c 'import socket; s = socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')
 export ROS_MASTER_URI=http://127.0.0.1:$port
-timeout 600 roscore -p "$port" >roscore.log 2>&1 &
+timeout 600 rosmaster --core -p "$port" >roscore.log 2>&1 &
 roscore_pid=$!
-trap 'kill $roscore_pid 2>/dev/null; pkill -f "rosmaster --core -p $port" 2>/dev/null; wait 2>/dev/null || true' EXIT
+trap 'kill $roscore_pid 2>/dev/null; wait 2>/dev/null || true' EXIT
 for _ in $(seq 100); do
   /usr/bin/python3 -c 'import rosgraph, sys; sys.exit(0 if rosgraph.is_master_online() else 1)' 2>/dev/null && break
   sleep 0.2
 done
 /usr/bin/python3 -c 'import rosgraph, sys; sys.exit(0 if rosgraph.is_master_online() else 1)' ||
-  { cat roscore.log; fail "roscore did not come up on port $port"; }
+  { cat roscore.log; fail "rosmaster did not come up on port $port"; }
 
 # The listener (and, for chat, the person): ROLE RAD_PID TRIAL_DIR.
 cat >listener.py <<'PY'
@@ -156,8 +159,12 @@ PY
 "$rad" ros run "$scenario" --rate 0 --sample-period 0.05 --wait-subscribers 1 --queue 100000 \
   --linger 5 --out r --name rad_under_test >run_out.txt 2>run_err.txt &
 rad_pid=$!
-sleep 1
-ss -ltnp 2>/dev/null | grep "pid=$rad_pid," >ports.txt || true
+# Its two servers (the XML-RPC slave API and TCPROS) are up once it has registered.
+for _ in $(seq 200); do
+  ss -ltnp 2>/dev/null | grep "pid=$rad_pid," >ports.txt || true
+  [ "$(wc -l <ports.txt)" -ge 2 ] && break
+  sleep 0.1
+done
 /usr/bin/python3 listener.py run "$rad_pid" r/human_intervention/trial_01 ||
   { tail -20 run_err.txt; fail "rad ros run: the listener's checks failed"; }
 wait "$rad_pid" || fail "rad ros run exit $?: $(tail -5 run_err.txt)"
@@ -165,11 +172,10 @@ grep -q "was not passed on: .*long" run_err.txt || fail "a 5,000-byte line was n
 grep -q "was not passed on: .*control" run_err.txt || fail "a control character was not refused: $(cat run_err.txt)"
 grep -q "ignored a /rad/request: 'fly_to_the_moon'" run_err.txt || fail "unknown request: $(cat run_err.txt)"
 grep -q "session over: completed" run_err.txt || fail "the trial did not complete: $(tail -5 run_err.txt)"
-# TCPROS, the data port, listens on loopback only (roscpp's XML-RPC slave API binds all
-# interfaces: XmlRpc++ has no bind address; README "ROS 1").
-if [ -s ports.txt ]; then
-  grep -q "127.0.0.1:" ports.txt || fail "no loopback port: $(cat ports.txt)"
-fi
+# Every server of the node listens on loopback: TCPROS and the XML-RPC slave API.
+[ -s ports.txt ] || fail "no listening socket of rad ros seen"
+grep -q "127.0.0.1:" ports.txt || fail "no loopback port: $(cat ports.txt)"
+if grep -vq "127.0.0.1:" ports.txt; then fail "rad ros listens beyond loopback: $(cat ports.txt)"; fi
 /usr/bin/python3 - <<'PY' || fail "the parameters are not on the master"
 import rospy
 assert rospy.get_param("/rad/force_thresholds/potential_snag_n") == 15.0
@@ -219,4 +225,4 @@ for how in rosnode sigterm; do
   grep -q "session over: aborted" "${how}_err.txt" || fail "$how: $(tail -5 "${how}_err.txt")"
 done
 grep -q "shut down or lost its master" rosnode_err.txt || fail "rosnode kill: $(cat rosnode_err.txt)"
-echo "ros_node: rad ros run and rad ros chat over a live roscore"
+echo "ros_node: rad ros run and rad ros chat over a live ROS master"

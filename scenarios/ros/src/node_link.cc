@@ -1,19 +1,62 @@
 #include "node_link.h"
 
+#include <netinet/in.h>
 #include <ros/callback_queue.h>
 #include <ros/master.h>
 #include <ros/ros.h>
 #include <std_msgs/Bool.h>
+#include <sys/socket.h>
+#include <sys/syscall.h>
+#include <unistd.h>
 #include <xmlrpcpp/XmlRpcValue.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cstdlib>
+#include <cstring>
 #include <map>
 #include <stdexcept>
 #include <thread>
 
 #include "messages.h"
+
+namespace {
+
+// Set while a node advertises a loopback address (see bind below).
+std::atomic<bool> g_loopback_only{false};
+
+bool IsLoopback(const std::string& ip) {
+  return ip.rfind("127.", 0) == 0 || ip == "localhost" || ip == "::1";
+}
+
+}  // namespace
+
+// roscpp's XML-RPC server (XmlRpc++, the ROS slave API) binds the wildcard address and takes no
+// other; roscpp binds its data server to a loopback ROS_IP itself. So that a node on loopback
+// listens on loopback only, this definition answers for libc's bind in the process (the
+// executable's symbol comes first) and, while g_loopback_only is set, turns a wildcard bind into
+// a loopback one. Every other bind goes to the kernel unchanged.
+extern "C" int bind(int fd, const sockaddr* addr, socklen_t len) noexcept {
+  if (g_loopback_only.load() && addr != nullptr) {
+    if (addr->sa_family == AF_INET && len >= sizeof(sockaddr_in)) {
+      sockaddr_in in{};
+      std::memcpy(&in, addr, sizeof in);
+      if (in.sin_addr.s_addr == htonl(INADDR_ANY)) {
+        in.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+        return static_cast<int>(syscall(SYS_bind, fd, &in, sizeof in));
+      }
+    } else if (addr->sa_family == AF_INET6 && len >= sizeof(sockaddr_in6)) {
+      sockaddr_in6 in6{};
+      std::memcpy(&in6, addr, sizeof in6);
+      if (IN6_IS_ADDR_UNSPECIFIED(&in6.sin6_addr)) {
+        in6.sin6_addr = in6addr_loopback;
+        return static_cast<int>(syscall(SYS_bind, fd, &in6, sizeof in6));
+      }
+    }
+  }
+  return static_cast<int>(syscall(SYS_bind, fd, addr, len));
+}
 
 namespace rad::ros::detail {
 
@@ -55,8 +98,9 @@ Link::Link(const LinkOptions& options, const BagLayout& layout) : impl_(std::mak
   impl_->stamp_offset_s = options.stamp_offset_s;
   ::ros::M_string remappings;
   remappings["__master"] = FromEnv(options.master_uri, "ROS_MASTER_URI", "http://localhost:11311");
-  // Loopback unless told otherwise: roscpp binds its servers to 127.0.0.1 for a 127.x address.
+  // Loopback unless told otherwise: every server of the node then binds 127.0.0.1 (bind above).
   remappings["__ip"] = FromEnv(options.ip, "ROS_IP", "127.0.0.1");
+  g_loopback_only.store(IsLoopback(remappings["__ip"]));
   // rad handles SIGINT itself (first a safe abort, then the emergency stop).
   ::ros::init(remappings, options.node_name, ::ros::init_options::NoSigintHandler);
   // A master that disappears must not hang a call forever (the default retries without end).
