@@ -18,6 +18,7 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -93,22 +94,10 @@ class ConsolePerson final : public runner::Person {
 int RunChat(const ChatArgs& args) {
   const bool interactive = isatty(0) != 0;
   const bool paced = interactive || args.realtime;
-  scenarios::TrialSet set = args.scenario.empty()
-                                ? scenarios::ParseTrialSet(kChatSession, "rad chat session")
-                                : scenarios::LoadTrialSet(args.scenario);
-  const scenarios::TrialSpec* chosen = &set.trials.front();
-  if (!args.trial.empty()) {
-    chosen = nullptr;
-    for (const auto& t : set.trials) {
-      if (t.id == args.trial) chosen = &t;
-    }
-    if (chosen == nullptr) {
-      std::cerr << "rad: no trial '" << args.trial << "' in " << set.source_file << "\n";
-      return 2;
-    }
-  }
-  scenarios::TrialSpec trial = *chosen;
-  if (!args.posture.empty()) trial.participant.posture = args.posture;
+  const scenarios::TrialSet set = SessionSet(args.scenario, "rad chat session");
+  const std::optional<scenarios::TrialSpec> picked = PickTrial(set, args.trial, args.posture);
+  if (!picked) return 2;
+  const scenarios::TrialSpec& trial = *picked;
 
   // Script mode reads everything first; a line "@SECONDS text" is sent at that time.
   struct ScriptLine {

@@ -1,6 +1,7 @@
 #include "chat_console.h"
 
 #include <cstdio>
+#include <iostream>
 
 #include "rad/controller/event_text.h"
 #include "rad/dialogue/dialogue_manager.h"
@@ -29,6 +30,29 @@ trials:
 )";
 
 // True while the robot waits for the person (a script's next line goes in then).
+scenarios::TrialSet SessionSet(const std::string& file, const std::string& builtin_name) {
+  return file.empty() ? scenarios::ParseTrialSet(kChatSession, builtin_name)
+                      : scenarios::LoadTrialSet(file);
+}
+
+std::optional<scenarios::TrialSpec> PickTrial(const scenarios::TrialSet& set, const std::string& id,
+                                              const std::string& posture) {
+  const scenarios::TrialSpec* chosen = set.trials.empty() ? nullptr : &set.trials.front();
+  if (!id.empty()) {
+    chosen = nullptr;
+    for (const auto& t : set.trials) {
+      if (t.id == id) chosen = &t;
+    }
+  }
+  if (chosen == nullptr) {
+    std::cerr << "rad: no trial '" << id << "' in " << set.source_file << "\n";
+    return std::nullopt;
+  }
+  scenarios::TrialSpec trial = *chosen;
+  if (!posture.empty()) trial.participant.posture = posture;
+  return trial;
+}
+
 bool WaitsForPerson(ControllerState s) {
   switch (s) {
     case ControllerState::kIdle:

@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <deque>
 #include <iostream>
+#include <optional>
 #include <string>
 
 #include "rad/controller/dressing_controller.h"
@@ -177,6 +178,14 @@ void PrintEvent(Console& out, const Event& e, const ControllerTelemetry& tm,
 
 // The session of `rad chat` and `rad ros chat` without --scenario (a scenario file's text).
 extern const char* const kChatSession;
+
+// The scenario file's trial set, or the built-in session (kChatSession) when `file` is empty.
+// @throws ConfigError.
+scenarios::TrialSet SessionSet(const std::string& file, const std::string& builtin_name);
+// The set's trial `id` (the first when empty), in `posture` when one is given; nullopt, with the
+// reason on stderr, when the set has no such trial.
+std::optional<scenarios::TrialSpec> PickTrial(const scenarios::TrialSet& set, const std::string& id,
+                                              const std::string& posture);
 
 // True while the robot waits for the person (a script's next line goes in then).
 bool WaitsForPerson(ControllerState s);

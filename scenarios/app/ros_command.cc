@@ -99,22 +99,10 @@ int RunRos(const RosArgs& args) {
   // From the start: a signal while the models load or the node registers still ends it safely.
   std::signal(SIGINT, OnSignal);
   std::signal(SIGTERM, OnSignal);
-  scenarios::TrialSet set = args.scenario.empty()
-                                ? scenarios::ParseTrialSet(kChatSession, "rad ros chat session")
-                                : scenarios::LoadTrialSet(args.scenario);
-  const scenarios::TrialSpec* chosen = &set.trials.front();
-  if (!args.trial.empty()) {
-    chosen = nullptr;
-    for (const auto& t : set.trials) {
-      if (t.id == args.trial) chosen = &t;
-    }
-    if (chosen == nullptr) {
-      std::cerr << "rad: no trial '" << args.trial << "' in " << set.source_file << "\n";
-      return 2;
-    }
-  }
-  scenarios::TrialSpec trial = *chosen;
-  if (!args.posture.empty()) trial.participant.posture = args.posture;
+  const scenarios::TrialSet set = SessionSet(args.scenario, "rad ros chat session");
+  const std::optional<scenarios::TrialSpec> picked = PickTrial(set, args.trial, args.posture);
+  if (!picked) return 2;
+  const scenarios::TrialSpec& trial = *picked;
 
   const auto models = runner::SharedModels::Load(Data().models);
   runner::RunOptions options;
