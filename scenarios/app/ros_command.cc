@@ -231,13 +231,7 @@ int RunRos(const RosArgs& args) {
     if (!session.Step()) break;
   }
   session.End();
-  std::signal(SIGINT, SIG_DFL);
-  std::signal(SIGTERM, SIG_DFL);
-  if (!node_lost) {
-    node.Publish(session.record());
-    // Queued messages go out on roscpp's threads: give slow subscribers the tail.
-    std::this_thread::sleep_for(std::chrono::duration<double>(std::max(0.0, args.linger_s)));
-  }
+  if (!node_lost) node.Publish(session.record());
 
   const scenarios::TrialRecord& record = session.record();
   const auto summary =
@@ -251,6 +245,16 @@ int RunRos(const RosArgs& args) {
     std::cerr << "rad ros: logged in " << (fs::path(args.out) / set.name / trial.id).string()
               << "/\n";
   }
+  // Queued messages go out on roscpp's threads: slow subscribers get the tail while the node
+  // lingers; a signal ends the wait (the session is already over).
+  const int signals_at_end = g_signals.load();
+  const auto linger_end = std::chrono::steady_clock::now() +
+                          std::chrono::duration<double>(node_lost ? 0.0 : args.linger_s);
+  while (std::chrono::steady_clock::now() < linger_end && g_signals.load() == signals_at_end) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
   out.Flush();
   return 0;
 }
@@ -295,7 +299,8 @@ void AddOptions(CLI::App* cmd, RosArgs* a) {
       ->check(CLI::Range(1, 1000000))
       ->capture_default_str();
   cmd->add_option("--linger", a->linger_s,
-                  "After the session, keep the node up this long for subscribers to catch up [s]")
+                  "After the session, keep the node up this long for subscribers to catch up (a "
+                  "signal ends it) [s]")
       ->check(CLI::Range(0.0, 600.0))
       ->capture_default_str();
   cmd->add_option("--sample-period", a->sample_period_s, "Publishing (and logging) period [s]")

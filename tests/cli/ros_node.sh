@@ -96,7 +96,22 @@ if role == "run":
     say.publish(String(data="x" * 5000))                # too long: refused
     say.publish(String(data="stop\x07now"))             # a control character: refused
     request.publish(String(data="fly_to_the_moon"))    # not a request: ignored
-while time.time() < deadline and alive():
+def events():
+    return [json.loads(m.data) for m in got["/rad/events"]]
+
+def finished():
+    """The session is over and everything it published is here: rad lingers until told."""
+    if role == "chat":
+        return any(e["type"] == "state_changed" and e["state"] in ("completed", "aborted", "emergency_stopped")
+                   for e in events())
+    if not os.path.exists(os.path.join(trial, "summary.json")):
+        return False
+    with open(os.path.join(trial, "timeseries.csv")) as f:
+        rows = sum(1 for _ in f) - 1
+    sampled = ["/joint_states", "/rad/wrench_estimate", "/tf", "/rad/controller_state"]
+    return all(len(got[t]) >= rows for t in sampled + ["/rad/person_force/" + r for r in regions])
+
+while time.time() < deadline and alive() and not finished():
     if role == "chat":
         state = json.loads(got["/rad/controller_state"][-1].data)["state"] if got["/rad/controller_state"] else ""
         if state == "idle":
@@ -110,10 +125,10 @@ while time.time() < deadline and alive():
             if len(asks) >= 2:
                 once("abort", request, String(data="abort"))
     time.sleep(0.02)
-assert not alive(), "rad ros did not finish in time"
-time.sleep(0.5)  # the last messages in flight
+assert finished(), "rad ros did not finish in time, or its messages did not all arrive"
+time.sleep(0.5)  # the last messages in flight on the other topics
 
-events = [json.loads(m.data) for m in got["/rad/events"]]
+events = events()
 says = [m.data for m in got["/rad/robot_says"]]
 assert says, "no /rad/robot_says"
 terminal = [e["state"] for e in events if e["type"] == "state_changed"][-1]
@@ -156,8 +171,9 @@ print(f"run: every message matches {trial}")
 PY
 
 # 1. rad ros run, unpaced, waiting for the listener.
+# It lingers until the listener has every message (a loaded machine delays rospy), then SIGTERM.
 "$rad" ros run "$scenario" --rate 0 --sample-period 0.05 --wait-subscribers 1 --queue 100000 \
-  --linger 5 --out r --name rad_under_test >run_out.txt 2>run_err.txt &
+  --linger 120 --out r --name rad_under_test >run_out.txt 2>run_err.txt &
 rad_pid=$!
 # Its two servers (the XML-RPC slave API and TCPROS) are up once it has registered.
 for _ in $(seq 200); do
@@ -167,6 +183,7 @@ for _ in $(seq 200); do
 done
 /usr/bin/python3 listener.py run "$rad_pid" r/human_intervention/trial_01 ||
   { tail -20 run_err.txt; fail "rad ros run: the listener's checks failed"; }
+kill -TERM "$rad_pid"
 wait "$rad_pid" || fail "rad ros run exit $?: $(tail -5 run_err.txt)"
 grep -q "was not passed on: .*long" run_err.txt || fail "a 5,000-byte line was not refused: $(cat run_err.txt)"
 grep -q "was not passed on: .*control" run_err.txt || fail "a control character was not refused: $(cat run_err.txt)"
@@ -197,11 +214,12 @@ trials:
     snags:
       - {at: {path_fraction: 0.3}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 1300, slack_m: 0.005, release: retract, release_probability: 0.1}
 YAML
-"$rad" ros chat --scenario chat.yaml --rate 5 --wait-subscribers 1 --linger 1 \
+"$rad" ros chat --scenario chat.yaml --rate 5 --wait-subscribers 1 --linger 120 \
   >chat_out.txt 2>chat_err.txt &
 rad_pid=$!
 /usr/bin/python3 listener.py chat "$rad_pid" "" ||
   { tail -30 chat_out.txt; tail -5 chat_err.txt; fail "rad ros chat: the person's session failed"; }
+kill -TERM "$rad_pid"
 wait "$rad_pid" || fail "rad ros chat exit $?: $(tail -5 chat_err.txt)"
 grep -q "/snag_recovery" chat_out.txt || fail "no /snag_recovery in the transcript: $(tail -30 chat_out.txt)"
 # 4. Ended from outside: `rosnode kill` and SIGTERM each end the session the safe way (exit 0).
