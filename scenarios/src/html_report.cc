@@ -22,14 +22,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string ReadText(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw std::runtime_error(file.string() + ": cannot read it");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 std::string Fmt(const char* format, double v) {
   char buf[64];
   std::snprintf(buf, sizeof buf, format, v);
@@ -72,29 +64,20 @@ std::string Inline(std::string_view text) {
         continue;
       }
     }
-    if (text.substr(i, 2) == "![") {  // an image: relative sources only
+    // [label](target) and ![alt](src): relative targets only, a report never points off the
+    // machine.
+    const bool image = text.substr(i, 2) == "![";
+    if (image || text[i] == '[') {
+      const std::size_t open = i + (image ? 2 : 1);
       const std::size_t close = text.find("](", i);
       const std::size_t end = close == std::string_view::npos ? close : text.find(')', close);
       if (end != std::string_view::npos) {
-        const std::string_view alt = text.substr(i + 2, close - i - 2);
-        const std::string_view src = text.substr(close + 2, end - close - 2);
-        if (src.find(':') == std::string_view::npos) {
-          out += "<img class=\"plot\" src=\"" + HtmlEscape(src) + "\" alt=\"" + HtmlEscape(alt) +
-                 "\">";
-          i = end + 1;
-          continue;
-        }
-      }
-    }
-    if (text[i] == '[') {
-      const std::size_t close = text.find("](", i);
-      const std::size_t end = close == std::string_view::npos ? close : text.find(')', close);
-      if (end != std::string_view::npos) {
-        const std::string_view label = text.substr(i + 1, close - i - 1);
+        const std::string_view label = text.substr(open, close - open);
         const std::string_view target = text.substr(close + 2, end - close - 2);
-        // Only relative links and anchors: a report never points off the machine.
         if (target.find(':') == std::string_view::npos) {
-          out += "<a href=\"" + HtmlEscape(target) + "\">" + Inline(label) + "</a>";
+          out += image ? "<img class=\"plot\" src=\"" + HtmlEscape(target) + "\" alt=\"" +
+                             HtmlEscape(label) + "\">"
+                       : "<a href=\"" + HtmlEscape(target) + "\">" + Inline(label) + "</a>";
           i = end + 1;
           continue;
         }
@@ -393,12 +376,13 @@ TrialRow WriteTrialPage(const fs::path& trial_dir, HtmlReportStats* stats) {
   row.set = trial_dir.parent_path().filename().string();
   row.id = trial_dir.filename().string();
   row.page = row.set + "/" + row.id + "/index.html";
-  row.summary = nlohmann::json::parse(ReadText(trial_dir / "summary.json"), nullptr, false);
+  row.summary = nlohmann::json::parse(ReadFileText(trial_dir / "summary.json"), nullptr, false);
   if (row.summary.is_discarded() || !row.summary.is_object())
     row.summary = nlohmann::json::object();
   row.outcome = row.summary.value("outcome", std::string("unknown"));
   if (fs::exists(trial_dir / "verification.json")) {
-    const auto v = nlohmann::json::parse(ReadText(trial_dir / "verification.json"), nullptr, false);
+    const auto v =
+        nlohmann::json::parse(ReadFileText(trial_dir / "verification.json"), nullptr, false);
     if (v.is_object() && v.contains("holds")) {
       row.has_verdict = true;
       row.verified = v["holds"].is_boolean() && v["holds"].get<bool>();
@@ -407,7 +391,7 @@ TrialRow WriteTrialPage(const fs::path& trial_dir, HtmlReportStats* stats) {
   // The thresholds the trial ran with, from its resolved scenario when it says.
   double potential_n = 15.0, hazardous_n = 35.0;
   if (fs::exists(trial_dir / "scenario.resolved.yaml")) {
-    const std::string yaml = ReadText(trial_dir / "scenario.resolved.yaml");
+    const std::string yaml = ReadFileText(trial_dir / "scenario.resolved.yaml");
     for (const auto& [key, value] :
          {std::pair{"potential_snag_n:", &potential_n}, std::pair{"hazardous_n:", &hazardous_n}}) {
       const auto at = yaml.find(key);
@@ -420,7 +404,7 @@ TrialRow WriteTrialPage(const fs::path& trial_dir, HtmlReportStats* stats) {
   std::vector<Mark> marks;
   std::string chat;
   if (fs::exists(trial_dir / "events.jsonl")) {
-    std::istringstream lines(ReadText(trial_dir / "events.jsonl"));
+    std::istringstream lines(ReadFileText(trial_dir / "events.jsonl"));
     std::string line;
     while (std::getline(lines, line)) {
       const auto e = nlohmann::json::parse(line, nullptr, false);
@@ -449,7 +433,7 @@ TrialRow WriteTrialPage(const fs::path& trial_dir, HtmlReportStats* stats) {
   body += ".</p>\n<h2>Force and events</h2>\n<div class=\"grid\"><div>";
   body += ForcePlot(ReadSeries(trial_dir / "timeseries.csv"), potential_n, hazardous_n, marks);
   body += "</div><pre class=\"log\">" +
-          (fs::exists(trial_dir / "events.log") ? HtmlEscape(ReadText(trial_dir / "events.log"))
+          (fs::exists(trial_dir / "events.log") ? HtmlEscape(ReadFileText(trial_dir / "events.log"))
                                                 : std::string("(no events.log)")) +
           "</pre></div>\n";
   if (!chat.empty()) body += "<h2>Conversation</h2>\n<div class=\"chat\">" + chat + "</div>\n";
@@ -489,7 +473,7 @@ TrialRow WriteTrialPage(const fs::path& trial_dir, HtmlReportStats* stats) {
 // A Markdown file of the run as a section: its title one level down.
 std::string Section(const fs::path& dir, const char* file, const char* fallback_title) {
   if (!fs::exists(dir / file)) return "";
-  std::string html = MarkdownToHtml(ReadText(dir / file));
+  std::string html = MarkdownToHtml(ReadFileText(dir / file));
   if (html.rfind("<h1>", 0) == 0) {
     const std::size_t end = html.find("</h1>");
     html = "<h2>" + html.substr(4, end - 4) + "</h2>" + html.substr(end + 5);
@@ -686,7 +670,7 @@ HtmlReportStats WriteHtmlReport(const fs::path& dir) {
     ++stats.images;
   }
   if (study) {
-    const auto spec = nlohmann::json::parse(ReadText(dir / "study.json"), nullptr, false);
+    const auto spec = nlohmann::json::parse(ReadFileText(dir / "study.json"), nullptr, false);
     const std::string name = spec.is_object() && spec.contains("study") && spec["study"].is_string()
                                  ? spec["study"].get<std::string>()
                                  : std::string("study");
