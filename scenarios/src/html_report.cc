@@ -210,7 +210,6 @@ window.addEventListener('load', function () {
 // thousand points by keeping each bucket's extremes, so peaks stay.
 struct Series {
   std::vector<double> t, force, person;
-  std::vector<std::string> state;
 };
 
 Series ReadSeries(const fs::path& csv) {
@@ -224,13 +223,12 @@ Series ReadSeries(const fs::path& csv) {
     std::istringstream h(line);
     while (std::getline(h, cell, ',')) names.push_back(cell);
   }
-  int time_col = -1, force_col = -1, state_col = -1;
+  int time_col = -1, force_col = -1;
   std::vector<int> person_cols;
   for (int i = 0; i < static_cast<int>(names.size()); ++i) {
     const std::string& n = names[i];
     if (n == "time_s") time_col = i;
     if (n == "force_n") force_col = i;
-    if (n == "state") state_col = i;
     if (n.rfind("person_", 0) == 0 && EndsWith(n, "_force_n")) person_cols.push_back(i);
   }
   if (time_col < 0 || force_col < 0) return s;
@@ -249,7 +247,6 @@ Series ReadSeries(const fs::path& csv) {
     s.t.push_back(t);
     s.force.push_back(f);
     s.person.push_back(p);
-    s.state.push_back(state_col >= 0 ? cells[state_col] : "");
   }
   return s;
 }
