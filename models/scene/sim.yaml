@@ -71,6 +71,9 @@ sleeve:
     slide_stiffness_n_per_m: 20
     slide_damping_ns_per_m: 0.2
     joint_armature: 0.0005
+    hinges_per_ring: 1
+    slide_friction_n: 1.0
+    bend_friction_nm: 0.1
   rings: 6
   ring_sides: 8
   ring_radius_m: 0.075

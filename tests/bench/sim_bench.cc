@@ -9,6 +9,7 @@
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <memory>
@@ -120,6 +121,13 @@ void BM_SimStep(benchmark::State& bench, const char* sleeve_model) {
 BENCHMARK_CAPTURE(BM_SimStep, hoops, "hoops")->Unit(benchmark::kMicrosecond)->MinTime(5.0);
 BENCHMARK_CAPTURE(BM_SimStep, tube, "tube")->Unit(benchmark::kMicrosecond)->MinTime(5.0);
 
+// MuJoCo fills mjData::timer only when given a clock; microseconds, so the counters read in µs.
+mjtNum MicrosecondClock() {
+  return std::chrono::duration<mjtNum, std::micro>(
+             std::chrono::steady_clock::now().time_since_epoch())
+      .count();
+}
+
 struct ModelDeleter {
   void operator()(mjModel* m) const { mj_deleteModel(m); }
 };
@@ -157,6 +165,7 @@ void BM_MjStepReplay(benchmark::State& bench, const char* sleeve_model) {
   std::unique_ptr<mjData, DataDeleter> data(mj_makeData(m));
   mjData* d = data.get();
   mj_copyData(d, m, start.get());
+  mjcb_time = MicrosecondClock;
   std::size_t i = 0;
   long total = 0;
   double iterations = 0.0;  // solver iterations, summed over the steps
@@ -188,6 +197,16 @@ void BM_MjStepReplay(benchmark::State& bench, const char* sleeve_model) {
   bench.counters["drift"] = drift;
   bench.counters["iter"] = iterations / static_cast<double>(std::max(1L, total));
   bench.counters["nefc"] = rows / static_cast<double>(std::max(1L, total));
+  // Where a step's time goes, by MuJoCo's own stages [µs per step] (the last episode's steps).
+  const auto per_step = [&](mjtTimer t) {
+    return d->timer[t].number > 0 ? d->timer[t].duration / d->timer[t].number : 0.0;
+  };
+  bench.counters["us_inertia"] = per_step(mjTIMER_POS_INERTIA);
+  bench.counters["us_collision"] = per_step(mjTIMER_POS_COLLISION);
+  bench.counters["us_make"] = per_step(mjTIMER_POS_MAKE);
+  bench.counters["us_project"] = per_step(mjTIMER_POS_PROJECT);
+  bench.counters["us_solver"] = per_step(mjTIMER_CONSTRAINT);
+  mjcb_time = nullptr;
 }
 BENCHMARK_CAPTURE(BM_MjStepReplay, hoops, "hoops")->Unit(benchmark::kMicrosecond)->MinTime(5.0);
 BENCHMARK_CAPTURE(BM_MjStepReplay, tube, "tube")->Unit(benchmark::kMicrosecond)->MinTime(5.0);

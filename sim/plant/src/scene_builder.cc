@@ -265,9 +265,9 @@ void EmitSleeve(std::ostringstream& x, const SleeveLayout& l, const RingPoses& r
     x << "<inertial pos=\"0 0 0\" mass=\"" << Num(l.ring_mass_kg) << "\" diaginertia=\"" << Num(ixx)
       << " " << Num(iyy) << " " << Num(iyy) << "\"/>\n";
   };
-  // Ring 0 is free (held by the weld); each later ring hangs from the previous one by two
-  // hinges (bending both ways; twist about the sleeve axis does not matter and would cost a
-  // degree of freedom) then a slide along the sleeve axis (bunching, stretch limited).
+  // Ring 0 is free (held by the weld); each later ring hangs from the previous one by one or two
+  // hinges (bending; twist about the sleeve axis does not matter and would cost a degree of
+  // freedom) then a slide along the sleeve axis (bunching, stretch limited).
   x << "    <body name=\"sleeve0\" pos=\"" << Vec(rest.pos[0]) << "\" quat=\"" << Quat(rest.quat)
     << "\">\n"
     << "      <freejoint name=\"sleeve_root\"/>\n      ";
@@ -277,8 +277,12 @@ void EmitSleeve(std::ostringstream& x, const SleeveLayout& l, const RingPoses& r
   for (int i = 1; i < l.rings; ++i) {
     x << std::string(4 + 2 * i, ' ') << "<body name=\"sleeve" << i << "\" pos=\""
       << -l.bunched_spacing_m << " 0 0\">";
-    x << "<joint name=\"sleeve_bend" << i << "_y\" class=\"sleeve_bend\" axis=\"0 1 0\"/>";
-    x << "<joint name=\"sleeve_bend" << i << "_z\" class=\"sleeve_bend\" axis=\"0 0 1\"/>";
+    if (l.hinges_per_ring == 2 || i % 2 == 1) {
+      x << "<joint name=\"sleeve_bend" << i << "_y\" class=\"sleeve_bend\" axis=\"0 1 0\"/>";
+    }
+    if (l.hinges_per_ring == 2 || i % 2 == 0) {
+      x << "<joint name=\"sleeve_bend" << i << "_z\" class=\"sleeve_bend\" axis=\"0 0 1\"/>";
+    }
     x << "<joint name=\"sleeve_slide" << i << "\" class=\"sleeve_slide\" range=\""
       << Num(l.min_spacing_m - l.bunched_spacing_m) << " "
       << Num(l.max_spacing_m - l.bunched_spacing_m) << "\"/>";
@@ -372,16 +376,22 @@ std::string BuildSceneXml(const SimConfig& config, const Posture& posture,
     << "      <default class=\"person_elbow\"><joint damping=\"8\" armature=\"0.01\"/></default>\n"
     << "      <default class=\"person_wrist\"><joint damping=\"1\" armature=\"0.005\"/></default>\n"
     << "    </default>\n";
+  // The joints' dry friction is stiffer than MuJoCo's default (5 ms, impedance 0.999): at the
+  // default the gathered rings creep under their own weight (4 mm in 4 s) and slide off.
   x << "    <default class=\"sleeve\">\n"
     << "      <geom type=\"capsule\" size=\"" << s.thread_radius_m
     << "\" contype=\"4\" conaffinity=\"2\" condim=\"3\" friction=\"" << p.skin_friction
     << " 0.005 0.0001\" rgba=\"" << kSleeveRgba << "\"/>\n"
     << "      <default class=\"sleeve_bend\"><joint type=\"hinge\" stiffness=\""
     << s.bend_stiffness_nm_per_rad << "\" damping=\"" << s.bend_damping_nms_per_rad
-    << "\" armature=\"" << s.joint_armature << "\"/></default>\n"
+    << "\" frictionloss=\"" << s.bend_friction_nm
+    << "\" solreffriction=\"0.005 1\" solimpfriction=\"0.999 0.999 0.001\" armature=\""
+    << s.joint_armature << "\"/></default>\n"
     << "      <default class=\"sleeve_slide\"><joint type=\"slide\" axis=\"-1 0 0\" "
        "limited=\"true\" stiffness=\""
-    << s.slide_stiffness_n_per_m << "\" damping=\"" << s.slide_damping_ns_per_m << "\" armature=\""
+    << s.slide_stiffness_n_per_m << "\" damping=\"" << s.slide_damping_ns_per_m
+    << "\" frictionloss=\"" << s.slide_friction_n
+    << "\" solreffriction=\"0.005 1\" solimpfriction=\"0.999 0.999 0.001\" armature=\""
     << s.joint_armature << "\" solreflimit=\"0.01 1\"/></default>\n"
     << "    </default>\n";
   x << "  </default>\n";
@@ -447,7 +457,7 @@ std::string BuildSceneXml(const SimConfig& config, const Posture& posture,
                              placement.sleeve_pos[2]))
       << " " << placement.sleeve_quat[0] << " " << placement.sleeve_quat[1] << " "
       << placement.sleeve_quat[2] << " " << placement.sleeve_quat[3];
-    for (int i = 1; i < s.rings; ++i) x << " 0 0 0";
+    for (int i = 1; i < s.rings; ++i) x << (s.hinges_per_ring == 2 ? " 0 0 0" : " 0 0");
     x << "\"/>\n  </keyframe>\n";
   }
   x << "</mujoco>\n";

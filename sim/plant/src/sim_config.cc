@@ -165,6 +165,12 @@ FieldTable<TubeConfig> TubeFields() {
               "slide joints between rings")
       .Double("joint_armature", &T::joint_armature, 0.0, 1.0, "kg m^2, kg",
               "bend and slide armature; steadies the light rings")
+      .Int("hinges_per_ring", &T::hinges_per_ring, 1, 2, "",
+           "1: one bend hinge per ring, axes alternating; 2: both axes at every ring")
+      .Double("slide_friction_n", &T::slide_friction_n, 0.0, 50.0, "N",
+              "dry friction in the slides: gathered fabric stays gathered")
+      .Double("bend_friction_nm", &T::bend_friction_nm, 0.0, 10.0, "N m",
+              "dry friction in the bend hinges: a draped sleeve keeps its shape")
       .Check([](const T& c, const YamlMap& m) {
         const double natural = c.length_m / (c.segments - 1);
         const double start = c.start_spacing_m > 0.0 ? c.start_spacing_m : natural;
@@ -465,6 +471,9 @@ SleeveLayout LayoutSleeve(const SleeveConfig& s) {
     l.slide_stiffness_n_per_m = t.slide_stiffness_n_per_m;
     l.slide_damping_ns_per_m = t.slide_damping_ns_per_m;
     l.joint_armature = t.joint_armature;
+    l.hinges_per_ring = t.hinges_per_ring;
+    l.slide_friction_n = t.slide_friction_n;
+    l.bend_friction_nm = t.bend_friction_nm;
     return l;
   }
   l.rings = s.rings;

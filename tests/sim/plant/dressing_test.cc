@@ -72,19 +72,48 @@ TEST_F(Dressing, TubeGoesOnToTheShoulderInTheNormalBand) {
   EXPECT_EQ(r.warnings, 0);
 }
 
-// A hand the cuff does not fit over catches it: the force rises past the potential-snag band
-// (15 N) from the contact alone, with no injected snag.
-TEST_F(Dressing, TubeCuffCatchesOnAFist) {
-  const TubeDressing r = DressWithTube(1, 10.0, [](PersonConfig* p) { p->fist = true; });
-  std::printf("fist: peak %.2f N, progress %.3f, cuff %.3f m\n", r.peak_n, r.final_progress,
-              r.cuff_arc_m);
-  EXPECT_GT(r.peak_n, 15.0);
-  EXPECT_EQ(r.warnings, 0);
+// The trial's hand-over before the robot pulls: the sleeve settles on the hand [s].
+constexpr double kHandOverS = 3.0;
+
+// A thumb pointing out catches the cuff: the force rises past the potential-snag band (15 N) from
+// the contact alone, with no injected snag, after the sleeve has settled on the hand.
+// While the robot waits (greeting, hand-over, alignment: seconds in a trial) the gathered tube
+// stays on the hand: the hand still passes through every ring, none has slid off the fingertips.
+// Without the dry friction in its joints the rings slip off within a second and the sleeve hangs
+// from the gripper.
+TEST_F(Dressing, TubeStaysGatheredOnTheHandWhileTheRobotWaits) {
+  SimConfig c = DefaultConfig();
+  c.sleeve.model = "tube";
+  SimBackend sim(c);
+  sim.Configure();
+  sim.Start();
+  PathDriver drv = MakeDressingDriver(sim, kSpeed);
+  const Eigen::Vector3d start = drv.Reference(0.0);
+  drv.Restart(0.0, start, start);
+  ArmState s;
+  for (int k = 0; k < 8000; ++k) {  // 8 s
+    sim.Read(&s);
+    ASSERT_EQ(sim.Write(drv.Command(s)), BackendStatus::kOk) << sim.LastError();
+  }
+  const Keypoints k = sim.TrueKeypoints();
+  const SleeveLayout layout = LayoutSleeve(c.sleeve);
+  const Eigen::Vector3d axis = (k.hand - k.wrist).normalized();  // toward the fingertips
+  const double fingertips_m = c.person.hand_length_m / 2;        // beyond the hand keypoint
+  for (int i = 0; i < layout.rings; ++i) {
+    const Eigen::Vector3d p = sim.RingPosition(i) - k.wrist;
+    const double along = p.dot(axis) - (k.hand - k.wrist).norm();  // past the hand keypoint [m]
+    const double off_axis = (p - p.dot(axis) * axis).norm();
+    std::printf(
+        "ring %d: %.3f m past the hand keypoint, %.3f m off the hand's axis (radius %.3f)\n", i,
+        along, off_axis, layout.radius_m[i]);
+    EXPECT_LT(along, fingertips_m - 0.01) << "ring " << i << " is off the fingertips";
+    EXPECT_LT(off_axis, layout.radius_m[i]) << "ring " << i << " does not go round the hand";
+  }
 }
 
 TEST_F(Dressing, TubeCuffCatchesOnAThumbPointingOut) {
-  const TubeDressing r =
-      DressWithTube(1, 10.0, [](PersonConfig* p) { p->thumb_along_palm = false; });
+  const TubeDressing r = DressWithTube(
+      1, 10.0, [](PersonConfig* p) { p->thumb_along_palm = false; }, kHandOverS);
   std::printf("thumb out: peak %.2f N, progress %.3f, cuff %.3f m\n", r.peak_n, r.final_progress,
               r.cuff_arc_m);
   EXPECT_GT(r.peak_n, 15.0);

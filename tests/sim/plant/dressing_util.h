@@ -88,9 +88,11 @@ struct TubeDressing {
 };
 
 // The tapered tube pulled from the hand to the shoulder at kSpeed, neutral posture, no snag.
-// `hand`: changes to the person (a fist, the thumb out), applied after the defaults.
+// `hand`: changes to the person (a fist, the thumb out), applied after the defaults. `settle_s`:
+// the robot holds still first while the sleeve settles on the hand, as in a trial's hand-over.
 inline TubeDressing DressWithTube(std::uint64_t seed, double seconds = 10.0,
-                                  const std::function<void(PersonConfig*)>& hand = {}) {
+                                  const std::function<void(PersonConfig*)>& hand = {},
+                                  double settle_s = 0.0) {
   SimConfig c = DefaultConfig();
   c.sleeve.model = "tube";
   c.person.thumb_along_palm = true;  // an abducted thumb catches the cuff (a snag of its own)
@@ -102,8 +104,16 @@ inline TubeDressing DressWithTube(std::uint64_t seed, double seconds = 10.0,
   PathDriver drv = MakeDressingDriver(sim, kSpeed);
   TubeDressing r;
   ArmState s;
-  for (int k = 0; k < static_cast<int>(seconds / 1e-3); ++k) {
+  const Eigen::Vector3d start = drv.Reference(0.0);
+  const Eigen::Vector3d shoulder = drv.Reference(1e3);
+  if (settle_s > 0.0) drv.Restart(0.0, start, start);
+  bool settling = settle_s > 0.0;
+  for (int k = 0; k < static_cast<int>((settle_s + seconds) / 1e-3); ++k) {
     sim.Read(&s);
+    if (settling && k >= static_cast<int>(settle_s / 1e-3)) {
+      drv.Restart(s.time_s, start, shoulder);
+      settling = false;
+    }
     EXPECT_EQ(sim.Write(drv.Command(s)), BackendStatus::kOk) << sim.LastError();
     sim.Read(&s);
     r.peak_n = std::max(r.peak_n, ForceNorm(s.O_F_ext_hat_K));

@@ -109,9 +109,17 @@ struct TubeConfig {
   double slide_stiffness_n_per_m = 20.0;  // back toward the start spacing
   double slide_damping_ns_per_m = 0.2;
   double joint_armature = 0.0005;  // kg m^2 (bend) and kg (slide)
+  // 1: one bend hinge per ring, about alternating axes (a bend in any plane over two rings);
+  // 2: both axes at every ring. One makes 11 fewer degrees of freedom in a chain whose dense
+  // solve and factorisations grow with their square.
+  int hinges_per_ring = 1;
+  // Dry friction in the joints: gathered fabric stays gathered and a bent sleeve stays bent
+  // until something pulls, as layers of cloth hold on each other.
+  double slide_friction_n = 1.0;
+  double bend_friction_nm = 0.1;
 };
 
-// The sleeve: a chain of rings, each a polygon of capsules, joined by two hinges (bending) and a
+// The sleeve: a chain of rings, each a polygon of capsules, joined by bend hinges and a
 // slide (bunching, limited stretch). `model` picks the first version's six equal hoops (the keys
 // below, the default) or the tapered tube (`tube`).
 struct SleeveConfig {
@@ -147,6 +155,9 @@ struct SleeveLayout {
   double slide_stiffness_n_per_m = 0.0;
   double slide_damping_ns_per_m = 0.0;
   double joint_armature = 0.0;
+  int hinges_per_ring = 2;  // 1: about y on odd rings, z on even ones
+  double slide_friction_n = 0.0;
+  double bend_friction_nm = 0.0;
   // Distance from the ring's axis to the middle of an edge: where the ring rests on the arm [m].
   [[nodiscard]] double EdgeRadius(int ring) const;
 };
