@@ -128,6 +128,49 @@ mjtNum MicrosecondClock() {
       .count();
 }
 
+// Collision work, counted rather than timed (deterministic, unlike this VM's clock): geom pairs
+// that reach the geom-by-geom filter, and pairs handed to a narrow-phase function.
+long g_filtered_pairs = 0;
+long g_narrow_calls = 0;
+mjfCollision g_narrow[mjNGEOMTYPES][mjNGEOMTYPES] = {};
+
+// MuJoCo's own contype/conaffinity test, counted.
+int CountingFilter(const mjModel* m, mjData* /*d*/, int g1, int g2) {
+  ++g_filtered_pairs;
+  return (m->geom_contype[g1] & m->geom_conaffinity[g2]) == 0 &&
+         (m->geom_contype[g2] & m->geom_conaffinity[g1]) == 0;
+}
+
+int CountingNarrow(const mjModel* m, const mjData* d, mjContact* con, int g1, int g2,
+                   mjtNum margin) {
+  ++g_narrow_calls;
+  return g_narrow[m->geom_type[g1]][m->geom_type[g2]](m, d, con, g1, g2, margin);
+}
+
+// Installs the counters for the lifetime of the object.
+class CollisionCounters {
+ public:
+  CollisionCounters() {
+    for (int a = 0; a < mjNGEOMTYPES; ++a) {
+      for (int b = 0; b < mjNGEOMTYPES; ++b) {
+        g_narrow[a][b] = mjCOLLISIONFUNC[a][b];
+        if (g_narrow[a][b] != nullptr) mjCOLLISIONFUNC[a][b] = CountingNarrow;
+      }
+    }
+    mjcb_contactfilter = CountingFilter;
+    g_filtered_pairs = 0;
+    g_narrow_calls = 0;
+  }
+  ~CollisionCounters() {
+    for (int a = 0; a < mjNGEOMTYPES; ++a) {
+      for (int b = 0; b < mjNGEOMTYPES; ++b) mjCOLLISIONFUNC[a][b] = g_narrow[a][b];
+    }
+    mjcb_contactfilter = nullptr;
+  }
+  CollisionCounters(const CollisionCounters&) = delete;
+  CollisionCounters& operator=(const CollisionCounters&) = delete;
+};
+
 struct ModelDeleter {
   void operator()(mjModel* m) const { mj_deleteModel(m); }
 };
@@ -135,36 +178,64 @@ struct DataDeleter {
   void operator()(mjData* d) const { mj_deleteData(d); }
 };
 
-void BM_MjStepReplay(benchmark::State& bench, const char* sleeve_model) {
-  const SimConfig config = BenchConfig(sleeve_model);
-  // Record one closed-loop episode's inputs, step by step, from a copy of its start.
+// One closed-loop episode: a copy of the compiled model, the state it started from, and the
+// inputs (ctrl, qfrc_applied, xfrc_applied) of every step; the error, if the loop faulted.
+struct Recording {
+  std::unique_ptr<mjModel, ModelDeleter> model;
+  std::unique_ptr<mjData, DataDeleter> start;
+  std::vector<mjtNum> inputs;
+  std::vector<mjtNum> end_qpos;
+  int nin = 0;  // inputs per step
+  std::string error;
+  [[nodiscard]] std::size_t steps() const { return nin > 0 ? inputs.size() / nin : 0; }
+  // Sets step i's inputs on d.
+  void Apply(std::size_t i, mjData* d) const {
+    const mjModel* m = model.get();
+    const mjtNum* in = inputs.data() + i * nin;
+    mju_copy(d->ctrl, in, m->nu);
+    mju_copy(d->qfrc_applied, in + m->nu, m->nv);
+    mju_copy(d->xfrc_applied, in + m->nu + m->nv, 6 * m->nbody);
+  }
+};
+
+Recording RecordEpisode(const SimConfig& config) {
+  Recording r;
   Episode episode(config);
   const mjModel* sm = episode.sim().model();
   if (sm->opt.timestep != episode.sim().ControlPeriod()) {
-    bench.SkipWithError("the replay assumes one physics step per control tick");
-    return;
+    r.error = "the replay assumes one physics step per control tick";
+    return r;
   }
-  std::unique_ptr<mjModel, ModelDeleter> model(mj_copyModel(nullptr, sm));
-  const mjModel* m = model.get();
-  std::unique_ptr<mjData, DataDeleter> start(mj_makeData(m));
-  mj_copyData(start.get(), m, episode.sim().data());
-  const int nin = m->nu + m->nv + 6 * m->nbody;
-  std::vector<mjtNum> inputs;
+  r.model.reset(mj_copyModel(nullptr, sm));
+  const mjModel* m = r.model.get();
+  r.start.reset(mj_makeData(m));
+  mj_copyData(r.start.get(), m, episode.sim().data());
+  r.nin = m->nu + m->nv + 6 * m->nbody;
   while (!episode.Done()) {
     if (!episode.Tick()) {
-      bench.SkipWithError(episode.error().c_str());
-      return;
+      r.error = episode.error();
+      return r;
     }
     const mjData* sd = episode.sim().data();
-    inputs.insert(inputs.end(), sd->ctrl, sd->ctrl + m->nu);
-    inputs.insert(inputs.end(), sd->qfrc_applied, sd->qfrc_applied + m->nv);
-    inputs.insert(inputs.end(), sd->xfrc_applied, sd->xfrc_applied + 6 * m->nbody);
+    r.inputs.insert(r.inputs.end(), sd->ctrl, sd->ctrl + m->nu);
+    r.inputs.insert(r.inputs.end(), sd->qfrc_applied, sd->qfrc_applied + m->nv);
+    r.inputs.insert(r.inputs.end(), sd->xfrc_applied, sd->xfrc_applied + 6 * m->nbody);
   }
-  const std::size_t steps = inputs.size() / nin;
-  std::vector<mjtNum> end_qpos(episode.sim().data()->qpos, episode.sim().data()->qpos + m->nq);
+  r.end_qpos.assign(episode.sim().data()->qpos, episode.sim().data()->qpos + m->nq);
+  return r;
+}
+
+void BM_MjStepReplay(benchmark::State& bench, const char* sleeve_model) {
+  const Recording rec = RecordEpisode(BenchConfig(sleeve_model));
+  if (!rec.error.empty()) {
+    bench.SkipWithError(rec.error.c_str());
+    return;
+  }
+  const mjModel* m = rec.model.get();
+  const std::size_t steps = rec.steps();
   std::unique_ptr<mjData, DataDeleter> data(mj_makeData(m));
   mjData* d = data.get();
-  mj_copyData(d, m, start.get());
+  mj_copyData(d, m, rec.start.get());
   mjcb_time = MicrosecondClock;
   std::size_t i = 0;
   long total = 0;
@@ -175,15 +246,14 @@ void BM_MjStepReplay(benchmark::State& bench, const char* sleeve_model) {
     if (i == steps) {
       if (drift < 0.0) {
         drift = 0.0;
-        for (int k = 0; k < m->nq; ++k) drift = std::max(drift, std::abs(d->qpos[k] - end_qpos[k]));
+        for (int k = 0; k < m->nq; ++k) {
+          drift = std::max(drift, std::abs(d->qpos[k] - rec.end_qpos[k]));
+        }
       }
-      mj_copyData(d, m, start.get());
+      mj_copyData(d, m, rec.start.get());
       i = 0;
     }
-    const mjtNum* in = inputs.data() + i * nin;
-    mju_copy(d->ctrl, in, m->nu);
-    mju_copy(d->qfrc_applied, in + m->nu, m->nv);
-    mju_copy(d->xfrc_applied, in + m->nu + m->nv, 6 * m->nbody);
+    rec.Apply(i, d);
     mj_step(m, d);
     iterations += d->solver_iter;
     rows += d->nefc;
@@ -210,6 +280,38 @@ void BM_MjStepReplay(benchmark::State& bench, const char* sleeve_model) {
 }
 BENCHMARK_CAPTURE(BM_MjStepReplay, hoops, "hoops")->Unit(benchmark::kMicrosecond)->MinTime(5.0);
 BENCHMARK_CAPTURE(BM_MjStepReplay, tube, "tube")->Unit(benchmark::kMicrosecond)->MinTime(5.0);
+
+// The collision work of one replayed episode, per step: geom pairs that reach MuJoCo's
+// geom-by-geom filter (`pairs`) and pairs it hands to a narrow-phase function (`narrow`), and
+// the contacts found. Counts, not times, so a change of collision shapes can be judged on this
+// noisy VM; the time per step is BM_MjStepReplay's.
+void BM_CollisionWork(benchmark::State& bench, const char* sleeve_model) {
+  const Recording rec = RecordEpisode(BenchConfig(sleeve_model));
+  if (!rec.error.empty()) {
+    bench.SkipWithError(rec.error.c_str());
+    return;
+  }
+  const mjModel* m = rec.model.get();
+  std::unique_ptr<mjData, DataDeleter> data(mj_makeData(m));
+  double contacts = 0.0;
+  long steps = 0;
+  const CollisionCounters counters;
+  for (auto _ : bench) {
+    mj_copyData(data.get(), m, rec.start.get());
+    for (std::size_t i = 0; i < rec.steps(); ++i) {
+      rec.Apply(i, data.get());
+      mj_step(m, data.get());
+      contacts += data->ncon;
+      ++steps;
+    }
+  }
+  const double n = static_cast<double>(std::max(1L, steps));
+  bench.counters["pairs"] = static_cast<double>(g_filtered_pairs) / n;
+  bench.counters["narrow"] = static_cast<double>(g_narrow_calls) / n;
+  bench.counters["ncon"] = contacts / n;
+}
+BENCHMARK_CAPTURE(BM_CollisionWork, hoops, "hoops")->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK_CAPTURE(BM_CollisionWork, tube, "tube")->Unit(benchmark::kMillisecond)->Iterations(1);
 
 }  // namespace
 }  // namespace rad::sim
