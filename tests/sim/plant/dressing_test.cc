@@ -75,8 +75,6 @@ TEST_F(Dressing, TubeGoesOnToTheShoulderInTheNormalBand) {
 // The trial's hand-over before the robot pulls: the sleeve settles on the hand [s].
 constexpr double kHandOverS = 3.0;
 
-// A thumb pointing out catches the cuff: the force rises past the potential-snag band (15 N) from
-// the contact alone, with no injected snag, after the sleeve has settled on the hand.
 // While the robot waits (greeting, hand-over, alignment: seconds in a trial) the gathered tube
 // stays on the hand: the hand still passes through every ring, none has slid off the fingertips.
 // Without the dry friction in its joints the rings slip off within a second and the sleeve hangs
@@ -111,6 +109,8 @@ TEST_F(Dressing, TubeStaysGatheredOnTheHandWhileTheRobotWaits) {
   }
 }
 
+// A thumb pointing out catches the cuff: the force rises past the potential-snag band (15 N) from
+// the contact alone, with no injected snag, after the sleeve has settled on the hand.
 TEST_F(Dressing, TubeCuffCatchesOnAThumbPointingOut) {
   const TubeDressing r = DressWithTube(
       1, 10.0, [](PersonConfig* p) { p->thumb_along_palm = false; }, kHandOverS);
