@@ -227,10 +227,7 @@ Recording RecordEpisode(const SimConfig& config) {
 
 void BM_MjStepReplay(benchmark::State& bench, const char* sleeve_model) {
   const Recording rec = RecordEpisode(BenchConfig(sleeve_model));
-  if (!rec.error.empty()) {
-    bench.SkipWithError(rec.error.c_str());
-    return;
-  }
+  if (!rec.error.empty()) return bench.SkipWithError(rec.error.c_str());
   const mjModel* m = rec.model.get();
   const std::size_t steps = rec.steps();
   std::unique_ptr<mjData, DataDeleter> data(mj_makeData(m));
@@ -287,10 +284,7 @@ BENCHMARK_CAPTURE(BM_MjStepReplay, tube, "tube")->Unit(benchmark::kMicrosecond)-
 // noisy VM; the time per step is BM_MjStepReplay's.
 void BM_CollisionWork(benchmark::State& bench, const char* sleeve_model) {
   const Recording rec = RecordEpisode(BenchConfig(sleeve_model));
-  if (!rec.error.empty()) {
-    bench.SkipWithError(rec.error.c_str());
-    return;
-  }
+  if (!rec.error.empty()) return bench.SkipWithError(rec.error.c_str());
   const mjModel* m = rec.model.get();
   std::unique_ptr<mjData, DataDeleter> data(mj_makeData(m));
   double contacts = 0.0;
