@@ -24,9 +24,7 @@ TrialSet ParseTrialSet(const YAML::Node& root, const std::string& file) {
   YamlMap controller_map(set.controller_yaml, file, "controller");
   const ControllerConfig controller = ParseControllerConfig(controller_map);
   set.sim = top.Node("sim");
-  if (set.sim.IsDefined() && !set.sim.IsNull() && !set.sim.IsMap()) {
-    throw top.ErrorAt(set.sim, "'sim' must be a mapping");
-  }
+  detail::CheckSimOverride(set.sim, file);
 
   // What every trial starts from: the built-in defaults under the set's `defaults`.
   YamlMap defaults = top.Map("defaults");

@@ -274,6 +274,33 @@ SnagSpec ReadSnag(YamlMap m, const SnagSpec& defaults) {
 
 bool detail::ValidName(const std::string& name) { return ValidId(name); }
 
+void detail::CheckSimOverride(const YAML::Node& sim, const std::string& file) {
+  if (!sim.IsDefined() || sim.IsNull()) return;
+  if (!sim.IsMap()) throw YamlError(file, sim, "'sim' must be a mapping");
+  struct Replaced {
+    const char* section;  // nullptr: top level of `sim`
+    const char* key;
+    const char* belongs;
+  };
+  static constexpr Replaced kReplaced[] = {
+      {nullptr, "seed", "each trial's 'seed'"},
+      {nullptr, "cuff_offset_m", "the controller's 'motion.cuff_offset_m'"},
+      {nullptr, "snags", "the trials' 'snags'"},
+      {"person", "posture", "the participant's 'posture' (defaults.participant or a trial's)"},
+  };
+  for (const Replaced& r : kReplaced) {
+    const YAML::Node parent = r.section == nullptr ? sim : sim[r.section];
+    if (!parent.IsDefined() || !parent.IsMap()) continue;
+    const YAML::Node node = parent[r.key];
+    if (!node.IsDefined()) continue;
+    const std::string path =
+        std::string("sim.") + (r.section == nullptr ? "" : std::string(r.section) + ".") + r.key;
+    throw YamlError(
+        file, node,
+        "'" + path + "' is set by every trial and would be ignored here: give it as " + r.belongs);
+  }
+}
+
 YAML::Node detail::SnagYaml(const SnagSpec& s) {
   YAML::Node n;
   n["at"] = LocationFields().ToYaml(s.where);

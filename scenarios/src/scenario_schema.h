@@ -97,6 +97,10 @@ const std::vector<std::string>& SegmentNames();
 
 // A set or trial name: 1 to 64 of [A-Za-z0-9_-] (names an output folder).
 bool ValidName(const std::string& name);
+// A set's or study's `sim:` override, in `file`: a mapping, and none of the keys every trial
+// sets itself (the seed, the posture, the cuff offset, the snags), which would be replaced
+// without a word; the error says where each belongs. @throws ConfigError.
+void CheckSimOverride(const YAML::Node& sim, const std::string& file);
 // A snag as the resolved YAML writes it: its `at`, then its keys.
 YAML::Node SnagYaml(const SnagSpec& s);
 // The trial's keys, its snags starting from `snag_defaults` (the set's `defaults.snag`).

@@ -10,6 +10,7 @@
 
 #include "rad/common/config_error.h"
 #include "rad/common/yaml_reader.h"
+#include "scenario_schema.h"
 
 namespace rad::scenarios {
 namespace {
@@ -453,6 +454,7 @@ StudySpec ParseStudy(const YAML::Node& root, const std::string& file) {
     throw YamlError(file, s.controller, "'controller' must be a mapping");
   }
   s.sim = YAML::Clone(m.Node("sim"));
+  detail::CheckSimOverride(s.sim, file);
   s.participant =
       ParseFactors(m.Node("population"), file, "population", Keys(ParticipantFields(), {}, {}));
   YamlMap hazards = m.Map("hazards");

@@ -96,6 +96,28 @@ TEST(ScenarioTest, UnknownKeyNamesLineAndColumn) {
   EXPECT_NE(e2.find("fixing_tme_s"), std::string::npos) << e2;
 }
 
+// A `sim:` key that every trial sets itself would be replaced without a word; the error says
+// where it belongs.
+TEST(ScenarioTest, SimKeysTheTrialsSetAreRefusedWithWhereTheyBelong) {
+  const auto with = [](const std::string& sim) {
+    std::string t = kMinimal;
+    const std::string from = "sim: {timestep_s: 0.002, anything: [1, 2]}";
+    t.replace(t.find(from), from.size(), sim);
+    return ErrorOf(t);
+  };
+  const std::string posture = with("sim: {person: {posture: elbow_flexion}}");
+  EXPECT_EQ(posture.rfind("x.yaml:4:", 0), 0u) << posture;
+  EXPECT_NE(posture.find("'sim.person.posture'"), std::string::npos) << posture;
+  EXPECT_NE(posture.find("participant's 'posture'"), std::string::npos) << posture;
+  EXPECT_NE(with("sim: {seed: 3}").find("each trial's 'seed'"), std::string::npos);
+  EXPECT_NE(with("sim: {cuff_offset_m: [0, 0, 0.07]}").find("motion.cuff_offset_m"),
+            std::string::npos);
+  EXPECT_NE(with("sim: {snags: []}").find("the trials' 'snags'"), std::string::npos);
+  EXPECT_NE(with("sim: [1, 2]").find("'sim' must be a mapping"), std::string::npos);
+  // Other person keys are the set's to change.
+  EXPECT_EQ(with("sim: {person: {fist: true}}"), "");
+}
+
 TEST(ScenarioTest, RangeAndCrossFieldRules) {
   auto with = [](const std::string& from, const std::string& to) {
     std::string t = kMinimal;
