@@ -378,20 +378,20 @@ std::string BuildSceneXml(const SimConfig& config, const Posture& posture,
     << "    </default>\n";
   // The joints' dry friction is stiffer than MuJoCo's default (5 ms, impedance 0.999): at the
   // default the gathered rings creep under their own weight (4 mm in 4 s) and slide off.
+  constexpr const char* kClothFriction =
+      "\" solreffriction=\"0.005 1\" solimpfriction=\"0.999 0.999 0.001";
   x << "    <default class=\"sleeve\">\n"
     << "      <geom type=\"capsule\" size=\"" << s.thread_radius_m
     << "\" contype=\"4\" conaffinity=\"2\" condim=\"3\" friction=\"" << p.skin_friction
     << " 0.005 0.0001\" rgba=\"" << kSleeveRgba << "\"/>\n"
     << "      <default class=\"sleeve_bend\"><joint type=\"hinge\" stiffness=\""
     << s.bend_stiffness_nm_per_rad << "\" damping=\"" << s.bend_damping_nms_per_rad
-    << "\" frictionloss=\"" << s.bend_friction_nm
-    << "\" solreffriction=\"0.005 1\" solimpfriction=\"0.999 0.999 0.001\" armature=\""
+    << "\" frictionloss=\"" << s.bend_friction_nm << kClothFriction << "\" armature=\""
     << s.joint_armature << "\"/></default>\n"
     << "      <default class=\"sleeve_slide\"><joint type=\"slide\" axis=\"-1 0 0\" "
        "limited=\"true\" stiffness=\""
     << s.slide_stiffness_n_per_m << "\" damping=\"" << s.slide_damping_ns_per_m
-    << "\" frictionloss=\"" << s.slide_friction_n
-    << "\" solreffriction=\"0.005 1\" solimpfriction=\"0.999 0.999 0.001\" armature=\""
+    << "\" frictionloss=\"" << s.slide_friction_n << kClothFriction << "\" armature=\""
     << s.joint_armature << "\" solreflimit=\"0.01 1\"/></default>\n"
     << "    </default>\n";
   x << "  </default>\n";
@@ -457,7 +457,8 @@ std::string BuildSceneXml(const SimConfig& config, const Posture& posture,
                              placement.sleeve_pos[2]))
       << " " << placement.sleeve_quat[0] << " " << placement.sleeve_quat[1] << " "
       << placement.sleeve_quat[2] << " " << placement.sleeve_quat[3];
-    for (int i = 1; i < s.rings; ++i) x << (s.hinges_per_ring == 2 ? " 0 0 0" : " 0 0");
+    // Every later ring's hinges and slide at zero.
+    for (int i = 0; i < (s.rings - 1) * (s.hinges_per_ring + 1); ++i) x << " 0";
     x << "\"/>\n  </keyframe>\n";
   }
   x << "</mujoco>\n";
