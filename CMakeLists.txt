@@ -21,6 +21,15 @@ set(RAD_MODELS_DIR ${PROJECT_SOURCE_DIR}/models)
 if(RAD_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+  # Instrumented code at -O3 takes three times as long to compile as uninstrumented (ASan's
+  # checks go through every inlined Eigen loop); -O2 compiles 17 % faster and runs the
+  # simulation tests about as fast. The test programs themselves go to -O1 (tests/CMakeLists.txt).
+  string(REPLACE "-O3" "-O2" CMAKE_CXX_FLAGS_RELEASE "${CMAKE_CXX_FLAGS_RELEASE}")
+  string(REPLACE "-O3" "-O2" CMAKE_C_FLAGS_RELEASE "${CMAKE_C_FLAGS_RELEASE}")
+  # Eight sources a compiler run: the same Eigen, GoogleTest and JSON templates are instrumented
+  # once a batch instead of once a file (8 controller tests: 107 s, 2.1 GB, against 87 s for
+  # the largest alone). Only here: clang-tidy reads the Release build's per-file commands.
+  set(CMAKE_UNITY_BUILD ON)
 endif()
 if(RAD_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")

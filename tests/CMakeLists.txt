@@ -12,6 +12,12 @@ function(rad_add_test name)
     RAD_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     RAD_BINARY_DIR="${PROJECT_BINARY_DIR}")
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
+  if(RAD_SANITIZE)
+    # A test's own code is assertions and set-up; the time goes in the libraries it calls. At
+    # -O1 an instrumented test file compiles in half the time of -O3 (88 s against 163 s for
+    # impedance_controller_test.cc here), which is most of what keeps CI within its budget.
+    target_compile_options(${name} PRIVATE -O1)
+  endif()
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${ARG_LABELS}")
 endfunction()
 

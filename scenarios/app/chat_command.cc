@@ -9,7 +9,6 @@
 
 #include <algorithm>
 #include <atomic>
-#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <csignal>
@@ -27,6 +26,7 @@
 #include "chat_console.h"
 #include "commands.h"
 #include "data_paths.h"
+#include "live_pacing.h"
 #include "rad/controller/dressing_controller.h"
 #include "rad/dialogue/dialogue_manager.h"
 #include "rad/dialogue/text.h"
@@ -42,10 +42,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr double kChunkS = 0.01;          // simulated time advanced between clock checks [s]
 constexpr double kScriptReactionS = 1.0;  // script mode: from a question to the next line [s]
 constexpr double kSampleS = 0.01;         // time-series sampling for --out [s]
-constexpr double kAbortGraceS = 60.0;     // after the time limit: time for the abort [s]
 
 std::atomic<int> g_interrupts{0};
 extern "C" void OnInterrupt(int /*signal*/) { g_interrupts.fetch_add(1); }
@@ -62,12 +60,6 @@ std::string Trim(const std::string& s) {
   const auto b = s.find_first_not_of(" \t\r\n");
   if (b == std::string::npos) return "";
   return s.substr(b, s.find_last_not_of(" \t\r\n") - b + 1);
-}
-
-std::string Lower(std::string s) {
-  std::transform(s.begin(), s.end(), s.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return s;
 }
 
 // The person at the console: what they typed, handed to the session when it asks.
@@ -183,7 +175,7 @@ int RunChat(const ChatArgs& args) {
       out.Line(t, Console::Style::kWarn, "", "that line was not sent to the robot: " + why);
       return;
     }
-    const std::string cmd = Lower(text);
+    const std::string cmd = dialogue::AsciiLower(text);
     if (cmd == "help" || cmd == "?") {
       PrintHelp(out, trial);
       return;

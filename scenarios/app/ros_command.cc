@@ -25,6 +25,7 @@
 #include "chat_console.h"
 #include "commands.h"
 #include "data_paths.h"
+#include "live_pacing.h"
 #include "rad/dialogue/text.h"
 #include "rad/runner/session.h"
 #include "rad/runner/trial_runner.h"
@@ -59,9 +60,6 @@ struct RosArgs {
 };
 
 #ifdef RAD_HAVE_ROS
-
-constexpr double kChunkS = 0.01;       // simulated time between clock checks and publishing [s]
-constexpr double kAbortGraceS = 60.0;  // after the time limit: time for the abort [s]
 
 std::atomic<int> g_signals{0};
 extern "C" void OnSignal(int /*signal*/) { g_signals.fetch_add(1); }

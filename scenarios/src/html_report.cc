@@ -142,10 +142,6 @@ std::vector<std::string> FilesUnder(const fs::path& dir, bool recursive) {
   return out;
 }
 
-bool EndsWith(const std::string& s, std::string_view tail) {
-  return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
-}
-
 // The page around `body`. The script marks the body once everything loaded, for a headless
 // browser to read back (data-images-ok, data-videos, data-tables); it logs nothing.
 std::string Page(const std::string& title, const std::string& up, const std::string& body) {
@@ -229,7 +225,7 @@ Series ReadSeries(const fs::path& csv) {
     const std::string& n = names[i];
     if (n == "time_s") time_col = i;
     if (n == "force_n") force_col = i;
-    if (n.rfind("person_", 0) == 0 && EndsWith(n, "_force_n")) person_cols.push_back(i);
+    if (n.rfind("person_", 0) == 0 && n.ends_with("_force_n")) person_cols.push_back(i);
   }
   if (time_col < 0 || force_col < 0) return s;
   std::vector<std::string> cells;
@@ -437,10 +433,10 @@ TrialRow WriteTrialPage(const fs::path& trial_dir, HtmlReportStats* stats) {
   const std::vector<std::string> files = FilesUnder(trial_dir, true);
   std::string videos, stills;
   for (const std::string& f : files) {
-    if (EndsWith(f, ".mp4") || EndsWith(f, ".webm")) {
+    if (f.ends_with(".mp4") || f.ends_with(".webm")) {
       videos += "<video controls preload=\"metadata\" src=\"" + Href(f) + "\"></video>\n";
       ++stats->videos;
-    } else if (EndsWith(f, ".png") && f.rfind("stills/", 0) == 0) {
+    } else if (f.ends_with(".png") && f.rfind("stills/", 0) == 0) {
       stills += "<figure><img loading=\"lazy\" src=\"" + Href(f) + "\" alt=\"" + HtmlEscape(f) +
                 "\"><figcaption>" + HtmlEscape(f.substr(7)) + "</figcaption></figure>\n";
       ++stats->images;
@@ -641,7 +637,7 @@ HtmlReportStats WriteHtmlReport(const fs::path& dir) {
         };
         double peak = -1.0;
         for (const auto& [key, value] : r.summary.items()) {
-          if (key.rfind("person_", 0) == 0 && EndsWith(key, "_peak_n") && value.is_number()) {
+          if (key.rfind("person_", 0) == 0 && key.ends_with("_peak_n") && value.is_number()) {
             peak = std::max(peak, value.get<double>());
           }
         }
@@ -661,7 +657,7 @@ HtmlReportStats WriteHtmlReport(const fs::path& dir) {
   // Plots: a paper replay's representative trials, a study's figures (not a trial's stills).
   std::string plots;
   for (const std::string& f : FilesUnder(dir, true)) {
-    if (!EndsWith(f, ".png") || std::count(f.begin(), f.end(), '/') > 1) continue;
+    if (!f.ends_with(".png") || std::count(f.begin(), f.end(), '/') > 1) continue;
     plots += "<figure><img class=\"plot\" src=\"" + Href(f) + "\" alt=\"" + HtmlEscape(f) +
              "\"><figcaption>" + HtmlEscape(f) + "</figcaption></figure>\n";
     ++stats.images;

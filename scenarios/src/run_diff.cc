@@ -18,7 +18,7 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-json ReadJson(const fs::path& path) {
+json ReadRunJson(const fs::path& path) {
   std::ifstream in(path);
   if (!in) throw ConfigError(path.string(), 0, 0, "cannot open (is this a run folder?)");
   try {
@@ -65,11 +65,6 @@ std::set<std::string> Minus(const std::set<std::string>& a, const std::set<std::
   std::set<std::string> d;
   std::set_difference(a.begin(), a.end(), b.begin(), b.end(), std::inserter(d, d.begin()));
   return d;
-}
-
-bool EndsWith(const std::string& s, const std::string& suffix) {
-  return s.size() >= suffix.size() &&
-         s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
 class Comparer {
@@ -131,8 +126,8 @@ class Comparer {
     if (const auto it = tolerance_.figures.find(key); it != tolerance_.figures.end()) {
       return it->second;
     }
-    if (EndsWith(key, "_n")) return tolerance_.force_n;
-    if (EndsWith(key, "_s")) return tolerance_.time_s;
+    if (key.ends_with("_n")) return tolerance_.force_n;
+    if (key.ends_with("_s")) return tolerance_.time_s;
     return tolerance_.relative * std::abs(baseline);
   }
 
@@ -179,8 +174,8 @@ RunDiff DiffRuns(const fs::path& baseline, const fs::path& run, const DiffTolera
   for (const fs::path& dir : {baseline, run}) {
     if (!fs::is_directory(dir)) throw ConfigError(dir.string(), 0, 0, "no such run folder");
   }
-  const json base_summary = ReadJson(baseline / "summary.json");
-  const json run_summary = ReadJson(run / "summary.json");
+  const json base_summary = ReadRunJson(baseline / "summary.json");
+  const json run_summary = ReadRunJson(run / "summary.json");
   const auto base_sets = Layout(baseline, base_summary);
   const auto run_sets = Layout(run, run_summary);
   std::set<std::string> base_names;
@@ -215,8 +210,8 @@ RunDiff DiffRuns(const fs::path& baseline, const fs::path& run, const DiffTolera
     }
     compare.Compare(name, "", "", base_summary.at(name), run_summary.at(name));
     for (const auto& trial : base_trials) {
-      const json a = ReadJson(baseline / name / trial / "summary.json");
-      const json b = ReadJson(run / name / trial / "summary.json");
+      const json a = ReadRunJson(baseline / name / trial / "summary.json");
+      const json b = ReadRunJson(run / name / trial / "summary.json");
       std::string where = name;
       where += "/";
       where += trial;

@@ -10,6 +10,7 @@
 
 #include "rad/common/config_error.h"
 #include "rad/common/yaml_reader.h"
+#include "rad/scenarios/writers.h"
 #include "scenario_schema.h"
 
 namespace rad::scenarios {
@@ -223,7 +224,7 @@ double Spearman(const std::vector<double>& x, const std::vector<double>& y) {
   return sxx > 0.0 && syy > 0.0 ? sxy / std::sqrt(sxx * syy) : std::nan("");
 }
 
-nlohmann::json ReadJson(const std::filesystem::path& path) {
+nlohmann::json ReadStudyJson(const std::filesystem::path& path) {
   std::ifstream in(path);
   if (!in) throw std::runtime_error(path.string() + ": missing (is the study finished?)");
   try {
@@ -250,7 +251,7 @@ struct TrialOutcome {
 
 // `time_limit_s`: the study's cut-off; an abort the trial was still in at it is the runner's.
 TrialOutcome ReadOutcome(const std::filesystem::path& dir, double time_limit_s) {
-  const nlohmann::json s = ReadJson(dir / "summary.json");
+  const nlohmann::json s = ReadStudyJson(dir / "summary.json");
   TrialOutcome o;
   const std::string outcome = s.value("outcome", "unfinished");
   o.completed = outcome == "completed" ? 1.0 : 0.0;
@@ -289,15 +290,6 @@ std::string Percent(double v) {
   return s.str();
 }
 
-std::string Fixed(double v, int digits) {
-  if (std::isnan(v)) return "-";
-  std::ostringstream s;
-  s.setf(std::ios::fixed);
-  s.precision(digits);
-  s << v;
-  return s.str();
-}
-
 // One paired difference in plain words: "12.0 points fewer completed dressings (95 % CI -18.0 to
 // -6.5)", or "no resolved difference in ..." when its interval contains 0.
 std::string DifferenceWords(const nlohmann::ordered_json& d, double scale, const std::string& unit,
@@ -306,12 +298,12 @@ std::string DifferenceWords(const nlohmann::ordered_json& d, double scale, const
   const double e = d["difference"].get<double>() * scale;
   const double lo = d["ci95"][0].get<double>() * scale;
   const double hi = d["ci95"][1].get<double>() * scale;
-  const std::string ci = "95 % CI " + Fixed(lo, digits) + " to " + Fixed(hi, digits);
+  const std::string ci = "95 % CI " + FormatFixed(lo, digits) + " to " + FormatFixed(hi, digits);
   if (lo > 0.0 || hi < 0.0) {
-    return Fixed(std::abs(e), digits) + unit + " " + (e > 0.0 ? more : fewer) + " " + what + " (" +
+    return FormatFixed(std::abs(e), digits) + unit + " " + (e > 0.0 ? more : fewer) + " " + what + " (" +
            ci + ")";
   }
-  return "no resolved difference in " + what + " (" + (e >= 0.0 ? "+" : "") + Fixed(e, digits) +
+  return "no resolved difference in " + what + " (" + (e >= 0.0 ? "+" : "") + FormatFixed(e, digits) +
          unit + ", " + ci + ")";
 }
 
@@ -338,7 +330,7 @@ std::string Findings(const StudySpec& spec, const nlohmann::ordered_json& r) {
                          arms[least_done]["name"].get<std::string>() + ") to " + Percent(hi) +
                          " (" + arms[most_done]["name"].get<std::string>() + ")") +
          "; the fewest prompts per trial: " + arms[least_asked]["name"].get<std::string>() + " (" +
-         Fixed(arms[least_asked]["prompts_mean"], 2) + ").\n";
+         FormatFixed(arms[least_asked]["prompts_mean"], 2) + ").\n";
   for (const auto& a : arms) {
     const double estop = a["emergency_stop_rate"];
     if (estop > 0.0) {
@@ -381,7 +373,7 @@ std::string Findings(const StudySpec& spec, const nlohmann::ordered_json& r) {
       rho = f[key];
       name = f["factor"];
     }
-    return name.empty() ? "no sampled factor" : name + " (rho " + Fixed(rho, 2) + ")";
+    return name.empty() ? "no sampled factor" : name + " (rho " + FormatFixed(rho, 2) + ")";
   };
   out += "- The sampled factor most associated with the peak force on the person is " +
          strongest("rho_person_peak_n") + "; with completion, " + strongest("rho_completed") +
@@ -741,13 +733,13 @@ std::string FormatStudyReport(const StudySpec& spec, const nlohmann::ordered_jso
     const auto& p = a["person_peak_n"];
     out += "| " + a["name"].get<std::string>() + " | " + a["mode"].get<std::string>() + " | " +
            Percent(a["completion_rate"]) + " | " + Percent(a["abort_rate"]) + " | " +
-           Percent(a["emergency_stop_rate"]) + " | " + Fixed(p["median"], 1) + " / " +
-           Fixed(p["p95"], 1) + " / " + Fixed(p["max"], 1) + " | " +
-           Fixed(a["above_limit_s_mean"], 2) + " | " + Fixed(a["snags_mean"], 2) + " | " +
+           Percent(a["emergency_stop_rate"]) + " | " + FormatFixed(p["median"], 1) + " / " +
+           FormatFixed(p["p95"], 1) + " / " + FormatFixed(p["max"], 1) + " | " +
+           FormatFixed(a["above_limit_s_mean"], 2) + " | " + FormatFixed(a["snags_mean"], 2) + " | " +
            (a["resolution_s_median"].is_null() ? std::string("-")
-                                               : Fixed(a["resolution_s_median"], 1)) +
-           " | " + Fixed(a["prompts_mean"], 2) + " | " + Fixed(a["task_time_s_median"], 1) + " | " +
-           Fixed(a["property_violations"], 0) + " |\n";
+                                               : FormatFixed(a["resolution_s_median"], 1)) +
+           " | " + FormatFixed(a["prompts_mean"], 2) + " | " + FormatFixed(a["task_time_s_median"], 1) + " | " +
+           FormatFixed(a["property_violations"], 0) + " |\n";
   }
   out += "\nAborts by cause: ";
   std::string causes;
@@ -771,8 +763,8 @@ std::string FormatStudyReport(const StudySpec& spec, const nlohmann::ordered_jso
     const double lo = d["ci95"][0].get<double>() * scale;
     const double hi = d["ci95"][1].get<double>() * scale;
     const bool resolved = lo > 0.0 || hi < 0.0;
-    return what + " " + (e >= 0 ? "+" : "") + Fixed(e, digits) + unit + " [" + Fixed(lo, digits) +
-           ", " + Fixed(hi, digits) + "]" + (resolved ? "" : " (not resolved)");
+    return what + " " + (e >= 0 ? "+" : "") + FormatFixed(e, digits) + unit + " [" + FormatFixed(lo, digits) +
+           ", " + FormatFixed(hi, digits) + "]" + (resolved ? "" : " (not resolved)");
   };
   for (const auto& d : r["paired_differences"]) {
     out += "- **" + d["arm"].get<std::string>() + "** against " + d["against"].get<std::string>() +
@@ -795,8 +787,8 @@ std::string FormatStudyReport(const StudySpec& spec, const nlohmann::ordered_jso
   for (const auto& f : r["sensitivity"]) {
     out +=
         "| " + f["factor"].get<std::string>() + " | " +
-        (f["rho_person_peak_n"].is_null() ? std::string("-") : Fixed(f["rho_person_peak_n"], 2)) +
-        " | " + (f["rho_completed"].is_null() ? std::string("-") : Fixed(f["rho_completed"], 2)) +
+        (f["rho_person_peak_n"].is_null() ? std::string("-") : FormatFixed(f["rho_person_peak_n"], 2)) +
+        " | " + (f["rho_completed"].is_null() ? std::string("-") : FormatFixed(f["rho_completed"], 2)) +
         " |\n";
   }
   return out;

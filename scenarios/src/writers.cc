@@ -49,10 +49,14 @@ void Merge(const std::vector<Event>& events, const std::vector<ChatLine>& chat, 
   }
 }
 
-std::string Fixed(double v, int decimals) {
+}  // namespace
+
+std::string FormatFixed(double v, int decimals) {
   if (!std::isfinite(v)) return "-";
   return Printf("%.*f", decimals, v);
 }
+
+namespace {
 
 std::string Note(TableKind kind) {
   std::string note;
@@ -221,9 +225,9 @@ std::vector<Table> BuildTables(const std::vector<SetSummary>& sets,
     auto row = [&](const std::string& what, double time) {
       t.rows.push_back({what, FormatTime(time), FormatTime(time - e0)});
     };
-    row("Potential snag detected (" + Fixed(first_snag.potential_force_n, 2) + " N)",
+    row("Potential snag detected (" + FormatFixed(first_snag.potential_force_n, 2) + " N)",
         first_snag.potential_s);
-    row("Escalated snag (" + Fixed(first_snag.escalated_force_n, 2) + " N)", e0);
+    row("Escalated snag (" + FormatFixed(first_snag.escalated_force_n, 2) + " N)", e0);
     row("Robot paused", first_snag.paused_s);
     row("Switched to compliance mode", first_snag.compliance_s);
     row("User prompted via the chatbot", first_snag.prompted_s);
@@ -235,7 +239,7 @@ std::vector<Table> BuildTables(const std::vector<SetSummary>& sets,
         FormatTime(first_snag.recovery_s) +
         " s (escalation to resolution); force at "
         "resolution: " +
-        Fixed(first_snag.resolved_force_n, 2) + " N (filtered magnitude).";
+        FormatFixed(first_snag.resolved_force_n, 2) + " N (filtered magnitude).";
     tables.push_back(t);
   }
   for (const SetSummary& set : sets) {
@@ -261,7 +265,7 @@ std::vector<Table> BuildTables(const std::vector<SetSummary>& sets,
     }
     t.note = Note(set.kind);
     if (layout.mean_recovery_note) {
-      t.note += " Mean recovery here: " + Fixed(set.MeanRecoveryS(), 2) + " s.";
+      t.note += " Mean recovery here: " + FormatFixed(set.MeanRecoveryS(), 2) + " s.";
     }
     tables.push_back(t);
   }

@@ -10,7 +10,7 @@
 namespace rad {
 namespace {
 
-Event At(double time_s) {
+Event EventAt(double time_s) {
   Event e;
   e.time_s = time_s;
   return e;
@@ -19,7 +19,7 @@ Event At(double time_s) {
 TEST(EventBuffer, OverflowDropsTheNewestAndCountsIt) {
   EventBuffer buffer;
   const std::size_t n = EventBuffer::kCapacity;
-  for (std::size_t i = 0; i < n + 5; ++i) buffer.Push(At(static_cast<double>(i)));
+  for (std::size_t i = 0; i < n + 5; ++i) buffer.Push(EventAt(static_cast<double>(i)));
   ASSERT_EQ(buffer.size(), n);
   EXPECT_EQ(buffer.dropped(), 5u);
   // The oldest are kept in order; the five pushed past capacity are the ones lost.
@@ -28,7 +28,7 @@ TEST(EventBuffer, OverflowDropsTheNewestAndCountsIt) {
   // Draining makes room again; the drop count is cumulative, for the loop's statistics.
   buffer.Clear();
   EXPECT_TRUE(buffer.empty());
-  buffer.Push(At(99.0));
+  buffer.Push(EventAt(99.0));
   EXPECT_EQ(buffer.size(), 1u);
   EXPECT_EQ(buffer[0].time_s, 99.0);
   EXPECT_EQ(buffer.dropped(), 5u);

@@ -60,16 +60,16 @@ FieldTable<Outer> OuterFields() {
   return t;
 }
 
-Outer Parse(const std::string& text) {
+Outer ParseOuter(const std::string& text) {
   YamlMap m(LoadYamlString(text, "t.yaml"), "t.yaml");
   Outer o;
   OuterFields().Read(m, &o);
   return o;
 }
 
-std::string ErrorOf(const std::string& text) {
+std::string OuterErrorOf(const std::string& text) {
   try {
-    Parse(text);
+    ParseOuter(text);
   } catch (const ConfigError& e) {
     return e.what();
   }
@@ -83,7 +83,7 @@ std::string Emit(const YAML::Node& n) {
 }
 
 TEST(FieldTable, ReadsEveryKindAndKeepsDefaults) {
-  const Outer o = Parse(
+  const Outer o = ParseOuter(
       "speed_mps: 0.05\nseed: 9\non: false\nname: y\nmode: slow\ncolour: blue\n"
       "offset_m: [1, 0, -1]\ninner: {count: 5}\nflat_gain: 4\nitems: [{at_s: 1}, {}]\n");
   EXPECT_EQ(o.seed, 9u);
@@ -96,27 +96,27 @@ TEST(FieldTable, ReadsEveryKindAndKeepsDefaults) {
   EXPECT_EQ(o.flat.gain, 4.0);
   ASSERT_EQ(o.items.size(), 2u);
   EXPECT_EQ(o.items[0].at_s, 1.0);
-  EXPECT_EQ(Parse("{}").speed_mps, 0.5);
+  EXPECT_EQ(ParseOuter("{}").speed_mps, 0.5);
 }
 
 TEST(FieldTable, ARangeErrorNamesFileLineAndColumn) {
-  EXPECT_EQ(ErrorOf("on: true\nspeed_mps: 3\n"),
+  EXPECT_EQ(OuterErrorOf("on: true\nspeed_mps: 3\n"),
             "t.yaml:2:12: 'speed_mps' = 3 is out of range [0, 1]");
-  EXPECT_EQ(ErrorOf("inner:\n  count: 10\n"),
+  EXPECT_EQ(OuterErrorOf("inner:\n  count: 10\n"),
             "t.yaml:2:10: 'inner.count' = 10 is out of range [0, 9]");
-  EXPECT_EQ(ErrorOf("items:\n  - at_s: -1\n"),
+  EXPECT_EQ(OuterErrorOf("items:\n  - at_s: -1\n"),
             "t.yaml:2:11: 'items[0].at_s' = -1 is out of range [0, 100]");
-  EXPECT_EQ(ErrorOf("colour: green\n"), "t.yaml:1:9: 'colour' = 'green' is not one of: red, blue");
-  EXPECT_EQ(ErrorOf("mode: slow\n"), "t.yaml:1:1: too fast for slow");
+  EXPECT_EQ(OuterErrorOf("colour: green\n"), "t.yaml:1:9: 'colour' = 'green' is not one of: red, blue");
+  EXPECT_EQ(OuterErrorOf("mode: slow\n"), "t.yaml:1:1: too fast for slow");
 }
 
 TEST(FieldTable, AnUnknownKeyListsTheKnownOnes) {
-  EXPECT_EQ(ErrorOf("sped_mps: 1\n"),
+  EXPECT_EQ(OuterErrorOf("sped_mps: 1\n"),
             "t.yaml:1:1: unknown key 'sped_mps' (known keys here: colour, flat_gain, inner, items, "
             "mode, name, offset_m, on, seed, speed_mps)");
-  EXPECT_EQ(ErrorOf("inner:\n  gian: 1\n"),
+  EXPECT_EQ(OuterErrorOf("inner:\n  gian: 1\n"),
             "t.yaml:2:3: unknown key 'inner.gian' (known keys here: count, gain)");
-  EXPECT_EQ(ErrorOf("items: [{at: 1}]\n"),
+  EXPECT_EQ(OuterErrorOf("items: [{at: 1}]\n"),
             "t.yaml:1:10: unknown key 'items[0].at' (known keys here: at_s)");
 }
 
@@ -130,7 +130,7 @@ TEST(FieldTable, ToYamlReadsBackEqualInDeclarationOrder) {
   const std::string text = Emit(OuterFields().ToYaml(o));
   EXPECT_EQ(text.find("speed_mps"), 0u);
   EXPECT_LT(text.find("offset_m"), text.find("inner"));
-  const Outer back = Parse(text);
+  const Outer back = ParseOuter(text);
   EXPECT_EQ(Emit(OuterFields().ToYaml(back)), text);
   EXPECT_EQ(back.items[1].at_s, 3.0);
   EXPECT_EQ(back.flat.gain, 1.5);

@@ -16,19 +16,18 @@ namespace rad {
 namespace {
 
 const std::string kUrdfPath = std::string(RAD_MODELS_DIR) + "/panda.urdf";
-constexpr double kPi = std::numbers::pi;
 
 // The manufacturer's modified DH table (a_{i-1}, d_i, alpha_{i-1}), typed in from the data sheet.
 struct DhRow {
   double a, d, alpha;
 };
 constexpr DhRow kDh[8] = {{0, 0.333, 0},
-                          {0, 0, -kPi / 2},
-                          {0, 0.316, kPi / 2},
-                          {0.0825, 0, kPi / 2},
-                          {-0.0825, 0.384, -kPi / 2},
-                          {0, 0, kPi / 2},
-                          {0.088, 0, kPi / 2},
+                          {0, 0, -std::numbers::pi / 2},
+                          {0, 0.316, std::numbers::pi / 2},
+                          {0.0825, 0, std::numbers::pi / 2},
+                          {-0.0825, 0.384, -std::numbers::pi / 2},
+                          {0, 0, std::numbers::pi / 2},
+                          {0.088, 0, std::numbers::pi / 2},
                           {0, 0.107, 0}};
 constexpr double kLower[7] = {-2.8973, -1.7628, -2.8973, -3.0718, -2.8973, -0.0175, -2.8973};
 constexpr double kUpper[7] = {2.8973, 1.7628, 2.8973, -0.0698, 2.8973, 3.7525, 2.8973};
@@ -89,7 +88,7 @@ TEST_F(KinematicsTest, FlangeAtZeroConfiguration) {
 
 TEST_F(KinematicsTest, TcpIsFlangeTurnedAndShifted) {
   Eigen::Isometry3d offset = Eigen::Isometry3d::Identity();
-  offset.rotate(Eigen::AngleAxisd(-kPi / 4, Eigen::Vector3d::UnitZ()));
+  offset.rotate(Eigen::AngleAxisd(-std::numbers::pi / 4, Eigen::Vector3d::UnitZ()));
   offset.translate(Eigen::Vector3d(0, 0, 0.1034));
 
   const Eigen::Isometry3d tcp0 = tcp_.Forward(Vector7d::Zero());

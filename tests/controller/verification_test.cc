@@ -101,7 +101,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"properties: []\n", 1, 0, "non-empty list"}));
 
 // A frame at `t` with the given signals, events and requests.
-Frame At(double t, std::initializer_list<std::pair<Signal, double>> values = {},
+Frame FrameAt(double t, std::initializer_list<std::pair<Signal, double>> values = {},
          std::initializer_list<EventType> events = {}) {
   Frame f;
   f.time_s = t;
@@ -127,7 +127,7 @@ TEST(Semantics, OnceWithABoundLooksBackThatFar) {
   // paused (an event) at 1.0 only; frames every 0.5 s.
   std::vector<Frame> f;
   for (int i = 0; i <= 8; ++i) {
-    f.push_back(At(0.5 * i, {},
+    f.push_back(FrameAt(0.5 * i, {},
                    i == 2 ? std::initializer_list<EventType>{EventType::kPaused}
                           : std::initializer_list<EventType>{}));
   }
@@ -143,7 +143,7 @@ TEST(Semantics, HistoricallySinceAndPreviously) {
   std::vector<Frame> f;
   f.reserve(6);
   const double force[] = {10, 40, 40, 40, 10, 40};
-  for (int i = 0; i < 6; ++i) f.push_back(At(0.1 * i, {{Signal::kForce, force[i]}}));
+  for (int i = 0; i < 6; ++i) f.push_back(FrameAt(0.1 * i, {{Signal::kForce, force[i]}}));
   EXPECT_EQ(Verdicts("historically[0, 0.2] force_n > 35", f),
             (std::vector<bool>{false, false, false, true, false, false}));
   EXPECT_EQ(Verdicts("previously force_n > 35", f),
@@ -159,7 +159,7 @@ TEST(Semantics, HistoricallySinceAndPreviously) {
 
 TEST(Semantics, UnknownValuesSatisfyNoComparisonAndSetsNameStates) {
   std::vector<Frame> f = {
-      At(0.0, {{Signal::kPersonHand, std::nan("")},
+      FrameAt(0.0, {{Signal::kPersonHand, std::nan("")},
                {Signal::kState, static_cast<double>(ControllerState::kSnagHold)}})};
   EXPECT_EQ(Verdicts("person_hand_force_n > 1", f), std::vector<bool>{false});
   EXPECT_EQ(Verdicts("person_hand_force_n != 1", f), std::vector<bool>{false});
@@ -296,7 +296,7 @@ TEST(Semantics, RandomFormulasAgreeWithTheDefinitionsOnEveryFrame) {
       x = flip(rng) ? !x : x;
       y = flip(rng) ? !y : y;
       z = flip(rng) ? !z : z;
-      frames.push_back(At(0.1 * i, {{Signal::kCompliant, x ? 1.0 : 0.0},
+      frames.push_back(FrameAt(0.1 * i, {{Signal::kCompliant, x ? 1.0 : 0.0},
                                     {Signal::kRecovering, y ? 1.0 : 0.0},
                                     {Signal::kForce, z ? 30.0 : 10.0}}));
     }
@@ -328,7 +328,7 @@ TEST(Semantics, OneSidedWindowsAreExactOnIrregularFrames) {
     x = flip(rng) ? !x : x;
     y = flip(rng) ? !y : y;
     frames.push_back(
-        At(t, {{Signal::kCompliant, x ? 1.0 : 0.0}, {Signal::kRecovering, y ? 1.0 : 0.0}}));
+        FrameAt(t, {{Signal::kCompliant, x ? 1.0 : 0.0}, {Signal::kRecovering, y ? 1.0 : 0.0}}));
   }
   for (const char* formula :
        {"once[0, 0.37] compliant", "once[0.55, inf] compliant", "historically[0, 0.41] recovering",
@@ -351,7 +351,7 @@ TEST(Monitor, CountsEachRunOfFalseFramesAsOneViolation) {
   const double force[] = {10, 40, 40, 10, 40, 10};
   Monitor m(One("force_n < 35"), Defaults());
   int turned_false = 0;
-  for (int i = 0; i < 6; ++i) turned_false += m.Step(At(0.1 * i, {{Signal::kForce, force[i]}}));
+  for (int i = 0; i < 6; ++i) turned_false += m.Step(FrameAt(0.1 * i, {{Signal::kForce, force[i]}}));
   EXPECT_EQ(turned_false, 2);
   EXPECT_EQ(m.violations(0), 2);
   m.Reset();
@@ -366,7 +366,7 @@ TEST(Monitor, StepsInConstantMemoryWithoutAllocating) {
   std::uniform_real_distribution<double> u(0.0, 60.0);
   const long before = testing::AllocationCount();
   for (int i = 0; i < 20000; ++i) {
-    Frame f = At(0.001 * i, {{Signal::kForce, u(rng)}, {Signal::kPersonHand, u(rng) * 3.0}});
+    Frame f = FrameAt(0.001 * i, {{Signal::kForce, u(rng)}, {Signal::kPersonHand, u(rng) * 3.0}});
     if (i % 97 == 0) f.AddEvent(EventType::kSnagEscalated);
     m.Step(f);
   }
@@ -382,7 +382,7 @@ TEST(Monitor, ABoundedWindowWithManyRunsStaysBounded) {
   const std::size_t bytes = m.StateBytes();
   int violations = 0;
   for (int i = 0; i < 2000; ++i) {
-    violations += m.Step(At(0.001 * i, {{Signal::kCompliant, (i / 3) % 2 == 0 ? 1.0 : 0.0}}));
+    violations += m.Step(FrameAt(0.001 * i, {{Signal::kCompliant, (i / 3) % 2 == 0 ? 1.0 : 0.0}}));
   }
   EXPECT_EQ(m.StateBytes(), bytes);
   EXPECT_EQ(violations, 1);  // true from 0.5 s on, never false again

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <set>
 
+#include "rad/dialogue/text.h"
+
 namespace rad::dialogue {
 namespace {
 
@@ -13,14 +15,6 @@ std::uint64_t Hash(std::string_view kind, std::string_view value) {
   h = (h ^ 0xFFU) * 1099511628211ULL;
   for (const char c : value) h = (h ^ static_cast<unsigned char>(c)) * 1099511628211ULL;
   return h;
-}
-
-std::string Lower(std::string_view s) {
-  std::string out(s);
-  for (char& c : out) {
-    if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
-  }
-  return out;
 }
 
 bool IsWordByte(unsigned char c) {
@@ -165,7 +159,7 @@ EntityExtractor EntityExtractor::Train(const NluData& data, const NluConfig& con
     }
   }
   if (config.synonyms) {
-    for (const auto& [text, value] : data.synonyms) m.synonyms_[Lower(text)] = value;
+    for (const auto& [text, value] : data.synonyms) m.synonyms_[AsciiLower(text)] = value;
   }
   if (m.tags_.size() <= 1) return m;
 
@@ -317,7 +311,7 @@ std::vector<ExtractedEntity> EntityExtractor::Extract(std::string_view text) con
     e.end = CharOffset(text, s.end);
     e.confidence = s.confidence;
     e.extractor = s.extractor;
-    if (const auto it = synonyms_.find(Lower(e.value)); it != synonyms_.end()) {
+    if (const auto it = synonyms_.find(AsciiLower(e.value)); it != synonyms_.end()) {
       e.value = it->second;
       e.synonym_mapped = true;
     }

@@ -18,14 +18,6 @@ using internal::LineOf;
 using internal::ScalarOrThrow;
 using internal::Trim;
 
-std::string Lower(std::string_view s) {
-  std::string out(s);
-  for (char& c : out) {
-    if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
-  }
-  return out;
-}
-
 // Where an annotation went wrong: byte offset into the example and why.
 struct AnnotationError {
   std::size_t at = 0;
@@ -221,7 +213,7 @@ void ParseNluInto(const std::string& text, const std::string& file, bool allow_n
       for (const RawExample& r : lines) {
         if (r.text.empty()) throw ConfigError(file, r.line, r.column, owner + ": empty example");
         if (std::string_view(kind) == "synonym") {
-          data->synonyms[Lower(r.text)] = label;
+          data->synonyms[AsciiLower(r.text)] = label;
           continue;
         }
         if (std::string_view(kind) == "regex") {
@@ -283,8 +275,8 @@ void ParseNluInto(const std::string& text, const std::string& file, bool allow_n
       }
       // An annotated value other than the text is a synonym, as in Rasa.
       for (const NluEntity& e : ex.entities) {
-        const std::string surface = Lower(ex.text.substr(e.start, e.end - e.start));
-        if (surface != Lower(e.value)) data->synonyms[surface] = e.value;
+        const std::string surface = AsciiLower(ex.text.substr(e.start, e.end - e.start));
+        if (surface != AsciiLower(e.value)) data->synonyms[surface] = e.value;
       }
       intent->examples.push_back(std::move(ex));
     }

@@ -4,6 +4,14 @@
 
 namespace rad::dialogue {
 
+std::string AsciiLower(std::string_view text) {
+  std::string out(text);
+  for (char& c : out) {
+    if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
+  }
+  return out;
+}
+
 std::string Normalise(std::string_view text) {
   std::string out;
   out.reserve(text.size());

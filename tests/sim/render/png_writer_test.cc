@@ -33,12 +33,6 @@ std::string DecodeWithFfmpeg(const std::string& path) {
                              "' -f rawvideo -pix_fmt rgb24 -");
 }
 
-size_t FilesIn(const std::string& dir) {
-  size_t n = 0;
-  for ([[maybe_unused]] const auto& entry : std::filesystem::directory_iterator(dir)) ++n;
-  return n;
-}
-
 TEST(PngWriterTest, AnIndependentDecoderReadsBackTheSamePixels) {
   const std::string dir = testing::ScratchDir("png_roundtrip");
   const Image image = Gradient(67, 41);  // odd sizes catch row-stride mistakes
@@ -50,7 +44,7 @@ TEST(PngWriterTest, AnIndependentDecoderReadsBackTheSamePixels) {
   const std::string probe = testing::RunCommand(
       "ffprobe -v error -show_entries stream=width,height,codec_name -of csv=p=0 '" + path + "'");
   EXPECT_EQ(probe, "png,67,41\n");
-  EXPECT_EQ(FilesIn(dir), 1u) << "no temporary file is left behind";
+  EXPECT_EQ(testing::FilesIn(dir), 1u) << "no temporary file is left behind";
 }
 
 TEST(PngWriterTest, RenderedStillIsWrittenTopRowFirst) {
@@ -87,7 +81,7 @@ TEST(PngWriterTest, UnwritablePathGivesAClearErrorAndNoFile) {
   }
   EXPECT_THROW(WritePng(Gradient(8, 8), "/nonexistent-folder/still.png"), RenderError);
   EXPECT_THROW(WritePng(Gradient(8, 8), dir), RenderError);  // a folder, not a file
-  EXPECT_EQ(FilesIn(dir), 1u);
+  EXPECT_EQ(testing::FilesIn(dir), 1u);
 }
 
 TEST(PngWriterTest, RejectsAnInconsistentImage) {

@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -105,6 +106,13 @@ inline std::string RunCommand(const std::string& command) {
   const int status = pclose(pipe);
   if (status != 0) throw std::runtime_error("command failed: " + command);
   return out;
+}
+
+// Entries in a folder (a writer must leave no temporary file behind).
+inline size_t FilesIn(const std::string& dir) {
+  size_t n = 0;
+  for ([[maybe_unused]] const auto& entry : std::filesystem::directory_iterator(dir)) ++n;
+  return n;
 }
 
 }  // namespace rad::render::testing

@@ -11,12 +11,6 @@
 namespace rad::render {
 namespace {
 
-size_t FilesIn(const std::string& dir) {
-  size_t n = 0;
-  for ([[maybe_unused]] const auto& entry : std::filesystem::directory_iterator(dir)) ++n;
-  return n;
-}
-
 Image Grey(int width, int height, uint8_t level) {
   Image image;
   image.width = width;
@@ -60,7 +54,7 @@ TEST(VideoWriterTest, TwoSecondClipIsAValidH264Mp4) {
   const double duration = std::stod(testing::RunCommand(
       "ffprobe -v error -show_entries format=duration -of csv=p=0 '" + path + "'"));
   EXPECT_NEAR(duration, 2.0, 0.05);
-  EXPECT_EQ(FilesIn(dir), 1u) << "the temporary file was renamed, not copied";
+  EXPECT_EQ(testing::FilesIn(dir), 1u) << "the temporary file was renamed, not copied";
 }
 
 TEST(VideoWriterTest, UnwritableFolderGivesAClearErrorAndNoFile) {
@@ -73,7 +67,7 @@ TEST(VideoWriterTest, UnwritableFolderGivesAClearErrorAndNoFile) {
   } catch (const RenderError& e) {
     EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
   }
-  EXPECT_EQ(FilesIn(dir), 1u);
+  EXPECT_EQ(testing::FilesIn(dir), 1u);
 }
 
 TEST(VideoWriterTest, MissingFfmpegIsNamedWithTheFix) {
@@ -104,7 +98,7 @@ TEST(VideoWriterTest, FailingEncoderLeavesNoFile) {
       },
       RenderError);
   EXPECT_FALSE(std::filesystem::exists(path));
-  EXPECT_EQ(FilesIn(dir), 0u) << "the temporary file was removed";
+  EXPECT_EQ(testing::FilesIn(dir), 0u) << "the temporary file was removed";
 }
 
 TEST(VideoWriterTest, AbandonedClipLeavesNoFile) {
@@ -117,7 +111,7 @@ TEST(VideoWriterTest, AbandonedClipLeavesNoFile) {
     writer.AddFrame(Grey(64, 48, 100));
     EXPECT_THROW(writer.AddFrame(Grey(32, 48, 100)), RenderError);  // wrong size
   }
-  EXPECT_EQ(FilesIn(dir), 0u);
+  EXPECT_EQ(testing::FilesIn(dir), 0u);
 }
 
 TEST(VideoWriterTest, EmptyClipAndBadOptionsAreRejected) {
@@ -132,7 +126,7 @@ TEST(VideoWriterTest, EmptyClipAndBadOptionsAreRejected) {
     VideoWriter writer(dir + "/empty.mp4", small);
     EXPECT_THROW(writer.Finish(), RenderError);
   }
-  EXPECT_EQ(FilesIn(dir), 0u);
+  EXPECT_EQ(testing::FilesIn(dir), 0u);
 }
 
 TEST(VideoWriterTest, FindProgramSearchesPath) {

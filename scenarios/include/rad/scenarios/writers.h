@@ -24,6 +24,9 @@ void WriteFileAtomic(const std::filesystem::path& path, const std::string& conte
 // The whole file at `path`. @throws std::runtime_error naming the path when it cannot be read.
 std::string ReadFileText(const std::filesystem::path& path);
 
+// `v` with `decimals` digits after the point, as every table prints figures; "-" when not finite.
+std::string FormatFixed(double v, int decimals);
+
 // A line of the conversation, for the logs.
 struct ChatLine {
   double time_s = 0.0;  // [s]

@@ -11,6 +11,9 @@ namespace rad::dialogue {
 // punctuation and whitespace into single spaces, and trims. Non-ASCII bytes are kept.
 std::string Normalise(std::string_view text);
 
+// Lower-cases ASCII letters only; every other byte (UTF-8 included) is kept as it is.
+std::string AsciiLower(std::string_view text);
+
 // Splits normalised text at spaces.
 std::vector<std::string_view> Tokens(std::string_view normalised);
 
