@@ -13,7 +13,7 @@ defaults:
     reaction_delay_s: 2.0
     typing_speed_cps: 12.0
     typo_probability: 0.0
-    fixing_time_s: 3.0
+    fixing_time_s: 6.0
   phrases:
     start: ["could you help me with my jacket", "let's get dressed"]
     garment_ready: ["the jacket is in the gripper now", "it's in, go ahead"]
@@ -32,7 +32,7 @@ trials:
     seed: 2001
     snags:
       - {at: {path_fraction: 0.08}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 1100, slack_m: 0.005, release: retract, retract_distance_m: 0.04}
-      - {at: {path_fraction: 0.27}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 17.32}
+      - {at: {path_fraction: 0.31}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 17.32}
       - {at: {path_fraction: 0.42}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 900, slack_m: 0.005, release: retract, retract_distance_m: 0.04}
       - {at: {path_fraction: 0.61}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 900, slack_m: 0.005, release: retract, release_probability: 0.5}
       - {at: {path_fraction: 0.8}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 16.04}
@@ -47,14 +47,14 @@ trials:
     seed: 2003
     snags:
       - {at: {path_fraction: 0.08}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 900, slack_m: 0.005, release: retract, retract_distance_m: 0.04}
-      - {at: {path_fraction: 0.27}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 16.27}
+      - {at: {path_fraction: 0.31}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 16.27}
       - {at: {path_fraction: 0.42}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 16.63}
       - {at: {path_fraction: 0.57}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 1100, slack_m: 0.005, release: never}
   - id: trial_04
     seed: 2004
     snags:
       - {at: {path_fraction: 0.08}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 1100, slack_m: 0.005, release: retract, retract_distance_m: 0.04}
-      - {at: {path_fraction: 0.27}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 16.73}
+      - {at: {path_fraction: 0.31}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 16.73}
       - {at: {path_fraction: 0.42}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 1100, slack_m: 0.005, release: retract, retract_distance_m: 0.04}
       - {at: {path_fraction: 0.61}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 900, slack_m: 0.005, release: retract, retract_distance_m: 0.04}
       - {at: {path_fraction: 0.8}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 16.52}
@@ -76,7 +76,7 @@ trials:
     seed: 2007
     snags:
       - {at: {path_fraction: 0.08}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 1100, slack_m: 0.005, release: retract, retract_distance_m: 0.04}
-      - {at: {path_fraction: 0.27}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 1100, slack_m: 0.005, release: retract, retract_distance_m: 0.04}
+      - {at: {path_fraction: 0.31}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 1100, slack_m: 0.005, release: retract, retract_distance_m: 0.04}
       - {at: {path_fraction: 0.46}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 1100, slack_m: 0.005, release: retract, retract_distance_m: 0.04}
       - {at: {path_fraction: 0.65}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 17.29}
       - {at: {path_fraction: 0.8}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 17.35}
@@ -84,7 +84,7 @@ trials:
     seed: 2008
     snags:
       - {at: {path_fraction: 0.08}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 900, slack_m: 0.005, release: retract, retract_distance_m: 0.04}
-      - {at: {path_fraction: 0.27}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 16.09}
+      - {at: {path_fraction: 0.31}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 16.09}
       - {at: {path_fraction: 0.42}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 17.46}
       - {at: {path_fraction: 0.57}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 900, slack_m: 0.005, release: retract, release_probability: 0.5}
   - id: trial_09
