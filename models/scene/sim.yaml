@@ -54,7 +54,7 @@ person:
   wrist_stiffness_nm_per_rad: 40
   skin_friction: 0.45
 sleeve:
-  model: hoops               # hoops: six equal rings; tube: the tapered jacket sleeve below
+  model: tube                # tube: the tapered jacket sleeve below; hoops: six equal rings (the first version)
   tube:
     segments: 12
     ring_sides: 8

@@ -186,8 +186,8 @@ FieldTable<TubeConfig> TubeFields() {
 FieldTable<SleeveConfig> SleeveFields() {
   using S = SleeveConfig;
   FieldTable<S> t;
-  t.Choice("model", &S::model, {"hoops", "tube"},
-           "six equal rigid hoops (the keys below), or the tapered tube (sleeve.tube)")
+  t.Choice("model", &S::model, {"tube", "hoops"},
+           "the tapered tube (sleeve.tube), or six equal rigid hoops (the keys below)")
       .Section("tube", &S::tube, TubeFields())
       .Int("rings", &S::rings, 2, 40, "", "ring 0 is the one the gripper holds")
       .Int("ring_sides", &S::ring_sides, 4, 24, "", "capsules per ring")

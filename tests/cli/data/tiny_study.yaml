@@ -22,3 +22,5 @@ hazards:
 arms:
   - {name: ask, mode: human}
   - {name: alone, mode: autonomous}
+# The first version's sleeve: this checks the study's machinery, at twice the tube's speed.
+sim: {sleeve: {model: hoops}}

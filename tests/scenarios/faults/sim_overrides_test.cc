@@ -15,7 +15,7 @@ TEST(SimOverrides, KeysAbsentFromTheShippedSceneAreTakenAndTheRestKept) {
   const scenarios::TrialSet set = scenarios::ParseTrialSet(R"(
 set: overrides
 description: "sim overrides, one of a key the shipped file does not set"
-sim: {physics: {tolerance: 1.0e-7}, sleeve: {model: tube, tube: {bend_damping_nms_per_rad: 0.006}}}
+sim: {physics: {tolerance: 1.0e-7}, sleeve: {model: hoops, tube: {bend_damping_nms_per_rad: 0.006}}}
 trials:
   - id: t
     seed: 3
@@ -23,7 +23,7 @@ trials:
                                                            "overrides.yaml");
   const sim::SimConfig c = BuildSimConfig(set, set.trials[0], RAD_MODELS_DIR);
   EXPECT_DOUBLE_EQ(c.physics.tolerance, 1.0e-7);  // not in models/scene/sim.yaml
-  EXPECT_EQ(c.sleeve.model, "tube");              // in it, replaced
+  EXPECT_EQ(c.sleeve.model, "hoops");             // in it, replaced
   EXPECT_DOUBLE_EQ(c.sleeve.tube.bend_damping_nms_per_rad, 0.006);
   EXPECT_DOUBLE_EQ(c.physics.timestep_s, 0.001);  // in it, kept
   EXPECT_EQ(c.sleeve.tube.segments, 12);          // a sibling of an override, kept

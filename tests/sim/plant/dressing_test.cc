@@ -123,8 +123,11 @@ TEST_F(Dressing, TubeCuffCatchesOnAThumbPointingOut) {
 class DressingEveryPosture : public MujocoTest,
                              public ::testing::WithParamInterface<const char*> {};
 
+// The posture library's reach with the first version's sleeve (hoops), which slides over any
+// posture. The tube catches on a bent elbow or wrist by itself (sim/README.md, "Postures").
 TEST_P(DressingEveryPosture, NoSnagStaysInTheNormalBand) {
   SimConfig c = DefaultConfig();
+  c.sleeve.model = "hoops";
   c.person.posture = GetParam();
   SimBackend sim(c);
   sim.Configure();

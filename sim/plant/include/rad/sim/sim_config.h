@@ -123,7 +123,7 @@ struct TubeConfig {
 // slide (bunching, limited stretch). `model` picks the first version's six equal hoops (the keys
 // below, the default) or the tapered tube (`tube`).
 struct SleeveConfig {
-  std::string model = "hoops";  // hoops | tube
+  std::string model = "tube";  // tube | hoops (the first version)
   TubeConfig tube;
   int rings = 6;                   // ring 0 is the one the gripper holds
   int ring_sides = 8;              // capsules per ring
