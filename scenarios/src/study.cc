@@ -300,11 +300,11 @@ std::string DifferenceWords(const nlohmann::ordered_json& d, double scale, const
   const double hi = d["ci95"][1].get<double>() * scale;
   const std::string ci = "95 % CI " + FormatFixed(lo, digits) + " to " + FormatFixed(hi, digits);
   if (lo > 0.0 || hi < 0.0) {
-    return FormatFixed(std::abs(e), digits) + unit + " " + (e > 0.0 ? more : fewer) + " " + what + " (" +
-           ci + ")";
+    return FormatFixed(std::abs(e), digits) + unit + " " + (e > 0.0 ? more : fewer) + " " + what +
+           " (" + ci + ")";
   }
-  return "no resolved difference in " + what + " (" + (e >= 0.0 ? "+" : "") + FormatFixed(e, digits) +
-         unit + ", " + ci + ")";
+  return "no resolved difference in " + what + " (" + (e >= 0.0 ? "+" : "") +
+         FormatFixed(e, digits) + unit + ", " + ci + ")";
 }
 
 // The report's findings, in plain words and computed from the results only: what each arm does
@@ -735,10 +735,12 @@ std::string FormatStudyReport(const StudySpec& spec, const nlohmann::ordered_jso
            Percent(a["completion_rate"]) + " | " + Percent(a["abort_rate"]) + " | " +
            Percent(a["emergency_stop_rate"]) + " | " + FormatFixed(p["median"], 1) + " / " +
            FormatFixed(p["p95"], 1) + " / " + FormatFixed(p["max"], 1) + " | " +
-           FormatFixed(a["above_limit_s_mean"], 2) + " | " + FormatFixed(a["snags_mean"], 2) + " | " +
+           FormatFixed(a["above_limit_s_mean"], 2) + " | " + FormatFixed(a["snags_mean"], 2) +
+           " | " +
            (a["resolution_s_median"].is_null() ? std::string("-")
                                                : FormatFixed(a["resolution_s_median"], 1)) +
-           " | " + FormatFixed(a["prompts_mean"], 2) + " | " + FormatFixed(a["task_time_s_median"], 1) + " | " +
+           " | " + FormatFixed(a["prompts_mean"], 2) + " | " +
+           FormatFixed(a["task_time_s_median"], 1) + " | " +
            FormatFixed(a["property_violations"], 0) + " |\n";
   }
   out += "\nAborts by cause: ";
@@ -763,8 +765,9 @@ std::string FormatStudyReport(const StudySpec& spec, const nlohmann::ordered_jso
     const double lo = d["ci95"][0].get<double>() * scale;
     const double hi = d["ci95"][1].get<double>() * scale;
     const bool resolved = lo > 0.0 || hi < 0.0;
-    return what + " " + (e >= 0 ? "+" : "") + FormatFixed(e, digits) + unit + " [" + FormatFixed(lo, digits) +
-           ", " + FormatFixed(hi, digits) + "]" + (resolved ? "" : " (not resolved)");
+    return what + " " + (e >= 0 ? "+" : "") + FormatFixed(e, digits) + unit + " [" +
+           FormatFixed(lo, digits) + ", " + FormatFixed(hi, digits) + "]" +
+           (resolved ? "" : " (not resolved)");
   };
   for (const auto& d : r["paired_differences"]) {
     out += "- **" + d["arm"].get<std::string>() + "** against " + d["against"].get<std::string>() +
@@ -785,11 +788,12 @@ std::string FormatStudyReport(const StudySpec& spec, const nlohmann::ordered_jso
          "the peak force on the person and with completion, pooled over the arms:\n\n"
          "| Factor | rho (person peak) | rho (completed) |\n|---|---|---|\n";
   for (const auto& f : r["sensitivity"]) {
-    out +=
-        "| " + f["factor"].get<std::string>() + " | " +
-        (f["rho_person_peak_n"].is_null() ? std::string("-") : FormatFixed(f["rho_person_peak_n"], 2)) +
-        " | " + (f["rho_completed"].is_null() ? std::string("-") : FormatFixed(f["rho_completed"], 2)) +
-        " |\n";
+    out += "| " + f["factor"].get<std::string>() + " | " +
+           (f["rho_person_peak_n"].is_null() ? std::string("-")
+                                             : FormatFixed(f["rho_person_peak_n"], 2)) +
+           " | " +
+           (f["rho_completed"].is_null() ? std::string("-") : FormatFixed(f["rho_completed"], 2)) +
+           " |\n";
   }
   return out;
 }

@@ -106,7 +106,8 @@ TEST(FieldTable, ARangeErrorNamesFileLineAndColumn) {
             "t.yaml:2:10: 'inner.count' = 10 is out of range [0, 9]");
   EXPECT_EQ(OuterErrorOf("items:\n  - at_s: -1\n"),
             "t.yaml:2:11: 'items[0].at_s' = -1 is out of range [0, 100]");
-  EXPECT_EQ(OuterErrorOf("colour: green\n"), "t.yaml:1:9: 'colour' = 'green' is not one of: red, blue");
+  EXPECT_EQ(OuterErrorOf("colour: green\n"),
+            "t.yaml:1:9: 'colour' = 'green' is not one of: red, blue");
   EXPECT_EQ(OuterErrorOf("mode: slow\n"), "t.yaml:1:1: too fast for slow");
 }
 

@@ -102,7 +102,7 @@ INSTANTIATE_TEST_SUITE_P(
 
 // A frame at `t` with the given signals, events and requests.
 Frame FrameAt(double t, std::initializer_list<std::pair<Signal, double>> values = {},
-         std::initializer_list<EventType> events = {}) {
+              std::initializer_list<EventType> events = {}) {
   Frame f;
   f.time_s = t;
   f.value.fill(0.0);
@@ -128,8 +128,8 @@ TEST(Semantics, OnceWithABoundLooksBackThatFar) {
   std::vector<Frame> f;
   for (int i = 0; i <= 8; ++i) {
     f.push_back(FrameAt(0.5 * i, {},
-                   i == 2 ? std::initializer_list<EventType>{EventType::kPaused}
-                          : std::initializer_list<EventType>{}));
+                        i == 2 ? std::initializer_list<EventType>{EventType::kPaused}
+                               : std::initializer_list<EventType>{}));
   }
   EXPECT_EQ(Verdicts("once[0, 1] paused", f),
             (std::vector<bool>{false, false, true, true, true, false, false, false, false}));
@@ -160,7 +160,7 @@ TEST(Semantics, HistoricallySinceAndPreviously) {
 TEST(Semantics, UnknownValuesSatisfyNoComparisonAndSetsNameStates) {
   std::vector<Frame> f = {
       FrameAt(0.0, {{Signal::kPersonHand, std::nan("")},
-               {Signal::kState, static_cast<double>(ControllerState::kSnagHold)}})};
+                    {Signal::kState, static_cast<double>(ControllerState::kSnagHold)}})};
   EXPECT_EQ(Verdicts("person_hand_force_n > 1", f), std::vector<bool>{false});
   EXPECT_EQ(Verdicts("person_hand_force_n != 1", f), std::vector<bool>{false});
   EXPECT_EQ(Verdicts("state in {snag_hold, snag_prompt}", f), std::vector<bool>{true});
@@ -297,8 +297,8 @@ TEST(Semantics, RandomFormulasAgreeWithTheDefinitionsOnEveryFrame) {
       y = flip(rng) ? !y : y;
       z = flip(rng) ? !z : z;
       frames.push_back(FrameAt(0.1 * i, {{Signal::kCompliant, x ? 1.0 : 0.0},
-                                    {Signal::kRecovering, y ? 1.0 : 0.0},
-                                    {Signal::kForce, z ? 30.0 : 10.0}}));
+                                         {Signal::kRecovering, y ? 1.0 : 0.0},
+                                         {Signal::kForce, z ? 30.0 : 10.0}}));
     }
     const PropertySet set = One(formula);
     Monitor m(set, Defaults());
@@ -351,7 +351,8 @@ TEST(Monitor, CountsEachRunOfFalseFramesAsOneViolation) {
   const double force[] = {10, 40, 40, 10, 40, 10};
   Monitor m(One("force_n < 35"), Defaults());
   int turned_false = 0;
-  for (int i = 0; i < 6; ++i) turned_false += m.Step(FrameAt(0.1 * i, {{Signal::kForce, force[i]}}));
+  for (int i = 0; i < 6; ++i)
+    turned_false += m.Step(FrameAt(0.1 * i, {{Signal::kForce, force[i]}}));
   EXPECT_EQ(turned_false, 2);
   EXPECT_EQ(m.violations(0), 2);
   m.Reset();
