@@ -49,15 +49,6 @@ void Merge(const std::vector<Event>& events, const std::vector<ChatLine>& chat, 
   }
 }
 
-}  // namespace
-
-std::string FormatFixed(double v, int decimals) {
-  if (!std::isfinite(v)) return "-";
-  return Printf("%.*f", decimals, v);
-}
-
-namespace {
-
 std::string Note(TableKind kind) {
   std::string note;
   for (const auto& d : ColumnDefinitions()) {
@@ -121,6 +112,11 @@ std::string YamlText(const YAML::Node& n) {
 }
 
 }  // namespace
+
+std::string FormatFixed(double v, int decimals) {
+  if (!std::isfinite(v)) return "-";
+  return Printf("%.*f", decimals, v);
+}
 
 std::string ReadFileText(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
