@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cctype>
+#include <string>
+
+#include "rad/scenarios/writers.h"
 
 namespace rad::scenarios {
 namespace {
@@ -61,7 +64,7 @@ void SimulatedParticipant::Schedule(ParticipantAction a) {
   pending_.insert(at, std::move(a));
 }
 
-void SimulatedParticipant::Say(double at_s, const std::string& situation, bool after_reaction) {
+double SimulatedParticipant::Say(double at_s, const std::string& situation, bool after_reaction) {
   ParticipantAction a;
   a.kind = ParticipantAction::Kind::kSay;
   a.situation = situation;
@@ -69,7 +72,9 @@ void SimulatedParticipant::Say(double at_s, const std::string& situation, bool a
   const auto& p = trial_.participant;
   a.time_s = at_s + (after_reaction ? p.reaction_delay_s : 0.0) +
              static_cast<double>(a.text.size()) / p.typing_speed_cps;
+  const double sent_s = a.time_s;
   Schedule(std::move(a));
+  return sent_s;
 }
 
 void SimulatedParticipant::DropReplies() {
@@ -142,7 +147,7 @@ void SimulatedParticipant::OnPrompt(double t, PromptKind kind) {
     case PromptKind::kPainGentlerOrAbort:
     case PromptKind::kSpeedCheck:
       DropReplies();
-      ReplyToPainPrompt(t);
+      ReplyToPainPrompt(t, kind);
       break;
     case PromptKind::kPaused:
       DropReplies();
@@ -151,7 +156,19 @@ void SimulatedParticipant::OnPrompt(double t, PromptKind kind) {
   }
 }
 
-void SimulatedParticipant::ReplyToPainPrompt(double t) {
+void SimulatedParticipant::ReplyToPainPrompt(double t, PromptKind kind) {
+  if (current_pain_ == kFeltPain) {
+    // Asked straight after complaining, or held at a slower speed and it still hurts: gentler.
+    // Otherwise they try the new speed; the next report needs a new dwell after this reply.
+    if (kind == PromptKind::kPainGentlerOrAbort || hurts_now_) {
+      felt_quiet_until_s_ = Say(t, "more_gentle", true);
+      return;
+    }
+    felt_quiet_until_s_ = Say(t, "speed_ok", true);
+    uncomfortable_since_s_ = -1.0;
+    current_pain_ = -1;
+    return;
+  }
   if (current_pain_ < 0) {
     Say(t, "speed_ok", true);  // asked without having complained: the speed is fine
     return;
@@ -259,6 +276,56 @@ void SimulatedParticipant::OnForce(double time_s, double force_n) {
     a.time_s = time_s;
     Schedule(a);
   }
+}
+
+std::string SimulatedParticipant::Discomfort(const Feeling& f) const {
+  const ComfortSpec& c = trial_.participant.comfort;
+  const RegionForces tolerance = c.tolerance_n.AsArray();
+  for (int r = 0; r < kBodyRegionCount; ++r) {
+    if (f.force_n[r] > tolerance[r]) {
+      return std::string(kBodyRegions[r].name) + " " + FormatFixed(f.force_n[r], 1) + " N over " +
+             ShortestNumber(tolerance[r]) + " N";
+    }
+  }
+  // The sleeve slides on the skin only where it touches the arm.
+  double felt_n = 0.0;
+  for (double x : f.force_n) felt_n += x;
+  if (c.comfortable_speed_mps > 0.0 && felt_n >= kTouchN &&
+      f.sleeve_speed_mps > c.comfortable_speed_mps) {
+    return "sleeve at " + FormatFixed(f.sleeve_speed_mps, 3) + " m/s over " +
+           ShortestNumber(c.comfortable_speed_mps) + " m/s";
+  }
+  if (c.max_push_rad > 0.0 && f.push_rad > c.max_push_rad) {
+    return "arm pushed " + FormatFixed(f.push_rad, 2) + " rad over " +
+           ShortestNumber(c.max_push_rad) + " rad";
+  }
+  return {};
+}
+
+void SimulatedParticipant::OnFeel(const Feeling& f) {
+  if (finished_ || !trial_.participant.comfort.enabled) return;
+  const std::string cause = Discomfort(f);
+  hurts_now_ = !cause.empty();
+  if (!hurts_now_) {
+    uncomfortable_since_s_ = -1.0;
+    return;
+  }
+  if (uncomfortable_since_s_ < 0.0) uncomfortable_since_s_ = f.time_s;
+  const bool exchange_running = current_pain_ != -1 || f.time_s < felt_quiet_until_s_;
+  // 1 µs of slack so that a dwell of whole control periods is met on its last period.
+  const double felt_s = f.time_s - uncomfortable_since_s_ + 1e-6;
+  if (exchange_running || felt_s < trial_.participant.comfort.dwell_s) {
+    return;
+  }
+  current_pain_ = kFeltPain;
+  ParticipantAction a;
+  a.kind = ParticipantAction::Kind::kSay;
+  a.situation = "pain";
+  a.text = Type("pain");
+  a.cause = cause;
+  a.time_s = f.time_s + static_cast<double>(a.text.size()) / trial_.participant.typing_speed_cps;
+  felt_quiet_until_s_ = a.time_s;
+  Schedule(std::move(a));
 }
 
 std::vector<ParticipantAction> SimulatedParticipant::Poll(double time_s) {

@@ -75,6 +75,32 @@ PathLocation ReadLocation(YamlMap& m, const std::string& key) {
   return loc;
 }
 
+FieldTable<RegionTolerances> BuildToleranceFields() {
+  using R = RegionTolerances;
+  FieldTable<R> t;
+  t.Double("hand", &R::hand, 1.0, 1000.0, "N", "hand and fingers")
+      .Double("forearm", &R::forearm, 1.0, 1000.0, "N", "lower arm and wrist")
+      .Double("elbow", &R::elbow, 1.0, 1000.0, "N", "elbow")
+      .Double("upper_arm", &R::upper_arm, 1.0, 1000.0, "N", "upper arm")
+      .Double("shoulder_torso", &R::shoulder_torso, 1.0, 1000.0, "N", "shoulder and chest");
+  return t;
+}
+
+FieldTable<ComfortSpec> BuildComfortFields() {
+  using C = ComfortSpec;
+  static const FieldTable<RegionTolerances> kTolerances = BuildToleranceFields();
+  FieldTable<C> t;
+  t.Bool("enabled", &C::enabled, "pain reports arise from what the participant feels")
+      .Section("tolerance_n", &C::tolerance_n, kTolerances)
+      .Double("dwell_s", &C::dwell_s, 0.0, 60.0, "s",
+              "discomfort felt this long without a break is reported")
+      .Double("comfortable_speed_mps", &C::comfortable_speed_mps, 0.0, 1.0, "m/s",
+              "the sleeve sliding along the arm faster than this hurts; 0 any speed")
+      .Double("max_push_rad", &C::max_push_rad, 0.0, 3.2, "rad",
+              "a joint of the arm pushed further than this from the posture hurts; 0 no limit");
+  return t;
+}
+
 FieldTable<ParticipantSpec> BuildParticipantFields() {
   using P = ParticipantSpec;
   FieldTable<P> t;
@@ -102,6 +128,7 @@ FieldTable<ParticipantSpec> BuildParticipantFields() {
       .Double("pose_error_m", &P::pose_error_m, 0.0, 0.1, "m",
               "the pose camera's constant error of every keypoint, in a direction drawn from the "
               "trial's seed")
+      .Section("comfort", &P::comfort, ComfortFields())
       .Check([](const P& p, YamlMap& m) {
         if (p.arm_motion != "still" && p.arm_motion_amplitude_m <= 0.0 &&
             m.Has("arm_motion_amplitude_m")) {
@@ -407,6 +434,11 @@ const FieldTable<ParticipantSpec>& ParticipantFields() {
 
 const FieldTable<SnagSpec>& SnagFields() {
   static const FieldTable<SnagSpec> kFields = BuildSnagFields();
+  return kFields;
+}
+
+const FieldTable<ComfortSpec>& ComfortFields() {
+  static const FieldTable<ComfortSpec> kFields = BuildComfortFields();
   return kFields;
 }
 

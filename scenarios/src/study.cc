@@ -118,6 +118,27 @@ std::vector<std::string> Keys(const auto& table, std::initializer_list<const cha
   return out;
 }
 
+// Every key of a section down to its leaves, nested ones dotted (comfort.tolerance_n.forearm).
+template <typename S>
+std::vector<std::string> LeafKeys(const FieldTable<S>& table) {
+  std::vector<FieldDoc> rows;
+  table.Document(S{}, "", &rows);
+  std::vector<std::string> out;
+  for (const FieldDoc& r : rows) out.push_back(r.key);
+  return out;
+}
+
+// `value` at the dotted `key` under `node`, creating the mappings on the way.
+void SetDotted(YAML::Node node, const std::string& key, const YAML::Node& value) {
+  std::size_t start = 0;
+  for (std::size_t dot = key.find('.'); dot != std::string::npos; dot = key.find('.', start)) {
+    YAML::Node child = node[key.substr(start, dot - start)];
+    node.reset(child);  // rebinds: operator= would overwrite the parent's content
+    start = dot + 1;
+  }
+  node[key.substr(start)] = value;
+}
+
 std::map<std::string, Distribution> ParseFactors(const YAML::Node& node, const std::string& file,
                                                  const std::string& where,
                                                  const std::vector<std::string>& allowed) {
@@ -448,7 +469,7 @@ StudySpec ParseStudy(const YAML::Node& root, const std::string& file) {
   s.sim = YAML::Clone(m.Node("sim"));
   detail::CheckSimOverride(s.sim, file);
   s.participant =
-      ParseFactors(m.Node("population"), file, "population", Keys(ParticipantFields(), {}, {}));
+      ParseFactors(m.Node("population"), file, "population", LeafKeys(ParticipantFields()));
   YamlMap hazards = m.Map("hazards");
   const YAML::Node count = hazards.Node("snags_per_trial");
   s.snags_per_trial = count.IsDefined() && !count.IsNull()
@@ -523,7 +544,7 @@ std::vector<TrialSet> StudySets(const StudySpec& spec, int first, int count) {
       const std::string id = StudyTrialId(i);
       t["id"] = id;
       t["seed"] = SplitMix(spec.seed + 7919ULL * static_cast<std::uint64_t>(i + 1)) % 1000000007ULL;
-      for (const auto& [key, value] : d.participant) t["participant"][key] = Scalar(value);
+      for (const auto& [key, value] : d.participant) SetDotted(t["participant"], key, Scalar(value));
       // A strategy that never retracts (human, pain, baseline): the same snag is one the person
       // frees (when asked, or on their own without prompts), as a retraction would elsewhere.
       const bool retracts =

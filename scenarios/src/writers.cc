@@ -157,7 +157,7 @@ std::string FormatEventsLog(const std::vector<Event>& events, const std::vector<
       [&](const ChatLine& c) {
         out += Stamp(c.time_s) +
                (c.speaker == "robot" ? "robot says: \"" : "participant types: \"") + c.text +
-               "\"\n";
+               "\"" + (c.felt.empty() ? "" : " (felt: " + c.felt + ")") + "\n";
       });
   return out;
 }
@@ -173,10 +173,11 @@ std::string FormatEventsJsonl(const std::vector<Event>& events, const std::vecto
         out += j.dump() + "\n";
       },
       [&](const ChatLine& c) {
-        const nlohmann::ordered_json j{{"time_s", RoundToTick(c.time_s)},
-                                       {"type", "chat"},
-                                       {"speaker", c.speaker},
-                                       {"text", c.text}};
+        nlohmann::ordered_json j{{"time_s", RoundToTick(c.time_s)},
+                                 {"type", "chat"},
+                                 {"speaker", c.speaker},
+                                 {"text", c.text}};
+        if (!c.felt.empty()) j["felt"] = c.felt;
         out += j.dump() + "\n";
       });
   return out;

@@ -218,6 +218,100 @@ TEST(ParticipantTest, TyposAreSeededAndKeepTheLetters) {
   EXPECT_EQ(clean.Type("snag_fixed"), "the fabric is free now");
 }
 
+// A feeling of `forearm_n` on the forearm only, the sleeve at `speed_mps`, the arm pushed `push`.
+Feeling Felt(double t, double forearm_n, double speed_mps = 0.0, double push_rad = 0.0) {
+  Feeling f;
+  f.time_s = t;
+  f.force_n[RegionIndex(BodyRegion::kForearm)] = forearm_n;
+  f.sleeve_speed_mps = speed_mps;
+  f.push_rad = push_rad;
+  return f;
+}
+
+constexpr const char* kSensitiveForearm =
+    ", comfort: {enabled: true, tolerance_n: {forearm: 20}, dwell_s: 0.5}";
+
+TEST(ParticipantComfortTest, ReportsPainAfterTheDwellAndNotForABriefPeak) {
+  SimulatedParticipant p(Trial("pain", "", kSensitiveForearm));
+  // 0.4 s above the tolerance, then below: too brief.
+  for (int k = 0; k <= 4; ++k) p.OnFeel(Felt(10.0 + 0.1 * k, 25.0));
+  p.OnFeel(Felt(10.5, 15.0));
+  EXPECT_TRUE(p.pending().empty());
+  for (int k = 0; k <= 5; ++k) p.OnFeel(Felt(20.0 + 0.1 * k, 25.0));
+  ASSERT_EQ(p.pending().size(), 1u);
+  const ParticipantAction& a = p.pending()[0];
+  EXPECT_EQ(a.situation, "pain");
+  EXPECT_EQ(a.text, "it hurts");
+  EXPECT_NEAR(a.time_s, 20.5 + 8 / 10.0, 1e-9);  // "it hurts": 8 characters at 10/s
+  EXPECT_EQ(a.cause, "forearm 25.0 N over 20 N");
+  // Still hurting while that report is on its way: no second report.
+  for (int k = 6; k <= 30; ++k) p.OnFeel(Felt(20.0 + 0.1 * k, 25.0));
+  EXPECT_EQ(p.pending().size(), 1u);
+}
+
+TEST(ParticipantComfortTest, AsksGentlerThenTriesTheSpeedAndComplainsAgainAfterANewDwell) {
+  SimulatedParticipant p(Trial("pain", "", kSensitiveForearm));
+  for (int k = 0; k <= 5; ++k) p.OnFeel(Felt(10.0 + 0.1 * k, 30.0));
+  ASSERT_EQ(p.Poll(100.0).at(0).situation, "pain");
+  p.OnEvent(PromptAt(12.0, PromptKind::kPainGentlerOrAbort));
+  EXPECT_EQ(p.Poll(100.0).at(0).situation, "more_gentle");
+  // Held at the slower speed with nothing pressing: they try it.
+  p.OnFeel(Felt(15.0, 2.0));
+  p.OnEvent(PromptAt(15.0, PromptKind::kSpeedCheck));
+  const std::vector<ParticipantAction> ok = p.Poll(100.0);
+  ASSERT_EQ(ok.size(), 1u);
+  EXPECT_EQ(ok[0].situation, "speed_ok");
+  const double resumed = ok[0].time_s;  // 15 + 1.5 + 0.4
+  // It hurts again at the new speed: a new report after a new dwell from when it starts.
+  for (int k = 0; k <= 4; ++k) p.OnFeel(Felt(resumed + 1.0 + 0.1 * k, 30.0));
+  EXPECT_TRUE(p.pending().empty());
+  p.OnFeel(Felt(resumed + 1.5, 30.0));
+  ASSERT_EQ(p.pending().size(), 1u);
+  EXPECT_EQ(p.pending()[0].situation, "pain");
+}
+
+TEST(ParticipantComfortTest, StillHurtingAtTheSpeedCheckAsksGentlerAgain) {
+  SimulatedParticipant p(Trial("pain", "", kSensitiveForearm));
+  for (int k = 0; k <= 5; ++k) p.OnFeel(Felt(10.0 + 0.1 * k, 30.0));
+  p.Poll(100.0);
+  p.OnEvent(PromptAt(12.0, PromptKind::kPainGentlerOrAbort));
+  p.Poll(100.0);
+  p.OnFeel(Felt(15.0, 28.0));  // the robot holds and the sleeve still presses
+  p.OnEvent(PromptAt(15.0, PromptKind::kSpeedCheck));
+  EXPECT_EQ(p.Poll(100.0).at(0).situation, "more_gentle");
+}
+
+TEST(ParticipantComfortTest, SpeedAndPushLimitsAndTheirCauses) {
+  SimulatedParticipant p(Trial(
+      "pain", "",
+      ", comfort: {enabled: true, comfortable_speed_mps: 0.04, max_push_rad: 0.3, dwell_s: 0}"));
+  // Fast, but the sleeve does not touch the arm: nothing slides on the skin.
+  EXPECT_EQ(p.Discomfort(Felt(1.0, 0.5, 0.06)), "");
+  EXPECT_EQ(p.Discomfort(Felt(1.0, 3.0, 0.06)), "sleeve at 0.060 m/s over 0.04 m/s");
+  EXPECT_EQ(p.Discomfort(Felt(1.0, 3.0, 0.03)), "");
+  EXPECT_EQ(p.Discomfort(Felt(1.0, 3.0, 0.03, 0.35)), "arm pushed 0.35 rad over 0.3 rad");
+  // The default tolerances are ISO/TS 15066's quasi-static limits.
+  EXPECT_EQ(p.Discomfort(Felt(1.0, 159.0)), "");
+  EXPECT_EQ(p.Discomfort(Felt(1.0, 161.0)), "forearm 161.0 N over 160 N");
+  p.OnFeel(Felt(2.0, 3.0, 0.06));
+  ASSERT_EQ(p.pending().size(), 1u);
+  EXPECT_EQ(p.pending()[0].cause, "sleeve at 0.060 m/s over 0.04 m/s");
+}
+
+TEST(ParticipantComfortTest, OffByDefaultAndScheduledReportsTakePrecedence) {
+  SimulatedParticipant off(Trial("pain", ""));
+  for (int k = 0; k <= 50; ++k) off.OnFeel(Felt(0.1 * k, 500.0));
+  EXPECT_TRUE(off.pending().empty());
+
+  SimulatedParticipant p(Trial("pain", "    pain: [{at: {path_fraction: 0.5}, finally: speed_ok}]\n",
+                               kSensitiveForearm));
+  p.OnProgress(5.0, 0.6);
+  ASSERT_EQ(p.Poll(100.0).size(), 1u);
+  // The scheduled report's exchange runs: what is felt meanwhile is not reported on top.
+  for (int k = 0; k <= 20; ++k) p.OnFeel(Felt(7.0 + 0.1 * k, 30.0));
+  EXPECT_TRUE(p.pending().empty());
+}
+
 }  // namespace
 }  // namespace rad::scenarios
 

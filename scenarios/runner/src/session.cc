@@ -36,6 +36,10 @@ class SimulatedPerson final : public Person {
     }
     person_.OnProgress(r.time_s, r.progress);
     person_.OnForce(r.time_s, r.person_force_n);  // what they feel, not the robot's estimate
+    person_.OnFeel({.time_s = r.time_s,
+                    .force_n = r.person_forces_n,
+                    .sleeve_speed_mps = r.cuff_speed_mps,
+                    .push_rad = r.person_push_rad});
   }
   std::vector<ParticipantAction> Poll(double time_s) override { return person_.Poll(time_s); }
 
@@ -195,7 +199,10 @@ void Session::Report(const ArmState& state) noexcept {
   r.time_s = state.time_s;
   r.progress = sim_.PathProgress();
   r.force_n = controller_.telemetry().force_n;
-  r.person_force_n = FeltForce(sim_.PersonForces());
+  r.person_forces_n = sim_.PersonForces();
+  r.person_force_n = FeltForce(r.person_forces_n);
+  r.cuff_speed_mps = sim_.CuffSpeed();
+  r.person_push_rad = sim_.PersonPush();
   r.holding = sim_.HoldingSnag();
   reports_->Push(r);  // a full queue drops the report, never blocks
 }
@@ -272,7 +279,7 @@ const scenarios::FaultSpec* Session::Silence(double time_s) const {
   return nullptr;
 }
 
-bool Session::Say(double time_s, const std::string& text) {
+bool Session::Say(double time_s, const std::string& text, const std::string& felt) {
   if (const scenarios::FaultSpec* silence = Silence(time_s); silence != nullptr) {
     // The reply never comes; only a listener (the console) learns why.
     if (hooks_ != nullptr) {
@@ -281,7 +288,7 @@ bool Session::Say(double time_s, const std::string& text) {
     }
     return false;
   }
-  record_.chat.push_back({time_s, "participant", text});
+  record_.chat.push_back({time_s, "participant", text, felt});
   if (hooks_ != nullptr) hooks_->OnChat(record_.chat.back());
   const dialogue::Turn turn = chat_.OnUserText(time_s, text);
   if (hooks_ != nullptr) hooks_->OnTurn(turn);
@@ -309,7 +316,7 @@ void Session::Converse(double time_s) {
   for (const ParticipantAction& a : person_->Poll(t)) {
     switch (a.kind) {
       case ParticipantAction::Kind::kSay:
-        Say(t, a.text);
+        Say(t, a.text, a.cause);
         break;
       case ParticipantAction::Kind::kFreeSnag:
         commands_->Push({WorldCommand::Kind::kReleaseSnag, a.snag});

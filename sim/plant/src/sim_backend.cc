@@ -59,7 +59,9 @@ void SimBackend::Configure() {
   for (int i = 0; i < 6; ++i) {
     const std::string n = std::string("person_") + kPersonJoints[i];
     person_act_[i] = MustId(m, mjOBJ_ACTUATOR, n);
-    person_dof_[i] = m->jnt_dofadr[MustId(m, mjOBJ_JOINT, n)];
+    const int jid = MustId(m, mjOBJ_JOINT, n);
+    person_qpos_[i] = m->jnt_qposadr[jid];
+    person_dof_[i] = m->jnt_dofadr[jid];
   }
   const char* sites[4] = {"person_lhand", "person_lwrs", "person_lelb", "person_lsho"};
   for (int i = 0; i < 4; ++i) keypoint_site_[i] = MustId(m, mjOBJ_SITE, sites[i]);
@@ -224,6 +226,21 @@ Eigen::Vector3d SimBackend::TcpPosition() const {
 
 Eigen::Vector3d SimBackend::CuffPosition() const {
   return Eigen::Map<const Eigen::Vector3d>(data_->site_xpos + 3 * cuff_site_);
+}
+
+double SimBackend::CuffSpeed() const {
+  mjtNum v[6];  // rotation then translation, world frame
+  mj_objectVelocity(model_.get(), data_.get(), mjOBJ_SITE, cuff_site_, v, 0);
+  return Eigen::Vector3d(v[3], v[4], v[5]).norm();
+}
+
+double SimBackend::PersonPush() const {
+  double most = 0.0;
+  for (int i = 0; i < 6; ++i) {
+    // A position actuator's ctrl is the angle the muscles hold, relative to the posture [rad].
+    most = std::max(most, std::abs(data_->qpos[person_qpos_[i]] - data_->ctrl[person_act_[i]]));
+  }
+  return most;
 }
 
 Eigen::Vector3d SimBackend::RingPosition(int ring) const {

@@ -25,7 +25,16 @@ struct ParticipantAction {
   Kind kind = Kind::kSay;
   std::string situation;  // phrase key for kSay (start, snag_assist, ...)
   std::string text;       // what is typed, typos included
+  std::string cause;      // a pain report the comfort model raised: what hurt, with figures
   int snag = -1;          // scheduled snag index for kFreeSnag, -1 otherwise
+};
+
+// What the participant feels in one control period, for the comfort model (ComfortSpec).
+struct Feeling {
+  double time_s = 0.0;            // [s]
+  RegionForces force_n{};         // on each body region, kBodyRegions' order [N]
+  double sleeve_speed_mps = 0.0;  // how fast the sleeve moves along the arm [m/s]
+  double push_rad = 0.0;          // how far the arm is pushed from the angles it holds [rad]
 };
 
 // Deterministic for a given trial (its seed) and input sequence.
@@ -33,6 +42,8 @@ class SimulatedParticipant {
  public:
   // A pain report typed in advance is sent this long after its trigger [s].
   static constexpr double kPainSendDelayS = 0.1;
+  // The felt force at which the sleeve touches the arm, for the comfortable speed [N].
+  static constexpr double kTouchN = 1.0;
 
   explicit SimulatedParticipant(const TrialSpec& trial);
 
@@ -55,6 +66,14 @@ class SimulatedParticipant {
   // estimate (a snag that does not touch the arm is not felt) [N]; drives the baseline emergency
   // stop.
   void OnForce(double time_s, double force_n);
+  // The comfort model (participant.comfort, when enabled): discomfort felt without a break for
+  // dwell_s is typed as a pain report. The person asks for gentler motion when prompted; at the
+  // speed check they say it is fine unless it still hurts while the robot holds. A new report
+  // needs a new dwell after that exchange. Ignored while a scheduled report's exchange runs.
+  void OnFeel(const Feeling& f);
+  // What the participant feels as discomfort now: empty when nothing, else the cause in words
+  // with figures ("forearm 23.4 N over 20 N").
+  [[nodiscard]] std::string Discomfort(const Feeling& f) const;
 
   // Removes and returns every action due at or before `time_s`, in time order.
   std::vector<ParticipantAction> Poll(double time_s);
@@ -69,11 +88,12 @@ class SimulatedParticipant {
   enum class SnagPlan : std::uint8_t { kNone, kAssisting, kGivingUp };
 
   void Schedule(ParticipantAction a);
-  void Say(double at_s, const std::string& situation, bool after_reaction);
+  // Schedules the phrase and returns when it is sent [s].
+  double Say(double at_s, const std::string& situation, bool after_reaction);
   void DropReplies();
   int SnagForPrompt();
   void OnPrompt(double t, PromptKind kind);
-  void ReplyToPainPrompt(double t);
+  void ReplyToPainPrompt(double t, PromptKind kind);
   double Uniform();  // [0, 1), from the trial's seed
 
   TrialSpec trial_;
@@ -85,7 +105,11 @@ class SimulatedParticipant {
   int holding_snag_ = -1;
   int last_holding_snag_ = -1;  // the last snag reported holding, -1 none yet
   int current_snag_ = -1;       // scheduled snag being dealt with
-  int current_pain_ = -1;       // pain report whose replies are running
+  int current_pain_ = -1;       // pain report whose replies are running, kFeltPain, -1 none
+  static constexpr int kFeltPain = -2;  // current_pain_: a report the comfort model raised
+  double uncomfortable_since_s_ = -1.0;  // start of the discomfort felt now, -1 none [s]
+  double felt_quiet_until_s_ = -1.0;     // no felt report before this (a reply is on its way) [s]
+  bool hurts_now_ = false;               // discomfort in the last Feeling
   int gentler_left_ = 0;
   bool finished_ = false;
   bool estop_pressed_ = false;

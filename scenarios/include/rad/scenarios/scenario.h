@@ -12,6 +12,7 @@
 #include <string_view>
 #include <vector>
 
+#include "rad/common/body_regions.h"
 #include "rad/common/field_table.h"
 #include "rad/controller/controller_config.h"
 #include "rad/controller/waypoints.h"
@@ -99,6 +100,34 @@ struct PainSpec {
   PainFinally finally = PainFinally::kSpeedOk;
 };
 
+// How much the participant tolerates on each body region before it hurts [N]. The defaults are
+// ISO/TS 15066's quasi-static limits (rad/common/body_regions.h), which come from pain-onset
+// studies; a sensitive person's profile sets lower ones.
+struct RegionTolerances {
+  double hand = 140.0;
+  double forearm = 160.0;
+  double elbow = 150.0;
+  double upper_arm = 150.0;
+  double shoulder_torso = 140.0;
+  // In kBodyRegions' order [N].
+  [[nodiscard]] RegionForces AsArray() const {
+    return {hand, forearm, elbow, upper_arm, shoulder_torso};
+  }
+};
+
+// The comfort model: pain reports that arise from what the participant feels rather than from
+// a schedule. Discomfort is any of: a region's force above its tolerance, the sleeve sliding
+// along the arm faster than the comfortable speed while it touches the arm, a joint of the arm
+// pushed further than max_push_rad from the angle the person holds (their posture). Felt
+// without a break for dwell_s, it is typed as a pain report through the chatbot.
+struct ComfortSpec {
+  bool enabled = false;
+  RegionTolerances tolerance_n;
+  double dwell_s = 0.5;                // discomfort this long before it is reported [s]
+  double comfortable_speed_mps = 0.0;  // the sleeve sliding faster hurts; 0 any speed [m/s]
+  double max_push_rad = 0.0;           // a joint pushed further hurts; 0 no limit [rad]
+};
+
 struct ParticipantSpec {
   std::string posture = "neutral";      // a posture name known to the person model
   std::string arm_motion = "still";     // still | sway | drift (the sim interprets it)
@@ -110,6 +139,7 @@ struct ParticipantSpec {
   double typo_probability = 0.0;        // per word, a letter swapped [0, 1]
   double fixing_time_s = 3.0;           // freeing a snag by hand [s]
   double pose_error_m = 0.0;  // the pose camera's constant error for this person, any direction [m]
+  ComfortSpec comfort;        // pain reports from what is felt (off: only scheduled ones)
 };
 
 // Situation keys for phrases; each has one or more alternatives.
@@ -143,6 +173,7 @@ struct FaultSpec {
 // The keys of each section: parsing, the resolved YAML and scenarios/README.md's key tables.
 const FieldTable<PathLocation>& LocationFields();        // a snag's or pain report's `at`
 const FieldTable<ParticipantSpec>& ParticipantFields();  // `participant`
+const FieldTable<ComfortSpec>& ComfortFields();          // `participant.comfort`
 const FieldTable<SnagSpec>& SnagFields();                // a snag, besides `at`
 const FieldTable<PainSpec>& PainFields();                // a pain report
 const FieldTable<FaultSpec>& FaultFields();              // a fault

@@ -40,6 +40,9 @@ struct WorldReport {
   // What the person feels: the force on their arm, summed over the body regions
   // (SimBackend::PersonForces) [N]
   double person_force_n = 0.0;
+  RegionForces person_forces_n{};  // the same per body region (kBodyRegions) [N]
+  double cuff_speed_mps = 0.0;     // SimBackend::CuffSpeed [m/s]
+  double person_push_rad = 0.0;    // SimBackend::PersonPush [rad]
   int holding = -1;  // the snag holding the fabric, -1 none (SimBackend::HoldingSnag)
 };
 
@@ -128,8 +131,8 @@ class Session final : public hw::TickObserver {
   [[nodiscard]] scenarios::TrialRecord& record() { return record_; }
   [[nodiscard]] const ArmState& state() const { return state_; }
   // The person says something now (recorded, understood, answered); false when a chat-silence
-  // fault swallows it.
-  bool Say(double time_s, const std::string& text);
+  // fault swallows it. `felt`: what made them say it, for the log (ChatLine::felt).
+  bool Say(double time_s, const std::string& text, const std::string& felt = {});
 
  private:
   struct WorldCommand {

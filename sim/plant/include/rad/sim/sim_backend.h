@@ -90,6 +90,11 @@ class SimBackend final : public ArmBackend {
   [[nodiscard]] Eigen::Vector3d TcpPosition() const;
   [[nodiscard]] Eigen::Vector3d CuffPosition() const;
   [[nodiscard]] Eigen::Vector3d RingPosition(int ring) const;
+  // How fast the cuff moves, world frame [m/s]: the sleeve's speed along a still arm.
+  [[nodiscard]] double CuffSpeed() const;
+  // How far the arm is pushed from the angles its muscles hold (posture plus motions): the
+  // largest deflection over the person's joints [rad].
+  [[nodiscard]] double PersonPush() const;
   // Share of the dressing path the TCP has covered: the TCP minus the cuff offset projected on
   // the start polyline hand -> wrist -> elbow -> shoulder, as arc length over its length (0 at
   // the hand, 1 at the shoulder; below 0 or above 1 beyond the ends).
@@ -150,6 +155,7 @@ class SimBackend final : public ArmBackend {
   int finger_qpos_ = -1;
   std::array<int, 6> person_act_{};
   std::array<int, 6> person_dof_{};
+  std::array<int, 6> person_qpos_{};
   std::array<int, 4> keypoint_site_{};  // hand, wrist, elbow, shoulder
   std::array<int, 3> person_body_{};    // upper arm, forearm, hand
   int tcp_site_ = -1;
