@@ -166,6 +166,7 @@ void SimulatedParticipant::ReplyToPainPrompt(double t, PromptKind kind) {
     }
     felt_quiet_until_s_ = Say(t, "speed_ok", true);
     uncomfortable_since_s_ = -1.0;
+    last_hurt_s_ = -1.0;
     current_pain_ = -1;
     return;
   }
@@ -305,12 +306,17 @@ std::string SimulatedParticipant::Discomfort(const Feeling& f) const {
 void SimulatedParticipant::OnFeel(const Feeling& f) {
   if (finished_ || !trial_.participant.comfort.enabled) return;
   const std::string cause = Discomfort(f);
-  hurts_now_ = !cause.empty();
-  if (!hurts_now_) {
-    uncomfortable_since_s_ = -1.0;
+  // Contacts come and go from one period to the next: a sensation outlasts a gap shorter than
+  // kFeltGapS, so a dwell is not broken by it.
+  const bool bridged = last_hurt_s_ >= 0.0 && f.time_s - last_hurt_s_ <= kFeltGapS + 1e-6;
+  if (cause.empty()) {
+    hurts_now_ = bridged;
+    if (!bridged) uncomfortable_since_s_ = -1.0;
     return;
   }
-  if (uncomfortable_since_s_ < 0.0) uncomfortable_since_s_ = f.time_s;
+  hurts_now_ = true;
+  if (uncomfortable_since_s_ < 0.0 || !bridged) uncomfortable_since_s_ = f.time_s;
+  last_hurt_s_ = f.time_s;
   const bool exchange_running = current_pain_ != -1 || f.time_s < felt_quiet_until_s_;
   // 1 µs of slack so that a dwell of whole control periods is met on its last period.
   const double felt_s = f.time_s - uncomfortable_since_s_ + 1e-6;

@@ -93,7 +93,7 @@ FieldTable<ComfortSpec> BuildComfortFields() {
   t.Bool("enabled", &C::enabled, "pain reports arise from what the participant feels")
       .Section("tolerance_n", &C::tolerance_n, kTolerances)
       .Double("dwell_s", &C::dwell_s, 0.0, 60.0, "s",
-              "discomfort felt this long without a break is reported")
+              "discomfort felt this long (gaps up to 0.1 s bridged) is reported")
       .Double("comfortable_speed_mps", &C::comfortable_speed_mps, 0.0, 1.0, "m/s",
               "the sleeve sliding along the arm faster than this hurts; 0 any speed")
       .Double("max_push_rad", &C::max_push_rad, 0.0, 3.2, "rad",

@@ -281,6 +281,20 @@ TEST(ParticipantComfortTest, StillHurtingAtTheSpeedCheckAsksGentlerAgain) {
   EXPECT_EQ(p.Poll(100.0).at(0).situation, "more_gentle");
 }
 
+TEST(ParticipantComfortTest, AFlickeringContactKeepsTheDwellAndALongGapBreaksIt) {
+  SimulatedParticipant p(Trial("pain", "", kSensitiveForearm));
+  // At 1 kHz the contact is there 2 ms of every 5: a sensation bridges the gaps.
+  for (int k = 0; k < 520; ++k) p.OnFeel(Felt(10.0 + 0.001 * k, k % 5 < 2 ? 25.0 : 0.0));
+  ASSERT_EQ(p.pending().size(), 1u);
+  EXPECT_GE(p.pending()[0].time_s, 10.5);
+  // A 0.2 s break restarts the dwell: 0.4 s, a break, 0.4 s is not enough.
+  SimulatedParticipant q(Trial("pain", "", kSensitiveForearm));
+  for (int k = 0; k <= 400; ++k) q.OnFeel(Felt(10.0 + 0.001 * k, 25.0));
+  for (int k = 1; k <= 200; ++k) q.OnFeel(Felt(10.4 + 0.001 * k, 0.0));
+  for (int k = 1; k <= 400; ++k) q.OnFeel(Felt(10.6 + 0.001 * k, 25.0));
+  EXPECT_TRUE(q.pending().empty());
+}
+
 TEST(ParticipantComfortTest, SpeedAndPushLimitsAndTheirCauses) {
   SimulatedParticipant p(Trial(
       "pain", "",

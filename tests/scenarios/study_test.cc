@@ -113,6 +113,29 @@ struct BadStudy {
   const char* message;
 };
 
+// A nested participant key, dotted, is drawn per trial into its section.
+TEST(Study, DrawsNestedParticipantKeys) {
+  std::string text = kStudy;
+  const std::string at = "  typing_speed_cps:";
+  text.insert(text.find(at),
+              "  comfort.enabled: true\n  comfort.tolerance_n.hand: {uniform: [5, 40]}\n");
+  const StudySpec spec = Parse(text);
+  const std::vector<TrialSet> sets = StudySets(spec);
+  double lo = 1e9;
+  double hi = -1e9;
+  for (const TrialSpec& t : sets[0].trials) {
+    EXPECT_TRUE(t.participant.comfort.enabled);
+    lo = std::min(lo, t.participant.comfort.tolerance_n.hand);
+    hi = std::max(hi, t.participant.comfort.tolerance_n.hand);
+    EXPECT_EQ(t.participant.comfort.tolerance_n.forearm, RegionTolerances{}.forearm);
+  }
+  EXPECT_GE(lo, 5.0);
+  EXPECT_LE(hi, 40.0);
+  EXPECT_GT(hi - lo, 10.0);  // drawn, not fixed
+  text.replace(text.find("comfort.tolerance_n.hand"), 24, "comfort.tolerance_n.thumb");
+  EXPECT_THROW(Parse(text), ConfigError);
+}
+
 class BadStudies : public ::testing::TestWithParam<BadStudy> {};
 
 TEST_P(BadStudies, AreRejectedAtFileAndLine) {

@@ -38,7 +38,7 @@ class SimulatedPerson final : public Person {
     person_.OnForce(r.time_s, r.person_force_n);  // what they feel, not the robot's estimate
     person_.OnFeel({.time_s = r.time_s,
                     .force_n = r.person_forces_n,
-                    .sleeve_speed_mps = r.cuff_speed_mps,
+                    .sleeve_speed_mps = r.sliding_speed_mps,
                     .push_rad = r.person_push_rad});
   }
   std::vector<ParticipantAction> Poll(double time_s) override { return person_.Poll(time_s); }
@@ -201,7 +201,7 @@ void Session::Report(const ArmState& state) noexcept {
   r.force_n = controller_.telemetry().force_n;
   r.person_forces_n = sim_.PersonForces();
   r.person_force_n = FeltForce(r.person_forces_n);
-  r.cuff_speed_mps = sim_.CuffSpeed();
+  r.sliding_speed_mps = sim_.SkinSlidingSpeed();
   r.person_push_rad = sim_.PersonPush();
   r.holding = sim_.HoldingSnag();
   reports_->Push(r);  // a full queue drops the report, never blocks

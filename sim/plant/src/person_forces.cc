@@ -1,5 +1,8 @@
 #include "rad/sim/person_forces.h"
 
+#include <Eigen/Geometry>
+
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -8,6 +11,15 @@ namespace {
 
 bool StartsWith(const char* name, std::string_view prefix) {
   return name != nullptr && std::string_view(name).substr(0, prefix.size()) == prefix;
+}
+
+// Velocity of the point `p` (world) moving with `body` [m/s], from the last forward pass.
+Eigen::Vector3d PointVelocity(const mjModel* m, const mjData* d, int body, const Eigen::Vector3d& p) {
+  mjtNum v[6];  // rotation then translation at the body's origin, world frame
+  mj_objectVelocity(m, d, mjOBJ_BODY, body, v, 0);
+  const Eigen::Vector3d omega(v[0], v[1], v[2]);
+  const Eigen::Vector3d origin(d->xpos[3 * body], d->xpos[3 * body + 1], d->xpos[3 * body + 2]);
+  return Eigen::Vector3d(v[3], v[4], v[5]) + omega.cross(p - origin);
 }
 
 }  // namespace
@@ -38,6 +50,7 @@ void PersonForceMeter::Configure(const mjModel* m, int elbow_site) {
 }
 
 void PersonForceMeter::Clear() {
+  sliding_speed_mps_ = 0.0;
   for (auto& v : vectors_) v.setZero();
   magnitudes_.fill(0.0);
   contacts_.fill(0);
@@ -79,6 +92,13 @@ void PersonForceMeter::AddContacts(const mjModel* m, const mjData* d) {
     const int region = RegionOf(d, person, p);
     vectors_[region] += f;
     ++contacts_[region];
+    // How fast the toucher slides over the skin here: the two bodies' velocities at the contact
+    // point, the part across the contact normal (the frame's first row).
+    const int toucher = person == b1 ? b2 : b1;
+    const Eigen::Vector3d slip = PointVelocity(m, d, toucher, p) - PointVelocity(m, d, person, p);
+    const Eigen::Vector3d normal(c.frame[0], c.frame[1], c.frame[2]);
+    sliding_speed_mps_ =
+        std::max(sliding_speed_mps_, (slip - slip.dot(normal) * normal).norm());
   }
 }
 

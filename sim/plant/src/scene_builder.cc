@@ -62,7 +62,7 @@ Eigen::Matrix3d Rz(double a) { return Eigen::AngleAxisd(a, Eigen::Vector3d::Unit
 
 // The hand in its own frame (x from the wrist to the fingertips, the palm facing -y, the thumb
 // on +z), all capsules (capsule-capsule is the cheapest test MuJoCo has, boxes cost several times
-// more against the sleeve's threads): the palm as three side by side, four fingers, the thumb at
+// more against the sleeve's threads): the palm and the fingers each as two at their edges, the thumb at
 // the palm's edge pointing a little out (or laid along the palm, tucked in); a fist rolls the
 // fingers under the palm, across it.
 std::string HandGeoms(const PersonConfig& p, bool detailed) {
@@ -84,9 +84,11 @@ std::string HandGeoms(const PersonConfig& p, bool detailed) {
       << "\" class=\"skin\" type=\"capsule\" size=\"" << Num(radius) << "\" fromto=\"" << Vec(a)
       << " " << Vec(b) << "\"/>\n";
   };
-  // Palm: three capsules of the hand's thickness spanning its breadth.
-  for (int i = 0; i < 3; ++i) {
-    const double z = (i - 1) * (hw - ht);
+  // Palm: two capsules of the hand's thickness at its edges. A sleeve's thread is a straight
+  // segment longer than the gap between them, so it rests on both; a third in the middle doubled
+  // the narrow-phase tests against the rings and changed no contact.
+  for (int i = 0; i < 2; ++i) {
+    const double z = (2 * i - 1) * (hw - ht);
     capsule("palm" + std::to_string(i), ht, {ht, 0, z}, {palm - ht, 0, z});
   }
   const double finger_r = std::min(0.7 * ht, 0.95 * hw / 4);
@@ -99,10 +101,11 @@ std::string HandGeoms(const PersonConfig& p, bool detailed) {
     }
     capsule("thumb", kThumbRadius, {0.2 * palm, -ht, hw}, {0.85 * palm, -2.4 * ht, 0.3 * hw});
   } else {
-    for (int i = 0; i < 4; ++i) {
-      const double z = (i - 1.5) * 2 * finger_r;
-      capsule("finger" + std::to_string(i), finger_r, {palm, 0, z},
-              {lh - finger_r - (i == 0 || i == 3 ? 0.015 : 0.0), 0, z});
+    // The four fingers as two capsules at the outer fingers' places and of their length, as
+    // the palm: the outline the sleeve meets at half the tests.
+    for (int i = 0; i < 2; ++i) {
+      const double z = (2 * i - 1) * 3 * finger_r;
+      capsule("finger" + std::to_string(i), finger_r, {palm, 0, z}, {lh - finger_r - 0.015, 0, z});
     }
     if (p.thumb_along_palm) {
       capsule("thumb", kThumbRadius, {0.2 * palm, -ht, 0.75 * hw},

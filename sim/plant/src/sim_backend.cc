@@ -228,12 +228,6 @@ Eigen::Vector3d SimBackend::CuffPosition() const {
   return Eigen::Map<const Eigen::Vector3d>(data_->site_xpos + 3 * cuff_site_);
 }
 
-double SimBackend::CuffSpeed() const {
-  mjtNum v[6];  // rotation then translation, world frame
-  mj_objectVelocity(model_.get(), data_.get(), mjOBJ_SITE, cuff_site_, v, 0);
-  return Eigen::Vector3d(v[3], v[4], v[5]).norm();
-}
-
 double SimBackend::PersonPush() const {
   double most = 0.0;
   for (int i = 0; i < 6; ++i) {

@@ -30,3 +30,8 @@ rad_add_test(mutants_test
   SOURCES mutants_test.cc
   LIBS rad::runner
   LABELS faults)
+
+# Pain reports that arise from what the participant feels (participant.comfort).
+rad_add_test(comfort_test
+  SOURCES comfort_test.cc
+  LIBS rad::runner)

@@ -255,13 +255,23 @@ TEST_F(Scene, TubeSleeveTapersFromArmholeToCuffAndCarriesItsSkin) {
   EXPECT_LE(t.armhole_circumference_m, 0.50);
   EXPECT_GE(t.length_m, 0.55);
   EXPECT_LE(t.length_m, 0.65);
-  // The hand has a palm, four fingers and a thumb, all capsules.
-  for (const char* g : {"person_hand_palm0", "person_hand_palm2", "person_hand_finger0",
-                        "person_hand_finger3", "person_hand_thumb"}) {
+  // The hand has a palm, fingers and a thumb, all capsules, and the person's hand breadth.
+  const int hand = mj_name2id(m.get(), mjOBJ_BODY, "person_hand");
+  ASSERT_GE(hand, 0);
+  double lo = 1.0;
+  double hi = -1.0;
+  for (const char* g : {"person_hand_palm0", "person_hand_palm1", "person_hand_finger0",
+                        "person_hand_finger1", "person_hand_thumb"}) {
     const int id = mj_name2id(m.get(), mjOBJ_GEOM, g);
     ASSERT_GE(id, 0) << g;
     EXPECT_EQ(m->geom_type[id], mjGEOM_CAPSULE) << g;
+    EXPECT_EQ(m->geom_bodyid[id], hand) << g;
+    if (std::string(g).find("thumb") != std::string::npos) continue;
+    // Across the hand (its local z): the capsules' axes run along x.
+    lo = std::min(lo, m->geom_pos[3 * id + 2] - m->geom_size[3 * id]);
+    hi = std::max(hi, m->geom_pos[3 * id + 2] + m->geom_size[3 * id]);
   }
+  EXPECT_NEAR(hi - lo, DefaultConfig().person.hand_width_m, 0.002);
   EXPECT_GE(mj_name2id(m.get(), mjOBJ_GEOM, "person_shoulder"), 0);
 }
 

@@ -33,7 +33,7 @@ struct ParticipantAction {
 struct Feeling {
   double time_s = 0.0;            // [s]
   RegionForces force_n{};         // on each body region, kBodyRegions' order [N]
-  double sleeve_speed_mps = 0.0;  // how fast the sleeve moves along the arm [m/s]
+  double sleeve_speed_mps = 0.0;  // how fast the sleeve slides over the skin [m/s]
   double push_rad = 0.0;          // how far the arm is pushed from the angles it holds [rad]
 };
 
@@ -44,6 +44,8 @@ class SimulatedParticipant {
   static constexpr double kPainSendDelayS = 0.1;
   // The felt force at which the sleeve touches the arm, for the comfortable speed [N].
   static constexpr double kTouchN = 1.0;
+  // Discomfort gaps up to this long do not break a dwell (a contact flickering) [s].
+  static constexpr double kFeltGapS = 0.1;
 
   explicit SimulatedParticipant(const TrialSpec& trial);
 
@@ -66,8 +68,8 @@ class SimulatedParticipant {
   // estimate (a snag that does not touch the arm is not felt) [N]; drives the baseline emergency
   // stop.
   void OnForce(double time_s, double force_n);
-  // The comfort model (participant.comfort, when enabled): discomfort felt without a break for
-  // dwell_s is typed as a pain report. The person asks for gentler motion when prompted; at the
+  // The comfort model (participant.comfort, when enabled): discomfort felt for dwell_s, gaps up
+  // to kFeltGapS bridged, is typed as a pain report. The person asks for gentler motion when prompted; at the
   // speed check they say it is fine unless it still hurts while the robot holds. A new report
   // needs a new dwell after that exchange. Ignored while a scheduled report's exchange runs.
   void OnFeel(const Feeling& f);
@@ -108,6 +110,7 @@ class SimulatedParticipant {
   int current_pain_ = -1;       // pain report whose replies are running, kFeltPain, -1 none
   static constexpr int kFeltPain = -2;  // current_pain_: a report the comfort model raised
   double uncomfortable_since_s_ = -1.0;  // start of the discomfort felt now, -1 none [s]
+  double last_hurt_s_ = -1.0;            // the last period with discomfort, -1 none [s]
   double felt_quiet_until_s_ = -1.0;     // no felt report before this (a reply is on its way) [s]
   bool hurts_now_ = false;               // discomfort in the last Feeling
   int gentler_left_ = 0;

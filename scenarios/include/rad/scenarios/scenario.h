@@ -119,7 +119,7 @@ struct RegionTolerances {
 // a schedule. Discomfort is any of: a region's force above its tolerance, the sleeve sliding
 // along the arm faster than the comfortable speed while it touches the arm, a joint of the arm
 // pushed further than max_push_rad from the angle the person holds (their posture). Felt
-// without a break for dwell_s, it is typed as a pain report through the chatbot.
+// for dwell_s (gaps up to 0.1 s bridged), it is typed as a pain report through the chatbot.
 struct ComfortSpec {
   bool enabled = false;
   RegionTolerances tolerance_n;

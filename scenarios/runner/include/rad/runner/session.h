@@ -41,7 +41,7 @@ struct WorldReport {
   // (SimBackend::PersonForces) [N]
   double person_force_n = 0.0;
   RegionForces person_forces_n{};  // the same per body region (kBodyRegions) [N]
-  double cuff_speed_mps = 0.0;     // SimBackend::CuffSpeed [m/s]
+  double sliding_speed_mps = 0.0;  // SimBackend::SkinSlidingSpeed [m/s]
   double person_push_rad = 0.0;    // SimBackend::PersonPush [rad]
   int holding = -1;  // the snag holding the fabric, -1 none (SimBackend::HoldingSnag)
 };

@@ -59,6 +59,9 @@ class PersonForceMeter {
   }
   // Magnitude of each region's force [N].
   [[nodiscard]] const RegionForces& magnitudes() const { return magnitudes_; }
+  // The fastest a sleeve or robot geom slid over the skin at a contact of the last sum, across
+  // the contact normal [m/s]; 0 without contacts.
+  [[nodiscard]] double sliding_speed_mps() const { return sliding_speed_mps_; }
   // Number of contacts counted in the last sum, per region.
   [[nodiscard]] const std::array<int, kBodyRegionCount>& contacts() const { return contacts_; }
 
@@ -70,6 +73,7 @@ class PersonForceMeter {
   std::array<Eigen::Vector3d, kBodyRegionCount> vectors_{};
   RegionForces magnitudes_{};
   std::array<int, kBodyRegionCount> contacts_{};
+  double sliding_speed_mps_ = 0.0;
 };
 
 }  // namespace rad::sim

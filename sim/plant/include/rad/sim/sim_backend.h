@@ -90,8 +90,9 @@ class SimBackend final : public ArmBackend {
   [[nodiscard]] Eigen::Vector3d TcpPosition() const;
   [[nodiscard]] Eigen::Vector3d CuffPosition() const;
   [[nodiscard]] Eigen::Vector3d RingPosition(int ring) const;
-  // How fast the cuff moves, world frame [m/s]: the sleeve's speed along a still arm.
-  [[nodiscard]] double CuffSpeed() const;
+  // How fast the sleeve (or the robot) slid over the skin after the last Write, at the fastest
+  // of its contacts with the person [m/s] (PersonForceMeter::sliding_speed_mps).
+  [[nodiscard]] double SkinSlidingSpeed() const { return person_forces_.sliding_speed_mps(); }
   // How far the arm is pushed from the angles its muscles hold (posture plus motions): the
   // largest deflection over the person's joints [rad].
   [[nodiscard]] double PersonPush() const;
