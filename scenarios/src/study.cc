@@ -124,6 +124,7 @@ std::vector<std::string> LeafKeys(const FieldTable<S>& table) {
   std::vector<FieldDoc> rows;
   table.Document(S{}, "", &rows);
   std::vector<std::string> out;
+  out.reserve(rows.size());
   for (const FieldDoc& r : rows) out.push_back(r.key);
   return out;
 }
@@ -544,7 +545,8 @@ std::vector<TrialSet> StudySets(const StudySpec& spec, int first, int count) {
       const std::string id = StudyTrialId(i);
       t["id"] = id;
       t["seed"] = SplitMix(spec.seed + 7919ULL * static_cast<std::uint64_t>(i + 1)) % 1000000007ULL;
-      for (const auto& [key, value] : d.participant) SetDotted(t["participant"], key, Scalar(value));
+      for (const auto& [key, value] : d.participant)
+        SetDotted(t["participant"], key, Scalar(value));
       // A strategy that never retracts (human, pain, baseline): the same snag is one the person
       // frees (when asked, or on their own without prompts), as a retraction would elsewhere.
       const bool retracts =

@@ -156,8 +156,8 @@ std::string FormatEventsLog(const std::vector<Event>& events, const std::vector<
       [&](const Event& e) { out += Stamp(e.time_s) + FormatEvent(e, context) + "\n"; },
       [&](const ChatLine& c) {
         out += Stamp(c.time_s) +
-               (c.speaker == "robot" ? "robot says: \"" : "participant types: \"") + c.text +
-               "\"" + (c.felt.empty() ? "" : " (felt: " + c.felt + ")") + "\n";
+               (c.speaker == "robot" ? "robot says: \"" : "participant types: \"") + c.text + "\"" +
+               (c.felt.empty() ? "" : " (felt: " + c.felt + ")") + "\n";
       });
   return out;
 }

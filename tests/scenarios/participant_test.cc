@@ -317,8 +317,8 @@ TEST(ParticipantComfortTest, OffByDefaultAndScheduledReportsTakePrecedence) {
   for (int k = 0; k <= 50; ++k) off.OnFeel(Felt(0.1 * k, 500.0));
   EXPECT_TRUE(off.pending().empty());
 
-  SimulatedParticipant p(Trial("pain", "    pain: [{at: {path_fraction: 0.5}, finally: speed_ok}]\n",
-                               kSensitiveForearm));
+  SimulatedParticipant p(Trial(
+      "pain", "    pain: [{at: {path_fraction: 0.5}, finally: speed_ok}]\n", kSensitiveForearm));
   p.OnProgress(5.0, 0.6);
   ASSERT_EQ(p.Poll(100.0).size(), 1u);
   // The scheduled report's exchange runs: what is felt meanwhile is not reported on top.

@@ -1,7 +1,6 @@
 #include "rad/sim/person_forces.h"
 
 #include <Eigen/Geometry>
-
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -14,7 +13,8 @@ bool StartsWith(const char* name, std::string_view prefix) {
 }
 
 // Velocity of the point `p` (world) moving with `body` [m/s], from the last forward pass.
-Eigen::Vector3d PointVelocity(const mjModel* m, const mjData* d, int body, const Eigen::Vector3d& p) {
+Eigen::Vector3d PointVelocity(const mjModel* m, const mjData* d, int body,
+                              const Eigen::Vector3d& p) {
   mjtNum v[6];  // rotation then translation at the body's origin, world frame
   mj_objectVelocity(m, d, mjOBJ_BODY, body, v, 0);
   const Eigen::Vector3d omega(v[0], v[1], v[2]);
@@ -97,8 +97,7 @@ void PersonForceMeter::AddContacts(const mjModel* m, const mjData* d) {
     const int toucher = person == b1 ? b2 : b1;
     const Eigen::Vector3d slip = PointVelocity(m, d, toucher, p) - PointVelocity(m, d, person, p);
     const Eigen::Vector3d normal(c.frame[0], c.frame[1], c.frame[2]);
-    sliding_speed_mps_ =
-        std::max(sliding_speed_mps_, (slip - slip.dot(normal) * normal).norm());
+    sliding_speed_mps_ = std::max(sliding_speed_mps_, (slip - slip.dot(normal) * normal).norm());
   }
 }
 

@@ -62,9 +62,9 @@ Eigen::Matrix3d Rz(double a) { return Eigen::AngleAxisd(a, Eigen::Vector3d::Unit
 
 // The hand in its own frame (x from the wrist to the fingertips, the palm facing -y, the thumb
 // on +z), all capsules (capsule-capsule is the cheapest test MuJoCo has, boxes cost several times
-// more against the sleeve's threads): the palm and the fingers each as two at their edges, the thumb at
-// the palm's edge pointing a little out (or laid along the palm, tucked in); a fist rolls the
-// fingers under the palm, across it.
+// more against the sleeve's threads): the palm and the fingers each as two at their edges, the
+// thumb at the palm's edge pointing a little out (or laid along the palm, tucked in); a fist rolls
+// the fingers under the palm, across it.
 std::string HandGeoms(const PersonConfig& p, bool detailed) {
   const double lh = p.hand_length_m;
   if (!detailed) {  // a flat hand as one capsule, fingers together

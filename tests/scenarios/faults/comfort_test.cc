@@ -104,9 +104,9 @@ TEST(Comfort, TooFastAtFullSpeedAndTheStrategySlowsDownUntilItIsNot) {
 }
 
 TEST(Comfort, ASensitiveHandReportsWhatPressesOnItAndTheRobotHolds) {
-  const TrialResult r = RunOnly(
-      ComfortSet("comfort_hand", "{enabled: true, tolerance_n: {hand: 4}, dwell_s: 0.3}"),
-      "comfort_hand");
+  const TrialResult r =
+      RunOnly(ComfortSet("comfort_hand", "{enabled: true, tolerance_n: {hand: 4}, dwell_s: 0.3}"),
+              "comfort_hand");
   ASSERT_TRUE(r.error.empty()) << r.error;
   const auto reports = FeltReports(r);
   ASSERT_FALSE(reports.empty());

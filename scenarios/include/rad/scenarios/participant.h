@@ -69,9 +69,10 @@ class SimulatedParticipant {
   // stop.
   void OnForce(double time_s, double force_n);
   // The comfort model (participant.comfort, when enabled): discomfort felt for dwell_s, gaps up
-  // to kFeltGapS bridged, is typed as a pain report. The person asks for gentler motion when prompted; at the
-  // speed check they say it is fine unless it still hurts while the robot holds. A new report
-  // needs a new dwell after that exchange. Ignored while a scheduled report's exchange runs.
+  // to kFeltGapS bridged, is typed as a pain report. The person asks for gentler motion when
+  // prompted; at the speed check they say it is fine unless it still hurts while the robot holds. A
+  // new report needs a new dwell after that exchange. Ignored while a scheduled report's exchange
+  // runs.
   void OnFeel(const Feeling& f);
   // What the participant feels as discomfort now: empty when nothing, else the cause in words
   // with figures ("forearm 23.4 N over 20 N").
@@ -105,9 +106,9 @@ class SimulatedParticipant {
   std::vector<bool> handed_over_;  // snags the participant has handed over to the robot
   std::vector<bool> pain_done_;
   int holding_snag_ = -1;
-  int last_holding_snag_ = -1;  // the last snag reported holding, -1 none yet
-  int current_snag_ = -1;       // scheduled snag being dealt with
-  int current_pain_ = -1;       // pain report whose replies are running, kFeltPain, -1 none
+  int last_holding_snag_ = -1;          // the last snag reported holding, -1 none yet
+  int current_snag_ = -1;               // scheduled snag being dealt with
+  int current_pain_ = -1;               // pain report whose replies are running, kFeltPain, -1 none
   static constexpr int kFeltPain = -2;  // current_pain_: a report the comfort model raised
   double uncomfortable_since_s_ = -1.0;  // start of the discomfort felt now, -1 none [s]
   double last_hurt_s_ = -1.0;            // the last period with discomfort, -1 none [s]

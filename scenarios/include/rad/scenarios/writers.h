@@ -32,7 +32,8 @@ struct ChatLine {
   double time_s = 0.0;  // [s]
   std::string speaker;  // "robot" or "participant"
   std::string text;
-  std::string felt = {};  // a report the comfort model raised: what hurt ("forearm 23.4 N over 20 N")
+  std::string felt =
+      {};  // a report the comfort model raised: what hurt ("forearm 23.4 N over 20 N")
 };
 
 // One readable line per event (and per chat line), in time order.

@@ -43,7 +43,7 @@ struct WorldReport {
   RegionForces person_forces_n{};  // the same per body region (kBodyRegions) [N]
   double sliding_speed_mps = 0.0;  // SimBackend::SkinSlidingSpeed [m/s]
   double person_push_rad = 0.0;    // SimBackend::PersonPush [rad]
-  int holding = -1;  // the snag holding the fabric, -1 none (SimBackend::HoldingSnag)
+  int holding = -1;                // the snag holding the fabric, -1 none (SimBackend::HoldingSnag)
 };
 
 // What the person feels of the forces per region: the load on the whole arm, their sum [N].
