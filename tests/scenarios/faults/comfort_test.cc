@@ -92,15 +92,6 @@ TEST(Comfort, TooFastAtFullSpeedAndTheStrategySlowsDownUntilItIsNot) {
   }
   EXPECT_GT(fastest_after, 0.0);
   EXPECT_LE(fastest_after, kComfortableMps);
-
-  // A person at ease with faster sliding says nothing.
-  const TrialResult calm = RunOnly(
-      ComfortSet("comfort_calm", "{enabled: true, comfortable_speed_mps: 0.12, dwell_s: 0.3}"),
-      "comfort_calm");
-  ASSERT_TRUE(calm.error.empty()) << calm.error;
-  EXPECT_TRUE(FeltReports(calm).empty());
-  EXPECT_EQ(Count(calm, EventType::kSpeedChanged), 0);
-  EXPECT_EQ(calm.summary.outcome, "completed");
 }
 
 TEST(Comfort, ASensitiveHandReportsWhatPressesOnItAndTheRobotHolds) {
@@ -121,13 +112,18 @@ TEST(Comfort, ASensitiveHandReportsWhatPressesOnItAndTheRobotHolds) {
   EXPECT_EQ(pain_prompts, static_cast<int>(reports.size()));
   EXPECT_TRUE(r.summary.outcome == "completed" || r.summary.outcome == "aborted")
       << r.summary.outcome;
+}
 
-  // The same trial with the default tolerances (ISO/TS 15066's limits): nothing to report.
-  const TrialResult iso =
-      RunOnly(ComfortSet("comfort_iso", "{enabled: true, dwell_s: 0.3}"), "comfort_iso");
-  ASSERT_TRUE(iso.error.empty()) << iso.error;
-  EXPECT_TRUE(FeltReports(iso).empty());
-  EXPECT_EQ(iso.summary.outcome, "completed");
+// The same dressing for a person at ease with faster sliding and with the default tolerances
+// (ISO/TS 15066's limits): nothing to report, no slow-down.
+TEST(Comfort, NothingToReportWithinTheDefaultLimitsAndAFasterComfortableSpeed) {
+  const TrialResult r = RunOnly(
+      ComfortSet("comfort_calm", "{enabled: true, comfortable_speed_mps: 0.12, dwell_s: 0.3}"),
+      "comfort_calm");
+  ASSERT_TRUE(r.error.empty()) << r.error;
+  EXPECT_TRUE(FeltReports(r).empty());
+  EXPECT_EQ(Count(r, EventType::kSpeedChanged), 0);
+  EXPECT_EQ(r.summary.outcome, "completed");
 }
 
 }  // namespace
