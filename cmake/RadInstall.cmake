@@ -42,6 +42,7 @@ install(DIRECTORY ${PROJECT_SOURCE_DIR}/hw/config/ DESTINATION ${CMAKE_INSTALL_D
 install(PROGRAMS ${PROJECT_SOURCE_DIR}/scripts/plot_trial.py ${PROJECT_SOURCE_DIR}/scripts/plot_study.py
   DESTINATION ${CMAKE_INSTALL_DATADIR}/rad/scripts)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/scenarios/paper/ DESTINATION ${CMAKE_INSTALL_DATADIR}/rad/paper)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/scenarios/emergent/ DESTINATION ${CMAKE_INSTALL_DATADIR}/rad/emergent)
 install(FILES ${PROJECT_SOURCE_DIR}/results/reference/paper.yaml
   DESTINATION ${CMAKE_INSTALL_DATADIR}/rad/reference)
 

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Sets up the machine, builds rad and runs every test. Exits non-zero on any failure.
-#   ./scripts/test.sh                     the whole suite (Release build in build/)
+#   ./scripts/test.sh                     the whole suite (Release build in build/) but for the
+#                                         longer experiment runs (label experiment)
 #   ./scripts/test.sh --sanitize          the same under AddressSanitizer + UBSan (build-asan/),
 #                                         but for the two wall-clock timing runs, the two long
 #                                         physics runs (label long) and three repeats (label
@@ -60,9 +61,12 @@ if [ "$sanitize" -eq 1 ]; then
   # repeat at length what shorter instrumented tests cover; all four run in the normal suite.
   # Label repeat: runs whose instrumented form only repeats code other instrumented tests cover
   # (byte-identical outputs across --jobs, rad diff of four runs, the study as a Slurm job array).
-  ctest_args+=(-LE "realtime|long|repeat")
+  ctest_args+=(-LE "realtime|long|repeat|experiment")
 else
   ./scripts/build.sh
+  # Label experiment: longer runs of what a shorter test checks (rad paper --emergent over all
+  # 40 participants); `ctest --test-dir build -L experiment` runs them.
+  ctest_args+=(-LE "experiment")
 fi
 cd "${BUILD_DIR:-build}"
 ctest "${ctest_args[@]}"

@@ -10,7 +10,11 @@ namespace {
 
 DataPaths FromSourceTree() {
   const std::string root = RAD_SOURCE_DIR;
-  return {RAD_MODELS_DIR, RAD_HW_CONFIG_DIR, root + "/scripts", root + "/scenarios/paper",
+  return {RAD_MODELS_DIR,
+          RAD_HW_CONFIG_DIR,
+          root + "/scripts",
+          root + "/scenarios/paper",
+          root + "/scenarios/emergent",
           root + "/results/reference/paper.yaml"};
 }
 
@@ -28,8 +32,8 @@ std::string InstalledShare() {
 DataPaths Resolve() {
   const std::string share = InstalledShare();
   if (share.empty() || !std::filesystem::is_directory(share + "/models")) return FromSourceTree();
-  return {share + "/models", share + "/hw", share + "/scripts", share + "/paper",
-          share + "/reference/paper.yaml"};
+  return {share + "/models", share + "/hw",       share + "/scripts",
+          share + "/paper",  share + "/emergent", share + "/reference/paper.yaml"};
 }
 
 }  // namespace

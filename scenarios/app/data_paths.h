@@ -12,6 +12,7 @@ struct DataPaths {
   std::string hw_config;  // franka.yaml, seated_pose.yaml
   std::string scripts;    // plot_trial.py, plot_study.py
   std::string paper;      // the four trial sets of the paper
+  std::string emergent;   // the same four protocols with no injected hazards
   std::string reference;  // the paper's published figures (paper.yaml)
 };
 

@@ -262,12 +262,20 @@ void AddRunCommands(CLI::App& app, Handler* handler) {
 
   auto paper_args = std::make_shared<RunArgs>();
   paper_args->out = "results/paper";
+  auto emergent = std::make_shared<bool>(false);
   CLI::App* paper = app.add_subcommand(
       "paper", "Replay the paper's four trial sets and compare the tables with the published ones");
   AddCommonOptions(paper, paper_args.get());
-  paper->callback([paper_args, handler] {
-    *handler = [paper_args] {
-      const std::string dir = Data().paper + "/";
+  paper->add_flag("--emergent", *emergent,
+                  "The same four protocols with no injected snags and no scheduled pain "
+                  "(scenarios/emergent/): every hazard arises in the simulation; default --out "
+                  "results/emergent");
+  paper->callback([paper_args, emergent, paper, handler] {
+    *handler = [paper_args, emergent, paper] {
+      const std::string dir = (*emergent ? Data().emergent : Data().paper) + "/";
+      if (paper->count("--out") == 0) {
+        paper_args->out = *emergent ? "results/emergent" : "results/paper";
+      }
       std::vector<std::string> files;
       for (const char* name : {"human_intervention", "autonomous_recovery", "pain", "baseline"}) {
         files.push_back(dir + name + ".yaml");

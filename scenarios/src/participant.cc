@@ -127,6 +127,14 @@ void SimulatedParticipant::OnPrompt(double t, PromptKind kind) {
       DropReplies();
       current_snag_ = SnagForPrompt();
       if (current_snag_ >= 0) snag_handled_[current_snag_] = true;
+      if (current_snag_ < 0) {
+        // Nothing scheduled holds it: the sleeve caught on the arm. Where it holds is where it
+        // presses hardest.
+        const auto most = std::max_element(last_felt_n_.begin(), last_felt_n_.end());
+        caught_region_ = *most > 0.0 ? static_cast<int>(most - last_felt_n_.begin()) : -1;
+        Say(t, freeing_tries_ >= kFreeingTries ? "abort" : "snag_assist", true);
+        break;
+      }
       const SnagResponse r =
           current_snag_ >= 0 ? trial_.snags[current_snag_].response : SnagResponse::kAssist;
       // Asked again about a snag neither they nor the robot could free: they end the task.
@@ -203,7 +211,28 @@ void SimulatedParticipant::OnEvent(const Event& e) {
       break;
     case EventType::kRequestReceived: {
       const auto& p = *e.As<ev::RequestReceived>();
-      if (!p.acted || p.request != Request::kSnagAssist || current_snag_ < 0) break;
+      if (!p.acted && p.request == Request::kReportPain && current_pain_ == kFeltPain) {
+        // Not taken up where the robot is (a snag prompt, say): the exchange is over; if it
+        // still hurts, a new dwell raises a new report.
+        current_pain_ = -1;
+        uncomfortable_since_s_ = -1.0;
+        break;
+      }
+      if (!p.acted || p.request != Request::kSnagAssist) break;
+      if (current_snag_ < 0) {
+        // The robot yields: the participant moves the caught part, then says it is done.
+        ++freeing_tries_;
+        const double fixing = trial_.participant.fixing_time_s;
+        ParticipantAction move;
+        move.kind = ParticipantAction::Kind::kMoveArm;
+        move.time_s = t;
+        move.region = caught_region_ >= 0 ? caught_region_ : RegionIndex(BodyRegion::kHand);
+        move.fraction = trial_.participant.freeing_fraction;
+        move.duration_s = fixing;
+        Schedule(move);
+        Say(t + fixing, "snag_fixed", false);
+        break;
+      }
       // The robot yields: the participant works on the fabric.
       const SnagSpec& s = trial_.snags[current_snag_];
       const double fixing =
@@ -304,6 +333,7 @@ std::string SimulatedParticipant::Discomfort(const Feeling& f) const {
 }
 
 void SimulatedParticipant::OnFeel(const Feeling& f) {
+  last_felt_n_ = f.force_n;
   if (finished_ || !trial_.participant.comfort.enabled) return;
   const std::string cause = Discomfort(f);
   // Contacts come and go from one period to the next: a sensation outlasts a gap shorter than

@@ -470,7 +470,8 @@ std::string FormatComparison(const std::vector<ComparisonRow>& rows) {
       "that defines a potential snag, scheduled pain reports), so matching the paper shows the "
       "protocol was run. measured: the figure comes out of the simulation (peak forces, times set "
       "by the robot's motion, retraction cycles, what the participant feels). "
-      "results/reference/paper.yaml says which is which.\n";
+      "results/reference/paper.yaml says which is which; in a set with no injected snag and no "
+      "scheduled pain report (scenarios/emergent/) every figure is measured.\n";
   return out;
 }
 
@@ -518,7 +519,8 @@ TrialSummary WriteTrialOutputs(const std::filesystem::path& dir, const TrialSet&
 std::vector<ComparisonRow> WriteRunOutputs(const std::filesystem::path& dir,
                                            const std::vector<SetSummary>& sets,
                                            const FirstSnagEvents& first_snag,
-                                           const std::string& reference_path) {
+                                           const std::string& reference_path,
+                                           const std::vector<std::string>& unscripted) {
   const std::vector<Table> tables = BuildTables(sets, first_snag);
   WriteFileAtomic(dir / "tables.md", "# Tables\n\n" + FormatTablesMarkdown(tables));
   WriteFileAtomic(dir / "tables.csv", FormatTablesCsv(tables));
@@ -527,6 +529,12 @@ std::vector<ComparisonRow> WriteRunOutputs(const std::filesystem::path& dir,
   if (reference_path.empty()) return {};
   std::vector<ComparisonRow> rows =
       Compare(FiguresJson(sets, first_snag), LoadYamlFile(reference_path), reference_path);
+  for (ComparisonRow& r : rows) {
+    const std::string table = r.figure.substr(0, r.figure.find('.'));
+    if (std::find(unscripted.begin(), unscripted.end(), table) != unscripted.end()) {
+      r.origin = "measured";
+    }
+  }
   WriteFileAtomic(dir / "comparison.md", FormatComparison(rows));
   return rows;
 }

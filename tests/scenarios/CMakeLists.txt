@@ -8,6 +8,8 @@ rad_add_test(scenarios_test
 if(TARGET rad)
   file(GLOB paper_sets ${PROJECT_SOURCE_DIR}/scenarios/paper/*.yaml)
   add_test(NAME rad_validate_paper_sets COMMAND rad validate ${paper_sets})
+  file(GLOB emergent_sets ${PROJECT_SOURCE_DIR}/scenarios/emergent/*.yaml)
+  add_test(NAME rad_validate_emergent_sets COMMAND rad validate ${emergent_sets})
   add_test(NAME rad_validate_reports_location
     COMMAND ${CMAKE_COMMAND} -DRAD=$<TARGET_FILE:rad>
             -DBAD=${CMAKE_CURRENT_SOURCE_DIR}/data/bad_scenario.yaml

@@ -218,6 +218,34 @@ TEST(ParticipantTest, TyposAreSeededAndKeepTheLetters) {
   EXPECT_EQ(clean.Type("snag_fixed"), "the fabric is free now");
 }
 
+// Fabric the arm holds by itself (no scheduled snag): the participant straightens the part that
+// feels the most force, says it is done, and after two tries asks to abort.
+TEST(ParticipantTest, FreesFabricTheArmHoldsByMovingThenGivesUp) {
+  SimulatedParticipant p(Trial("human", "", ", freeing_fraction: 0.4"));
+  Feeling f;
+  f.time_s = 20.0;
+  f.force_n[RegionIndex(BodyRegion::kElbow)] = 30.0;
+  f.force_n[RegionIndex(BodyRegion::kForearm)] = 5.0;
+  p.OnFeel(f);
+  for (int attempt = 0; attempt < SimulatedParticipant::kFreeingTries; ++attempt) {
+    const double t = 21.0 + 20.0 * attempt;
+    p.OnEvent(PromptAt(t, PromptKind::kSnagAssistOrAbort));
+    EXPECT_EQ(p.Poll(100.0).at(0).situation, "snag_assist");
+    p.OnEvent(Ack(t + 3.0, Request::kSnagAssist));
+    const std::vector<ParticipantAction> a = p.Poll(100.0);
+    ASSERT_EQ(a.size(), 2u);
+    EXPECT_EQ(a[0].kind, Kind::kMoveArm);
+    EXPECT_EQ(a[0].region, RegionIndex(BodyRegion::kElbow));
+    EXPECT_DOUBLE_EQ(a[0].fraction, 0.4);
+    EXPECT_DOUBLE_EQ(a[0].duration_s, 3.0);  // the fixing time
+    EXPECT_DOUBLE_EQ(a[0].time_s, t + 3.0);
+    EXPECT_EQ(a[1].situation, "snag_fixed");
+    EXPECT_DOUBLE_EQ(a[1].time_s, t + 6.0 + 8 / 10.0);  // "fixed it": 8 characters
+  }
+  p.OnEvent(PromptAt(80.0, PromptKind::kSnagAssistOrAbort));
+  EXPECT_EQ(p.Poll(200.0).at(0).situation, "abort");
+}
+
 // A feeling of `forearm_n` on the forearm only, the sleeve at `speed_mps`, the arm pushed `push`.
 Feeling Felt(double t, double forearm_n, double speed_mps = 0.0, double push_rad = 0.0) {
   Feeling f;
@@ -293,6 +321,19 @@ TEST(ParticipantComfortTest, AFlickeringContactKeepsTheDwellAndALongGapBreaksIt)
   for (int k = 1; k <= 200; ++k) q.OnFeel(Felt(10.4 + 0.001 * k, 0.0));
   for (int k = 1; k <= 400; ++k) q.OnFeel(Felt(10.6 + 0.001 * k, 25.0));
   EXPECT_TRUE(q.pending().empty());
+}
+
+TEST(ParticipantComfortTest, AReportTheRobotIgnoresEndsTheExchange) {
+  SimulatedParticipant p(Trial("pain", "", kSensitiveForearm));
+  for (int k = 0; k <= 50; ++k) p.OnFeel(Felt(10.0 + 0.01 * k, 30.0));
+  ASSERT_EQ(p.Poll(100.0).size(), 1u);
+  // Sent during a snag prompt, where the robot does not take pain reports.
+  p.OnEvent(E(11.3, ev::RequestReceived{Request::kReportPain, false}));
+  for (int k = 0; k <= 49; ++k) p.OnFeel(Felt(11.3 + 0.01 * k, 30.0));
+  EXPECT_TRUE(p.pending().empty());  // a new dwell first
+  p.OnFeel(Felt(11.8, 30.0));
+  ASSERT_EQ(p.pending().size(), 1u);
+  EXPECT_EQ(p.pending()[0].situation, "pain");
 }
 
 TEST(ParticipantComfortTest, SpeedAndPushLimitsAndTheirCauses) {

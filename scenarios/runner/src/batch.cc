@@ -3,6 +3,7 @@
 #include <malloc.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cstdio>
@@ -116,14 +117,25 @@ std::vector<scenarios::ComparisonRow> WriteRun(const std::vector<SetResult>& set
                              scenarios::FormatVerificationTable(verdicts, properties));
   std::vector<scenarios::SetSummary> summaries;
   scenarios::FirstSnagEvents first;
+  std::vector<std::string> unscripted;  // sets nothing was injected into or scheduled for
   for (const auto& s : sets) {
     summaries.push_back(s.summary);
+    const bool scripted = std::any_of(s.trials.begin(), s.trials.end(), [](const auto* t) {
+      return !t->snags.empty() || !t->pain.empty();
+    });
+    if (!scripted) {
+      unscripted.push_back(s.set->name);
+      // Table 2's intervals come from the human-intervention set's first assisted snag.
+      if (s.summary.kind == scenarios::TableKind::kHumanIntervention) {
+        unscripted.emplace_back("first_snag");
+      }
+    }
     if (first.found || s.summary.kind != scenarios::TableKind::kHumanIntervention) continue;
     for (std::size_t i = 0; i < s.trials.size() && !first.found; ++i) {
       first = scenarios::FindFirstAssistedSnag(s.trials[i]->id, s.results[i].record.events);
     }
   }
-  return scenarios::WriteRunOutputs(out_dir, summaries, first, reference);
+  return scenarios::WriteRunOutputs(out_dir, summaries, first, reference, unscripted);
 }
 
 }  // namespace rad::runner

@@ -212,6 +212,10 @@ void Session::ApplyAndSample(const ArmState& state) noexcept {
   while (commands_->Pop(&c)) {
     if (c.kind == WorldCommand::Kind::kEmergencyStop) {
       sim_.PressEmergencyStop();
+    } else if (c.kind == WorldCommand::Kind::kMovePerson) {
+      if (c.region >= 0 && c.region < kBodyRegionCount) {
+        sim_.MovePersonTowardNeutral(kBodyRegions[c.region].region, c.fraction, c.duration_s);
+      }
     } else if (c.snag >= 0 && c.snag < num_snags_) {
       sim_.ReleaseSnag(c.snag);
     }
@@ -319,10 +323,13 @@ void Session::Converse(double time_s) {
         Say(t, a.text, a.cause);
         break;
       case ParticipantAction::Kind::kFreeSnag:
-        commands_->Push({WorldCommand::Kind::kReleaseSnag, a.snag});
+        commands_->Push({WorldCommand::Kind::kReleaseSnag, a.snag, -1, 0.0, 0.0});
         break;
       case ParticipantAction::Kind::kPressEmergencyStop:
-        commands_->Push({WorldCommand::Kind::kEmergencyStop, -1});
+        commands_->Push({WorldCommand::Kind::kEmergencyStop, -1, -1, 0.0, 0.0});
+        break;
+      case ParticipantAction::Kind::kMoveArm:
+        commands_->Push({WorldCommand::Kind::kMovePerson, -1, a.region, a.fraction, a.duration_s});
         break;
     }
   }

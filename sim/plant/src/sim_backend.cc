@@ -37,10 +37,28 @@ void SimBackend::Configure() {
   last_error_.clear();
   try {
     posture_ = ResolvePosture(config_);
+    SimConfig neutral_config = config_;
+    neutral_config.person.posture = "neutral";
+    neutral_rad_ = {};
+    try {
+      const Posture n = ResolvePosture(neutral_config);
+      const std::array<double, 6> from{
+          posture_.shoulder_abduction_deg,         posture_.shoulder_horizontal_flexion_deg,
+          posture_.shoulder_internal_rotation_deg, posture_.elbow_flexion_deg,
+          posture_.forearm_pronation_deg,          posture_.wrist_flexion_deg};
+      const std::array<double, 6> to{
+          n.shoulder_abduction_deg,         n.shoulder_horizontal_flexion_deg,
+          n.shoulder_internal_rotation_deg, n.elbow_flexion_deg,
+          n.forearm_pronation_deg,          n.wrist_flexion_deg};
+      for (int i = 0; i < 6; ++i) neutral_rad_[i] = (to[i] - from[i]) * M_PI / 180.0;
+    } catch (const ConfigError&) {
+      // A library without a neutral posture: freeing moves nothing.
+    }
     xml_ = AssembleScene(config_, posture_, &placement_, &model_);
   } catch (const ConfigError& e) {
     throw BackendError(std::string("sim: ") + e.what());
   }
+  num_moves_ = 0;
   mjModel* m = model_.get();
   data_.reset(mj_makeData(m));
   mjData* d = data_.get();
@@ -308,7 +326,49 @@ void SimBackend::ApplyForces(double t_s) {
       }
     }
   }
+  if (running_ || estop_) {
+    for (int k = 0; k < num_moves_; ++k) {
+      const PersonMove& mv = moves_[k];
+      d->ctrl[person_act_[mv.joint]] += mv.amplitude_rad * Ramp(t, mv.start_s, mv.duration_s);
+    }
+  }
   ApplySnagForces(t, m->opt.timestep);
+}
+
+void SimBackend::MovePersonTowardNeutral(BodyRegion region, double fraction, double duration_s) {
+  // Joints in kPersonJoints' order: 0-2 shoulder, 3 elbow, 4 pronation, 5 wrist flexion.
+  std::array<bool, 6> moves{};
+  switch (region) {
+    case BodyRegion::kHand:
+      moves = {false, false, false, false, true, true};
+      break;
+    case BodyRegion::kForearm:
+      moves = {false, false, false, true, true, true};
+      break;
+    case BodyRegion::kElbow:
+      moves = {false, false, false, true, false, false};
+      break;
+    case BodyRegion::kUpperArm:
+      moves = {false, false, true, true, false, false};
+      break;
+    case BodyRegion::kShoulderTorso:
+      moves = {true, true, true, false, false, false};
+      break;
+  }
+  const double f = std::clamp(std::isfinite(fraction) ? fraction : 0.0, 0.0, 1.0);
+  const double ramp_s = std::isfinite(duration_s) ? std::max(duration_s, 1e-3) : 1.0;
+  for (int i = 0; i < 6; ++i) {
+    if (!moves[i] || neutral_rad_[i] == 0.0 || num_moves_ >= kMaxPersonMoves) continue;
+    // What earlier moves already did is not done again.
+    const double done = PersonMoves()[i];
+    moves_[num_moves_++] = {i, f * (neutral_rad_[i] - done), time_s(), ramp_s};
+  }
+}
+
+std::array<double, 6> SimBackend::PersonMoves() const {
+  std::array<double, 6> out{};
+  for (int k = 0; k < num_moves_; ++k) out[moves_[k].joint] += moves_[k].amplitude_rad;
+  return out;
 }
 
 // tau_ext = constraint forces on the arm's joints without its joint-limit forces (the real

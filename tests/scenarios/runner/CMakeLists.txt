@@ -28,6 +28,14 @@ rad_runner_test(runner_end_to_end_test SOURCES end_to_end_test.cc LIBS rad::scen
 # out (the same code paths run instrumented in the other runner tests).
 rad_runner_test(runner_determinism_test SOURCES determinism_test.cc LABELS repeat)
 rad_runner_test(runner_cli_errors_test SOURCES cli_errors_test.cc)
+# rad paper --emergent over the first 3 participants of each set (12 trials, about 20 s; label
+# long: the sanitizer suite leaves it out, the same code runs instrumented in the comfort and
+# runner tests). All 10 of each (40 trials, about a minute on two cores): label experiment, which
+# scripts/test.sh leaves out; `ctest --test-dir build -L experiment` runs it.
+rad_runner_test(runner_emergent_test SOURCES emergent_test.cc LIBS rad::scenarios LABELS long)
+add_test(NAME Emergent.TenParticipantsPerSet COMMAND runner_emergent_test)
+set_tests_properties(Emergent.TenParticipantsPerSet PROPERTIES
+  ENVIRONMENT RAD_EMERGENT_TRIALS=10 LABELS experiment TIMEOUT 900)
 rad_runner_test(runner_chat_test SOURCES chat_test.cc)
 # Two seconds of wall-clock time on the real-time loop; nothing about timing is asserted.
 rad_runner_test(runner_realtime_faults_test SOURCES realtime_faults_test.cc)

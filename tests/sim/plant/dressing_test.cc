@@ -109,6 +109,43 @@ TEST_F(Dressing, TubeStaysGatheredOnTheHandWhileTheRobotWaits) {
   }
 }
 
+// Angle at the elbow between the upper arm and the forearm: 180 straight [deg].
+double ElbowAngleDeg(const Keypoints& k) {
+  const Eigen::Vector3d up = (k.shoulder - k.elbow).normalized();
+  const Eigen::Vector3d fore = (k.wrist - k.elbow).normalized();
+  return std::acos(std::clamp(up.dot(fore), -1.0, 1.0)) * 180.0 / M_PI;
+}
+
+// Freeing fabric at the elbow, a person with a flexed elbow straightens it half way toward the
+// neutral posture's 10 degrees (45 -> 27.5 degrees of flexion) and holds it; a neutral arm has
+// nothing to straighten.
+TEST_F(Dressing, StraighteningTheElbowTowardNeutral) {
+  SimConfig c = DefaultConfig();
+  c.person.posture = "elbow_flexion";
+  SimBackend sim(c);
+  sim.Configure();
+  sim.Start();
+  PathDriver drv = MakeDressingDriver(sim, 0.0);
+  Drive(&sim, &drv, 1.0);
+  const double before = ElbowAngleDeg(sim.TrueKeypoints());
+  EXPECT_NEAR(180.0 - before, 45.0, 4.0);
+  sim.MovePersonTowardNeutral(BodyRegion::kElbow, 0.5, 1.0);
+  Drive(&sim, &drv, 3.0);
+  const double after = ElbowAngleDeg(sim.TrueKeypoints());
+  EXPECT_NEAR(180.0 - after, 27.5, 4.0);
+  EXPECT_NEAR(sim.PersonMoves()[3], -17.5 * M_PI / 180.0, 1e-9);
+  // A second move goes half of what is left, not the whole way again.
+  sim.MovePersonTowardNeutral(BodyRegion::kElbow, 0.5, 0.5);
+  EXPECT_NEAR(sim.PersonMoves()[3], -26.25 * M_PI / 180.0, 1e-9);
+
+  SimConfig n = DefaultConfig();
+  SimBackend neutral(n);
+  neutral.Configure();
+  neutral.Start();
+  neutral.MovePersonTowardNeutral(BodyRegion::kElbow, 1.0, 1.0);
+  for (double a : neutral.PersonMoves()) EXPECT_EQ(a, 0.0);
+}
+
 // A thumb pointing out catches the cuff: the force rises past the potential-snag band (15 N) from
 // the contact alone, with no injected snag, after the sleeve has settled on the hand.
 TEST_F(Dressing, TubeCuffCatchesOnAThumbPointingOut) {

@@ -20,13 +20,17 @@ struct ParticipantAction {
     kSay,                 // send `text` to the chatbot
     kFreeSnag,            // the participant's hands free scheduled snag `snag`
     kPressEmergencyStop,  // the participant presses the e-stop
+    kMoveArm,             // frees fabric caught on `region` by straightening toward relaxed
   };
   double time_s = 0.0;  // when it happens (a message: when it is sent, typing done) [s]
   Kind kind = Kind::kSay;
-  std::string situation;  // phrase key for kSay (start, snag_assist, ...)
-  std::string text;       // what is typed, typos included
-  std::string cause;      // a pain report the comfort model raised: what hurt, with figures
-  int snag = -1;          // scheduled snag index for kFreeSnag, -1 otherwise
+  std::string situation;    // phrase key for kSay (start, snag_assist, ...)
+  std::string text;         // what is typed, typos included
+  std::string cause;        // a pain report the comfort model raised: what hurt, with figures
+  int snag = -1;            // scheduled snag index for kFreeSnag, -1 otherwise
+  int region = -1;          // kMoveArm: the body region holding the fabric (kBodyRegions' index)
+  double fraction = 0.0;    // kMoveArm: of the way from the posture toward the neutral one [0, 1]
+  double duration_s = 0.0;  // kMoveArm: how long the move takes [s]
 };
 
 // What the participant feels in one control period, for the comfort model (ComfortSpec).
@@ -46,6 +50,9 @@ class SimulatedParticipant {
   static constexpr double kTouchN = 1.0;
   // Discomfort gaps up to this long do not break a dwell (a contact flickering) [s].
   static constexpr double kFeltGapS = 0.1;
+  // Asked about fabric caught with no scheduled snag behind it, the participant tries to free it
+  // by moving this many times; asked again after that, they ask to abort.
+  static constexpr int kFreeingTries = 2;
 
   explicit SimulatedParticipant(const TrialSpec& trial);
 
@@ -53,6 +60,11 @@ class SimulatedParticipant {
   void Start(double time_s);
   // One controller event, in time order.
   void OnEvent(const Event& e);
+  // Asked about a snag when no scheduled one holds or held (the fabric caught on the arm by
+  // itself), the participant helps by moving: the part that feels the most force is straightened
+  // part of the way toward the relaxed posture (participant.freeing_fraction, over
+  // fixing_time_s), then they say it is fixed, whether or not it is; after kFreeingTries such
+  // tries they ask to abort.
   // The scheduled snag holding the fabric from `time_s` on (from the world), -1 none. Prompts
   // about a snag are answered for this one; when none holds, for the one that held last (it
   // slipped free as the prompt came); before any report, for the next severe snag not yet
@@ -114,6 +126,9 @@ class SimulatedParticipant {
   double last_hurt_s_ = -1.0;            // the last period with discomfort, -1 none [s]
   double felt_quiet_until_s_ = -1.0;     // no felt report before this (a reply is on its way) [s]
   bool hurts_now_ = false;               // discomfort in the last Feeling
+  RegionForces last_felt_n_{};           // the last Feeling's forces [N]
+  int caught_region_ = -1;  // where the fabric held when last asked (largest felt force), -1
+  int freeing_tries_ = 0;   // kMoveArm attempts for fabric no scheduled snag holds
   int gentler_left_ = 0;
   bool finished_ = false;
   bool estop_pressed_ = false;

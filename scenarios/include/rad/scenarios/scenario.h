@@ -138,6 +138,9 @@ struct ParticipantSpec {
   double typing_speed_cps = 6.0;        // characters per second [1/s]
   double typo_probability = 0.0;        // per word, a letter swapped [0, 1]
   double fixing_time_s = 3.0;           // freeing a snag by hand [s]
+  // Freeing fabric the arm itself holds: how far the caught part is straightened from the
+  // posture toward the relaxed (neutral) one [fraction, 0-1].
+  double freeing_fraction = 0.5;
   double pose_error_m = 0.0;  // the pose camera's constant error for this person, any direction [m]
   ComfortSpec comfort;        // pain reports from what is felt (off: only scheduled ones)
 };

@@ -101,11 +101,14 @@ TrialSummary WriteTrialOutputs(const std::filesystem::path& dir, const TrialSet&
                                bool online = false, TrialVerdict* verdict = nullptr);
 
 // Writes DIR/{tables.md, tables.csv, tables.tex, summary.json} and, when `reference_path` is not
-// empty, DIR/comparison.md. Returns the comparison rows (empty without a reference).
-// @throws ConfigError for a malformed reference.
+// empty, DIR/comparison.md. Returns the comparison rows (empty without a reference). Figures of
+// the tables named in `unscripted` (sets with no injected snag and no scheduled pain report,
+// and `first_snag` for Table 2 when its set is one) are all `measured`: nothing in the protocol
+// fixes them. @throws ConfigError for a malformed reference.
 std::vector<ComparisonRow> WriteRunOutputs(const std::filesystem::path& dir,
                                            const std::vector<SetSummary>& sets,
                                            const FirstSnagEvents& first_snag,
-                                           const std::string& reference_path);
+                                           const std::string& reference_path,
+                                           const std::vector<std::string>& unscripted = {});
 
 }  // namespace rad::scenarios

@@ -136,8 +136,15 @@ class Session final : public hw::TickObserver {
 
  private:
   struct WorldCommand {
-    enum class Kind : std::uint8_t { kReleaseSnag, kEmergencyStop } kind = Kind::kReleaseSnag;
-    int snag = -1;
+    enum class Kind : std::uint8_t {
+      kReleaseSnag,
+      kEmergencyStop,
+      kMovePerson
+    } kind = Kind::kReleaseSnag;
+    int snag = -1;          // kReleaseSnag
+    int region = -1;        // kMovePerson: the body region holding the fabric (kBodyRegions)
+    double fraction = 0;    // kMovePerson: of the way toward the neutral posture [0, 1]
+    double duration_s = 0;  // kMovePerson [s]
   };
   struct WorldSample {
     scenarios::TimeSample head;  // without the tensions

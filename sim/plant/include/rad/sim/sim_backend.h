@@ -74,6 +74,19 @@ class SimBackend final : public ArmBackend {
   // after its fixing_time_s of help.
   void SetPersonHelping(bool helping) { helping_ = helping; }
 
+  // The person frees fabric caught on `region` by straightening: over `duration_s` from now the
+  // joints that move that part (hand: wrist flexion and pronation; forearm: those and the elbow;
+  // elbow: the elbow; upper arm: the elbow and the shoulder's rotation; shoulder/torso: the
+  // shoulder's three) go `fraction` [0, 1] of the way from the posture toward the library's
+  // `neutral` one, so never past the person's relaxed range; a neutral arm does not move. Whether
+  // that frees the fabric is the physics'. The move stays (the person holds the new angles). At
+  // most kMaxPersonMoves per trial, later ones ignored; allocation-free.
+  static constexpr int kMaxPersonMoves = 16;
+  void MovePersonTowardNeutral(BodyRegion region, double fraction, double duration_s);
+  // Angle each person joint has been moved by MovePersonTowardNeutral so far, in kPersonJoints'
+  // order, at the end of each move's ramp [rad].
+  [[nodiscard]] std::array<double, 6> PersonMoves() const;
+
   // The simulated camera (fed every tick).
   [[nodiscard]] SimPoseSource& pose_source() { return pose_; }
   // Ground truth, for logs and tests.
@@ -157,8 +170,17 @@ class SimBackend final : public ArmBackend {
   std::array<int, 6> person_act_{};
   std::array<int, 6> person_dof_{};
   std::array<int, 6> person_qpos_{};
-  std::array<int, 4> keypoint_site_{};  // hand, wrist, elbow, shoulder
-  std::array<int, 3> person_body_{};    // upper arm, forearm, hand
+  struct PersonMove {
+    int joint = 0;  // index into kPersonJoints
+    double amplitude_rad = 0.0;
+    double start_s = 0.0;  // trial time [s]
+    double duration_s = 0.0;
+  };
+  std::array<PersonMove, kMaxPersonMoves> moves_{};
+  int num_moves_ = 0;
+  std::array<double, 6> neutral_rad_{};  // the neutral posture minus this one, per joint [rad]
+  std::array<int, 4> keypoint_site_{};   // hand, wrist, elbow, shoulder
+  std::array<int, 3> person_body_{};     // upper arm, forearm, hand
   int tcp_site_ = -1;
   int cuff_site_ = -1;
   int hand_body_ = -1;
