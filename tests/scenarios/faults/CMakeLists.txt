@@ -35,3 +35,8 @@ rad_add_test(mutants_test
 rad_add_test(comfort_test
   SOURCES comfort_test.cc
   LIBS rad::runner)
+
+# Fabric the arm holds by itself, freed (or not) by the participant's own movement.
+rad_add_test(physical_release_test
+  SOURCES physical_release_test.cc
+  LIBS rad::runner)

@@ -1,0 +1,57 @@
+// Release decided by the physics: with a bent elbow (the elbow_flexion posture) and a straight
+// path, the sleeve catches at the elbow with no injected snag and the robot stops at 35 N. Asked
+// to help, the participant straightens the elbow half way toward relaxed; the fabric comes free
+// and the dressing completes. A participant who only says it is done (freeing_fraction 0) leaves
+// it caught: the robot meets it again, and the second time they are asked they end the task.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <string>
+
+#include "rad/runner/trial_runner.h"
+#include "severe_snag_trial.h"
+
+namespace rad::runner {
+namespace {
+
+TrialResult RunElbow(const std::string& name, double freeing_fraction) {
+  const std::string yaml = "set: " + name + R"(
+description: "a bent elbow catches the sleeve; the participant frees it, or does not"
+defaults:
+  mode: human
+  time_limit_s: 200
+  participant: {posture: elbow_flexion, reaction_delay_s: 1.0, typing_speed_cps: 30, fixing_time_s: 3.0, freeing_fraction: )" +
+                           std::to_string(freeing_fraction) + R"(}
+trials:
+  - id: t
+    seed: 5002
+)";
+  const scenarios::TrialSet set = scenarios::ParseTrialSet(yaml, name + ".yaml");
+  const auto models = SharedModels::Load(RAD_MODELS_DIR);
+  return RunTrial(set, set.trials[0], *models, testing::FreshRunOptions(name));
+}
+
+int Count(const TrialResult& r, EventType type) {
+  return static_cast<int>(std::count_if(r.record.events.begin(), r.record.events.end(),
+                                        [&](const Event& e) { return e.type() == type; }));
+}
+
+TEST(PhysicalRelease, StraighteningTheElbowFreesTheSleeve) {
+  const TrialResult r = RunElbow("release_straighten", 0.5);
+  ASSERT_TRUE(r.error.empty()) << r.error;
+  EXPECT_GE(Count(r, EventType::kSnagEscalated), 1);  // it did catch, with nothing injected
+  EXPECT_EQ(r.summary.outcome, "completed");
+  EXPECT_EQ(r.summary.waypoint_reached, "LSHO");
+}
+
+TEST(PhysicalRelease, SayingItIsDoneWithoutMovingLeavesItCaught) {
+  const TrialResult r = RunElbow("release_none", 0.0);
+  ASSERT_TRUE(r.error.empty()) << r.error;
+  // The same catch again after each "done", until the participant asks to end the task.
+  EXPECT_GE(Count(r, EventType::kSnagEscalated), 2);
+  EXPECT_EQ(r.summary.outcome, "aborted");
+  EXPECT_NE(r.summary.waypoint_reached, "LSHO");
+}
+
+}  // namespace
+}  // namespace rad::runner
