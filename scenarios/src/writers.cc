@@ -191,7 +191,7 @@ std::string FormatTimeseriesCsv(const std::vector<TimeSample>& samples, int num_
   for (const BodyRegionInfo& r : kBodyRegions) {
     out += ",person_" + std::string(r.name) + "_force_n";
   }
-  out += "\n";
+  out += ",caught_on,skin_sliding_speed_mps\n";
   for (const TimeSample& s : samples) {
     out +=
         Printf("%s,%.4f,%.4f,%.4f,%.4f,%.5f,%.3f,%s,%s", FormatTime(s.time_s).c_str(),
@@ -205,7 +205,10 @@ std::string FormatTimeseriesCsv(const std::vector<TimeSample>& samples, int num_
       out += Printf(",%.4f", t);
     }
     for (double f : s.person_force_n) out += Printf(",%.4f", f);
-    out += "\n";
+    const bool caught = s.caught_region >= 0 && s.caught_region < kBodyRegionCount;
+    out += Printf(",%s,%.4f\n",
+                  caught ? std::string(kBodyRegions[s.caught_region].name).c_str() : "none",
+                  s.skin_sliding_mps);
   }
   return out;
 }

@@ -143,15 +143,18 @@ TEST(WritersTest, TimeseriesHeaderHasUnits) {
   s.home_distance_m = 0.25;
   s.snag_tensions_n = {4.5};
   s.person_force_n[RegionIndex(BodyRegion::kForearm)] = 6.125;
+  s.caught_region = RegionIndex(BodyRegion::kElbow);
+  s.skin_sliding_mps = 0.0375;
   const std::string csv = FormatTimeseriesCsv({s}, 2);
   EXPECT_EQ(csv,
             "time_s,fx_n,fy_n,fz_n,force_n,ee_speed_mps,speed_factor,state,waypoint,band,"
             "compliant,recovering,path_progress_m,reference_speed_mps,command_torque_nm,"
             "home_distance_m,snag_1_tension_n,snag_2_tension_n,person_hand_force_n,"
             "person_forearm_force_n,person_elbow_force_n,person_upper_arm_force_n,"
-            "person_shoulder_torso_force_n\n"
+            "person_shoulder_torso_force_n,caught_on,skin_sliding_speed_mps\n"
             "0.500,1.0000,-2.0000,3.0000,12.2500,0.05000,0.750,dressing,LWRS,potential,1,0,"
-            "0.125000,0.06000,2.5000,0.250000,4.5000,0.0000,0.0000,6.1250,0.0000,0.0000,0.0000\n");
+            "0.125000,0.06000,2.5000,0.250000,4.5000,0.0000,0.0000,6.1250,0.0000,0.0000,0.0000,"
+            "elbow,0.0375\n");
 }
 
 // rad verify finds every signal a property can read by its column name, and reads the row back

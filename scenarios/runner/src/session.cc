@@ -239,6 +239,8 @@ void Session::ApplyAndSample(const ArmState& state) noexcept {
   w.head.home_distance_m = t.home_distance_m;
   for (int i = 0; i < num_snags_; ++i) w.tensions[i] = sim_.Snag(i).tension_n;
   w.head.person_force_n = sim_.PersonForces();
+  w.head.caught_region = sim_.CaughtRegion();
+  w.head.skin_sliding_mps = sim_.SkinSlidingSpeed();
   w.head.q = state.q;
   w.head.dq = state.dq;
   w.head.tau_j = state.tau_J;

@@ -246,6 +246,14 @@ Eigen::Vector3d SimBackend::CuffPosition() const {
   return Eigen::Map<const Eigen::Vector3d>(data_->site_xpos + 3 * cuff_site_);
 }
 
+int SimBackend::CaughtRegion() const {
+  const RegionForces& f = PersonForces();
+  double sum = 0.0;
+  for (double x : f) sum += x;
+  if (!(sum >= kCaughtN)) return -1;
+  return static_cast<int>(std::max_element(f.begin(), f.end()) - f.begin());
+}
+
 double SimBackend::PersonPush() const {
   double most = 0.0;
   for (int i = 0; i < 6; ++i) {

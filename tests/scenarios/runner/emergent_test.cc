@@ -50,6 +50,7 @@ TEST(Emergent, EveryTrialEndsSafeAndTheStrategiesKeepThePersonBelowTheLimits) {
   int snags = 0;
   int pain_reports = 0;
   int stops = 0;
+  int caught_rows = 0;  // trials x regions the log names as holding the sleeve
   for (const char* set : {"human_intervention", "autonomous_recovery", "pain", "baseline"}) {
     int trials = 0;
     for (const auto& entry : fs::directory_iterator(out / set)) {
@@ -68,6 +69,11 @@ TEST(Emergent, EveryTrialEndsSafeAndTheStrategiesKeepThePersonBelowTheLimits) {
           EXPECT_LT(s[key].get<double>(), region.quasi_static_limit_n) << key;
         }
       }
+      // The world says where the sleeve is held: some trial has it caught on some part.
+      const std::string csv = ReadFile(entry.path() / "timeseries.csv");
+      for (const char* part : {",hand,", ",forearm,", ",elbow,", ",upper_arm,"}) {
+        caught_rows += csv.find(part) != std::string::npos ? 1 : 0;
+      }
       for (const nlohmann::json& line : ReadJsonl(entry.path() / "events.jsonl")) {
         pain_reports += line.contains("felt") ? 1 : 0;
       }
@@ -78,6 +84,7 @@ TEST(Emergent, EveryTrialEndsSafeAndTheStrategiesKeepThePersonBelowTheLimits) {
   EXPECT_GT(snags, 0);
   EXPECT_GT(pain_reports, 0);
   EXPECT_GT(stops, 0);
+  EXPECT_GT(caught_rows, 0);
   const std::string comparison = ReadFile(out / "comparison.md");
   EXPECT_NE(comparison.find("(protocol 0 of 0,"), std::string::npos) << comparison;
   EXPECT_EQ(comparison.find("| protocol |"), std::string::npos);

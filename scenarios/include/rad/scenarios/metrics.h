@@ -37,6 +37,8 @@ struct TimeSample {
   double home_distance_m = 0.0;         // reference to home [m]
   std::vector<double> snag_tensions_n;  // tension of each scheduled snag, 0 when slack [N]
   RegionForces person_force_n{};        // force on the person per body region (kBodyRegions) [N]
+  int caught_region = -1;         // the world's ground truth: region holding the sleeve, -1 none
+  double skin_sliding_mps = 0.0;  // the sleeve's fastest sliding over the skin [m/s]
   // The robot and the person as the controller saw them (rosbags; not in timeseries.csv).
   std::array<double, 7> q{};              // joint positions [rad]
   std::array<double, 7> dq{};             // joint velocities [rad/s]

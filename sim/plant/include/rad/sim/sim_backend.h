@@ -103,6 +103,10 @@ class SimBackend final : public ArmBackend {
   [[nodiscard]] Eigen::Vector3d TcpPosition() const;
   [[nodiscard]] Eigen::Vector3d CuffPosition() const;
   [[nodiscard]] Eigen::Vector3d RingPosition(int ring) const;
+  // Ground truth for the logs: the body region holding the sleeve after the last Write (the one
+  // pressed hardest, once the arm feels kCaughtN or more in all), -1 none (kBodyRegions' index).
+  static constexpr double kCaughtN = 10.0;
+  [[nodiscard]] int CaughtRegion() const;
   // How fast the sleeve (or the robot) slid over the skin after the last Write, at the fastest
   // of its contacts with the person [m/s] (PersonForceMeter::sliding_speed_mps).
   [[nodiscard]] double SkinSlidingSpeed() const { return person_forces_.sliding_speed_mps(); }
