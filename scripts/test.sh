@@ -3,7 +3,7 @@
 #   ./scripts/test.sh                     the whole suite (Release build in build/) but for the
 #                                         longer experiment runs (label experiment)
 #   ./scripts/test.sh --sanitize          the same under AddressSanitizer + UBSan (build-asan/),
-#                                         but for the two wall-clock timing runs, the two long
+#                                         but for the two wall-clock timing runs, the long
 #                                         physics runs (label long) and three repeats (label
 #                                         repeat), and with 120 random traces in the property
 #                                         test instead of 1,000
@@ -57,8 +57,9 @@ if [ "$sanitize" -eq 1 ]; then
   fi
   ./scripts/build.sh -DRAD_SANITIZE=ON -DRAD_BUILD_BENCHMARKS=OFF
   # The two 10 s wall-clock runs (label realtime) measure timing, which the instrumentation
-  # changes, and the two long physics runs (label long: 20 tube dressings, 100 s of stepping)
-  # repeat at length what shorter instrumented tests cover; all four run in the normal suite.
+  # changes, and the long physics runs (label long: 20 tube dressings, 100 s of stepping, the
+  # emergent sets' subset, the comfort and physical-release trials) repeat at length what shorter
+  # instrumented tests cover; all of them run in the normal suite.
   # Label repeat: runs whose instrumented form only repeats code other instrumented tests cover
   # (byte-identical outputs across --jobs, rad diff of four runs, the study as a Slurm job array).
   ctest_args+=(-LE "realtime|long|repeat|experiment")

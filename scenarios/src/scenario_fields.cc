@@ -131,6 +131,9 @@ FieldTable<ParticipantSpec> BuildParticipantFields() {
       .Double("pose_error_m", &P::pose_error_m, 0.0, 0.1, "m",
               "the pose camera's constant error of every keypoint, in a direction drawn from the "
               "trial's seed")
+      .Choice("pose_error_toward", &P::pose_error_toward, {"random", "thumb"},
+              "the direction of pose_error_m: drawn from the trial's seed, or toward the thumb "
+              "side of the hand at the start")
       .Section("comfort", &P::comfort, ComfortFields())
       .Check([](const P& p, YamlMap& m) {
         if (p.arm_motion != "still" && p.arm_motion_amplitude_m <= 0.0 &&

@@ -126,7 +126,9 @@ sim::SimConfig BuildSimConfig(const TrialSet& set, const TrialSpec& trial,
     c.motions.push_back({"shoulder_horizontal_flexion", 4.0, 2.0, amp});
     c.motions.push_back({"shoulder_horizontal_flexion", 12.0, 2.0, -amp});
   }
-  if (trial.participant.pose_error_m > 0.0) {
+  if (trial.participant.pose_error_m > 0.0 && trial.participant.pose_error_toward == "thumb") {
+    c.pose_sensor.bias_toward_thumb_m = trial.participant.pose_error_m;  // the sim knows the hand
+  } else if (trial.participant.pose_error_m > 0.0) {
     // Its own stream of the trial's seed: the direction never shifts the simulator's draws.
     sim::Rng rng(trial.seed ^ 0x5A17E5C0FFEEULL);
     Eigen::Vector3d dir(rng.Normal(), rng.Normal(), rng.Normal());

@@ -143,6 +143,15 @@ void SimBackend::Configure() {
   m->eq_active[weld_] = config_.gripper.start_grasped ? 1 : 0;
   mj_forward(m, d);
   start_keypoints_ = TrueKeypoints();
+  {
+    // A misalignment toward the thumb: the person's hand's +z axis at the start pose (row-major
+    // xmat: its third column).
+    const int h = person_body_[2];
+    const Eigen::Vector3d thumb(d->xmat[9 * h + 2], d->xmat[9 * h + 5], d->xmat[9 * h + 8]);
+    const auto& b = config_.pose_sensor.bias_m;
+    pose_.SetBias(Eigen::Vector3d(b[0], b[1], b[2]) +
+                  config_.pose_sensor.bias_toward_thumb_m * thumb.normalized());
+  }
   path_ = {start_keypoints_.hand, start_keypoints_.wrist, start_keypoints_.elbow,
            start_keypoints_.shoulder};
   path_arc_m_[0] = 0.0;

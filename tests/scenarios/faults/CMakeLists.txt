@@ -31,12 +31,16 @@ rad_add_test(mutants_test
   LIBS rad::runner
   LABELS faults)
 
-# Pain reports that arise from what the participant feels (participant.comfort).
+# Pain reports that arise from what the participant feels (participant.comfort). Label long:
+# the sanitizer suite leaves these two whole-trial runs out (the participant's comfort and
+# freeing logic runs instrumented in scenarios_test, the person's move in rad_sim_plant_tests).
 rad_add_test(comfort_test
   SOURCES comfort_test.cc
-  LIBS rad::runner)
+  LIBS rad::runner
+  LABELS long)
 
 # Fabric the arm holds by itself, freed (or not) by the participant's own movement.
 rad_add_test(physical_release_test
   SOURCES physical_release_test.cc
-  LIBS rad::runner)
+  LIBS rad::runner
+  LABELS long)

@@ -299,4 +299,31 @@ TEST_F(Backend, PersonMotionIsSeenOnlyThroughThePoseStream) {
 }
 
 }  // namespace
+// A misalignment toward the thumb: every keypoint the camera reports is off by the set distance
+// along the hand's thumb side (+z of the person's hand at the start), on top of the noise.
+TEST_F(Backend, PoseErrorTowardTheThumb) {
+  SimConfig c = DefaultConfig();
+  c.pose_sensor.noise_std_m = 0.0;
+  c.pose_sensor.dropout_probability = 0.0;
+  c.pose_sensor.bias_toward_thumb_m = 0.04;
+  SimBackend sim(c);
+  sim.Configure();
+  sim.Start();
+  PathDriver hold = MakeDressingDriver(sim, 0.0);
+  ArmState s;
+  for (int k = 0; k < 300; ++k) {
+    sim.Read(&s);
+    sim.Write(hold.Command(s));
+  }
+  const PersonPose p = sim.pose_source().Latest(sim.time_s());
+  ASSERT_TRUE(p.valid);
+  const mjModel* m = sim.model();
+  const int hand = mj_name2id(m, mjOBJ_BODY, "person_hand");
+  const double* r = sim.data()->xmat + 9 * hand;
+  const Eigen::Vector3d thumb(r[2], r[5], r[8]);
+  const Eigen::Vector3d error = p.hand - sim.TrueKeypoints().hand;
+  EXPECT_NEAR(error.norm(), 0.04, 0.004);
+  EXPECT_GT(error.normalized().dot(thumb), 0.95);
+}
+
 }  // namespace rad::sim::testing

@@ -142,6 +142,7 @@ struct ParticipantSpec {
   // posture toward the relaxed (neutral) one [fraction, 0-1].
   double freeing_fraction = 0.5;
   double pose_error_m = 0.0;  // the pose camera's constant error for this person, any direction [m]
+  std::string pose_error_toward = "random";  // its direction: random (from the seed) | thumb
   ComfortSpec comfort;        // pain reports from what is felt (off: only scheduled ones)
 };
 

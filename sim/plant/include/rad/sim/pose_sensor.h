@@ -26,6 +26,10 @@ class SimPoseSource final : public PoseSource {
   // valid = false with the last seen keypoints. Allocation-free.
   PersonPose Latest(double time_s) override;
 
+  // Replaces the constant error of every keypoint (PoseSensorConfig::bias_m), base frame [m].
+  void SetBias(const Eigen::Vector3d& bias_m) {
+    config_.bias_m = {bias_m.x(), bias_m.y(), bias_m.z()};
+  }
   [[nodiscard]] const PoseSensorConfig& config() const { return config_; }
   [[nodiscard]] long frames_captured() const { return captured_; }
 

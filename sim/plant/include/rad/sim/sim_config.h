@@ -61,6 +61,9 @@ struct PoseSensorConfig {
   // A constant error of every keypoint for the whole trial (calibration, the person's clothing),
   // base frame [m]; set per trial from the participant's pose_error_m, not from sim.yaml.
   std::array<double, 3> bias_m{0.0, 0.0, 0.0};
+  // Added to it: this much toward the thumb side of the hand at the start pose (the hand's +z),
+  // a misalignment of known direction; set per trial (participant.pose_error_toward) [m].
+  double bias_toward_thumb_m = 0.0;
 };
 
 // Adult dimensions (FACTS.md) and where the person sits in the robot base frame.
