@@ -177,6 +177,11 @@ py::object Timeseries(const std::vector<scenarios::TimeSample>& samples, int num
   for (std::size_t k = 0; k < kBodyRegions.size(); ++k) {
     column(region_names[k].c_str(), [k](const S& s) { return s.person_force_n[k]; });
   }
+  text("caught_on", [](const S& s) {
+    const bool caught = s.caught_region >= 0 && s.caught_region < kBodyRegionCount;
+    return caught ? std::string(kBodyRegions[s.caught_region].name) : std::string("none");
+  });
+  column("skin_sliding_speed_mps", [](const S& s) { return s.skin_sliding_mps; });
   return py::module_::import("numpy").attr("rec").attr("fromarrays")(arrays,
                                                                      py::arg("names") = names);
 }
@@ -212,6 +217,7 @@ PyTrialResult Convert(const scenarios::TrialSet& set, const scenarios::TrialSpec
     line["time_s"] = c.time_s;
     line["speaker"] = c.speaker;
     line["text"] = c.text;
+    if (!c.felt.empty()) line["felt"] = c.felt;  // a pain report the comfort model raised
     chat.append(line);
   }
   out.chat = chat;

@@ -143,7 +143,7 @@ struct ParticipantSpec {
   double freeing_fraction = 0.5;
   double pose_error_m = 0.0;  // the pose camera's constant error for this person, any direction [m]
   std::string pose_error_toward = "random";  // its direction: random (from the seed) | thumb
-  ComfortSpec comfort;        // pain reports from what is felt (off: only scheduled ones)
+  ComfortSpec comfort;  // pain reports from what is felt (off: only scheduled ones)
 };
 
 // Situation keys for phrases; each has one or more alternatives.
