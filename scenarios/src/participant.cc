@@ -212,10 +212,13 @@ void SimulatedParticipant::OnEvent(const Event& e) {
     case EventType::kRequestReceived: {
       const auto& p = *e.As<ev::RequestReceived>();
       if (!p.acted && p.request == Request::kReportPain && current_pain_ == kFeltPain) {
-        // Not taken up where the robot is (a snag prompt, say): the exchange is over; if it
-        // still hurts, a new dwell raises a new report.
+        // Not taken up where the robot is (a snag prompt, or a strategy without the pain
+        // strategy): the exchange is over. If it still hurts, they say so again once they have
+        // taken in that nothing changed (the reaction delay; a new dwell runs meanwhile).
         current_pain_ = -1;
         uncomfortable_since_s_ = -1.0;
+        felt_quiet_until_s_ =
+            std::max(felt_quiet_until_s_, t + trial_.participant.reaction_delay_s);
         break;
       }
       if (!p.acted || p.request != Request::kSnagAssist) break;

@@ -327,13 +327,25 @@ TEST(ParticipantComfortTest, AReportTheRobotIgnoresEndsTheExchange) {
   SimulatedParticipant p(Trial("pain", "", kSensitiveForearm));
   for (int k = 0; k <= 50; ++k) p.OnFeel(Felt(10.0 + 0.01 * k, 30.0));
   ASSERT_EQ(p.Poll(100.0).size(), 1u);
-  // Sent during a snag prompt, where the robot does not take pain reports.
+  // Sent during a snag prompt, where the robot does not take pain reports. Still hurting, they
+  // say it again after the reaction delay (1.5 s), not at once.
   p.OnEvent(E(11.3, ev::RequestReceived{Request::kReportPain, false}));
-  for (int k = 0; k <= 49; ++k) p.OnFeel(Felt(11.3 + 0.01 * k, 30.0));
-  EXPECT_TRUE(p.pending().empty());  // a new dwell first
-  p.OnFeel(Felt(11.8, 30.0));
+  for (int k = 0; k <= 145; ++k) p.OnFeel(Felt(11.3 + 0.01 * k, 30.0));
+  EXPECT_TRUE(p.pending().empty());
+  for (int k = 146; k <= 155; ++k) p.OnFeel(Felt(11.3 + 0.01 * k, 30.0));
   ASSERT_EQ(p.pending().size(), 1u);
   EXPECT_EQ(p.pending()[0].situation, "pain");
+  // Relieved in between, the dwell starts again when it hurts again.
+  SimulatedParticipant q(Trial("pain", "", kSensitiveForearm));
+  for (int k = 0; k <= 50; ++k) q.OnFeel(Felt(10.0 + 0.01 * k, 30.0));
+  q.Poll(100.0);
+  q.OnEvent(E(11.3, ev::RequestReceived{Request::kReportPain, false}));
+  q.OnFeel(Felt(11.4, 0.0));
+  q.OnFeel(Felt(11.6, 0.0));
+  for (int k = 0; k <= 45; ++k) q.OnFeel(Felt(12.9 + 0.01 * k, 30.0));
+  EXPECT_TRUE(q.pending().empty());
+  q.OnFeel(Felt(13.4, 30.0));
+  EXPECT_EQ(q.pending().size(), 1u);
 }
 
 TEST(ParticipantComfortTest, SpeedAndPushLimitsAndTheirCauses) {
