@@ -321,9 +321,7 @@ std::string SimulatedParticipant::Discomfort(const Feeling& f) const {
     }
   }
   // The sleeve slides on the skin only where it touches the arm.
-  double felt_n = 0.0;
-  for (double x : f.force_n) felt_n += x;
-  if (c.comfortable_speed_mps > 0.0 && felt_n >= kTouchN &&
+  if (c.comfortable_speed_mps > 0.0 && TotalForce(f.force_n) >= kTouchN &&
       f.sleeve_speed_mps > c.comfortable_speed_mps) {
     return "sleeve at " + FormatFixed(f.sleeve_speed_mps, 3) + " m/s over " +
            ShortestNumber(c.comfortable_speed_mps) + " m/s";

@@ -35,7 +35,8 @@ class SimulatedPerson final : public Person {
       person_.SetHoldingSnag(r.time_s, holding_);
     }
     person_.OnProgress(r.time_s, r.progress);
-    person_.OnForce(r.time_s, r.person_force_n);  // what they feel, not the robot's estimate
+    // What they feel, not the robot's estimate.
+    person_.OnForce(r.time_s, FeltForce(r.person_forces_n));
     person_.OnFeel({.time_s = r.time_s,
                     .force_n = r.person_forces_n,
                     .sleeve_speed_mps = r.sliding_speed_mps,
@@ -60,11 +61,7 @@ std::unique_ptr<hw::LossyBackend> RobotModel(sim::SimBackend* sim, const hw::Fau
 
 }  // namespace
 
-double FeltForce(const RegionForces& forces) {
-  double sum = 0.0;
-  for (double f : forces) sum += f;
-  return sum;
-}
+double FeltForce(const RegionForces& forces) { return TotalForce(forces); }
 
 std::vector<hw::InjectedFault> BackendFaults(const std::vector<scenarios::FaultSpec>& faults) {
   using Kind = hw::InjectedFault::Kind;
@@ -200,7 +197,6 @@ void Session::Report(const ArmState& state) noexcept {
   r.progress = sim_.PathProgress();
   r.force_n = controller_.telemetry().force_n;
   r.person_forces_n = sim_.PersonForces();
-  r.person_force_n = FeltForce(r.person_forces_n);
   r.sliding_speed_mps = sim_.SkinSlidingSpeed();
   r.person_push_rad = sim_.PersonPush();
   r.holding = sim_.HoldingSnag();
@@ -325,10 +321,10 @@ void Session::Converse(double time_s) {
         Say(t, a.text, a.cause);
         break;
       case ParticipantAction::Kind::kFreeSnag:
-        commands_->Push({WorldCommand::Kind::kReleaseSnag, a.snag, -1, 0.0, 0.0});
+        commands_->Push({WorldCommand::Kind::kReleaseSnag, a.snag});
         break;
       case ParticipantAction::Kind::kPressEmergencyStop:
-        commands_->Push({WorldCommand::Kind::kEmergencyStop, -1, -1, 0.0, 0.0});
+        commands_->Push({WorldCommand::Kind::kEmergencyStop, -1});
         break;
       case ParticipantAction::Kind::kMoveArm:
         commands_->Push({WorldCommand::Kind::kMovePerson, -1, a.region, a.fraction, a.duration_s});

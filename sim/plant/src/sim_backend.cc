@@ -41,16 +41,9 @@ void SimBackend::Configure() {
     neutral_config.person.posture = "neutral";
     neutral_rad_ = {};
     try {
-      const Posture n = ResolvePosture(neutral_config);
-      const std::array<double, 6> from{
-          posture_.shoulder_abduction_deg,         posture_.shoulder_horizontal_flexion_deg,
-          posture_.shoulder_internal_rotation_deg, posture_.elbow_flexion_deg,
-          posture_.forearm_pronation_deg,          posture_.wrist_flexion_deg};
-      const std::array<double, 6> to{
-          n.shoulder_abduction_deg,         n.shoulder_horizontal_flexion_deg,
-          n.shoulder_internal_rotation_deg, n.elbow_flexion_deg,
-          n.forearm_pronation_deg,          n.wrist_flexion_deg};
-      for (int i = 0; i < 6; ++i) neutral_rad_[i] = (to[i] - from[i]) * M_PI / 180.0;
+      const std::array<double, 6> to = ResolvePosture(neutral_config).JointAnglesRad();
+      const std::array<double, 6> from = posture_.JointAnglesRad();
+      for (int i = 0; i < 6; ++i) neutral_rad_[i] = to[i] - from[i];
     } catch (const ConfigError&) {
       // A library without a neutral posture: freeing moves nothing.
     }
@@ -257,9 +250,7 @@ Eigen::Vector3d SimBackend::CuffPosition() const {
 
 int SimBackend::CaughtRegion() const {
   const RegionForces& f = PersonForces();
-  double sum = 0.0;
-  for (double x : f) sum += x;
-  if (!(sum >= kCaughtN)) return -1;
+  if (!(TotalForce(f) >= kCaughtN)) return -1;
   return static_cast<int>(std::max_element(f.begin(), f.end()) - f.begin());
 }
 
@@ -353,25 +344,16 @@ void SimBackend::ApplyForces(double t_s) {
 }
 
 void SimBackend::MovePersonTowardNeutral(BodyRegion region, double fraction, double duration_s) {
-  // Joints in kPersonJoints' order: 0-2 shoulder, 3 elbow, 4 pronation, 5 wrist flexion.
-  std::array<bool, 6> moves{};
-  switch (region) {
-    case BodyRegion::kHand:
-      moves = {false, false, false, false, true, true};
-      break;
-    case BodyRegion::kForearm:
-      moves = {false, false, false, true, true, true};
-      break;
-    case BodyRegion::kElbow:
-      moves = {false, false, false, true, false, false};
-      break;
-    case BodyRegion::kUpperArm:
-      moves = {false, false, true, true, false, false};
-      break;
-    case BodyRegion::kShoulderTorso:
-      moves = {true, true, true, false, false, false};
-      break;
-  }
+  // Per region (kBodyRegions' order), the joints that move it, in kPersonJoints' order:
+  // 0-2 shoulder, 3 elbow, 4 pronation, 5 wrist flexion.
+  constexpr std::array<std::array<bool, 6>, kBodyRegionCount> kJointsOf{{
+      {false, false, false, false, true, true},   // hand
+      {false, false, false, true, true, true},    // forearm
+      {false, false, false, true, false, false},  // elbow
+      {false, false, true, true, false, false},   // upper arm
+      {true, true, true, false, false, false},    // shoulder/torso
+  }};
+  const std::array<bool, 6>& moves = kJointsOf[RegionIndex(region)];
   const double f = std::clamp(std::isfinite(fraction) ? fraction : 0.0, 0.0, 1.0);
   const double ramp_s = std::isfinite(duration_s) ? std::max(duration_s, 1e-3) : 1.0;
   for (int i = 0; i < 6; ++i) {

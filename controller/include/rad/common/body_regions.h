@@ -34,4 +34,11 @@ using RegionForces = std::array<double, kBodyRegionCount>;
 
 [[nodiscard]] constexpr int RegionIndex(BodyRegion r) { return static_cast<int>(r); }
 
+// The load on the whole arm: the regions' magnitudes summed [N].
+[[nodiscard]] constexpr double TotalForce(const RegionForces& forces) {
+  double sum = 0.0;
+  for (double f : forces) sum += f;
+  return sum;
+}
+
 }  // namespace rad

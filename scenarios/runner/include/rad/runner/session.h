@@ -37,10 +37,9 @@ struct WorldReport {
   double time_s = 0.0;    // [s]
   double progress = 0.0;  // share of the dressing path covered (SimBackend::PathProgress)
   double force_n = 0.0;   // the force the controller read [N]
-  // What the person feels: the force on their arm, summed over the body regions
-  // (SimBackend::PersonForces) [N]
-  double person_force_n = 0.0;
-  RegionForces person_forces_n{};  // the same per body region (kBodyRegions) [N]
+  // What the person feels: the force on their arm per body region (SimBackend::PersonForces,
+  // kBodyRegions' order) [N]
+  RegionForces person_forces_n{};
   double sliding_speed_mps = 0.0;  // SimBackend::SkinSlidingSpeed [m/s]
   double person_push_rad = 0.0;    // SimBackend::PersonPush [rad]
   int holding = -1;                // the snag holding the fabric, -1 none (SimBackend::HoldingSnag)

@@ -231,6 +231,13 @@ struct Posture {
   double elbow_flexion_deg = 0.0;
   double forearm_pronation_deg = 0.0;
   double wrist_flexion_deg = 0.0;
+  // The six angles in kPersonJoints' order [rad].
+  [[nodiscard]] std::array<double, 6> JointAnglesRad() const {
+    constexpr double kDeg = 3.141592653589793 / 180.0;
+    return {shoulder_abduction_deg * kDeg,         shoulder_horizontal_flexion_deg * kDeg,
+            shoulder_internal_rotation_deg * kDeg, elbow_flexion_deg * kDeg,
+            forearm_pronation_deg * kDeg,          wrist_flexion_deg * kDeg};
+  }
 };
 
 using PostureLibrary = std::map<std::string, Posture>;
