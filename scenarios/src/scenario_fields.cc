@@ -127,7 +127,7 @@ FieldTable<ParticipantSpec> BuildParticipantFields() {
       .Double("fixing_time_s", &P::fixing_time_s, 0.0, 120.0, "s", "to free a snag by hand")
       .Double("freeing_fraction", &P::freeing_fraction, 0.0, 1.0, "",
               "fabric the arm itself holds: how far the caught part is straightened toward the "
-              "relaxed posture")
+              "relaxed posture (a thumb pointing out is tucked in whenever > 0)")
       .Double("pose_error_m", &P::pose_error_m, 0.0, 0.1, "m",
               "the pose camera's constant error of every keypoint, in a direction drawn from the "
               "trial's seed")

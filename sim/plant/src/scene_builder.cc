@@ -107,15 +107,23 @@ std::string HandGeoms(const PersonConfig& p, bool detailed) {
       const double z = (2 * i - 1) * 3 * finger_r;
       capsule("finger" + std::to_string(i), finger_r, {palm, 0, z}, {lh - finger_r - 0.015, 0, z});
     }
-    if (p.thumb_along_palm) {
-      capsule("thumb", kThumbRadius, {0.2 * palm, -ht, 0.75 * hw},
-              {0.95 * palm, -1.3 * ht, 0.85 * hw});
-    } else {
-      capsule("thumb", kThumbRadius, {0.2 * palm, -0.5 * ht, hw}, {0.9 * palm, -ht, hw + 0.012});
-    }
+    const ThumbCapsule thumb = HandThumb(p, p.thumb_along_palm);
+    capsule("thumb", kThumbRadius, thumb.from, thumb.to);
   }
   return g.str();
 }
+
+}  // namespace
+
+ThumbCapsule HandThumb(const PersonConfig& p, bool tucked) {
+  const double hw = p.hand_width_m / 2;
+  const double ht = p.hand_thickness_m / 2;
+  const double palm = 0.53 * p.hand_length_m;  // wrist crease to knuckles [m]
+  if (tucked) return {{0.2 * palm, -ht, 0.75 * hw}, {0.95 * palm, -1.3 * ht, 0.85 * hw}};
+  return {{0.2 * palm, -0.5 * ht, hw}, {0.9 * palm, -ht, hw + 0.012}};  // 12 mm past the edge
+}
+
+namespace {
 
 // The person: torso frame x forward, y to the person's left, z up; every arm segment's local x
 // runs along the limb, proximal to distal. See sim/README.md for the angle conventions.

@@ -4,6 +4,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <utility>
 
 #include "rad/common/config_error.h"
@@ -92,6 +93,19 @@ void SimBackend::Configure() {
   jacr_.assign(3 * m->nv, 0.0);
   snag_qfrc_.assign(m->nv, 0.0);
   person_forces_.Configure(m, keypoint_site_[2]);
+  thumb_ = ThumbMove{};
+  const int thumb = mj_name2id(m, mjOBJ_GEOM, "person_hand_thumb");
+  if (thumb >= 0 && !config_.person.thumb_along_palm && !config_.person.fist) {
+    thumb_.geom = thumb;
+    thumb_.out_pos = Eigen::Map<const Eigen::Vector3d>(m->geom_pos + 3 * thumb);
+    const mjtNum* q = m->geom_quat + 4 * thumb;
+    thumb_.out_quat = Eigen::Quaterniond(q[0], q[1], q[2], q[3]);
+    // Tucked: along the palm from its base there, as long as it is (the capsule's half-length).
+    const ThumbCapsule tucked = HandThumb(config_.person, true);
+    const Eigen::Vector3d axis = (tucked.to - tucked.from).normalized();
+    thumb_.tucked_pos = tucked.from + axis * m->geom_size[3 * thumb + 1];
+    thumb_.tucked_quat = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), axis);
+  }
   const double ratio = config_.physics.control_period_s / m->opt.timestep;
   steps_per_tick_ = std::max(1, static_cast<int>(std::lround(ratio)));
 
@@ -340,7 +354,27 @@ void SimBackend::ApplyForces(double t_s) {
       d->ctrl[person_act_[mv.joint]] += mv.amplitude_rad * Ramp(t, mv.start_s, mv.duration_s);
     }
   }
+  if (thumb_.geom >= 0 && thumb_.to != thumb_.from) PlaceThumb(t);
   ApplySnagForces(t, m->opt.timestep);
+}
+
+void SimBackend::PlaceThumb(double t_s) {
+  const double s =
+      thumb_.from + (thumb_.to - thumb_.from) * Ramp(t_s, thumb_.start_s, thumb_.duration_s);
+  mjModel* m = model_.get();
+  const Eigen::Vector3d p = thumb_.out_pos + s * (thumb_.tucked_pos - thumb_.out_pos);
+  const Eigen::Quaterniond q = thumb_.out_quat.slerp(s, thumb_.tucked_quat);
+  for (int k = 0; k < 3; ++k) m->geom_pos[3 * thumb_.geom + k] = p[k];
+  m->geom_quat[4 * thumb_.geom + 0] = q.w();
+  m->geom_quat[4 * thumb_.geom + 1] = q.x();
+  m->geom_quat[4 * thumb_.geom + 2] = q.y();
+  m->geom_quat[4 * thumb_.geom + 3] = q.z();
+}
+
+double SimBackend::ThumbTuck() const {
+  if (thumb_.geom < 0) return 0.0;
+  const double t = time_s();
+  return thumb_.from + (thumb_.to - thumb_.from) * Ramp(t, thumb_.start_s, thumb_.duration_s);
 }
 
 void SimBackend::MovePersonTowardNeutral(BodyRegion region, double fraction, double duration_s) {
@@ -356,6 +390,13 @@ void SimBackend::MovePersonTowardNeutral(BodyRegion region, double fraction, dou
   const std::array<bool, 6>& moves = kJointsOf[RegionIndex(region)];
   const double f = std::clamp(std::isfinite(fraction) ? fraction : 0.0, 0.0, 1.0);
   const double ramp_s = std::isfinite(duration_s) ? std::max(duration_s, 1e-3) : 1.0;
+  if (region == BodyRegion::kHand && thumb_.geom >= 0 && f > 0.0) {
+    // A thumb is tucked in or not: the whole way, whatever share the limb's joints go.
+    thumb_.from = ThumbTuck();
+    thumb_.to = 1.0;
+    thumb_.start_s = time_s();
+    thumb_.duration_s = ramp_s;
+  }
   for (int i = 0; i < 6; ++i) {
     if (!moves[i] || neutral_rad_[i] == 0.0 || num_moves_ >= kMaxPersonMoves) continue;
     // What earlier moves already did is not done again.

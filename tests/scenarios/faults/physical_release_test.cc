@@ -3,6 +3,8 @@
 // to help, the participant straightens the elbow half way toward relaxed; the fabric comes free
 // and the dressing completes. A participant who only says it is done (freeing_fraction 0) leaves
 // it caught: the robot meets it again, and the second time they are asked they end the task.
+// The same on the hand: a thumb pointing out, a cuff of 0.25 m and the camera 4 cm off toward the
+// thumb; the cuff's rim catches on the thumb, and tucking it in along the palm frees it.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -31,6 +33,37 @@ trials:
   return RunTrial(set, set.trials[0], *models, testing::FreshRunOptions(name));
 }
 
+TrialResult RunThumb(const std::string& name, double freeing_fraction) {
+  const std::string yaml = "set: " + name + R"(
+description: "the cuff catches on a thumb pointing out; the participant tucks it in, or does not"
+sim: {person: {thumb_along_palm: false}, sleeve: {tube: {cuff_circumference_m: 0.25}}}
+defaults:
+  mode: human
+  time_limit_s: 200
+  participant: {posture: neutral, pose_error_m: 0.04, pose_error_toward: thumb, reaction_delay_s: 1.0, typing_speed_cps: 30, fixing_time_s: 3.0, freeing_fraction: )" +
+                           std::to_string(freeing_fraction) + R"(}
+trials:
+  - id: t
+    seed: 11
+)";
+  const scenarios::TrialSet set = scenarios::ParseTrialSet(yaml, name + ".yaml");
+  const auto models = SharedModels::Load(RAD_MODELS_DIR);
+  return RunTrial(set, set.trials[0], *models, testing::FreshRunOptions(name));
+}
+
+// The region the world says holds the sleeve when the first escalation happened (-1 none).
+int CaughtAtFirstEscalation(const TrialResult& r, double* force_n) {
+  const auto e = std::find_if(r.record.events.begin(), r.record.events.end(),
+                              [](const Event& x) { return x.type() == EventType::kSnagEscalated; });
+  if (e == r.record.events.end()) return -1;
+  for (const scenarios::TimeSample& s : r.record.samples) {
+    if (s.time_s + 1e-9 < e->time_s) continue;
+    *force_n = s.force_n;
+    return s.caught_region;
+  }
+  return -1;
+}
+
 int Count(const TrialResult& r, EventType type) {
   return static_cast<int>(std::count_if(r.record.events.begin(), r.record.events.end(),
                                         [&](const Event& e) { return e.type() == type; }));
@@ -48,6 +81,26 @@ TEST(PhysicalRelease, SayingItIsDoneWithoutMovingLeavesItCaught) {
   const TrialResult r = RunElbow("release_none", 0.0);
   ASSERT_TRUE(r.error.empty()) << r.error;
   // The same catch again after each "done", until the participant asks to end the task.
+  EXPECT_GE(Count(r, EventType::kSnagEscalated), 2);
+  EXPECT_EQ(r.summary.outcome, "aborted");
+  EXPECT_NE(r.summary.waypoint_reached, "LSHO");
+}
+
+TEST(PhysicalRelease, TuckingTheThumbInFreesTheCuffCaughtOnTheHand) {
+  const TrialResult r = RunThumb("release_thumb", 0.5);
+  ASSERT_TRUE(r.error.empty()) << r.error;
+  double force_n = 0.0;
+  EXPECT_EQ(CaughtAtFirstEscalation(r, &force_n), RegionIndex(BodyRegion::kHand));
+  EXPECT_GE(force_n, 35.0);
+  EXPECT_EQ(r.summary.outcome, "completed");
+  EXPECT_EQ(r.summary.waypoint_reached, "LSHO");
+}
+
+TEST(PhysicalRelease, AThumbLeftOutKeepsTheCuffCaught) {
+  const TrialResult r = RunThumb("release_thumb_none", 0.0);
+  ASSERT_TRUE(r.error.empty()) << r.error;
+  double force_n = 0.0;
+  EXPECT_EQ(CaughtAtFirstEscalation(r, &force_n), RegionIndex(BodyRegion::kHand));
   EXPECT_GE(Count(r, EventType::kSnagEscalated), 2);
   EXPECT_EQ(r.summary.outcome, "aborted");
   EXPECT_NE(r.summary.waypoint_reached, "LSHO");

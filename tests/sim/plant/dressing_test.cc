@@ -146,6 +146,49 @@ TEST_F(Dressing, StraighteningTheElbowTowardNeutral) {
   for (double a : neutral.PersonMoves()) EXPECT_EQ(a, 0.0);
 }
 
+// The thumb's place in the hand's frame [m].
+Eigen::Vector3d ThumbInHand(const SimBackend& sim) {
+  const mjModel* m = sim.model();
+  const mjData* d = sim.data();
+  const int g = mj_name2id(m, mjOBJ_GEOM, "person_hand_thumb");
+  const int b = m->geom_bodyid[g];
+  const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> r(d->xmat + 9 * b);
+  return r.transpose() * (Eigen::Map<const Eigen::Vector3d>(d->geom_xpos + 3 * g) -
+                          Eigen::Map<const Eigen::Vector3d>(d->xpos + 3 * b));
+}
+
+// Freeing fabric on the hand, a thumb that points out is tucked in along the palm, all the way,
+// over the move's time; one already along the palm does not move, nor does a move of nothing.
+TEST_F(Dressing, TuckingInAThumbThatPointsOut) {
+  SimConfig c = DefaultConfig();
+  c.person.thumb_along_palm = false;
+  SimBackend sim(c);
+  sim.Configure();
+  sim.Start();
+  PathDriver drv = MakeDressingDriver(sim, 0.0);
+  Drive(&sim, &drv, 0.5);
+  const Eigen::Vector3d out = ThumbInHand(sim);
+  sim.MovePersonTowardNeutral(BodyRegion::kHand, 0.0, 1.0);
+  Drive(&sim, &drv, 0.5);
+  EXPECT_EQ(sim.ThumbTuck(), 0.0);
+  sim.MovePersonTowardNeutral(BodyRegion::kHand, 0.5, 1.0);
+  Drive(&sim, &drv, 0.5);
+  EXPECT_NEAR(sim.ThumbTuck(), 0.5, 0.01);
+  Drive(&sim, &drv, 1.0);
+  EXPECT_EQ(sim.ThumbTuck(), 1.0);
+  const Eigen::Vector3d in = ThumbInHand(sim);
+  const double half_width = c.person.hand_width_m / 2;
+  EXPECT_GT(out.z(), half_width);       // its middle beyond the hand's edge
+  EXPECT_LT(in.z(), 0.9 * half_width);  // now over the palm
+  EXPECT_LT(in.y(), out.y());           // and under it (the palm faces -y)
+
+  SimBackend along(DefaultConfig());
+  along.Configure();
+  along.Start();
+  along.MovePersonTowardNeutral(BodyRegion::kHand, 1.0, 1.0);
+  EXPECT_EQ(along.ThumbTuck(), 0.0);
+}
+
 // A thumb pointing out catches the cuff: the force rises past the potential-snag band (15 N) from
 // the contact alone, with no injected snag, after the sleeve has settled on the hand.
 TEST_F(Dressing, TubeCuffCatchesOnAThumbPointingOut) {

@@ -57,6 +57,15 @@ Posture ResolvePosture(const SimConfig& config);
 std::string AssembleScene(const SimConfig& config, const Posture& posture,
                           ScenePlacement* placement, ModelPtr* model);
 
+// The shaped hand's thumb (tube sleeve, not a fist) as its capsule's end points in the hand's
+// frame (x from the wrist to the fingertips, the palm facing -y, the thumb on +z) [m]: pointing
+// a little out past the hand's edge, or tucked in along the palm.
+struct ThumbCapsule {
+  Eigen::Vector3d from = Eigen::Vector3d::Zero();  // base, near the wrist
+  Eigen::Vector3d to = Eigen::Vector3d::Zero();    // tip
+};
+ThumbCapsule HandThumb(const PersonConfig& p, bool tucked);
+
 // Ground-truth left-arm keypoints of the person, base frame [m].
 struct Keypoints {
   Eigen::Vector3d hand = Eigen::Vector3d::Zero();

@@ -11,6 +11,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <array>
 #include <cstdint>
 #include <string>
@@ -81,8 +82,13 @@ class SimBackend final : public ArmBackend {
   // `neutral` one, so never past the person's relaxed range; a neutral arm does not move. Whether
   // that frees the fabric is the physics'. The move stays (the person holds the new angles). At
   // most kMaxPersonMoves per trial, later ones ignored; allocation-free.
+  // For the hand, a thumb pointing out (`person.thumb_along_palm: false`) is also tucked in
+  // along the palm over the same time, all the way (any fraction > 0).
   static constexpr int kMaxPersonMoves = 16;
   void MovePersonTowardNeutral(BodyRegion region, double fraction, double duration_s);
+  // How far the thumb has been tucked in [0 pointing out, 1 along the palm]; 0 without a thumb
+  // that can move.
+  [[nodiscard]] double ThumbTuck() const;
   // Angle each person joint has been moved by MovePersonTowardNeutral so far, in kPersonJoints'
   // order, at the end of each move's ramp [rad].
   [[nodiscard]] std::array<double, 6> PersonMoves() const;
@@ -183,8 +189,23 @@ class SimBackend final : public ArmBackend {
   std::array<PersonMove, kMaxPersonMoves> moves_{};
   int num_moves_ = 0;
   std::array<double, 6> neutral_rad_{};  // the neutral posture minus this one, per joint [rad]
-  std::array<int, 4> keypoint_site_{};   // hand, wrist, elbow, shoulder
-  std::array<int, 3> person_body_{};     // upper arm, forearm, hand
+  // The thumb's capsule moved kinematically from pointing out to tucked in (its pose in the
+  // hand's frame is model data, as a snag's anchor site is).
+  struct ThumbMove {
+    int geom = -1;  // person_hand_thumb, -1: no thumb that moves
+    Eigen::Vector3d out_pos = Eigen::Vector3d::Zero();
+    Eigen::Quaterniond out_quat = Eigen::Quaterniond::Identity();
+    Eigen::Vector3d tucked_pos = Eigen::Vector3d::Zero();
+    Eigen::Quaterniond tucked_quat = Eigen::Quaterniond::Identity();
+    double from = 0.0;  // tuck at the start of the current move [0, 1]
+    double to = 0.0;    // at its end
+    double start_s = 0.0;
+    double duration_s = 1.0;
+  };
+  ThumbMove thumb_;
+  void PlaceThumb(double t_s);
+  std::array<int, 4> keypoint_site_{};  // hand, wrist, elbow, shoulder
+  std::array<int, 3> person_body_{};    // upper arm, forearm, hand
   int tcp_site_ = -1;
   int cuff_site_ = -1;
   int hand_body_ = -1;
