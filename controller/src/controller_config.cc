@@ -64,6 +64,9 @@ FieldTable<MotionConfig> MotionFields() {
               "reference acceleration bound")
       .Double("waypoint_pause_s", &M::waypoint_pause_s, 0.0, 60.0, "s",
               "hold at each waypoint for a pose update")
+      .Int("passes", &M::passes, 1, 50, "count",
+           "dressing passes: after the shoulder, back down to the hand and up again, this many "
+           "times in all")
       .Double("align_ahead_m", &M::align_ahead_m, 0.0, 0.5, "m",
               "alignment point beyond the hand centre, along the arm")
       .Doubles("cuff_offset_m", &M::cuff_offset_m, -0.5, 0.5, "m",

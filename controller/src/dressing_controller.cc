@@ -72,6 +72,8 @@ void DressingController::Reset(const ArmState& state) {
   speed_factor_ = 1.0;
   target_waypoint_ = kHandAlign;
   last_waypoint_ = -1;
+  pass_ = 1;
+  returning_ = false;
   snags_.Reset();
   abort_reason_ = AbortReason::kNone;
   exit_phase_ = ExitPhase::kOpening;
@@ -175,8 +177,18 @@ Eigen::Vector3d DressingController::WaypointPosition(int waypoint) const {
 }
 
 Eigen::Vector3d DressingController::PathDirection() const {
+  if (returning_) {  // down the arm: from the waypoint above the target to it
+    const int to = std::min(target_waypoint_, kShoulder - 1);
+    return UnitOr(WaypointPosition(to) - WaypointPosition(to + 1), -Eigen::Vector3d::UnitX());
+  }
   const int to = std::max(target_waypoint_, 1);
   return UnitOr(WaypointPosition(to) - WaypointPosition(to - 1), Eigen::Vector3d::UnitX());
+}
+
+ControllerState DressingController::PathState() const {
+  // Only the first approach to the hand is the alignment; a return pass dresses back down.
+  return target_waypoint_ == kHandAlign && !returning_ ? ControllerState::kAligning
+                                                       : ControllerState::kDressing;
 }
 
 bool DressingController::MoveTo(const Eigen::Vector3d& target, double speed) {
@@ -353,12 +365,22 @@ void DressingController::StepState() {
     }
     case ControllerState::kWaypointPause:
       if (TimeInState() >= mo.waypoint_pause_s) {
-        if (last_waypoint_ >= kShoulder) {
+        if (returning_ && last_waypoint_ <= kHandAlign) {
+          returning_ = false;  // back at the hand: the next pass starts
+          ++pass_;
+          target_waypoint_ = kWrist;
+        } else if (returning_) {
+          target_waypoint_ = last_waypoint_ - 1;
+        } else if (last_waypoint_ >= kShoulder && pass_ < mo.passes) {
+          returning_ = true;
+          target_waypoint_ = kElbow;
+        } else if (last_waypoint_ >= kShoulder) {
           StartFinish();
+          break;
         } else {
           target_waypoint_ = last_waypoint_ + 1;
-          EnterState(ControllerState::kDressing);
         }
+        EnterState(ControllerState::kDressing);
       }
       break;
     case ControllerState::kSnagHold:
@@ -397,8 +419,7 @@ void DressingController::StepState() {
           MoveTo(hold_point_ + path_offset_, mo.dressing_speed_mps * speed_factor_)) {
         if (force_.band() == ForceBand::kNormal) ResolveEscalatedSnag();
         Emit(ev::Resumed{});
-        EnterState(target_waypoint_ == kHandAlign ? ControllerState::kAligning
-                                                  : ControllerState::kDressing);
+        EnterState(PathState());
       }
       break;
     case ControllerState::kFinishing:

@@ -15,8 +15,7 @@ void DressingController::ResumeDressing() {
       EnterState(paused_from_);
       break;
     default:
-      EnterState(target_waypoint_ == kHandAlign ? ControllerState::kAligning
-                                                : ControllerState::kDressing);
+      EnterState(PathState());
       break;
   }
   paused_from_ = ControllerState::kIdle;

@@ -32,110 +32,110 @@ trials:
     seed: 1001
     snags:
       - {at: {path_fraction: 0.103}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 20.0}
-      - {at: {path_fraction: 0.25}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 1100, slack_m: 0.005, release: person, response: assist, fixing_time_s: 6.8}
-      - {at: {path_fraction: 0.352}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 20.9}
-      - {at: {path_fraction: 0.52}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 1300, slack_m: 0.005, release: person, response: assist, fixing_time_s: 9.2}
-      - {at: {path_fraction: 0.619}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 24.8}
-      - {at: {path_fraction: 0.769}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 1300, slack_m: 0.005, release: person, response: assist, fixing_time_s: 2.9}
-      - {at: {path_fraction: 0.87}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 25.3}
+      - {at: {after_previous_m: 0.01}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 1100, slack_m: 0.005, release: person, response: assist, fixing_time_s: 6.8}
+      - {at: {after_previous_m: 0.01}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 20.9}
+      - {at: {after_previous_m: 0.01}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 1300, slack_m: 0.005, release: person, response: assist, fixing_time_s: 9.2}
+      - {at: {after_previous_m: 0.01}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 24.8}
+      - {at: {after_previous_m: 0.01}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 1300, slack_m: 0.005, release: person, response: assist, fixing_time_s: 2.9}
+      - {at: {after_previous_m: 0.01}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 25.3}
   - id: trial_02
     seed: 1002
     snags:
       - {at: {path_fraction: 0.126}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 20.1}
-      - {at: {path_fraction: 0.265}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 1100, slack_m: 0.005, release: person, response: assist, fixing_time_s: 3.1}
-      - {at: {path_fraction: 0.436}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 23.1}
-      - {at: {path_fraction: 0.543}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 24.0}
-      - {at: {path_fraction: 0.709}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 21.8}
-      - {at: {path_fraction: 0.78}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 900, slack_m: 0.005, release: never, response: assist_then_abort, give_up_after_s: 34.0}
+      - {at: {after_previous_m: 0.01}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 1100, slack_m: 0.005, release: person, response: assist, fixing_time_s: 3.1}
+      - {at: {after_previous_m: 0.01}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 23.1}
+      - {at: {after_previous_m: 0.01}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 24.0}
+      - {at: {after_previous_m: 0.01}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 21.8}
+      - {at: {after_previous_m: 0.01}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 900, slack_m: 0.005, release: never, response: assist_then_abort, give_up_after_s: 34.0}
   - id: trial_03
     seed: 1003
     snags:
       - {at: {path_fraction: 0.106}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 22.5}
-      - {at: {path_fraction: 0.245}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 24.8}
-      - {at: {path_fraction: 0.419}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 900, slack_m: 0.005, release: person, response: assist, fixing_time_s: 11.3}
-      - {at: {path_fraction: 0.596}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 900, slack_m: 0.005, release: person, response: assist, fixing_time_s: 10.8}
-      - {at: {path_fraction: 0.695}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 22.7}
-      - {at: {path_fraction: 0.78}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 900, slack_m: 0.005, release: person, response: assist, fixing_time_s: 2.7}
+      - {at: {after_previous_m: 0.01}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 24.8}
+      - {at: {after_previous_m: 0.01}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 900, slack_m: 0.005, release: person, response: assist, fixing_time_s: 11.3}
+      - {at: {after_previous_m: 0.01}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 900, slack_m: 0.005, release: person, response: assist, fixing_time_s: 10.8}
+      - {at: {after_previous_m: 0.01}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 22.7}
+      - {at: {after_previous_m: 0.01}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 900, slack_m: 0.005, release: person, response: assist, fixing_time_s: 2.7}
   - id: trial_04
     seed: 1004
     snags:
       - {at: {path_fraction: 0.091}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 1100, slack_m: 0.005, release: person, response: assist, fixing_time_s: 3.7}
-      - {at: {path_fraction: 0.248}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 21.0}
-      - {at: {path_fraction: 0.372}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 24.5}
-      - {at: {path_fraction: 0.494}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 20.9}
-      - {at: {path_fraction: 0.65}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 19.4}
-      - {at: {path_fraction: 0.766}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 21.5}
-      - {at: {path_fraction: 0.78}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 1300, slack_m: 0.005, release: never, response: assist_then_abort, give_up_after_s: 31.2}
+      - {at: {after_previous_m: 0.01}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 21.0}
+      - {at: {after_previous_m: 0.01}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 24.5}
+      - {at: {after_previous_m: 0.01}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 20.9}
+      - {at: {after_previous_m: 0.01}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 19.4}
+      - {at: {after_previous_m: 0.01}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 21.5}
+      - {at: {after_previous_m: 0.01}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 1300, slack_m: 0.005, release: never, response: assist_then_abort, give_up_after_s: 31.2}
   - id: trial_05
     seed: 1005
     snags:
       - {at: {path_fraction: 0.126}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 1100, slack_m: 0.005, release: person, response: assist, fixing_time_s: 7.2}
-      - {at: {path_fraction: 0.239}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 900, slack_m: 0.005, release: person, response: assist, fixing_time_s: 1.5}
-      - {at: {path_fraction: 0.385}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 23.7}
-      - {at: {path_fraction: 0.542}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 21.7}
-      - {at: {path_fraction: 0.747}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 1300, slack_m: 0.005, release: person, response: assist, fixing_time_s: 8.5}
-      - {at: {path_fraction: 0.905}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 17.2}
+      - {at: {after_previous_m: 0.01}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 900, slack_m: 0.005, release: person, response: assist, fixing_time_s: 1.5}
+      - {at: {after_previous_m: 0.01}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 23.7}
+      - {at: {after_previous_m: 0.01}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 21.7}
+      - {at: {after_previous_m: 0.01}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 1300, slack_m: 0.005, release: person, response: assist, fixing_time_s: 8.5}
+      - {at: {after_previous_m: 0.01}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 17.2}
   - id: trial_06
     seed: 1006
     snags:
       - {at: {path_fraction: 0.092}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 17.8}
-      - {at: {path_fraction: 0.237}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 1300, slack_m: 0.005, release: person, response: assist, fixing_time_s: 5.7}
-      - {at: {path_fraction: 0.446}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 23.9}
-      - {at: {path_fraction: 0.584}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 21.6}
-      - {at: {path_fraction: 0.74}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 21.6}
-      - {at: {path_fraction: 0.78}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 900, slack_m: 0.005, release: never, response: assist_then_abort, give_up_after_s: 27.1}
+      - {at: {after_previous_m: 0.01}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 1300, slack_m: 0.005, release: person, response: assist, fixing_time_s: 5.7}
+      - {at: {after_previous_m: 0.01}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 23.9}
+      - {at: {after_previous_m: 0.01}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 21.6}
+      - {at: {after_previous_m: 0.01}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 21.6}
+      - {at: {after_previous_m: 0.01}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 900, slack_m: 0.005, release: never, response: assist_then_abort, give_up_after_s: 27.1}
   - id: trial_07
     seed: 1007
     snags:
       - {at: {path_fraction: 0.085}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 1300, slack_m: 0.005, release: person, response: assist, fixing_time_s: 5.8}
-      - {at: {path_fraction: 0.214}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 21.2}
-      - {at: {path_fraction: 0.362}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 19.2}
-      - {at: {path_fraction: 0.463}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 1300, slack_m: 0.005, release: person, response: assist, fixing_time_s: 11.7}
-      - {at: {path_fraction: 0.614}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 1300, slack_m: 0.005, release: person, response: assist, fixing_time_s: 8.9}
-      - {at: {path_fraction: 0.723}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 21.7}
-      - {at: {path_fraction: 0.867}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 16.6}
+      - {at: {after_previous_m: 0.01}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 21.2}
+      - {at: {after_previous_m: 0.01}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 19.2}
+      - {at: {after_previous_m: 0.01}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 1300, slack_m: 0.005, release: person, response: assist, fixing_time_s: 11.7}
+      - {at: {after_previous_m: 0.01}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 1300, slack_m: 0.005, release: person, response: assist, fixing_time_s: 8.9}
+      - {at: {after_previous_m: 0.01}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 21.7}
+      - {at: {after_previous_m: 0.01}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 16.6}
   - id: trial_08
     seed: 1008
     snags:
       - {at: {path_fraction: 0.091}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 25.0}
-      - {at: {path_fraction: 0.295}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 17.5}
-      - {at: {path_fraction: 0.405}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 19.5}
-      - {at: {path_fraction: 0.602}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 1300, slack_m: 0.005, release: person, response: assist, fixing_time_s: 8.6}
-      - {at: {path_fraction: 0.722}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 22.3}
-      - {at: {path_fraction: 0.78}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 900, slack_m: 0.005, release: never, response: assist_then_abort, give_up_after_s: 25.2}
+      - {at: {after_previous_m: 0.01}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 17.5}
+      - {at: {after_previous_m: 0.01}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 19.5}
+      - {at: {after_previous_m: 0.01}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 1300, slack_m: 0.005, release: person, response: assist, fixing_time_s: 8.6}
+      - {at: {after_previous_m: 0.01}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 22.3}
+      - {at: {after_previous_m: 0.01}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 900, slack_m: 0.005, release: never, response: assist_then_abort, give_up_after_s: 25.2}
   - id: trial_09
     seed: 1009
     snags:
       - {at: {path_fraction: 0.119}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 23.3}
-      - {at: {path_fraction: 0.273}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 17.9}
-      - {at: {path_fraction: 0.397}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 1100, slack_m: 0.005, release: person, response: assist, fixing_time_s: 7.1}
-      - {at: {path_fraction: 0.577}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 1300, slack_m: 0.005, release: person, response: assist, fixing_time_s: 11.1}
-      - {at: {path_fraction: 0.717}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 24.5}
-      - {at: {path_fraction: 0.78}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 1100, slack_m: 0.005, release: person, response: assist, fixing_time_s: 7.8}
+      - {at: {after_previous_m: 0.01}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 17.9}
+      - {at: {after_previous_m: 0.01}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 1100, slack_m: 0.005, release: person, response: assist, fixing_time_s: 7.1}
+      - {at: {after_previous_m: 0.01}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 1300, slack_m: 0.005, release: person, response: assist, fixing_time_s: 11.1}
+      - {at: {after_previous_m: 0.01}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 24.5}
+      - {at: {after_previous_m: 0.01}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 1100, slack_m: 0.005, release: person, response: assist, fixing_time_s: 7.8}
   - id: trial_10
     seed: 1010
     snags:
       - {at: {path_fraction: 0.109}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 23.5}
-      - {at: {path_fraction: 0.287}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 1100, slack_m: 0.005, release: person, response: assist, fixing_time_s: 11.5}
-      - {at: {path_fraction: 0.405}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 1100, slack_m: 0.005, release: person, response: assist, fixing_time_s: 7.9}
-      - {at: {path_fraction: 0.573}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 18.4}
-      - {at: {path_fraction: 0.703}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 18.5}
-      - {at: {path_fraction: 0.78}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 1300, slack_m: 0.005, release: never, response: assist_then_abort, give_up_after_s: 27.2}
+      - {at: {after_previous_m: 0.01}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 1100, slack_m: 0.005, release: person, response: assist, fixing_time_s: 11.5}
+      - {at: {after_previous_m: 0.01}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 1100, slack_m: 0.005, release: person, response: assist, fixing_time_s: 7.9}
+      - {at: {after_previous_m: 0.01}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 18.4}
+      - {at: {after_previous_m: 0.01}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 18.5}
+      - {at: {after_previous_m: 0.01}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 1300, slack_m: 0.005, release: never, response: assist_then_abort, give_up_after_s: 27.2}
   - id: trial_11
     seed: 1011
     snags:
       - {at: {path_fraction: 0.13}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 23.0}
-      - {at: {path_fraction: 0.291}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 1100, slack_m: 0.005, release: person, response: assist, fixing_time_s: 11.6}
-      - {at: {path_fraction: 0.391}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 1300, slack_m: 0.005, release: person, response: assist, fixing_time_s: 1.2}
-      - {at: {path_fraction: 0.54}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 17.0}
-      - {at: {path_fraction: 0.701}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 17.8}
-      - {at: {path_fraction: 0.882}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 16.3}
+      - {at: {after_previous_m: 0.01}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 1100, slack_m: 0.005, release: person, response: assist, fixing_time_s: 11.6}
+      - {at: {after_previous_m: 0.01}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 1300, slack_m: 0.005, release: person, response: assist, fixing_time_s: 1.2}
+      - {at: {after_previous_m: 0.01}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 17.0}
+      - {at: {after_previous_m: 0.01}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 17.8}
+      - {at: {after_previous_m: 0.01}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 16.3}
   - id: trial_12
     seed: 1012
     snags:
       - {at: {path_fraction: 0.137}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 20.4}
-      - {at: {path_fraction: 0.28}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 17.2}
-      - {at: {path_fraction: 0.421}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 900, slack_m: 0.005, release: person, response: assist, fixing_time_s: 9.2}
-      - {at: {path_fraction: 0.604}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 900, slack_m: 0.005, release: person, response: assist, fixing_time_s: 3.9}
-      - {at: {path_fraction: 0.745}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 23.8}
-      - {at: {path_fraction: 0.78}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 900, slack_m: 0.005, release: never, response: assist_then_abort, give_up_after_s: 27.4}
+      - {at: {after_previous_m: 0.01}, kind: fabric_caught, anchor: limb, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 17.2}
+      - {at: {after_previous_m: 0.01}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 900, slack_m: 0.005, release: person, response: assist, fixing_time_s: 9.2}
+      - {at: {after_previous_m: 0.01}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 900, slack_m: 0.005, release: person, response: assist, fixing_time_s: 3.9}
+      - {at: {after_previous_m: 0.01}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 900, slack_m: 0.01, breakaway_n: 23.8}
+      - {at: {after_previous_m: 0.01}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 900, slack_m: 0.005, release: never, response: assist_then_abort, give_up_after_s: 27.4}

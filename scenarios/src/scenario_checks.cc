@@ -39,6 +39,8 @@ void CheckSnag(const SnagSpec& s, YamlMap& m) {
 void ValidateTrial(const TrialSpec& t, YamlMap& m) {
   const YAML::Node snags = m.node()["snags"];
   for (std::size_t i = 1; i < t.snags.size(); ++i) {
+    // A snag placed after the one before it is in order by definition.
+    if (t.snags[i].where.Relative() || t.snags[i - 1].where.Relative()) continue;
     if (t.snags[i].where.Ordinal() < t.snags[i - 1].where.Ordinal()) {
       throw m.ErrorAt(snags[i], "snags must be listed in path order: snag " +
                                     std::to_string(i + 1) + " comes before snag " +
@@ -46,6 +48,13 @@ void ValidateTrial(const TrialSpec& t, YamlMap& m) {
     }
   }
   const YAML::Node pains = m.node()["pain"];
+  for (std::size_t i = 0; i < t.pain.size(); ++i) {
+    if (t.pain[i].where.Relative()) {
+      throw m.ErrorAt(pains[i]["at"],
+                      "'after_previous_m' places snags only: give a pain report "
+                      "'path_fraction', 'segment' or 'at_waypoint'");
+    }
+  }
   if (!PainEnabledFor(t.mode) && !t.pain.empty()) {
     throw m.ErrorAt(pains, "a " + std::string(ToString(t.mode)) +
                                " trial has no pain strategy: remove its pain reports");

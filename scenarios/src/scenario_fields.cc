@@ -35,7 +35,7 @@ FieldTable<PathLocation> BuildLocationFields() {
   FieldTable<L> t;
   t.Double("path_fraction", &L::path_fraction, 0.0, 1.0, "",
            "0 hand alignment point .. 1 shoulder; -1 (unset) with segment")
-      .WrittenIf([](const L& l) { return l.segment < 1; })
+      .WrittenIf([](const L& l) { return l.segment < 1 && !l.Relative(); })
       .Custom(
           "segment", "", Joined(SegmentNames(), ", "), "instead: along the segment ending there",
           [](YamlMap& m, L& l) {
@@ -48,9 +48,19 @@ FieldTable<PathLocation> BuildLocationFields() {
       .Double("segment_fraction", &L::segment_fraction, 0.0, 1.0, "",
               "with segment: how far along it")
       .WrittenIf([](const L& l) { return l.segment >= 1; })
+      .Double("after_previous_m", &L::after_previous_m, 0.0, 10.0, "m",
+              "instead, snags only: this far of forward travel along the path after the snag "
+              "before it let go (the first: after the start)")
+      .WrittenIf([](const L& l) { return l.Relative(); })
       .Check([](const L&, YamlMap& m) {
         const bool by_path = m.Has("path_fraction");
         const bool by_segment = m.Has("segment");
+        if (m.Has("after_previous_m") && (by_path || by_segment)) {
+          throw m.ErrorAt(m.Node("after_previous_m"),
+                          "give one of 'path_fraction', 'segment' and 'after_previous_m' in '" +
+                              m.KeyPath("") + "'");
+        }
+        if (m.Has("after_previous_m")) return;
         if (m.Has("segment_fraction") && !by_segment) {
           throw m.ErrorAt(m.Node("segment_fraction"),
                           "'" + m.KeyPath("segment_fraction") + "' needs 'segment' beside it");
@@ -61,7 +71,8 @@ FieldTable<PathLocation> BuildLocationFields() {
               "give either 'path_fraction' or 'segment', not both, in '" + m.KeyPath("") + "'");
         }
         if (!by_path && !by_segment) {
-          throw m.ErrorAt(m.node(), "'" + m.KeyPath("") + "' needs 'path_fraction' or 'segment'");
+          throw m.ErrorAt(m.node(), "'" + m.KeyPath("") +
+                                        "' needs 'path_fraction', 'segment' or 'after_previous_m'");
         }
       });
   return t;

@@ -46,6 +46,7 @@ bool AsksAboutSnags(StrategyMode m) {
 }
 
 double PathLocation::Ordinal() const {
+  if (Relative()) return -1.0;
   if (segment >= 1) return (segment - 1 + segment_fraction) / 3.0;
   return path_fraction;
 }

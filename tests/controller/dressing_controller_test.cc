@@ -43,6 +43,35 @@ TEST(DressingController, DressesToTheShoulderAndGoesHome) {
   EXPECT_LT((rig.controller().telemetry().ee_position - home).norm(), 0.01);
 }
 
+// Repeated passes: up to the shoulder, back down the same waypoints to the hand (not another
+// alignment), up again; the garment is let go only after the last pass.
+TEST(DressingController, RepeatedPassesGoBackDownAndUpAgain) {
+  ControllerConfig c = FastConfig();
+  c.motion.passes = 3;
+  Rig rig(c);
+  rig.Begin();
+  ASSERT_TRUE(rig.RunToEnd(180.0));
+  EXPECT_EQ(rig.controller().state(), ControllerState::kCompleted);
+  std::vector<int> reached;
+  int aligning = 0;
+  for (const Event& e : rig.events()) {
+    if (const auto* p = e.As<ev::WaypointReached>()) reached.push_back(p->waypoint);
+    if (const auto* p = e.As<ev::StateChanged>())
+      aligning += p->state == ControllerState::kAligning;
+  }
+  const std::vector<int> up{kWrist, kElbow, kShoulder};
+  const std::vector<int> down{kElbow, kWrist, kHandAlign};
+  std::vector<int> expected{kHandAlign};
+  for (int pass = 0; pass < 3; ++pass) {
+    if (pass > 0) expected.insert(expected.end(), down.begin(), down.end());
+    expected.insert(expected.end(), up.begin(), up.end());
+  }
+  EXPECT_EQ(reached, expected);
+  EXPECT_EQ(aligning, 1);
+  EXPECT_EQ(rig.Count(EventType::kHomeReached), 1);
+  EXPECT_EQ(rig.Count(EventType::kGripper), 2);  // closed once, opened once at the very end
+}
+
 TEST(DressingController, HazardousForcePausesWithinOneTick) {
   Rig rig(FastConfig());
   SpringSnag snag = ForearmSnag();

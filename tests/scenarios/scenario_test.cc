@@ -147,6 +147,38 @@ TEST(ScenarioTest, RangeAndCrossFieldRules) {
             std::string::npos);
   EXPECT_NE(with("breakaway_n: 22", "breakaway_n: 14").find("never detected"), std::string::npos);
   EXPECT_EQ(with("stiffness_n_per_m: 300", "stiffness_n_per_m: 310"), "");
+  // A snag after the one before it: alone, any order; never beside another way to place it,
+  // never for a pain report.
+  EXPECT_EQ(with("segment: LELB, segment_fraction: 0.25", "after_previous_m: 0.02"), "");
+  EXPECT_EQ(with("path_fraction: 0.2", "after_previous_m: 0.0"), "");
+  EXPECT_NE(with("segment: LELB, segment_fraction: 0.25", "after_previous_m: 0.02, segment: LELB")
+                .find("give one of"),
+            std::string::npos);
+  EXPECT_NE(
+      with("segment: LELB, segment_fraction: 0.25", "after_previous_m: -0.1").find("out of range"),
+      std::string::npos);
+  EXPECT_NE(with("participant: {force_tolerance_n: 45}",
+                 "participant: {force_tolerance_n: 45}\n  - id: t3\n    mode: pain\n    seed: 9\n"
+                 "    pain: [{at: {after_previous_m: 0.1}}]")
+                .find("snags only"),
+            std::string::npos);
+}
+
+TEST(ScenarioTest, ASnagAfterThePreviousOneRoundTrips) {
+  std::string t = kMinimal;
+  const std::string from = "segment: LELB, segment_fraction: 0.25";
+  t.replace(t.find(from), from.size(), "after_previous_m: 0.02");
+  const TrialSet set = ParseTrialSet(t, "x.yaml");
+  const SnagSpec& s = set.trials[0].snags[1];
+  EXPECT_TRUE(s.where.Relative());
+  EXPECT_DOUBLE_EQ(s.where.after_previous_m, 0.02);
+  EXPECT_EQ(s.where.Ordinal(), -1.0);
+  const std::string text = EmitYaml(ToYaml(set));
+  EXPECT_NE(text.find("after_previous_m: 0.02"), std::string::npos);
+  EXPECT_EQ(text.find("segment_fraction"), std::string::npos);
+  const TrialSet again = ParseTrialSet(text, "resolved.yaml");
+  EXPECT_DOUBLE_EQ(again.trials[0].snags[1].where.after_previous_m, 0.02);
+  EXPECT_EQ(EmitYaml(ToYaml(again)), text);
 }
 
 TEST(ScenarioTest, PhrasesNeededByThePlanMustExist) {

@@ -58,7 +58,8 @@ sim::SnagConfig ToSimSnag(const SnagSpec& spec, int index, const std::array<doub
   s.ring = 1;  // next to the held opening: the fabric pulls on the gripper directly
   s.trigger_time_s = -1.0;
   const double share = spec.where.PathShare(lengths);
-  s.trigger_progress = share;
+  s.trigger_progress = spec.where.Relative() ? -1.0 : share;
+  s.trigger_after_previous_m = spec.where.after_previous_m;
   s.fixing_time_s = spec.fixing_time_s >= 0.0 ? spec.fixing_time_s : participant.fixing_time_s;
   s.breakaway_n = spec.breakaway_n;
   if (spec.kind == scenarios::SnagKind::kDirectForce) {
@@ -78,7 +79,11 @@ sim::SnagConfig ToSimSnag(const SnagSpec& spec, int index, const std::array<doub
       s.anchor = sim::SnagAnchor::kWorld;
       break;
     case scenarios::SnagAnchor::kLimb:  // the segment under that part of the path
-      s.anchor = share < hand_forearm ? sim::SnagAnchor::kForearm : sim::SnagAnchor::kUpperArm;
+      if (spec.where.Relative()) {
+        s.anchor = sim::SnagAnchor::kLimb;  // where that is is known when it catches
+      } else {
+        s.anchor = share < hand_forearm ? sim::SnagAnchor::kForearm : sim::SnagAnchor::kUpperArm;
+      }
       break;
   }
   s.stiffness_n_per_m = spec.stiffness_n_per_m;

@@ -94,16 +94,16 @@ void SimBackend::Configure() {
   snag_qfrc_.assign(m->nv, 0.0);
   person_forces_.Configure(m, keypoint_site_[2]);
   thumb_ = ThumbMove{};
-  const int thumb = mj_name2id(m, mjOBJ_GEOM, "person_hand_thumb");
-  if (thumb >= 0 && !config_.person.thumb_along_palm && !config_.person.fist) {
-    thumb_.geom = thumb;
-    thumb_.out_pos = Eigen::Map<const Eigen::Vector3d>(m->geom_pos + 3 * thumb);
-    const mjtNum* q = m->geom_quat + 4 * thumb;
+  const int thumb_geom = mj_name2id(m, mjOBJ_GEOM, "person_hand_thumb");
+  if (thumb_geom >= 0 && !config_.person.thumb_along_palm && !config_.person.fist) {
+    thumb_.geom = thumb_geom;
+    thumb_.out_pos = Eigen::Map<const Eigen::Vector3d>(m->geom_pos + 3 * thumb_geom);
+    const mjtNum* q = m->geom_quat + 4 * thumb_geom;
     thumb_.out_quat = Eigen::Quaterniond(q[0], q[1], q[2], q[3]);
     // Tucked: along the palm from its base there, as long as it is (the capsule's half-length).
     const ThumbCapsule tucked = HandThumb(config_.person, true);
     const Eigen::Vector3d axis = (tucked.to - tucked.from).normalized();
-    thumb_.tucked_pos = tucked.from + axis * m->geom_size[3 * thumb + 1];
+    thumb_.tucked_pos = tucked.from + axis * m->geom_size[3 * thumb_geom + 1];
     thumb_.tucked_quat = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), axis);
   }
   const double ratio = config_.physics.control_period_s / m->opt.timestep;
@@ -137,6 +137,9 @@ void SimBackend::Configure() {
       case SnagAnchor::kWorld:
         s.anchor_body = 0;
         break;
+      case SnagAnchor::kLimb:  // chosen when it catches (ActivateSnag)
+        s.anchor_body = person_body_[1];
+        break;
     }
     // Where the ring rests on the arm.
     s.attach_local = Eigen::Vector3d(0, 0, sleeve.EdgeRadius(s.config.ring));
@@ -165,6 +168,8 @@ void SimBackend::Configure() {
   for (int i = 1; i < 4; ++i)
     path_arc_m_[i] = path_arc_m_[i - 1] + (path_[i] - path_[i - 1]).norm();
   path_length_m_ = std::max(1e-6, path_arc_m_[3]);
+  forward_travel_m_ = 0.0;
+  last_progress_ = PathProgress();
 
   // Settle: arm braked at its start pose while the sleeve drops onto the hand.
   for (int j = 0; j < 7; ++j) brake_q_[j] = d->qpos[arm_qpos_[j]];

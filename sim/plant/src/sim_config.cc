@@ -12,7 +12,7 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::max();
 
 const std::vector<std::string> kKinds{"fabric_caught", "direct_force"};
-const std::vector<std::string> kAnchors{"upper_arm", "forearm", "hand", "robot", "world"};
+const std::vector<std::string> kAnchors{"upper_arm", "forearm", "hand", "robot", "world", "limb"};
 const std::vector<std::string> kReleases{"person_help", "retraction", "never"};
 
 template <typename E>
@@ -265,6 +265,9 @@ FieldTable<SnagConfig> BuildSnagFields() {
       .Double("trigger_time_s", &N::trigger_time_s, -1.0, 1e6, "s", "start at this time; < 0 off")
       .Double("trigger_progress", &N::trigger_progress, -1.0, 1.0, "",
               "start at this arc-length share of the path; < 0 off")
+      .Double("trigger_after_previous_m", &N::trigger_after_previous_m, -1.0, 100.0, "m",
+              "instead: start after this much forward travel along the path since the snag "
+              "before it let go (the first: since the start); < 0 off")
       .Choice("anchor", &N::anchor, Named<SnagAnchor>(kAnchors),
               "fabric_caught: what the fabric is caught on")
       .Double("stiffness_n_per_m", &N::stiffness_n_per_m, 0.0, 1e6, "N/m", "tension per stretch")

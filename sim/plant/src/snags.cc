@@ -80,6 +80,11 @@ void SimBackend::ActivateSnag(SnagRuntime* s) {
   s->status.trigger_time_s = t;
   s->help_time_s = 0.0;
   s->max_progress_taut = -1e9;
+  if (s->config.anchor == SnagAnchor::kLimb) {
+    // The segment under the path here: the forearm up to the elbow, then the upper arm.
+    const bool before_elbow = PathProgress() * path_length_m_ < path_arc_m_[2];
+    s->anchor_body = before_elbow ? person_body_[1] : person_body_[0];
+  }
   if (s->config.kind == SnagKind::kFabricCaught) {
     // Caught where the ring touches the arm now: the anchor takes that point on its body.
     const Eigen::Vector3d p = BodyPoint(s->ring_body, s->attach_local);
@@ -107,18 +112,30 @@ void SimBackend::ReleaseSnag(int id) {
   s.status.released = true;
   s.status.release_time_s = time_s();
   s.status.tension_n = 0.0;
+  s.status.release_travel_m = forward_travel_m_;
 }
 
 void SimBackend::UpdateSnags(double dt_s) {
   const double t = time_s();
   const double progress = PathProgress();
+  if (running_) forward_travel_m_ += std::max(0.0, progress - last_progress_) * path_length_m_;
+  last_progress_ = progress;
   for (std::size_t i = 0; i < snags_.size(); ++i) {
     SnagRuntime& s = snags_[i];
     if (s.status.released) continue;
     if (!s.status.active) {
       const bool by_time = s.config.trigger_time_s >= 0.0 && t >= s.config.trigger_time_s;
-      const bool by_progress =
-          s.config.trigger_progress >= 0.0 && progress >= s.config.trigger_progress;
+      bool by_progress = false;
+      if (s.config.trigger_after_previous_m >= 0.0) {
+        // Counted from the previous snag's release (the first snag's: from the start).
+        const SnagStatus* before = i > 0 ? &snags_[i - 1].status : nullptr;
+        if (before == nullptr || before->released) {
+          const double since = before == nullptr ? 0.0 : before->release_travel_m;
+          by_progress = forward_travel_m_ - since >= s.config.trigger_after_previous_m;
+        }
+      } else {
+        by_progress = s.config.trigger_progress >= 0.0 && progress >= s.config.trigger_progress;
+      }
       if (running_ && (by_time || by_progress)) ActivateSnag(&s);
       continue;
     }

@@ -302,6 +302,56 @@ TEST_F(Dressing, LightSnagBreaksAwayAndTheOtherHoldsTheFabric) {
   }
 }
 
+// A snag placed after the one before it: nothing until that one lets go, then it catches once
+// the held ring has gone 3 cm further along the path; a limb snag takes the segment under the
+// path there (the forearm before the elbow).
+TEST_F(Dressing, ASnagPlacedAfterThePreviousCatchesOnlyOnceThatLetGo) {
+  SimConfig c = DefaultConfig();
+  SnagConfig first = CaughtOnForearm(1500.0, 0.0, SnagRelease::kNever);
+  first.breakaway_n = 12.0;
+  SnagConfig next = CaughtOnForearm(1500.0, 0.0, SnagRelease::kNever);
+  next.trigger_progress = -1.0;
+  next.trigger_after_previous_m = 0.03;
+  next.anchor = SnagAnchor::kLimb;
+  c.snags = {first, next};
+  SimBackend sim(c);
+  sim.Configure();
+  sim.Start();
+  PathDriver drv = MakeDressingDriver(sim, kSpeed);
+  double released_at_m = -1.0;
+  double caught_at_m = -1.0;
+  Drive(&sim, &drv, 10.0, [&](const ArmState&) {
+    if (released_at_m < 0.0 && sim.Snag(0).released) released_at_m = sim.ForwardTravel();
+    if (caught_at_m < 0.0 && sim.Snag(1).active) caught_at_m = sim.ForwardTravel();
+    if (!sim.Snag(0).released) EXPECT_FALSE(sim.Snag(1).active);
+  });
+  ASSERT_GT(released_at_m, 0.0);
+  ASSERT_GT(caught_at_m, 0.0);
+  EXPECT_NEAR(sim.Snag(0).release_travel_m, released_at_m, 1e-9);
+  EXPECT_NEAR(caught_at_m - released_at_m, 0.03, 0.002);  // within a tick's travel and more
+  // Caught on the forearm: the snag's reaction is felt there.
+  EXPECT_GT(sim.Snag(1).peak_tension_n, 0.0);
+  EXPECT_EQ(sim.model()->site_bodyid[mj_name2id(sim.model(), mjOBJ_SITE, "snag1_anchor")],
+            mj_name2id(sim.model(), mjOBJ_BODY, "person_forearm"));
+}
+
+// Forward travel only grows: going back along the path adds nothing.
+TEST_F(Dressing, ForwardTravelCountsOnlyProgress) {
+  SimBackend sim(DefaultConfig());
+  sim.Configure();
+  sim.Start();
+  PathDriver drv = MakeDressingDriver(sim, kSpeed);
+  Drive(&sim, &drv, 2.0);
+  const double out = sim.ForwardTravel();
+  EXPECT_GT(out, 0.1);
+  const Eigen::Vector3d here = sim.TcpPosition();
+  drv.Restart(
+      sim.time_s(), here,
+      here - 0.08 * (sim.StartKeypoints().shoulder - sim.StartKeypoints().hand).normalized());
+  Drive(&sim, &drv, 1.5);
+  EXPECT_LT(sim.ForwardTravel() - out, 0.01);  // settling jitter at most
+}
+
 TEST_F(Dressing, SimpleSnagLetsGoAfterRetraction) {
   SimConfig c = DefaultConfig();
   SnagConfig snag = CaughtOnForearm(1500.0, 0.02, SnagRelease::kRetraction);

@@ -21,7 +21,10 @@ struct MotionConfig {
   double retract_speed_mps = 0.05;   // autonomous retraction [m/s]
   double max_accel_mps2 = 0.3;       // reference acceleration bound [m/s^2]
   double waypoint_pause_s = 1.0;     // hold at each waypoint for a pose update [s]
-  double align_ahead_m = 0.0;        // alignment point beyond the hand centre, along the arm [m]
+  // Dressing passes: after the shoulder the sleeve is drawn back down the arm to the hand along
+  // the same waypoints and pulled up again, this many times in all (a repeated trial) [count].
+  int passes = 1;
+  double align_ahead_m = 0.0;  // alignment point beyond the hand centre, along the arm [m]
   std::array<double, 3> cuff_offset_m{0.0, 0.0, 0.075};  // gripper relative to the arm axis [m]
   double shoulder_margin_m = 0.04;     // stop this short of the shoulder keypoint [m]
   double pose_follow_speed_mps = 0.3;  // how fast the path follows a moving keypoint [m/s]

@@ -162,6 +162,8 @@ class DressingController final : private HazardResponse {
   [[nodiscard]] bool AtRest() const;
   [[nodiscard]] double TimeInState() const { return now_ - state_since_; }
   [[nodiscard]] Eigen::Vector3d PathDirection() const;
+  // The path state that heads for target_waypoint_: aligning on the first way to the hand.
+  [[nodiscard]] ControllerState PathState() const;
   // Whether a mutation keeps the path going at a hazard this tick.
   [[nodiscard]] bool MutantIgnoresHazard() const;
   void UpdateTelemetry(const ArmCommand& command);
@@ -196,6 +198,8 @@ class DressingController final : private HazardResponse {
   double speed_factor_ = 1.0;
   int target_waypoint_ = kHandAlign;
   int last_waypoint_ = -1;
+  int pass_ = 1;            // dressing pass under way (MotionConfig::passes) [count]
+  bool returning_ = false;  // on the way back down to the hand between passes
   AbortReason abort_reason_ = AbortReason::kNone;
   ExitPhase exit_phase_ = ExitPhase::kOpening;
   bool exit_is_abort_ = false;

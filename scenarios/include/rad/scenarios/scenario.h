@@ -56,12 +56,16 @@ std::string_view ToString(SnagResponse r);
 // Waypoint names (HAND, LWRS, LELB, LSHO) and WaypointIndex: rad/controller/waypoints.h.
 
 // Where along the dressing path something happens: either a fraction of the whole path from the
-// hand alignment point (0) to the shoulder (1), or a fraction of the segment ending at a waypoint.
+// hand alignment point (0) to the shoulder (1), or a fraction of the segment ending at a waypoint,
+// or (snags only) a distance of travel after the snag before it let go.
 struct PathLocation {
-  double path_fraction = -1.0;    // [0, 1], or -1 when `segment` is used
-  int segment = -1;               // 1 LWRS, 2 LELB, 3 LSHO (segment ending there), or -1
-  double segment_fraction = 0.5;  // [0, 1] along that segment
-  // A single number in [0, 1] for ordering: segments count as thirds of the path.
+  double path_fraction = -1.0;     // [0, 1], or -1 when `segment` is used
+  int segment = -1;                // 1 LWRS, 2 LELB, 3 LSHO (segment ending there), or -1
+  double segment_fraction = 0.5;   // [0, 1] along that segment
+  double after_previous_m = -1.0;  // >= 0: forward travel after the previous snag let go [m]
+  [[nodiscard]] bool Relative() const { return after_previous_m >= 0.0; }
+  // A single number in [0, 1] for ordering: segments count as thirds of the path (a relative
+  // location has none: -1).
   [[nodiscard]] double Ordinal() const;
   // Share of the path length [0, 1] given the lengths of the segments ending at LWRS, LELB and
   // LSHO [m] (a simulator's hand-to-shoulder progress is measured this way).

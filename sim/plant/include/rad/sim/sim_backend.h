@@ -32,6 +32,7 @@ namespace rad::sim {
 struct SnagStatus {
   bool active = false;  // triggered and not yet released
   bool released = false;
+  double release_travel_m = 0.0;  // ForwardTravel() when it was released [m]
   double trigger_time_s = -1.0;
   double release_time_s = -1.0;
   double tension_n = 0.0;  // current spring tension, or direct-force magnitude [N]
@@ -123,6 +124,9 @@ class SimBackend final : public ArmBackend {
   // the start polyline hand -> wrist -> elbow -> shoulder, as arc length over its length (0 at
   // the hand, 1 at the shoulder; below 0 or above 1 beyond the ends).
   [[nodiscard]] double PathProgress() const;
+  // Forward travel along the path since Configure: the sum of PathProgress's rises, as a length;
+  // going back (a retraction, a return pass) adds nothing [m].
+  [[nodiscard]] double ForwardTravel() const { return forward_travel_m_; }
   [[nodiscard]] const Keypoints& StartKeypoints() const { return start_keypoints_; }
   [[nodiscard]] double time_s() const;
   // Sum of MuJoCo's warning counters for this simulation.
@@ -229,6 +233,8 @@ class SimBackend final : public ArmBackend {
   std::array<Eigen::Vector3d, 4> path_{};  // start keypoints hand, wrist, elbow, shoulder
   std::array<double, 4> path_arc_m_{};     // arc length at each keypoint [m]
   double path_length_m_ = 1.0;
+  double forward_travel_m_ = 0.0;  // ForwardTravel [m]
+  double last_progress_ = 0.0;     // PathProgress at the last UpdateSnags
   double start_time_s_ = 0.0;
   int steps_per_tick_ = 1;
   GripperAction last_gripper_ = GripperAction::kNone;

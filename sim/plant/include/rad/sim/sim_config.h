@@ -172,7 +172,8 @@ enum class SnagAnchor : std::uint8_t {
   kForearm = 1,
   kHand = 2,
   kRobot = 3,
-  kWorld = 4
+  kWorld = 4,
+  kLimb = 5  // the arm segment under the path where it catches: forearm, else upper arm
 };
 enum class SnagRelease : std::uint8_t { kPersonHelp = 0, kRetraction = 1, kNever = 2 };
 
@@ -180,9 +181,13 @@ struct SnagConfig {
   std::string name = "snag";
   SnagKind kind = SnagKind::kFabricCaught;
   int ring = 3;  // sleeve ring the snag acts on (1 .. rings-1)
-  // When it starts: at a time, or when the held ring has travelled this share of the path.
+  // When it starts: at a time, when the held ring has travelled this share of the path, or this
+  // far along the path after the snag before it let go.
   double trigger_time_s = -1.0;   // < 0: not by time
   double trigger_progress = 0.4;  // arc-length share of the path (PathProgress); < 0: off
+  // >= 0: metres of forward travel along the path after the previous snag in the list was
+  // released (the first: after the start); trigger_progress is then not used [m].
+  double trigger_after_previous_m = -1.0;
   // fabric_caught
   SnagAnchor anchor = SnagAnchor::kForearm;  // what the fabric is caught on
   double stiffness_n_per_m = 1500.0;
