@@ -50,3 +50,16 @@ else()
   message(STATUS "rad: building without libfranka (RAD_WITH_FRANKA=${RAD_WITH_FRANKA}); "
                  "`rad hw --robot` is unavailable, `rad hw --dry-run` works")
 endif()
+
+# The robot's side of libfranka's network protocol (research interface 5), served from any
+# ArmBackend: `rad sim serve` puts the simulated dressing world behind it. No libfranka needed.
+add_library(rad_robot_server
+  protocol/src/franka_wire.cc
+  protocol/src/robot_server.cc)
+add_library(rad::robot_server ALIAS rad_robot_server)
+target_include_directories(rad_robot_server PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/protocol/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(rad_robot_server
+  PUBLIC rad::controller Threads::Threads
+  PRIVATE rad_warnings)

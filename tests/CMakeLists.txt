@@ -4,7 +4,7 @@ include(GoogleTest)
 # One GoogleTest program per source folder unit; tests see the source tree's models through
 # RAD_MODELS_DIR and a scratch folder through RAD_TEST_TMPDIR.
 function(rad_add_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(ARG "SERIAL" "" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main rad_warnings)
   target_compile_definitions(${name} PRIVATE
@@ -18,7 +18,12 @@ function(rad_add_test name)
     # impedance_controller_test.cc here), which is most of what keeps CI within its budget.
     target_compile_options(${name} PRIVATE -O1)
   endif()
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${ARG_LABELS}")
+  # SERIAL: a wall-clock run that two busy cores beside it would starve (CTest RUN_SERIAL).
+  if(ARG_SERIAL)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${ARG_LABELS}" RUN_SERIAL TRUE)
+  else()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${ARG_LABELS}")
+  endif()
 endfunction()
 
 # Replaces the global operator new and delete to count allocations; linked only into the test

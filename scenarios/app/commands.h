@@ -18,5 +18,6 @@ void AddChatCommands(CLI::App& app, Handler* handler);    // rad chat
 void AddVerifyCommands(CLI::App& app, Handler* handler);  // rad verify
 void AddStudyCommands(CLI::App& app, Handler* handler);   // rad study
 void AddRosCommands(CLI::App& app, Handler* handler);     // rad ros run|chat
+void AddSimCommands(CLI::App& app, Handler* handler);     // rad sim serve
 
 }  // namespace rad::app

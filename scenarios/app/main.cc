@@ -14,6 +14,7 @@ int Run(int argc, char** argv) {
   rad::app::Handler handler;
   rad::app::AddNluCommands(app, &handler);
   rad::app::AddSceneCommands(app, &handler);
+  rad::app::AddSimCommands(app, &handler);
   rad::app::AddRunCommands(app, &handler);
   rad::app::AddHwCommands(app, &handler);
   rad::app::AddChatCommands(app, &handler);

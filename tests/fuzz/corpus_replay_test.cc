@@ -133,6 +133,7 @@ TEST(FuzzCorpus, NluData) { Replay("nlu_data", FuzzNluData); }
 TEST(FuzzCorpus, NluParse) { Replay("nlu_parse", FuzzNluParse); }
 TEST(FuzzCorpus, SimConfig) { Replay("sim_config", FuzzSimConfig); }
 TEST(FuzzCorpus, RasaApi) { Replay("rasa_api", FuzzRasaApi); }
+TEST(FuzzCorpus, RobotProtocol) { Replay("robot_protocol", FuzzRobotProtocol); }
 
 }  // namespace
 }  // namespace rad::fuzz

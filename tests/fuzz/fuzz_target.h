@@ -21,5 +21,6 @@ int FuzzNluData(const std::uint8_t* data, std::size_t size);
 int FuzzNluParse(const std::uint8_t* data, std::size_t size);
 int FuzzSimConfig(const std::uint8_t* data, std::size_t size);
 int FuzzRasaApi(const std::uint8_t* data, std::size_t size);
+int FuzzRobotProtocol(const std::uint8_t* data, std::size_t size);
 
 }  // namespace rad::fuzz

@@ -50,3 +50,16 @@ if(TARGET rad)
       hw --robot 172.16.0.2 --scenario ${rad_hw_scenario})
   endif()
 endif()
+
+# The robot side of libfranka's protocol against the tests' own client, over loopback.
+rad_add_test(robot_server_test
+  SOURCES robot_server_test.cc
+  LIBS rad::robot_server)
+# 10 s of wall clock against the dressing scene: labelled with the other real-time runs.
+if(TARGET rad::sim)
+  rad_add_test(sim_serve_test
+    SOURCES sim_serve_test.cc
+    LIBS rad::robot_server rad::sim
+    LABELS realtime
+    SERIAL)
+endif()

@@ -1,0 +1,807 @@
+#include "rad/hw/robot_server.h"
+
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <netinet/tcp.h>
+#include <poll.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <ctime>
+#include <mutex>
+#include <stdexcept>
+#include <vector>
+
+#include "rad/hw/franka_wire.h"
+
+namespace rad::hw {
+
+namespace w = wire;
+
+namespace {
+
+constexpr std::size_t kMaxMessageBytes = 4096;  // larger than any request of the protocol
+constexpr std::array<double, 7> kTauLimitNm{87, 87, 87, 87, 12, 12, 12};  // Panda's [N m]
+// libfranka's default joint impedance (Robot::setJointImpedance's documentation) [N m/rad].
+constexpr std::array<double, 7> kDefaultKTheta{3000, 3000, 3000, 2500, 2500, 2000, 2000};
+constexpr double kImpedanceInertia = 0.5;  // [kg m^2] per joint, sets damping 2 sqrt(K I)
+
+std::array<double, 16> Identity() {
+  std::array<double, 16> m{};
+  m[0] = m[5] = m[10] = m[15] = 1.0;
+  return m;
+}
+
+// The Franka Hand's flange-to-nominal-EE transform: 0.1034 m along z, -45 degrees about z.
+std::array<double, 16> HandFlangeToNe() {
+  const double c = std::sqrt(0.5);
+  return {c, -c, 0, 0, c, c, 0, 0, 0, 0, 1, 0, 0, 0, 0.1034, 1};
+}
+
+std::array<double, 16> Multiply(const std::array<double, 16>& a, const std::array<double, 16>& b) {
+  std::array<double, 16> c{};
+  for (int col = 0; col < 4; ++col) {
+    for (int row = 0; row < 4; ++row) {
+      double v = 0.0;
+      for (int k = 0; k < 4; ++k) v += a[k * 4 + row] * b[col * 4 + k];
+      c[col * 4 + row] = v;
+    }
+  }
+  return c;
+}
+
+template <std::size_t N>
+bool AllFinite(const std::array<double, N>& v) {
+  return std::all_of(v.begin(), v.end(), [](double x) { return std::isfinite(x); });
+}
+
+// Appends `n` bytes (resize and copy: GCC 12 misreads vector::insert of a struct's bytes).
+void AppendBytes(std::vector<std::uint8_t>* out, const void* bytes, std::size_t n) {
+  const std::size_t at = out->size();
+  out->resize(at + n);
+  std::memcpy(out->data() + at, bytes, n);
+}
+
+void CloseFd(int* fd) {
+  if (*fd >= 0) ::close(*fd);
+  *fd = -1;
+}
+
+}  // namespace
+
+struct RobotServer::State {
+  std::mutex m;  // guards everything below but the descriptors the threads own
+  int listen_fd = -1;
+  int udp_fd = -1;
+  int client_fd = -1;  // the command connection, -1 none
+  bool connected = false;
+  sockaddr_in client_udp{};
+  bool udp_known = false;
+  std::vector<std::uint8_t> inbox;
+  // The gripper's service.
+  int g_listen_fd = -1;
+  int g_client_fd = -1;
+  bool g_connected = false;
+  sockaddr_in g_udp{};
+  bool g_udp_known = false;
+  std::vector<std::uint8_t> g_inbox;
+  bool g_pending = false;  // a homing, grasp or move under way, answered when done
+  w::gripper::Command g_command = w::gripper::Command::kHoming;
+  std::uint32_t g_command_id = 0;
+  std::uint64_t g_due = 0;  // message_id at which it is done
+  GripperAction g_action = GripperAction::kNone;
+  std::uint32_t g_message_id = 0;
+
+  w::RobotMode mode = w::RobotMode::kIdle;
+  bool moving = false;
+  w::MoveRequest move{};
+  std::uint32_t move_id = 0;
+  w::RobotCommand last{};
+  bool have_command = false;
+  int lost_in_row = 0;
+  std::array<bool, w::kErrorCount> errors{};
+  std::array<bool, 100> answered{};  // the last 100 periods of a motion: a command came in time
+  int answered_at = 0;
+  w::SetCollisionBehaviorRequest collision{};
+  std::array<double, 7> k_theta = kDefaultKTheta;
+  std::array<double, 16> ne_t_ee = Identity();
+  std::array<double, 16> ee_t_k = Identity();
+  double m_load = 0.0;
+  std::array<double, 3> f_x_cload{};
+  std::array<double, 9> i_load{};
+  JointVector q_desired{};
+  JointVector tau_desired{};
+  std::uint64_t message_id = 0;
+  ArmState arm{};
+  RobotServerStats stats;
+};
+
+RobotServer::RobotServer(ArmBackend* arm, RobotServerOptions options)
+    : arm_(arm), options_(std::move(options)), s_(std::make_unique<State>()) {
+  // Until the client sets its own: thresholds no dressing force reaches [N m, N].
+  s_->collision.upper_torque_thresholds_nominal.fill(100.0);
+  s_->collision.upper_force_thresholds_nominal.fill(100.0);
+}
+
+RobotServer::~RobotServer() { Stop(); }
+
+void RobotServer::Start() {
+  State& s = *s_;
+  sockaddr_in addr{};
+  addr.sin_family = AF_INET;
+  addr.sin_port = htons(options_.command_port);
+  if (::inet_pton(AF_INET, options_.bind_address.c_str(), &addr.sin_addr) != 1) {
+    throw std::runtime_error("sim serve: '" + options_.bind_address + "' is not an IPv4 address");
+  }
+  s.listen_fd = ::socket(AF_INET, SOCK_STREAM | SOCK_CLOEXEC, 0);
+  const int yes = 1;
+  ::setsockopt(s.listen_fd, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof(yes));
+  if (::bind(s.listen_fd, reinterpret_cast<sockaddr*>(&addr), sizeof(addr)) != 0 ||
+      ::listen(s.listen_fd, 2) != 0) {
+    const std::string why = std::strerror(errno);
+    CloseFd(&s.listen_fd);
+    throw std::runtime_error("sim serve: cannot listen on " + options_.bind_address + ":" +
+                             std::to_string(options_.command_port) + " (" + why + ")");
+  }
+  socklen_t len = sizeof(addr);
+  ::getsockname(s.listen_fd, reinterpret_cast<sockaddr*>(&addr), &len);
+  port_ = ntohs(addr.sin_port);
+  sockaddr_in gaddr = addr;
+  gaddr.sin_port = htons(options_.gripper_port);
+  s.g_listen_fd = ::socket(AF_INET, SOCK_STREAM | SOCK_CLOEXEC, 0);
+  ::setsockopt(s.g_listen_fd, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof(yes));
+  if (::bind(s.g_listen_fd, reinterpret_cast<sockaddr*>(&gaddr), sizeof(gaddr)) != 0 ||
+      ::listen(s.g_listen_fd, 2) != 0) {
+    const std::string why = std::strerror(errno);
+    CloseFd(&s.g_listen_fd);
+    CloseFd(&s.listen_fd);
+    throw std::runtime_error("sim serve: cannot listen on " + options_.bind_address + ":" +
+                             std::to_string(options_.gripper_port) + " for the gripper (" + why +
+                             ")");
+  }
+  len = sizeof(gaddr);
+  ::getsockname(s.g_listen_fd, reinterpret_cast<sockaddr*>(&gaddr), &len);
+  gripper_port_ = ntohs(gaddr.sin_port);
+  // The state goes out from, and the commands come back to, one UDP socket on the same address.
+  s.udp_fd = ::socket(AF_INET, SOCK_DGRAM | SOCK_NONBLOCK | SOCK_CLOEXEC, 0);
+  sockaddr_in udp = addr;
+  udp.sin_port = 0;
+  if (::bind(s.udp_fd, reinterpret_cast<sockaddr*>(&udp), sizeof(udp)) != 0) {
+    const std::string why = std::strerror(errno);
+    CloseFd(&s.udp_fd);
+    CloseFd(&s.g_listen_fd);
+    CloseFd(&s.listen_fd);
+    throw std::runtime_error("sim serve: no UDP socket on " + options_.bind_address + " (" + why +
+                             ")");
+  }
+  ArmState first;
+  arm_->Read(&first);
+  s.arm = first;
+  s.q_desired = first.q;
+  stop_ = false;
+  command_thread_ = std::thread([this] { CommandThread(); });
+  loop_thread_ = std::thread([this] { LoopThread(); });
+}
+
+void RobotServer::Stop() noexcept {
+  stop_ = true;
+  if (command_thread_.joinable()) command_thread_.join();
+  if (loop_thread_.joinable()) loop_thread_.join();
+  State& s = *s_;
+  CloseFd(&s.client_fd);
+  CloseFd(&s.listen_fd);
+  CloseFd(&s.g_client_fd);
+  CloseFd(&s.g_listen_fd);
+  CloseFd(&s.udp_fd);
+  arm_->Stop();
+}
+
+RobotServerStats RobotServer::stats() const {
+  std::lock_guard lock(s_->m);
+  return s_->stats;
+}
+
+namespace {
+
+// One response: the request's header with the response's size, then `payload`.
+template <typename T>
+void Append(std::vector<std::uint8_t>* out, w::Command command, std::uint32_t id,
+            const T& payload) {
+  const w::Header h{command, id, static_cast<std::uint32_t>(sizeof(w::Header) + sizeof(T))};
+  AppendBytes(out, &h, sizeof(h));
+  AppendBytes(out, &payload, sizeof(T));
+}
+
+void AppendStatus(std::vector<std::uint8_t>* out, w::Command command, std::uint32_t id,
+                  std::uint8_t status) {
+  Append(out, command, id, w::StatusResponse{status});
+}
+
+// Sends a response from the control loop (the end of a motion).
+void RespondStatus(int fd, w::Command command, std::uint32_t id, std::uint8_t status) {
+  if (fd < 0) return;
+  std::vector<std::uint8_t> out;
+  AppendStatus(&out, command, id, status);
+  ::send(fd, out.data(), out.size(), MSG_NOSIGNAL);
+}
+
+template <typename E>
+std::uint8_t U8(E e) {
+  return static_cast<std::uint8_t>(e);
+}
+
+}  // namespace
+
+void RobotServer::CommandThread() {
+  State& s = *s_;
+  auto log = [this](const std::string& line) {
+    if (options_.log) options_.log(line);
+  };
+  auto drop_client = [&](const std::string& why) {
+    std::lock_guard lock(s.m);
+    if (s.client_fd < 0) return;
+    log("sim serve: connection closed (" + why + ")");
+    CloseFd(&s.client_fd);
+    s.connected = false;
+    s.udp_known = false;
+    s.inbox.clear();
+    if (s.moving) {  // the client is gone: the robot stops its motion
+      s.moving = false;
+      s.mode = w::RobotMode::kIdle;
+      arm_->Stop();
+    }
+  };
+  while (!stop_) {
+    pollfd fds[4] = {{s.listen_fd, POLLIN, 0},
+                     {s.client_fd, POLLIN, 0},
+                     {s.g_listen_fd, POLLIN, 0},
+                     {s.g_client_fd, POLLIN, 0}};
+    const int n = ::poll(fds, 4, 50);  // [ms]: how soon Stop is seen; fd -1 entries are skipped
+    if (n <= 0) continue;
+    if ((fds[2].revents & POLLIN) != 0 || (fds[3].revents & (POLLIN | POLLHUP | POLLERR)) != 0) {
+      ServeGripper((fds[2].revents & POLLIN) != 0,
+                   (fds[3].revents & (POLLIN | POLLHUP | POLLERR)) != 0);
+    }
+    if ((fds[0].revents & POLLIN) != 0) {
+      sockaddr_in peer{};
+      socklen_t len = sizeof(peer);
+      const int fd = ::accept4(s.listen_fd, reinterpret_cast<sockaddr*>(&peer), &len, SOCK_CLOEXEC);
+      if (fd >= 0) {
+        std::lock_guard lock(s.m);
+        if (s.client_fd >= 0) {
+          ::close(fd);  // one client at a time, as the robot
+        } else {
+          const int yes = 1;
+          ::setsockopt(fd, IPPROTO_TCP, TCP_NODELAY, &yes, sizeof(yes));
+          s.client_fd = fd;
+          s.client_udp = peer;
+          log(std::string("sim serve: connection from ") + ::inet_ntoa(peer.sin_addr));
+        }
+      }
+    }
+    if (s.client_fd < 0 || (fds[1].revents & (POLLIN | POLLHUP | POLLERR)) == 0) continue;
+    std::array<std::uint8_t, 4096> buf{};
+    const ssize_t got = ::recv(s.client_fd, buf.data(), buf.size(), 0);
+    if (got <= 0) {
+      drop_client(got == 0 ? "the client closed it" : std::strerror(errno));
+      continue;
+    }
+    s.inbox.insert(s.inbox.end(), buf.begin(), buf.begin() + got);
+    while (s.inbox.size() >= sizeof(w::Header)) {
+      w::Header h{};
+      std::memcpy(&h, s.inbox.data(), sizeof(h));
+      const std::string bad = w::CheckRequestHeader(h);
+      if (!bad.empty() || h.size > kMaxMessageBytes) {
+        {
+          std::lock_guard lock(s.m);
+          ++s.stats.malformed;
+        }
+        drop_client(bad.empty() ? "message too long" : bad);
+        break;
+      }
+      if (s.inbox.size() < h.size) break;
+      std::vector<std::uint8_t> payload(s.inbox.begin() + sizeof(h), s.inbox.begin() + h.size);
+      s.inbox.erase(s.inbox.begin(), s.inbox.begin() + h.size);
+      std::lock_guard lock(s.m);
+      bool close = false;
+      const std::vector<std::uint8_t> reply = HandleRequest(h, payload.data(), &close);
+      if (!reply.empty()) ::send(s.client_fd, reply.data(), reply.size(), MSG_NOSIGNAL);
+      if (close) {
+        CloseFd(&s.client_fd);
+        s.connected = false;
+        s.udp_known = false;
+        s.inbox.clear();
+      }
+      if (s.client_fd < 0) break;
+    }
+  }
+}
+
+std::vector<std::uint8_t> RobotServer::HandleRequest(const wire::Header& h,
+                                                     const std::uint8_t* payload, bool* close) {
+  State& s = *s_;
+  std::vector<std::uint8_t> out;
+  *close = false;
+  auto log = [this](const std::string& line) {
+    if (options_.log) options_.log(line);
+  };
+  if (h.command != w::Command::kConnect && !s.connected) {
+    ++s.stats.malformed;
+    log("sim serve: " + std::string(w::CommandName(static_cast<std::uint32_t>(h.command))) +
+        " before connect: connection closed");
+    *close = true;
+    return out;
+  }
+  const bool idle = !s.moving;
+  const auto setter = [&](bool ok) {
+    const w::SetterStatus st = !idle ? w::SetterStatus::kCommandNotPossibleRejected
+                               : !ok ? w::SetterStatus::kInvalidArgumentRejected
+                                     : w::SetterStatus::kSuccess;
+    AppendStatus(&out, h.command, h.command_id, U8(st));
+    return st == w::SetterStatus::kSuccess;
+  };
+  switch (h.command) {
+    case w::Command::kConnect: {
+      w::ConnectRequest r{};
+      std::memcpy(&r, payload, sizeof(r));
+      if (r.version != w::kVersion) {
+        Append(&out, h.command, h.command_id,
+               w::ConnectResponse{w::ConnectStatus::kIncompatibleLibraryVersion, w::kVersion});
+        log("sim serve: client of research interface version " + std::to_string(r.version) +
+            " refused (this robot speaks " + std::to_string(w::kVersion) + ")");
+        *close = true;
+        break;
+      }
+      s.client_udp.sin_port = htons(r.udp_port);
+      s.udp_known = true;
+      s.connected = true;
+      Append(&out, h.command, h.command_id,
+             w::ConnectResponse{w::ConnectStatus::kSuccess, w::kVersion});
+      break;
+    }
+    case w::Command::kMove: {
+      w::MoveRequest r{};
+      std::memcpy(&r, payload, sizeof(r));
+      const bool torque = r.controller_mode == w::MoveControllerMode::kExternalController &&
+                          static_cast<std::uint32_t>(r.motion_generator_mode) <= 3;
+      const bool joint = r.controller_mode == w::MoveControllerMode::kJointImpedance &&
+                         (r.motion_generator_mode == w::MoveMotionGeneratorMode::kJointPosition ||
+                          r.motion_generator_mode == w::MoveMotionGeneratorMode::kJointVelocity);
+      const bool faulted = std::find(s.errors.begin(), s.errors.end(), true) != s.errors.end();
+      if (s.moving || faulted || s.mode != w::RobotMode::kIdle) {
+        AppendStatus(&out, h.command, h.command_id, U8(w::MoveStatus::kCommandNotPossibleRejected));
+        break;
+      }
+      if (!torque && !joint) {
+        AppendStatus(&out, h.command, h.command_id, U8(w::MoveStatus::kInvalidArgumentRejected));
+        break;
+      }
+      try {
+        arm_->Start();
+      } catch (const std::exception& e) {
+        log(std::string("sim serve: the arm cannot start: ") + e.what());
+        AppendStatus(&out, h.command, h.command_id, U8(w::MoveStatus::kAborted));
+        break;
+      }
+      s.move = r;
+      s.move_id = h.command_id;
+      s.moving = true;
+      s.mode = w::RobotMode::kMove;
+      s.have_command = false;
+      s.lost_in_row = 0;
+      s.q_desired = s.arm.q;
+      s.tau_desired = {};
+      s.answered.fill(true);
+      ++s.stats.motions;
+      AppendStatus(&out, h.command, h.command_id, U8(w::MoveStatus::kMotionStarted));
+      break;
+    }
+    case w::Command::kStopMove:
+      if (s.moving) {
+        s.moving = false;
+        s.mode = w::RobotMode::kIdle;
+        arm_->Stop();
+        AppendStatus(&out, w::Command::kMove, s.move_id, U8(w::MoveStatus::kAborted));
+      }
+      AppendStatus(&out, h.command, h.command_id, U8(w::StopMoveStatus::kSuccess));
+      break;
+    case w::Command::kGetCartesianLimit: {
+      w::GetCartesianLimitResponse r{};  // no virtual walls are configured
+      r.status = idle ? w::SetterStatus::kSuccess : w::SetterStatus::kCommandNotPossibleRejected;
+      Append(&out, h.command, h.command_id, r);
+      break;
+    }
+    case w::Command::kSetCollisionBehavior: {
+      w::SetCollisionBehaviorRequest r{};
+      std::memcpy(&r, payload, sizeof(r));
+      const bool ok = AllFinite(r.upper_torque_thresholds_nominal) &&
+                      AllFinite(r.upper_force_thresholds_nominal);
+      if (setter(ok)) s.collision = r;
+      break;
+    }
+    case w::Command::kSetJointImpedance: {
+      w::SetJointImpedanceRequest r{};
+      std::memcpy(&r, payload, sizeof(r));
+      const bool ok =
+          AllFinite(r.K_theta) && std::all_of(r.K_theta.begin(), r.K_theta.end(),
+                                              [](double k) { return k >= 0.0 && k <= 14250.0; });
+      if (setter(ok)) s.k_theta = r.K_theta;
+      break;
+    }
+    case w::Command::kSetNEToEE: {
+      w::SetNEToEERequest r{};
+      std::memcpy(&r, payload, sizeof(r));
+      if (setter(AllFinite(r.NE_T_EE))) s.ne_t_ee = r.NE_T_EE;
+      break;
+    }
+    case w::Command::kSetEEToK: {
+      w::SetEEToKRequest r{};
+      std::memcpy(&r, payload, sizeof(r));
+      if (setter(AllFinite(r.EE_T_K))) s.ee_t_k = r.EE_T_K;
+      break;
+    }
+    case w::Command::kSetLoad: {
+      w::SetLoadRequest r{};
+      std::memcpy(&r, payload, sizeof(r));
+      const bool ok = std::isfinite(r.m_load) && r.m_load >= 0.0 && AllFinite(r.F_x_Cload) &&
+                      AllFinite(r.I_load);
+      if (setter(ok)) {
+        s.m_load = r.m_load;
+        s.f_x_cload = r.F_x_Cload;
+        s.i_load = r.I_load;
+      }
+      break;
+    }
+    case w::Command::kSetCartesianImpedance:
+    case w::Command::kSetGuidingMode:
+    case w::Command::kSetFilters:
+      setter(true);  // accepted; the served motions do not use them
+      break;
+    case w::Command::kAutomaticErrorRecovery:
+      if (s.moving) {
+        AppendStatus(&out, h.command, h.command_id,
+                     U8(w::RecoveryStatus::kCommandNotPossibleRejected));
+        break;
+      }
+      s.errors.fill(false);
+      s.mode = w::RobotMode::kIdle;
+      AppendStatus(&out, h.command, h.command_id, U8(w::RecoveryStatus::kSuccess));
+      break;
+    case w::Command::kLoadModelLibrary:
+      AppendStatus(&out, h.command, h.command_id, U8(w::ModelLibraryStatus::kError));
+      break;
+  }
+  return out;
+}
+
+void RobotServer::ServeGripper(bool accept, bool readable) {
+  State& s = *s_;
+  if (accept) {
+    sockaddr_in peer{};
+    socklen_t len = sizeof(peer);
+    const int fd = ::accept4(s.g_listen_fd, reinterpret_cast<sockaddr*>(&peer), &len, SOCK_CLOEXEC);
+    std::lock_guard lock(s.m);
+    if (fd >= 0 && s.g_client_fd >= 0) {
+      ::close(fd);
+    } else if (fd >= 0) {
+      s.g_client_fd = fd;
+      s.g_udp = peer;
+    }
+  }
+  if (!readable || s.g_client_fd < 0) return;
+  std::array<std::uint8_t, 1024> buf{};
+  const ssize_t got = ::recv(s.g_client_fd, buf.data(), buf.size(), 0);
+  std::lock_guard lock(s.m);
+  auto drop = [&] {
+    CloseFd(&s.g_client_fd);
+    s.g_connected = false;
+    s.g_udp_known = false;
+    s.g_pending = false;
+    s.g_inbox.clear();
+  };
+  if (got <= 0) {
+    drop();
+    return;
+  }
+  s.g_inbox.insert(s.g_inbox.end(), buf.begin(), buf.begin() + got);
+  while (s.g_inbox.size() >= sizeof(w::gripper::Header)) {
+    w::gripper::Header h{};
+    std::memcpy(&h, s.g_inbox.data(), sizeof(h));
+    if (!w::gripper::CheckRequestHeader(h).empty()) {
+      ++s.stats.malformed;
+      drop();
+      return;
+    }
+    if (s.g_inbox.size() < h.size) return;
+    bool close = false;
+    const std::vector<std::uint8_t> reply =
+        HandleGripperRequest(h, s.g_inbox.data() + sizeof(h), &close);
+    s.g_inbox.erase(s.g_inbox.begin(), s.g_inbox.begin() + h.size);
+    if (!reply.empty()) ::send(s.g_client_fd, reply.data(), reply.size(), MSG_NOSIGNAL);
+    if (close) {
+      drop();
+      return;
+    }
+  }
+}
+
+std::vector<std::uint8_t> RobotServer::HandleGripperRequest(const wire::gripper::Header& h,
+                                                            const std::uint8_t* payload,
+                                                            bool* close) {
+  namespace g = w::gripper;
+  State& s = *s_;
+  std::vector<std::uint8_t> out;
+  *close = false;
+  auto respond = [&](const auto& body) {
+    const g::Header rh{h.command, h.command_id,
+                       static_cast<std::uint32_t>(sizeof(g::Header) + sizeof(body))};
+    AppendBytes(&out, &rh, sizeof(rh));
+    AppendBytes(&out, &body, sizeof(body));
+  };
+  if (h.command != g::Command::kConnect && !s.g_connected) {
+    ++s.stats.malformed;
+    *close = true;
+    return out;
+  }
+  // How long the hand takes: its motions are slow and the client waits for the answer [periods].
+  constexpr std::uint64_t kGripperMotionTicks = 600;
+  auto start = [&](GripperAction action) {
+    if (s.g_pending) {  // one at a time: the one under way is aborted
+      const g::Header rh{s.g_command, s.g_command_id,
+                         static_cast<std::uint32_t>(sizeof(g::Header) + sizeof(g::StatusResponse))};
+      const g::StatusResponse body{g::Status::kAborted};
+      AppendBytes(&out, &rh, sizeof(rh));
+      AppendBytes(&out, &body, sizeof(body));
+    }
+    s.g_pending = true;
+    s.g_command = h.command;
+    s.g_command_id = h.command_id;
+    s.g_due = s.message_id + kGripperMotionTicks;
+    s.g_action = action;
+  };
+  switch (h.command) {
+    case g::Command::kConnect: {
+      g::ConnectRequest r{};
+      std::memcpy(&r, payload, sizeof(r));
+      if (r.version != g::kVersion) {
+        respond(g::ConnectResponse{1, g::kVersion});
+        *close = true;
+        break;
+      }
+      s.g_udp.sin_port = htons(r.udp_port);
+      s.g_udp_known = true;
+      s.g_connected = true;
+      respond(g::ConnectResponse{0, g::kVersion});
+      break;
+    }
+    case g::Command::kHoming:
+      start(GripperAction::kOpen);  // homing ends open
+      break;
+    case g::Command::kGrasp: {
+      g::GraspRequest r{};
+      std::memcpy(&r, payload, sizeof(r));
+      if (!std::isfinite(r.width) || !std::isfinite(r.force) || r.width < 0.0 || r.force < 0.0) {
+        respond(g::StatusResponse{g::Status::kFail});
+        break;
+      }
+      start(GripperAction::kGrasp);
+      break;
+    }
+    case g::Command::kMove: {
+      g::MoveRequest r{};
+      std::memcpy(&r, payload, sizeof(r));
+      if (!std::isfinite(r.width) || r.width < 0.0 || r.width > 0.08) {
+        respond(g::StatusResponse{g::Status::kFail});
+        break;
+      }
+      start(GripperAction::kOpen);  // the garment is released by opening
+      break;
+    }
+    case g::Command::kStop:
+      s.g_pending = false;
+      respond(g::StatusResponse{g::Status::kSuccess});
+      break;
+  }
+  return out;
+}
+
+void RobotServer::LoopThread() {
+  State& s = *s_;
+  const auto period_ns = static_cast<long>(std::llround(options_.period_s * 1e9));
+  timespec next{};
+  ::clock_gettime(CLOCK_MONOTONIC, &next);
+  auto reflex = [&](w::Error e, const char* what) {
+    s.errors[static_cast<int>(e)] = true;
+    s.mode = w::RobotMode::kReflex;
+    s.moving = false;
+    ++s.stats.reflexes;
+    arm_->Stop();
+    RespondStatus(s.client_fd, w::Command::kMove, s.move_id, U8(w::MoveStatus::kReflexAborted));
+    if (options_.log) options_.log(std::string("sim serve: reflex: ") + what);
+  };
+  while (!stop_) {
+    next.tv_nsec += period_ns;
+    while (next.tv_nsec >= 1000000000L) {
+      next.tv_nsec -= 1000000000L;
+      ++next.tv_sec;
+    }
+    ::clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &next, nullptr);
+    std::lock_guard lock(s.m);
+    // 1. The command that answers the last state, if it came in time; anything else is dropped.
+    bool fresh = false;
+    w::RobotCommand got{};
+    for (;;) {
+      std::array<std::uint8_t, sizeof(w::RobotCommand) + 1> buf{};
+      const ssize_t n = ::recv(s.udp_fd, buf.data(), buf.size(), 0);
+      if (n < 0) break;
+      if (n != static_cast<ssize_t>(sizeof(w::RobotCommand))) {
+        ++s.stats.malformed;
+        continue;
+      }
+      std::memcpy(&got, buf.data(), sizeof(got));
+      if (got.message_id == s.message_id) fresh = true;
+      if (fresh) break;
+    }
+    // 2. The motion's bookkeeping: lost packets, the end of the motion.
+    if (s.moving) {
+      s.answered[s.answered_at] = fresh;
+      s.answered_at = (s.answered_at + 1) % static_cast<int>(s.answered.size());
+      if (fresh) {
+        s.last = got;
+        s.have_command = true;
+        s.lost_in_row = 0;
+        ++s.stats.commands_received;
+      } else {
+        ++s.lost_in_row;
+        ++s.stats.commands_lost;
+      }
+      if (s.lost_in_row >= options_.lost_limit) {
+        reflex(w::Error::kCommunicationConstraintsViolation,
+               "communication_constraints_violation (commands lost in a row)");
+      } else if (fresh && got.motion.motion_generation_finished) {
+        s.moving = false;
+        s.mode = w::RobotMode::kIdle;
+        arm_->Stop();
+        RespondStatus(s.client_fd, w::Command::kMove, s.move_id, U8(w::MoveStatus::kSuccess));
+      }
+    }
+    // 3. The torque this period: the client's, or the joint impedance toward its motion.
+    ArmCommand command;
+    if (s.moving && s.have_command) {
+      if (s.move.controller_mode == w::MoveControllerMode::kExternalController) {
+        command.tau_J_d = s.last.control.tau_J_d;
+      } else {
+        const bool by_velocity =
+            s.move.motion_generator_mode == w::MoveMotionGeneratorMode::kJointVelocity;
+        for (int j = 0; j < 7; ++j) {
+          if (by_velocity) {
+            s.q_desired[j] += s.last.motion.dq_c[j] * options_.period_s;
+          } else {
+            s.q_desired[j] = s.last.motion.q_c[j];
+          }
+          const double k = s.k_theta[j];
+          const double d = 2.0 * std::sqrt(k * kImpedanceInertia);
+          const double dq_d = by_velocity ? s.last.motion.dq_c[j] : 0.0;
+          command.tau_J_d[j] = k * (s.q_desired[j] - s.arm.q[j]) + d * (dq_d - s.arm.dq[j]);
+        }
+      }
+      for (int j = 0; j < 7; ++j) {
+        if (!std::isfinite(command.tau_J_d[j]) || std::abs(command.tau_J_d[j]) > kTauLimitNm[j]) {
+          command.tau_J_d = {};
+          reflex(w::Error::kTauJRangeViolation, "tau_J_range_violation (commanded torque)");
+          break;
+        }
+      }
+    }
+    s.tau_desired = command.tau_J_d;
+    command.gripper = s.g_action;  // edge-triggered: once
+    s.g_action = GripperAction::kNone;
+    arm_->Write(command);
+    arm_->Read(&s.arm);
+    if (s.g_pending && s.message_id >= s.g_due) {
+      namespace g = w::gripper;
+      const bool ok = s.g_command != g::Command::kGrasp || s.arm.gripper_grasped;
+      const g::Header rh{s.g_command, s.g_command_id,
+                         static_cast<std::uint32_t>(sizeof(g::Header) + sizeof(g::StatusResponse))};
+      const g::StatusResponse body{ok ? g::Status::kSuccess : g::Status::kUnsuccessful};
+      std::array<std::uint8_t, sizeof(rh) + sizeof(body)> msg{};
+      std::memcpy(msg.data(), &rh, sizeof(rh));
+      std::memcpy(msg.data() + sizeof(rh), &body, sizeof(body));
+      if (s.g_client_fd >= 0) ::send(s.g_client_fd, msg.data(), msg.size(), MSG_NOSIGNAL);
+      s.g_pending = false;
+    }
+    if (s.g_udp_known && s.message_id % 10 == 0) {
+      const w::gripper::GripperState gs{++s.g_message_id, s.arm.gripper_width_m, 0.08,
+                                        s.arm.gripper_grasped, 30};
+      ::sendto(s.udp_fd, &gs, sizeof(gs), 0, reinterpret_cast<const sockaddr*>(&s.g_udp),
+               sizeof(s.g_udp));
+    }
+    // 4. The robot's reflexes on what it now measures.
+    if (s.moving) {
+      for (int j = 0; j < 7 && s.moving; ++j) {
+        if (std::abs(s.arm.tau_ext_hat_filtered[j]) >
+            s.collision.upper_torque_thresholds_nominal[j]) {
+          reflex(w::Error::kJointReflex, "joint_reflex (external torque above the threshold)");
+        }
+      }
+      for (int k = 0; k < 6 && s.moving; ++k) {
+        if (std::abs(s.arm.O_F_ext_hat_K[k]) > s.collision.upper_force_thresholds_nominal[k]) {
+          reflex(w::Error::kCartesianReflex,
+                 "cartesian_reflex (external force above the threshold)");
+        }
+      }
+    }
+    // 5. The state, to the client.
+    w::RobotState r{};
+    r.message_id = ++s.message_id;
+    r.O_T_EE = s.arm.O_T_EE;
+    r.O_T_EE_d = s.arm.O_T_EE;
+    r.O_T_EE_c = s.arm.O_T_EE;
+    r.F_T_NE = HandFlangeToNe();
+    r.NE_T_EE = s.ne_t_ee;
+    r.F_T_EE = Multiply(r.F_T_NE, s.ne_t_ee);
+    r.EE_T_K = s.ee_t_k;
+    r.m_ee = 0.73;  // the Franka Hand [kg]
+    r.m_load = s.m_load;
+    r.F_x_Cload = s.f_x_cload;
+    r.I_load = s.i_load;
+    r.tau_J = s.arm.tau_J;
+    r.tau_J_d = s.tau_desired;
+    r.q = s.arm.q;
+    r.q_d = s.q_desired;
+    r.dq = s.arm.dq;
+    r.theta = s.arm.q;
+    r.dtheta = s.arm.dq;
+    r.elbow = {s.arm.q[2], s.arm.q[3] < 0.0 ? -1.0 : 1.0};
+    r.elbow_d = r.elbow;
+    r.elbow_c = r.elbow;
+    r.tau_ext_hat_filtered = s.arm.tau_ext_hat_filtered;
+    r.O_F_ext_hat_K = s.arm.O_F_ext_hat_K;
+    // K_F_ext_hat_K: the same wrench in the EE frame (K = EE here unless set otherwise).
+    for (int row = 0; row < 3; ++row) {
+      double f = 0.0;
+      double m = 0.0;
+      for (int k = 0; k < 3; ++k) {
+        f += s.arm.O_T_EE[row * 4 + k] * s.arm.O_F_ext_hat_K[k];
+        m += s.arm.O_T_EE[row * 4 + k] * s.arm.O_F_ext_hat_K[3 + k];
+      }
+      r.K_F_ext_hat_K[row] = f;
+      r.K_F_ext_hat_K[3 + row] = m;
+    }
+    if (s.moving) {
+      const bool by_velocity =
+          s.move.motion_generator_mode == w::MoveMotionGeneratorMode::kJointVelocity;
+      r.motion_generator_mode =
+          by_velocity ? w::MotionGeneratorMode::kJointVelocity
+          : s.move.motion_generator_mode == w::MoveMotionGeneratorMode::kJointPosition
+              ? w::MotionGeneratorMode::kJointPosition
+          : s.move.motion_generator_mode == w::MoveMotionGeneratorMode::kCartesianPosition
+              ? w::MotionGeneratorMode::kCartesianPosition
+              : w::MotionGeneratorMode::kCartesianVelocity;
+      r.controller_mode = s.move.controller_mode == w::MoveControllerMode::kExternalController
+                              ? w::ControllerMode::kExternalController
+                              : w::ControllerMode::kJointImpedance;
+    } else {
+      r.motion_generator_mode = w::MotionGeneratorMode::kIdle;
+      r.controller_mode = w::ControllerMode::kJointImpedance;
+    }
+    r.errors = s.errors;
+    r.reflex_reason = s.errors;
+    r.robot_mode =
+        s.arm.robot_mode == RobotMode::kUserStopped ? w::RobotMode::kUserStopped : s.mode;
+    r.control_command_success_rate =
+        static_cast<double>(std::count(s.answered.begin(), s.answered.end(), true)) /
+        static_cast<double>(s.answered.size());
+    if (s.udp_known) {
+      ::sendto(s.udp_fd, &r, sizeof(r), 0, reinterpret_cast<const sockaddr*>(&s.client_udp),
+               sizeof(s.client_udp));
+      ++s.stats.states_sent;
+    }
+  }
+}
+
+}  // namespace rad::hw
