@@ -63,3 +63,27 @@ target_include_directories(rad_robot_server PUBLIC
 target_link_libraries(rad_robot_server
   PUBLIC rad::controller Threads::Threads
   PRIVATE rad_warnings)
+
+# The model library the server hands to libfranka (franka::Robot::loadModel): libfranka 0.9's
+# exported functions computed from the project's URDF, whose numbers a build-time tool writes
+# into a header (so the library reads no file on the client's machine).
+add_executable(rad_make_model_params protocol/model/make_model_params.cc)
+target_link_libraries(rad_make_model_params PRIVATE rad_urdfdom)
+set(rad_model_params_h ${CMAKE_CURRENT_BINARY_DIR}/model_params/panda_model_params.h)
+add_custom_command(OUTPUT ${rad_model_params_h}
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_CURRENT_BINARY_DIR}/model_params
+  COMMAND rad_make_model_params ${RAD_MODELS_DIR}/panda.urdf ${rad_model_params_h}
+  DEPENDS rad_make_model_params ${RAD_MODELS_DIR}/panda.urdf
+  COMMENT "Panda model parameters from panda.urdf")
+add_library(rad_panda_model SHARED protocol/model/panda_model.cc ${rad_model_params_h})
+target_include_directories(rad_panda_model PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/model_params)
+target_link_libraries(rad_panda_model PRIVATE Eigen3::Eigen)
+set_target_properties(rad_panda_model PROPERTIES CXX_VISIBILITY_PRESET hidden
+  LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
+target_compile_definitions(rad_robot_server PUBLIC
+  RAD_PANDA_MODEL_LIBRARY="$<TARGET_FILE:rad_panda_model>")
+add_dependencies(rad_robot_server rad_panda_model)
+# The state's end effector (m_ee, F_x_Cee, I_ee) is the same URDF hand.
+target_sources(rad_robot_server PRIVATE ${rad_model_params_h})
+target_include_directories(rad_robot_server PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/model_params)
+install(TARGETS rad_panda_model LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})

@@ -123,7 +123,8 @@ int RunServe(const ServeOptions& o) {
   const hw::RobotServerStats s = server.stats();
   std::cout << "Served " << s.states_sent << " states, " << s.motions << " motions; commands "
             << s.commands_received << " in time, " << s.commands_lost << " lost; " << s.reflexes
-            << " reflexes, " << s.malformed << " malformed messages refused\n";
+            << " reflexes, " << s.malformed << " malformed messages refused; peak force on the "
+            << "end effector during motions " << s.peak_force_n << " N\n";
   return 0;
 }
 

@@ -63,3 +63,8 @@ if(TARGET rad::sim)
     LABELS realtime
     SERIAL)
 endif()
+
+# The model library (dlopen, as libfranka does) and its round trip through the server.
+rad_add_test(model_library_test
+  SOURCES model_library_test.cc
+  LIBS rad::robot_server rad::controller ${CMAKE_DL_LIBS})

@@ -71,7 +71,8 @@ struct Served {
   // that rule uses it.
   explicit Served(int lost_limit = 1000) {
     hw::RobotServerOptions o;
-    o.command_port = 0;  // a free port
+    o.command_port = 0;  // free ports
+    o.gripper_port = 0;
     o.lost_limit = lost_limit;
     server = std::make_unique<hw::RobotServer>(&arm, o);
     server->Start();
@@ -327,7 +328,7 @@ TEST(RobotServer, SettersAreRefusedWithNonFiniteValues) {
   const auto ok = c.Receive();
   ASSERT_TRUE(ok.has_value());
   EXPECT_EQ(ok->status(), static_cast<std::uint8_t>(w::SetterStatus::kSuccess));
-  const auto state = StateWhere(&c, [](const w::RobotState& r) { return r.m_load > 0.0; });
+  const auto state = StateWhere(&c, [](const w::RobotState& st) { return st.m_load > 0.0; });
   ASSERT_TRUE(state.has_value());
   EXPECT_DOUBLE_EQ(state->m_load, 0.15);
 }

@@ -27,6 +27,7 @@ TEST(SimServe, TenSecondsOfTorqueControlAgainstTheDressingScene) {
   arm.Configure();
   hw::RobotServerOptions o;
   o.command_port = 0;
+  o.gripper_port = 0;
   o.lost_limit = 1000;  // a shared machine may stall this client longer than the robot allows
   hw::RobotServer server(&arm, o);
   server.Start();

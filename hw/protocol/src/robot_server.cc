@@ -7,15 +7,20 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
 #include <ctime>
+#include <fstream>
+#include <iterator>
 #include <mutex>
 #include <stdexcept>
 #include <vector>
 
+#include "panda_model_params.h"
 #include "rad/hw/franka_wire.h"
 
 namespace rad::hw {
@@ -471,9 +476,24 @@ std::vector<std::uint8_t> RobotServer::HandleRequest(const wire::Header& h,
       s.mode = w::RobotMode::kIdle;
       AppendStatus(&out, h.command, h.command_id, U8(w::RecoveryStatus::kSuccess));
       break;
-    case w::Command::kLoadModelLibrary:
-      AppendStatus(&out, h.command, h.command_id, U8(w::ModelLibraryStatus::kError));
+    case w::Command::kLoadModelLibrary: {
+      // Status, then the library's bytes: the header's size covers both.
+      std::ifstream lib(options_.model_library, std::ios::binary);
+      const std::vector<char> bytes((std::istreambuf_iterator<char>(lib)),
+                                    std::istreambuf_iterator<char>());
+      if (options_.model_library.empty() || bytes.empty()) {
+        log("sim serve: no model library to serve at '" + options_.model_library + "'");
+        AppendStatus(&out, h.command, h.command_id, U8(w::ModelLibraryStatus::kError));
+        break;
+      }
+      const w::Header rh{h.command, h.command_id,
+                         static_cast<std::uint32_t>(sizeof(w::Header) + 1 + bytes.size())};
+      const std::uint8_t ok = U8(w::ModelLibraryStatus::kSuccess);
+      AppendBytes(&out, &rh, sizeof(rh));
+      AppendBytes(&out, &ok, 1);
+      AppendBytes(&out, bytes.data(), bytes.size());
       break;
+    }
   }
   return out;
 }
@@ -722,6 +742,10 @@ void RobotServer::LoopThread() {
     }
     // 4. The robot's reflexes on what it now measures.
     if (s.moving) {
+      const double f = std::sqrt(s.arm.O_F_ext_hat_K[0] * s.arm.O_F_ext_hat_K[0] +
+                                 s.arm.O_F_ext_hat_K[1] * s.arm.O_F_ext_hat_K[1] +
+                                 s.arm.O_F_ext_hat_K[2] * s.arm.O_F_ext_hat_K[2]);
+      s.stats.peak_force_n = std::max(s.stats.peak_force_n, f);
       for (int j = 0; j < 7 && s.moving; ++j) {
         if (std::abs(s.arm.tau_ext_hat_filtered[j]) >
             s.collision.upper_torque_thresholds_nominal[j]) {
@@ -745,7 +769,22 @@ void RobotServer::LoopThread() {
     r.NE_T_EE = s.ne_t_ee;
     r.F_T_EE = Multiply(r.F_T_NE, s.ne_t_ee);
     r.EE_T_K = s.ee_t_k;
-    r.m_ee = 0.73;  // the Franka Hand [kg]
+    // The Franka Hand of the URDF, in the flange frame (libfranka adds the load to it).
+    r.m_ee = model::kHand.mass;
+    {
+      const Eigen::Quaterniond mount(model::kHandQuat[0], model::kHandQuat[1], model::kHandQuat[2],
+                                     model::kHandQuat[3]);
+      const Eigen::Vector3d com =
+          Eigen::Vector3d(model::kHandXyz[0], model::kHandXyz[1], model::kHandXyz[2]) +
+          mount * Eigen::Vector3d(model::kHand.com[0], model::kHand.com[1], model::kHand.com[2]);
+      const double* i = model::kHand.inertia;
+      Eigen::Matrix3d local;
+      local << i[0], i[1], i[2], i[1], i[3], i[4], i[2], i[4], i[5];
+      const Eigen::Matrix3d rot = mount.toRotationMatrix();
+      const Eigen::Matrix3d in_flange = rot * local * rot.transpose();
+      for (int k = 0; k < 3; ++k) r.F_x_Cee[k] = com[k];
+      Eigen::Map<Eigen::Matrix3d>(r.I_ee.data()) = in_flange;
+    }
     r.m_load = s.m_load;
     r.F_x_Cload = s.f_x_cload;
     r.I_load = s.i_load;

@@ -17,8 +17,9 @@
 // Motions: torque control (external controller, any motion generator, whose commands are then
 // only read for motion_generation_finished) and the joint impedance controller with the joint
 // position or velocity generator (libfranka's motion examples). Cartesian generators and the
-// Cartesian impedance controller are refused (kInvalidArgumentRejected); the model library is
-// not served. One client at a time; loopback unless told otherwise. The
+// Cartesian impedance controller are refused (kInvalidArgumentRejected). The model library
+// (libfranka's loadModel) is rad_panda_model, computed from the project's URDF. One client at a
+// time; loopback unless told otherwise. The
 // gripper's service (version 3, on its own port): connect, homing, grasp, move, stop and its UDP
 // state every 10 ms; a grasp succeeds when the simulated gripper holds the garment's cuff.
 #pragma once
@@ -37,9 +38,11 @@
 namespace rad::hw {
 
 struct RobotServerOptions {
-  std::string bind_address = "127.0.0.1";       // IPv4 address to listen on
-  std::uint16_t command_port = 1337;            // TCP; 0 picks a free one (tests)
-  std::uint16_t gripper_port = 1338;            // the gripper's TCP service; 0 picks a free one
+  std::string bind_address = "127.0.0.1";  // IPv4 address to listen on
+  std::uint16_t command_port = 1337;       // TCP; 0 picks a free one (tests)
+  std::uint16_t gripper_port = 1338;       // the gripper's TCP service; 0 picks a free one
+  // The model library served to franka::Robot::loadModel (rad_panda_model); empty: none.
+  std::string model_library = RAD_PANDA_MODEL_LIBRARY;
   int lost_limit = 20;                          // commands lost in a row before the reflex [count]
   double period_s = 1e-3;                       // the robot's control period [s]
   std::function<void(const std::string&)> log;  // one line per connection and reflex; may be empty
@@ -52,6 +55,7 @@ struct RobotServerStats {
   std::uint64_t malformed = 0;          // datagrams or TCP messages refused
   std::uint64_t reflexes = 0;
   std::uint64_t motions = 0;  // Move requests started
+  double peak_force_n = 0.0;  // largest |O_F_ext_hat_K| force during a motion [N]
 };
 
 class RobotServer {
