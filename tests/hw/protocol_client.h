@@ -96,18 +96,18 @@ class ProtocolClient {
   }
 
   // The next robot state (nullopt after `timeout_ms`); the server's address is learnt from it.
-  std::optional<wire::RobotState> ReceiveState(int timeout_ms = 100) {
+  std::optional<wire::Aligned<wire::RobotState>> ReceiveState(int timeout_ms = 100) {
     pollfd p{udp_, POLLIN, 0};
     if (::poll(&p, 1, timeout_ms) <= 0) return std::nullopt;
-    wire::RobotState s{};
+    wire::Aligned<wire::RobotState> s{};
     socklen_t len = sizeof(server_udp_);
-    const ssize_t n =
-        ::recvfrom(udp_, &s, sizeof(s), 0, reinterpret_cast<sockaddr*>(&server_udp_), &len);
-    if (n != static_cast<ssize_t>(sizeof(s))) return std::nullopt;
+    const ssize_t n = ::recvfrom(udp_, &s, sizeof(wire::RobotState), 0,
+                                 reinterpret_cast<sockaddr*>(&server_udp_), &len);
+    if (n != static_cast<ssize_t>(sizeof(wire::RobotState))) return std::nullopt;
     return s;
   }
   // The newest state waiting (older ones are skipped, as libfranka does).
-  std::optional<wire::RobotState> ReceiveNewestState(int timeout_ms = 100) {
+  std::optional<wire::Aligned<wire::RobotState>> ReceiveNewestState(int timeout_ms = 100) {
     auto s = ReceiveState(timeout_ms);
     while (s) {
       auto more = ReceiveState(0);

@@ -26,6 +26,13 @@ namespace {
 
 namespace w = wire;
 
+// A packed wire field by value: gtest's macros bind references, which a field off its natural
+// alignment must not have.
+template <typename T>
+T Copy(T value) {
+  return value;
+}
+
 // Seven unit inertias with damping; an external force can be pressed on the end effector.
 class PointArm final : public ArmBackend {
  public:
@@ -94,7 +101,7 @@ int Answer(ProtocolClient* c, int ticks, const JointVector& tau) {
     if (!s) break;
     w::RobotCommand cmd{};
     cmd.message_id = s->message_id;
-    cmd.control.tau_J_d = tau;
+    w::SetCommandTorque(&cmd, tau);
     c->SendCommand(cmd);
     ++answered;
   }
@@ -109,7 +116,7 @@ void Finish(ProtocolClient* c, const JointVector& tau) {
     if (!s || s->motion_generator_mode == w::MotionGeneratorMode::kIdle) return;
     w::RobotCommand cmd{};
     cmd.message_id = s->message_id;
-    cmd.control.tau_J_d = tau;
+    w::SetCommandTorque(&cmd, tau);
     cmd.motion.motion_generation_finished = true;
     c->SendCommand(cmd);
   }
@@ -117,8 +124,8 @@ void Finish(ProtocolClient* c, const JointVector& tau) {
 
 // The first state within 500 ms for which `ok` holds (a response can overtake the state sent
 // in the same period).
-std::optional<w::RobotState> StateWhere(ProtocolClient* c,
-                                        const std::function<bool(const w::RobotState&)>& ok) {
+std::optional<w::Aligned<w::RobotState>> StateWhere(
+    ProtocolClient* c, const std::function<bool(const w::RobotState&)>& ok) {
   for (int k = 0; k < 500; ++k) {
     auto s = c->ReceiveState(10);
     if (s && ok(*s)) return s;
@@ -139,15 +146,15 @@ TEST(RobotServer, RefusesAnotherVersionAndClosesTheConnection) {
   ASSERT_TRUE(c.Open(s.server->command_port()));
   const auto r = c.Connect(4);
   ASSERT_TRUE(r.has_value());
-  EXPECT_EQ(r->status, w::ConnectStatus::kIncompatibleLibraryVersion);
-  EXPECT_EQ(r->version, w::kVersion);
+  EXPECT_EQ(Copy(r->status), w::ConnectStatus::kIncompatibleLibraryVersion);
+  EXPECT_EQ(Copy(r->version), w::kVersion);
   EXPECT_TRUE(c.Closed());
   // The robot goes on serving: the right version connects.
   ProtocolClient again;
   ASSERT_TRUE(again.Open(s.server->command_port()));
   const auto ok = again.Connect();
   ASSERT_TRUE(ok.has_value());
-  EXPECT_EQ(ok->status, w::ConnectStatus::kSuccess);
+  EXPECT_EQ(Copy(ok->status), w::ConnectStatus::kSuccess);
   EXPECT_TRUE(again.ReceiveState(500).has_value());  // the state stream has started
 }
 
@@ -181,7 +188,7 @@ TEST(RobotServer, MalformedOrPrematureMessagesCloseTheConnectionOnly) {
   ASSERT_TRUE(c.Open(s.server->command_port()));
   const auto ok = c.Connect();
   ASSERT_TRUE(ok.has_value());
-  EXPECT_EQ(ok->status, w::ConnectStatus::kSuccess);
+  EXPECT_EQ(Copy(ok->status), w::ConnectStatus::kSuccess);
 }
 
 TEST(RobotServer, ATorqueMotionRunsUntilTheClientFinishesIt) {
@@ -271,7 +278,7 @@ TEST(RobotServer, CommandsThatStopComingAreACommunicationReflex) {
       StateWhere(&c, [](const w::RobotState& r) { return r.robot_mode == w::RobotMode::kReflex; });
   ASSERT_TRUE(state.has_value());
   EXPECT_TRUE(state->errors[static_cast<int>(w::Error::kCommunicationConstraintsViolation)]);
-  EXPECT_LT(state->control_command_success_rate, 1.0);
+  EXPECT_LT(Copy(state->control_command_success_rate), 1.0);
   EXPECT_GE(s.server->stats().commands_lost, 20u);
 }
 
@@ -379,19 +386,19 @@ TEST(RobotServer, TheGripperServiceHomesGraspsAndReportsItsState) {
   g::Header h{};
   g::ConnectResponse connected{};
   ASSERT_TRUE(response(&h, &connected, sizeof(connected)));
-  EXPECT_EQ(connected.status, 0);
-  EXPECT_EQ(connected.version, g::kVersion);
+  EXPECT_EQ(Copy(connected.status), 0);
+  EXPECT_EQ(Copy(connected.version), g::kVersion);
   request(g::Command::kHoming, 2, nullptr, 0);
   g::StatusResponse homed{};
   ASSERT_TRUE(response(&h, &homed, sizeof(homed)));
-  EXPECT_EQ(h.command_id, 2u);
-  EXPECT_EQ(homed.status, g::Status::kSuccess);
+  EXPECT_EQ(Copy(h.command_id), 2u);
+  EXPECT_EQ(Copy(homed.status), g::Status::kSuccess);
   const g::GraspRequest grasp{0.02, 0.01, 0.01, 0.1, 20.0};
   request(g::Command::kGrasp, 3, &grasp, sizeof(grasp));
   g::StatusResponse grasped{};
   ASSERT_TRUE(response(&h, &grasped, sizeof(grasped)));
-  EXPECT_EQ(h.command, g::Command::kGrasp);
-  EXPECT_EQ(grasped.status, g::Status::kSuccess);
+  EXPECT_EQ(Copy(h.command), g::Command::kGrasp);
+  EXPECT_EQ(Copy(grasped.status), g::Status::kSuccess);
   g::GripperState state{};
   pollfd p{udp, POLLIN, 0};
   bool seen = false;
@@ -402,7 +409,7 @@ TEST(RobotServer, TheGripperServiceHomesGraspsAndReportsItsState) {
     }
   }
   EXPECT_TRUE(seen);
-  EXPECT_DOUBLE_EQ(state.max_width, 0.08);
+  EXPECT_DOUBLE_EQ(Copy(state.max_width), 0.08);
   // Another version is refused and the connection closed. The hand serves one client at a time:
   // until it has seen the first one go, a new connection is closed at once, so try a few times.
   ::close(tcp);
@@ -428,7 +435,7 @@ TEST(RobotServer, TheGripperServiceHomesGraspsAndReportsItsState) {
   ASSERT_TRUE(answered);
   g::ConnectResponse r{};
   std::memcpy(&r, refused.data() + sizeof(g::Header), sizeof(r));
-  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(Copy(r.status), 1);
   ::close(udp);
 }
 

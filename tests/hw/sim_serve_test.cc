@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 
@@ -60,10 +61,12 @@ TEST(SimServe, TenSecondsOfTorqueControlAgainstTheDressingScene) {
     if (s->motion_generator_mode == wire::MotionGeneratorMode::kIdle) break;
     wire::RobotCommand cmd{};
     cmd.message_id = s->message_id;
+    std::array<double, 7> tau{};
     for (int j = 0; j < 7; ++j) {
-      cmd.control.tau_J_d[j] = kP[j] * (q0[j] - s->q[j]) - kD[j] * s->dq[j];
+      tau[j] = kP[j] * (q0[j] - s->q[j]) - kD[j] * s->dq[j];
       worst_error_rad = std::max(worst_error_rad, std::abs(q0[j] - s->q[j]));
     }
+    wire::SetCommandTorque(&cmd, tau);
     cmd.motion.motion_generation_finished = s->message_id >= first->message_id + 10000;
     c.SendCommand(cmd);
     ++answered;

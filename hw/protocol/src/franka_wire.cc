@@ -1,9 +1,24 @@
 #include "rad/hw/franka_wire.h"
 
 #include <array>
+#include <cstddef>
+#include <cstring>
 #include <string>
 
 namespace rad::hw::wire {
+
+std::array<double, 7> CommandTorque(const RobotCommand& command) {
+  std::array<double, 7> tau{};
+  std::memcpy(tau.data(),
+              reinterpret_cast<const unsigned char*>(&command) + offsetof(RobotCommand, control),
+              sizeof(tau));
+  return tau;
+}
+
+void SetCommandTorque(RobotCommand* command, const std::array<double, 7>& tau_J_d) {
+  std::memcpy(reinterpret_cast<unsigned char*>(command) + offsetof(RobotCommand, control),
+              tau_J_d.data(), sizeof(tau_J_d));
+}
 
 std::size_t RequestPayloadSize(Command command) {
   switch (command) {

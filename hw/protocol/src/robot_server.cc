@@ -105,13 +105,13 @@ struct RobotServer::State {
   bool moving = false;
   w::MoveRequest move{};
   std::uint32_t move_id = 0;
-  w::RobotCommand last{};
+  w::Aligned<w::RobotCommand> last{};
   bool have_command = false;
   int lost_in_row = 0;
   std::array<bool, w::kErrorCount> errors{};
   std::array<bool, 100> answered{};  // the last 100 periods of a motion: a command came in time
   int answered_at = 0;
-  w::SetCollisionBehaviorRequest collision{};
+  w::Aligned<w::SetCollisionBehaviorRequest> collision{};
   std::array<double, 7> k_theta = kDefaultKTheta;
   std::array<double, 16> ne_t_ee = Identity();
   std::array<double, 16> ee_t_k = Identity();
@@ -421,16 +421,16 @@ std::vector<std::uint8_t> RobotServer::HandleRequest(const wire::Header& h,
       break;
     }
     case w::Command::kSetCollisionBehavior: {
-      w::SetCollisionBehaviorRequest r{};
-      std::memcpy(&r, payload, sizeof(r));
+      w::Aligned<w::SetCollisionBehaviorRequest> r{};
+      std::memcpy(&r, payload, sizeof(w::SetCollisionBehaviorRequest));
       const bool ok = AllFinite(r.upper_torque_thresholds_nominal) &&
                       AllFinite(r.upper_force_thresholds_nominal);
       if (setter(ok)) s.collision = r;
       break;
     }
     case w::Command::kSetJointImpedance: {
-      w::SetJointImpedanceRequest r{};
-      std::memcpy(&r, payload, sizeof(r));
+      w::Aligned<w::SetJointImpedanceRequest> r{};
+      std::memcpy(&r, payload, sizeof(w::SetJointImpedanceRequest));
       const bool ok =
           AllFinite(r.K_theta) && std::all_of(r.K_theta.begin(), r.K_theta.end(),
                                               [](double k) { return k >= 0.0 && k <= 14250.0; });
@@ -438,20 +438,20 @@ std::vector<std::uint8_t> RobotServer::HandleRequest(const wire::Header& h,
       break;
     }
     case w::Command::kSetNEToEE: {
-      w::SetNEToEERequest r{};
-      std::memcpy(&r, payload, sizeof(r));
+      w::Aligned<w::SetNEToEERequest> r{};
+      std::memcpy(&r, payload, sizeof(w::SetNEToEERequest));
       if (setter(AllFinite(r.NE_T_EE))) s.ne_t_ee = r.NE_T_EE;
       break;
     }
     case w::Command::kSetEEToK: {
-      w::SetEEToKRequest r{};
-      std::memcpy(&r, payload, sizeof(r));
+      w::Aligned<w::SetEEToKRequest> r{};
+      std::memcpy(&r, payload, sizeof(w::SetEEToKRequest));
       if (setter(AllFinite(r.EE_T_K))) s.ee_t_k = r.EE_T_K;
       break;
     }
     case w::Command::kSetLoad: {
-      w::SetLoadRequest r{};
-      std::memcpy(&r, payload, sizeof(r));
+      w::Aligned<w::SetLoadRequest> r{};
+      std::memcpy(&r, payload, sizeof(w::SetLoadRequest));
       const bool ok = std::isfinite(r.m_load) && r.m_load >= 0.0 && AllFinite(r.F_x_Cload) &&
                       AllFinite(r.I_load);
       if (setter(ok)) {
@@ -653,7 +653,7 @@ void RobotServer::LoopThread() {
     std::lock_guard lock(s.m);
     // 1. The command that answers the last state, if it came in time; anything else is dropped.
     bool fresh = false;
-    w::RobotCommand got{};
+    w::Aligned<w::RobotCommand> got{};
     for (;;) {
       std::array<std::uint8_t, sizeof(w::RobotCommand) + 1> buf{};
       const ssize_t n = ::recv(s.udp_fd, buf.data(), buf.size(), 0);
@@ -662,7 +662,7 @@ void RobotServer::LoopThread() {
         ++s.stats.malformed;
         continue;
       }
-      std::memcpy(&got, buf.data(), sizeof(got));
+      std::memcpy(&got, buf.data(), sizeof(w::RobotCommand));
       if (got.message_id == s.message_id) fresh = true;
       if (fresh) break;
     }
@@ -693,7 +693,7 @@ void RobotServer::LoopThread() {
     ArmCommand command;
     if (s.moving && s.have_command) {
       if (s.move.controller_mode == w::MoveControllerMode::kExternalController) {
-        command.tau_J_d = s.last.control.tau_J_d;
+        command.tau_J_d = w::CommandTorque(s.last);
       } else {
         const bool by_velocity =
             s.move.motion_generator_mode == w::MoveMotionGeneratorMode::kJointVelocity;
@@ -760,7 +760,7 @@ void RobotServer::LoopThread() {
       }
     }
     // 5. The state, to the client.
-    w::RobotState r{};
+    w::Aligned<w::RobotState> r{};
     r.message_id = ++s.message_id;
     r.O_T_EE = s.arm.O_T_EE;
     r.O_T_EE_d = s.arm.O_T_EE;
@@ -836,8 +836,8 @@ void RobotServer::LoopThread() {
         static_cast<double>(std::count(s.answered.begin(), s.answered.end(), true)) /
         static_cast<double>(s.answered.size());
     if (s.udp_known) {
-      ::sendto(s.udp_fd, &r, sizeof(r), 0, reinterpret_cast<const sockaddr*>(&s.client_udp),
-               sizeof(s.client_udp));
+      ::sendto(s.udp_fd, &r, sizeof(w::RobotState), 0,
+               reinterpret_cast<const sockaddr*>(&s.client_udp), sizeof(s.client_udp));
       ++s.stats.states_sent;
     }
   }

@@ -321,6 +321,15 @@ static_assert(sizeof(MoveRequest) == 56);
 static_assert(sizeof(RobotState) == 2373);
 static_assert(sizeof(RobotCommand) == 370);
 
+// The wire structs are packed (alignment 1), so their double arrays may sit off an 8-byte
+// boundary, where calling std::array's members is undefined. Held in an Aligned<T>, every double
+// array of the robot's requests and of RobotState is on one; RobotCommand's torques are not
+// (they follow two bools): read and write them with CommandTorque and SetCommandTorque.
+template <typename T>
+struct alignas(8) Aligned : T {};
+std::array<double, 7> CommandTorque(const RobotCommand& command);
+void SetCommandTorque(RobotCommand* command, const std::array<double, 7>& tau_J_d);
+
 // Where the robot reports what went wrong (RobotState::errors), the entries rad sets.
 enum class Error : int {
   kJointReflex = 6,
