@@ -124,7 +124,9 @@ int RunServe(const ServeOptions& o) {
   std::cout << "Served " << s.states_sent << " states, " << s.motions << " motions; commands "
             << s.commands_received << " in time, " << s.commands_lost << " lost; " << s.reflexes
             << " reflexes, " << s.malformed << " malformed messages refused; peak force on the "
-            << "end effector during motions " << s.peak_force_n << " N\n";
+            << "end effector during motions " << s.peak_force_n << " N; round trip (state out, "
+            << "command in) median " << s.round_trip_p50_us << " us, p99 " << s.round_trip_p99_us
+            << " us over " << s.round_trips << "\n";
   return 0;
 }
 

@@ -81,10 +81,12 @@ TEST(SimServe, TenSecondsOfTorqueControlAgainstTheDressingScene) {
       static_cast<double>(std::max<std::uint64_t>(1, st.commands_lost + st.commands_received));
   std::printf(
       "10 s at 1 kHz: %llu states, %d answered, %llu commands in time, %llu lost "
-      "(%.1f per 10,000), worst joint error %.4f rad\n",
+      "(%.1f per 10,000), round trip median %.0f us, p99 %.0f us, worst joint error %.4f rad\n",
       static_cast<unsigned long long>(st.states_sent), answered,
       static_cast<unsigned long long>(st.commands_received),
-      static_cast<unsigned long long>(st.commands_lost), lost_per_10k, worst_error_rad);
+      static_cast<unsigned long long>(st.commands_lost), lost_per_10k, st.round_trip_p50_us,
+      st.round_trip_p99_us, worst_error_rad);
+  EXPECT_GT(st.round_trips, 0u);
   EXPECT_EQ(st.reflexes, 0u);
   EXPECT_LT(worst_error_rad, 0.05);
   EXPECT_LE(lost_per_10k, 500.0);

@@ -121,6 +121,8 @@ struct RobotServer::State {
   JointVector q_desired{};
   JointVector tau_desired{};
   std::uint64_t message_id = 0;
+  timespec sent_at{};                        // when the last state went out (CLOCK_REALTIME)
+  std::array<std::uint64_t, 5001> rtt_us{};  // round trips per microsecond; the last: 5 ms or more
   ArmState arm{};
   RobotServerStats stats;
 };
@@ -173,6 +175,7 @@ void RobotServer::Start() {
   gripper_port_ = ntohs(gaddr.sin_port);
   // The state goes out from, and the commands come back to, one UDP socket on the same address.
   s.udp_fd = ::socket(AF_INET, SOCK_DGRAM | SOCK_NONBLOCK | SOCK_CLOEXEC, 0);
+  ::setsockopt(s.udp_fd, SOL_SOCKET, SO_TIMESTAMPNS, &yes, sizeof(yes));
   sockaddr_in udp = addr;
   udp.sin_port = 0;
   if (::bind(s.udp_fd, reinterpret_cast<sockaddr*>(&udp), sizeof(udp)) != 0) {
@@ -207,7 +210,20 @@ void RobotServer::Stop() noexcept {
 
 RobotServerStats RobotServer::stats() const {
   std::lock_guard lock(s_->m);
-  return s_->stats;
+  RobotServerStats out = s_->stats;
+  std::uint64_t total = 0;
+  for (const std::uint64_t c : s_->rtt_us) total += c;
+  out.round_trips = total;
+  std::uint64_t seen = 0;
+  for (std::size_t us = 0; us < s_->rtt_us.size() && total > 0; ++us) {
+    const std::uint64_t before = seen;
+    seen += s_->rtt_us[us];
+    if (before * 2 < total && seen * 2 >= total) out.round_trip_p50_us = static_cast<double>(us);
+    if (before * 100 < total * 99 && seen * 100 >= total * 99) {
+      out.round_trip_p99_us = static_cast<double>(us);
+    }
+  }
+  return out;
 }
 
 namespace {
@@ -656,14 +672,33 @@ void RobotServer::LoopThread() {
     w::Aligned<w::RobotCommand> got{};
     for (;;) {
       std::array<std::uint8_t, sizeof(w::RobotCommand) + 1> buf{};
-      const ssize_t n = ::recv(s.udp_fd, buf.data(), buf.size(), 0);
+      // The kernel's arrival time of each datagram (SO_TIMESTAMPNS), for the round trip.
+      alignas(cmsghdr) std::array<char, CMSG_SPACE(sizeof(timespec))> control{};
+      iovec iov{buf.data(), buf.size()};
+      msghdr msg{};
+      msg.msg_iov = &iov;
+      msg.msg_iovlen = 1;
+      msg.msg_control = control.data();
+      msg.msg_controllen = control.size();
+      const ssize_t n = ::recvmsg(s.udp_fd, &msg, 0);
       if (n < 0) break;
       if (n != static_cast<ssize_t>(sizeof(w::RobotCommand))) {
         ++s.stats.malformed;
         continue;
       }
       std::memcpy(&got, buf.data(), sizeof(w::RobotCommand));
-      if (got.message_id == s.message_id) fresh = true;
+      if (got.message_id == s.message_id) {
+        fresh = true;
+        for (cmsghdr* cm = CMSG_FIRSTHDR(&msg); cm != nullptr; cm = CMSG_NXTHDR(&msg, cm)) {
+          if (cm->cmsg_level != SOL_SOCKET || cm->cmsg_type != SCM_TIMESTAMPNS) continue;
+          timespec arrived{};
+          std::memcpy(&arrived, CMSG_DATA(cm), sizeof(arrived));
+          const double us = 1e6 * static_cast<double>(arrived.tv_sec - s.sent_at.tv_sec) +
+                            1e-3 * static_cast<double>(arrived.tv_nsec - s.sent_at.tv_nsec);
+          const auto bin = static_cast<std::size_t>(std::clamp(us, 0.0, 1e9));
+          ++s.rtt_us[std::min(bin, s.rtt_us.size() - 1)];
+        }
+      }
       if (fresh) break;
     }
     // 2. The motion's bookkeeping: lost packets, the end of the motion.
@@ -836,6 +871,7 @@ void RobotServer::LoopThread() {
         static_cast<double>(std::count(s.answered.begin(), s.answered.end(), true)) /
         static_cast<double>(s.answered.size());
     if (s.udp_known) {
+      ::clock_gettime(CLOCK_REALTIME, &s.sent_at);  // the kernel stamps arrivals on this clock
       ::sendto(s.udp_fd, &r, sizeof(w::RobotState), 0,
                reinterpret_cast<const sockaddr*>(&s.client_udp), sizeof(s.client_udp));
       ++s.stats.states_sent;

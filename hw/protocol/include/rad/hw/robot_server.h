@@ -56,6 +56,11 @@ struct RobotServerStats {
   std::uint64_t reflexes = 0;
   std::uint64_t motions = 0;  // Move requests started
   double peak_force_n = 0.0;  // largest |O_F_ext_hat_K| force during a motion [N]
+  // State out to the command answering it back in (kernel arrival time), over the commands that
+  // came in time, 1 us bins [us].
+  std::uint64_t round_trips = 0;
+  double round_trip_p50_us = 0.0;
+  double round_trip_p99_us = 0.0;
 };
 
 class RobotServer {
