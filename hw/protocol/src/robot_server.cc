@@ -242,6 +242,16 @@ void AppendStatus(std::vector<std::uint8_t>* out, w::Command command, std::uint3
   Append(out, command, id, w::StatusResponse{status});
 }
 
+// One gripper response: its header (command, id, size) and `body`.
+template <typename T>
+void AppendGripper(std::vector<std::uint8_t>* out, w::gripper::Command command, std::uint32_t id,
+                   const T& body) {
+  const w::gripper::Header h{command, id,
+                             static_cast<std::uint32_t>(sizeof(w::gripper::Header) + sizeof(T))};
+  AppendBytes(out, &h, sizeof(h));
+  AppendBytes(out, &body, sizeof(T));
+}
+
 // Sends a response from the control loop (the end of a motion).
 void RespondStatus(int fd, w::Command command, std::uint32_t id, std::uint8_t status) {
   if (fd < 0) return;
@@ -572,12 +582,7 @@ std::vector<std::uint8_t> RobotServer::HandleGripperRequest(const wire::gripper:
   State& s = *s_;
   std::vector<std::uint8_t> out;
   *close = false;
-  auto respond = [&](const auto& body) {
-    const g::Header rh{h.command, h.command_id,
-                       static_cast<std::uint32_t>(sizeof(g::Header) + sizeof(body))};
-    AppendBytes(&out, &rh, sizeof(rh));
-    AppendBytes(&out, &body, sizeof(body));
-  };
+  auto respond = [&](const auto& body) { AppendGripper(&out, h.command, h.command_id, body); };
   if (h.command != g::Command::kConnect && !s.g_connected) {
     ++s.stats.malformed;
     *close = true;
@@ -587,11 +592,7 @@ std::vector<std::uint8_t> RobotServer::HandleGripperRequest(const wire::gripper:
   constexpr std::uint64_t kGripperMotionTicks = 600;
   auto start = [&](GripperAction action) {
     if (s.g_pending) {  // one at a time: the one under way is aborted
-      const g::Header rh{s.g_command, s.g_command_id,
-                         static_cast<std::uint32_t>(sizeof(g::Header) + sizeof(g::StatusResponse))};
-      const g::StatusResponse body{g::Status::kAborted};
-      AppendBytes(&out, &rh, sizeof(rh));
-      AppendBytes(&out, &body, sizeof(body));
+      AppendGripper(&out, s.g_command, s.g_command_id, g::StatusResponse{g::Status::kAborted});
     }
     s.g_pending = true;
     s.g_command = h.command;
@@ -760,12 +761,9 @@ void RobotServer::LoopThread() {
     if (s.g_pending && s.message_id >= s.g_due) {
       namespace g = w::gripper;
       const bool ok = s.g_command != g::Command::kGrasp || s.arm.gripper_grasped;
-      const g::Header rh{s.g_command, s.g_command_id,
-                         static_cast<std::uint32_t>(sizeof(g::Header) + sizeof(g::StatusResponse))};
-      const g::StatusResponse body{ok ? g::Status::kSuccess : g::Status::kUnsuccessful};
-      std::array<std::uint8_t, sizeof(rh) + sizeof(body)> msg{};
-      std::memcpy(msg.data(), &rh, sizeof(rh));
-      std::memcpy(msg.data() + sizeof(rh), &body, sizeof(body));
+      std::vector<std::uint8_t> msg;
+      AppendGripper(&msg, s.g_command, s.g_command_id,
+                    g::StatusResponse{ok ? g::Status::kSuccess : g::Status::kUnsuccessful});
       if (s.g_client_fd >= 0) ::send(s.g_client_fd, msg.data(), msg.size(), MSG_NOSIGNAL);
       s.g_pending = false;
     }
