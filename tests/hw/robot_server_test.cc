@@ -261,6 +261,31 @@ TEST(RobotServer, TorqueBeyondTheLimitIsAReflexThatRecoveryClears) {
   EXPECT_EQ(restarted->status(), static_cast<std::uint8_t>(w::MoveStatus::kMotionStarted));
 }
 
+TEST(RobotServer, ATorqueThatJumpsIsADiscontinuityReflex) {
+  Served s;
+  ProtocolClient c;
+  ASSERT_TRUE(c.Open(s.server->command_port()));
+  ASSERT_TRUE(c.Connect().has_value());
+  const w::MoveRequest m = TorqueMove();
+  c.Send(w::Command::kMove, &m, sizeof(m));
+  ASSERT_TRUE(MoveResponse(&c).has_value());
+  JointVector tau{};
+  for (int k = 1; k <= 5; ++k) {  // a ramp of 1 N m per period is within the rate
+    tau[1] = k;
+    EXPECT_EQ(Answer(&c, 1, tau), 1);
+  }
+  tau[1] += 5.0;  // [N m] in one period
+  Answer(&c, 3, tau);
+  const auto aborted = MoveResponse(&c);
+  ASSERT_TRUE(aborted.has_value());
+  EXPECT_EQ(aborted->status(), static_cast<std::uint8_t>(w::MoveStatus::kReflexAborted));
+  const auto state =
+      StateWhere(&c, [](const w::RobotState& r) { return r.robot_mode == w::RobotMode::kReflex; });
+  ASSERT_TRUE(state.has_value());
+  EXPECT_TRUE(state->errors[static_cast<int>(w::Error::kControllerTorqueDiscontinuity)]);
+  EXPECT_FALSE(state->errors[static_cast<int>(w::Error::kTauJRangeViolation)]);
+}
+
 TEST(RobotServer, CommandsThatStopComingAreACommunicationReflex) {
   Served s(20);
   ProtocolClient c;

@@ -33,7 +33,10 @@ constexpr std::size_t kMaxMessageBytes = 4096;  // larger than any request of th
 constexpr std::array<double, 7> kTauLimitNm{87, 87, 87, 87, 12, 12, 12};  // Panda's [N m]
 // libfranka's default joint impedance (Robot::setJointImpedance's documentation) [N m/rad].
 constexpr std::array<double, 7> kDefaultKTheta{3000, 3000, 3000, 2500, 2500, 2000, 2000};
-constexpr double kImpedanceInertia = 0.5;  // [kg m^2] per joint, sets damping 2 sqrt(K I)
+constexpr double kImpedanceInertia = 0.5;
+// Largest change of a commanded torque from one period to the next: twice the 1000 N m/s
+// libfranka's rate limiter allows, over 1 ms [N m].
+constexpr double kTauJumpNm = 2.0;  // [kg m^2] per joint, sets damping 2 sqrt(K I)
 
 std::array<double, 16> Identity() {
   std::array<double, 16> m{};
@@ -749,6 +752,15 @@ void RobotServer::LoopThread() {
         if (!std::isfinite(command.tau_J_d[j]) || std::abs(command.tau_J_d[j]) > kTauLimitNm[j]) {
           command.tau_J_d = {};
           reflex(w::Error::kTauJRangeViolation, "tau_J_range_violation (commanded torque)");
+          break;
+        }
+        // A torque that jumps: the client's rate limiter (libfranka's limit_rate) keeps it
+        // within 1000 N m/s, so twice that in one period is a discontinuity.
+        if (s.move.controller_mode == w::MoveControllerMode::kExternalController &&
+            std::abs(command.tau_J_d[j] - s.tau_desired[j]) > kTauJumpNm) {
+          command.tau_J_d = {};
+          reflex(w::Error::kControllerTorqueDiscontinuity,
+                 "controller_torque_discontinuity (commanded torque jumped)");
           break;
         }
       }

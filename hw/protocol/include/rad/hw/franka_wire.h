@@ -335,6 +335,7 @@ enum class Error : int {
   kJointReflex = 6,
   kCartesianReflex = 7,
   kCommunicationConstraintsViolation = 25,
+  kControllerTorqueDiscontinuity = 32,
   kTauJRangeViolation = 34,
 };
 

@@ -12,8 +12,9 @@
 //    communication_constraints_violation reflex;
 //  - reflexes: an external joint torque or end-effector wrench above the collision behaviour's
 //    upper nominal thresholds (joint_reflex, cartesian_reflex), a commanded torque beyond the
-//    joints' limits (tau_J_range_violation); the arm brakes, the motion's Move response is
-//    kReflexAborted, and automatic error recovery clears it.
+//    joints' limits (tau_J_range_violation), a torque that jumps (controller_torque_discontinuity);
+//    the arm brakes, the motion's Move response is kReflexAborted, and automatic error recovery
+//    clears it.
 // Motions: torque control (external controller, any motion generator, whose commands are then
 // only read for motion_generation_finished) and the joint impedance controller with the joint
 // position or velocity generator (libfranka's motion examples). Cartesian generators and the
