@@ -140,6 +140,16 @@ std::optional<ProtocolClient::Response> MoveResponse(ProtocolClient* c, int time
   }
 }
 
+// Connects `c` to the server and starts a torque motion (its kMotionStarted received).
+::testing::AssertionResult StartTorqueMotion(const Served& s, ProtocolClient* c) {
+  if (!c->Open(s.server->command_port())) return ::testing::AssertionFailure() << "no server";
+  if (!c->Connect().has_value()) return ::testing::AssertionFailure() << "no connect response";
+  const w::MoveRequest m = TorqueMove();
+  c->Send(w::Command::kMove, &m, sizeof(m));
+  if (!MoveResponse(c).has_value()) return ::testing::AssertionFailure() << "no move response";
+  return ::testing::AssertionSuccess();
+}
+
 TEST(RobotServer, RefusesAnotherVersionAndClosesTheConnection) {
   Served s;
   ProtocolClient c;
@@ -226,11 +236,8 @@ TEST(RobotServer, ATorqueMotionRunsUntilTheClientFinishesIt) {
 TEST(RobotServer, TorqueBeyondTheLimitIsAReflexThatRecoveryClears) {
   Served s;
   ProtocolClient c;
-  ASSERT_TRUE(c.Open(s.server->command_port()));
-  ASSERT_TRUE(c.Connect().has_value());
+  ASSERT_TRUE(StartTorqueMotion(s, &c));
   const w::MoveRequest m = TorqueMove();
-  c.Send(w::Command::kMove, &m, sizeof(m));
-  ASSERT_TRUE(MoveResponse(&c).has_value());
   JointVector tau{};
   tau[5] = 50.0;  // [N m], joint 6 takes at most 12
   Answer(&c, 3, tau);
@@ -264,11 +271,7 @@ TEST(RobotServer, TorqueBeyondTheLimitIsAReflexThatRecoveryClears) {
 TEST(RobotServer, ATorqueThatJumpsIsADiscontinuityReflex) {
   Served s;
   ProtocolClient c;
-  ASSERT_TRUE(c.Open(s.server->command_port()));
-  ASSERT_TRUE(c.Connect().has_value());
-  const w::MoveRequest m = TorqueMove();
-  c.Send(w::Command::kMove, &m, sizeof(m));
-  ASSERT_TRUE(MoveResponse(&c).has_value());
+  ASSERT_TRUE(StartTorqueMotion(s, &c));
   JointVector tau{};
   for (int k = 1; k <= 5; ++k) {  // a ramp of 1 N m per period is within the rate
     tau[1] = k;
@@ -289,11 +292,7 @@ TEST(RobotServer, ATorqueThatJumpsIsADiscontinuityReflex) {
 TEST(RobotServer, CommandsThatStopComingAreACommunicationReflex) {
   Served s(20);
   ProtocolClient c;
-  ASSERT_TRUE(c.Open(s.server->command_port()));
-  ASSERT_TRUE(c.Connect().has_value());
-  const w::MoveRequest m = TorqueMove();
-  c.Send(w::Command::kMove, &m, sizeof(m));
-  ASSERT_TRUE(MoveResponse(&c).has_value());
+  ASSERT_TRUE(StartTorqueMotion(s, &c));
   Answer(&c, 5, {});
   // Silence: 20 periods later the robot stops itself.
   const auto aborted = MoveResponse(&c);

@@ -52,14 +52,34 @@ std::array<double, 16> HandFlangeToNe() {
 
 std::array<double, 16> Multiply(const std::array<double, 16>& a, const std::array<double, 16>& b) {
   std::array<double, 16> c{};
-  for (int col = 0; col < 4; ++col) {
-    for (int row = 0; row < 4; ++row) {
-      double v = 0.0;
-      for (int k = 0; k < 4; ++k) v += a[k * 4 + row] * b[col * 4 + k];
-      c[col * 4 + row] = v;
-    }
-  }
+  Eigen::Map<Eigen::Matrix4d>(c.data()) =
+      Eigen::Map<const Eigen::Matrix4d>(a.data()) * Eigen::Map<const Eigen::Matrix4d>(b.data());
   return c;
+}
+
+// The Franka Hand of the URDF as the state's end effector, in the flange frame (libfranka adds
+// the load to it).
+struct EndEffector {
+  double mass = 0.0;                // [kg]
+  std::array<double, 3> com{};      // [m]
+  std::array<double, 9> inertia{};  // about the com, column-major [kg m^2]
+};
+
+EndEffector UrdfHand() {
+  const Eigen::Quaterniond mount(model::kHandQuat[0], model::kHandQuat[1], model::kHandQuat[2],
+                                 model::kHandQuat[3]);
+  const Eigen::Vector3d com =
+      Eigen::Vector3d(model::kHandXyz[0], model::kHandXyz[1], model::kHandXyz[2]) +
+      mount * Eigen::Vector3d(model::kHand.com[0], model::kHand.com[1], model::kHand.com[2]);
+  const double* i = model::kHand.inertia;
+  Eigen::Matrix3d local;
+  local << i[0], i[1], i[2], i[1], i[3], i[4], i[2], i[4], i[5];
+  const Eigen::Matrix3d rot = mount.toRotationMatrix();
+  EndEffector e;
+  e.mass = model::kHand.mass;
+  for (int k = 0; k < 3; ++k) e.com[k] = com[k];
+  Eigen::Map<Eigen::Matrix3d>(e.inertia.data()) = rot * local * rot.transpose();
+  return e;
 }
 
 template <std::size_t N>
@@ -117,6 +137,9 @@ struct RobotServer::State {
   w::Aligned<w::SetCollisionBehaviorRequest> collision{};
   std::array<double, 7> k_theta = kDefaultKTheta;
   std::array<double, 16> ne_t_ee = Identity();
+  const std::array<double, 16> f_t_ne = HandFlangeToNe();
+  std::array<double, 16> f_t_ee = f_t_ne;  // F_T_NE * NE_T_EE, kept with ne_t_ee
+  const EndEffector hand = UrdfHand();
   std::array<double, 16> ee_t_k = Identity();
   double m_load = 0.0;
   std::array<double, 3> f_x_cload{};
@@ -469,7 +492,10 @@ std::vector<std::uint8_t> RobotServer::HandleRequest(const wire::Header& h,
     case w::Command::kSetNEToEE: {
       w::Aligned<w::SetNEToEERequest> r{};
       std::memcpy(&r, payload, sizeof(w::SetNEToEERequest));
-      if (setter(AllFinite(r.NE_T_EE))) s.ne_t_ee = r.NE_T_EE;
+      if (setter(AllFinite(r.NE_T_EE))) {
+        s.ne_t_ee = r.NE_T_EE;
+        s.f_t_ee = Multiply(s.f_t_ne, s.ne_t_ee);
+      }
       break;
     }
     case w::Command::kSetEEToK: {
@@ -810,26 +836,13 @@ void RobotServer::LoopThread() {
     r.O_T_EE = s.arm.O_T_EE;
     r.O_T_EE_d = s.arm.O_T_EE;
     r.O_T_EE_c = s.arm.O_T_EE;
-    r.F_T_NE = HandFlangeToNe();
+    r.F_T_NE = s.f_t_ne;
     r.NE_T_EE = s.ne_t_ee;
-    r.F_T_EE = Multiply(r.F_T_NE, s.ne_t_ee);
+    r.F_T_EE = s.f_t_ee;
     r.EE_T_K = s.ee_t_k;
-    // The Franka Hand of the URDF, in the flange frame (libfranka adds the load to it).
-    r.m_ee = model::kHand.mass;
-    {
-      const Eigen::Quaterniond mount(model::kHandQuat[0], model::kHandQuat[1], model::kHandQuat[2],
-                                     model::kHandQuat[3]);
-      const Eigen::Vector3d com =
-          Eigen::Vector3d(model::kHandXyz[0], model::kHandXyz[1], model::kHandXyz[2]) +
-          mount * Eigen::Vector3d(model::kHand.com[0], model::kHand.com[1], model::kHand.com[2]);
-      const double* i = model::kHand.inertia;
-      Eigen::Matrix3d local;
-      local << i[0], i[1], i[2], i[1], i[3], i[4], i[2], i[4], i[5];
-      const Eigen::Matrix3d rot = mount.toRotationMatrix();
-      const Eigen::Matrix3d in_flange = rot * local * rot.transpose();
-      for (int k = 0; k < 3; ++k) r.F_x_Cee[k] = com[k];
-      Eigen::Map<Eigen::Matrix3d>(r.I_ee.data()) = in_flange;
-    }
+    r.m_ee = s.hand.mass;
+    r.F_x_Cee = s.hand.com;
+    r.I_ee = s.hand.inertia;
     r.m_load = s.m_load;
     r.F_x_Cload = s.f_x_cload;
     r.I_load = s.i_load;

@@ -359,13 +359,14 @@ void SimBackend::ApplyForces(double t_s) {
       d->ctrl[person_act_[mv.joint]] += mv.amplitude_rad * Ramp(t, mv.start_s, mv.duration_s);
     }
   }
-  if (thumb_.geom >= 0 && thumb_.to != thumb_.from) PlaceThumb(t);
+  if (thumb_.geom >= 0) PlaceThumb();
   ApplySnagForces(t, m->opt.timestep);
 }
 
-void SimBackend::PlaceThumb(double t_s) {
-  const double s =
-      thumb_.from + (thumb_.to - thumb_.from) * Ramp(t_s, thumb_.start_s, thumb_.duration_s);
+void SimBackend::PlaceThumb() {
+  const double s = ThumbTuck();
+  if (s == thumb_.placed) return;  // only while it moves: the pose is model data, set once
+  thumb_.placed = s;
   mjModel* m = model_.get();
   const Eigen::Vector3d p = thumb_.out_pos + s * (thumb_.tucked_pos - thumb_.out_pos);
   const Eigen::Quaterniond q = thumb_.out_quat.slerp(s, thumb_.tucked_quat);
@@ -378,8 +379,8 @@ void SimBackend::PlaceThumb(double t_s) {
 
 double SimBackend::ThumbTuck() const {
   if (thumb_.geom < 0) return 0.0;
-  const double t = time_s();
-  return thumb_.from + (thumb_.to - thumb_.from) * Ramp(t, thumb_.start_s, thumb_.duration_s);
+  return thumb_.from +
+         (thumb_.to - thumb_.from) * Ramp(time_s(), thumb_.start_s, thumb_.duration_s);
 }
 
 void SimBackend::MovePersonTowardNeutral(BodyRegion region, double fraction, double duration_s) {

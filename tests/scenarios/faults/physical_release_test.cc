@@ -16,39 +16,38 @@
 namespace rad::runner {
 namespace {
 
-TrialResult RunElbow(const std::string& name, double freeing_fraction) {
-  const std::string yaml = "set: " + name + R"(
-description: "a bent elbow catches the sleeve; the participant frees it, or does not"
+// One human-strategy trial where nothing is injected: `sim` and `who` (participant keys) set up
+// the catch, `freeing_fraction` how far the participant moves when asked.
+TrialResult RunCatch(const std::string& name, const std::string& sim, const std::string& who,
+                     int seed, double freeing_fraction) {
+  const std::string yaml =
+      "set: " + name + "\nsim: " + sim + R"(
 defaults:
   mode: human
   time_limit_s: 200
-  participant: {posture: elbow_flexion, reaction_delay_s: 1.0, typing_speed_cps: 30, fixing_time_s: 3.0, freeing_fraction: )" +
-                           std::to_string(freeing_fraction) + R"(}
+  participant: {)" +
+      who +
+      R"(, reaction_delay_s: 1.0, typing_speed_cps: 30, fixing_time_s: 3.0, freeing_fraction: )" +
+      std::to_string(freeing_fraction) + R"(}
 trials:
   - id: t
-    seed: 5002
-)";
+    seed: )" +
+      std::to_string(seed) + "\n";
   const scenarios::TrialSet set = scenarios::ParseTrialSet(yaml, name + ".yaml");
   const auto models = SharedModels::Load(RAD_MODELS_DIR);
   return RunTrial(set, set.trials[0], *models, testing::FreshRunOptions(name));
 }
 
+// A bent elbow catches the sleeve; the participant straightens it, or does not.
+TrialResult RunElbow(const std::string& name, double freeing_fraction) {
+  return RunCatch(name, "{}", "posture: elbow_flexion", 5002, freeing_fraction);
+}
+
+// The cuff catches on a thumb pointing out; the participant tucks it in, or does not.
 TrialResult RunThumb(const std::string& name, double freeing_fraction) {
-  const std::string yaml = "set: " + name + R"(
-description: "the cuff catches on a thumb pointing out; the participant tucks it in, or does not"
-sim: {person: {thumb_along_palm: false}, sleeve: {tube: {cuff_circumference_m: 0.25}}}
-defaults:
-  mode: human
-  time_limit_s: 200
-  participant: {posture: neutral, pose_error_m: 0.04, pose_error_toward: thumb, reaction_delay_s: 1.0, typing_speed_cps: 30, fixing_time_s: 3.0, freeing_fraction: )" +
-                           std::to_string(freeing_fraction) + R"(}
-trials:
-  - id: t
-    seed: 11
-)";
-  const scenarios::TrialSet set = scenarios::ParseTrialSet(yaml, name + ".yaml");
-  const auto models = SharedModels::Load(RAD_MODELS_DIR);
-  return RunTrial(set, set.trials[0], *models, testing::FreshRunOptions(name));
+  return RunCatch(
+      name, "{person: {thumb_along_palm: false}, sleeve: {tube: {cuff_circumference_m: 0.25}}}",
+      "posture: neutral, pose_error_m: 0.04, pose_error_toward: thumb", 11, freeing_fraction);
 }
 
 // The region the world says holds the sleeve when the first escalation happened (-1 none).

@@ -323,7 +323,9 @@ TEST_F(Dressing, ASnagPlacedAfterThePreviousCatchesOnlyOnceThatLetGo) {
   Drive(&sim, &drv, 10.0, [&](const ArmState&) {
     if (released_at_m < 0.0 && sim.Snag(0).released) released_at_m = sim.ForwardTravel();
     if (caught_at_m < 0.0 && sim.Snag(1).active) caught_at_m = sim.ForwardTravel();
-    if (!sim.Snag(0).released) EXPECT_FALSE(sim.Snag(1).active);
+    if (!sim.Snag(0).released) {
+      EXPECT_FALSE(sim.Snag(1).active);
+    }
   });
   ASSERT_GT(released_at_m, 0.0);
   ASSERT_GT(caught_at_m, 0.0);

@@ -205,9 +205,10 @@ class SimBackend final : public ArmBackend {
     double to = 0.0;    // at its end
     double start_s = 0.0;
     double duration_s = 1.0;
+    double placed = 0.0;  // the tuck the model's pose shows
   };
   ThumbMove thumb_;
-  void PlaceThumb(double t_s);
+  void PlaceThumb();
   std::array<int, 4> keypoint_site_{};  // hand, wrist, elbow, shoulder
   std::array<int, 3> person_body_{};    // upper arm, forearm, hand
   int tcp_site_ = -1;
