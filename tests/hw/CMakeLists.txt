@@ -68,3 +68,14 @@ endif()
 rad_add_test(model_library_test
   SOURCES model_library_test.cc
   LIBS rad::robot_server rad::controller ${CMAKE_DL_LIBS})
+
+# The served world's person link, and a trial driven through it on the wall clock (about a
+# minute; labelled with the other real-time runs, alone on the machine).
+if(TARGET rad::runner)
+  rad_add_test(served_world_test SOURCES served_world_test.cc LIBS rad::runner)
+  rad_add_test(served_trial_test
+    SOURCES served_trial_test.cc
+    LIBS rad::runner
+    LABELS realtime
+    SERIAL)
+endif()

@@ -63,6 +63,50 @@ std::unique_ptr<hw::LossyBackend> RobotModel(sim::SimBackend* sim, const hw::Fau
 
 double FeltForce(const RegionForces& forces) { return TotalForce(forces); }
 
+WorldReport ReportWorld(const sim::SimBackend& sim, double time_s) noexcept {
+  WorldReport r;
+  r.time_s = time_s;
+  r.progress = sim.PathProgress();
+  r.person_forces_n = sim.PersonForces();
+  r.sliding_speed_mps = sim.SkinSlidingSpeed();
+  r.person_push_rad = sim.PersonPush();
+  r.holding = sim.HoldingSnag();
+  return r;
+}
+
+std::unique_ptr<Person> MakeSimulatedPerson(const scenarios::TrialSpec& trial,
+                                            const std::array<double, 3>& segment_lengths_m) {
+  return std::make_unique<SimulatedPerson>(trial, segment_lengths_m);
+}
+
+void FillControlSample(const ArmState& state, const ControllerTelemetry& t, const PersonPose& pose,
+                       scenarios::TimeSample* s) noexcept {
+  s->time_s = state.time_s;
+  s->force_xyz_n = {state.O_F_ext_hat_K[0], state.O_F_ext_hat_K[1], state.O_F_ext_hat_K[2]};
+  s->force_n = t.force_n;
+  s->ee_speed_mps = t.ee_speed_mps;
+  s->speed_factor = t.speed_factor;
+  s->state = t.state;
+  s->waypoint = t.last_waypoint;
+  s->band = t.band;
+  s->compliant = t.mode == ImpedanceMode::kCompliance;
+  s->recovering = t.recovering;
+  s->path_progress_m = t.path_progress_m;
+  s->reference_speed_mps = t.reference_speed_mps;
+  s->command_torque_nm = t.command_torque_nm;
+  s->home_distance_m = t.home_distance_m;
+  s->q = state.q;
+  s->dq = state.dq;
+  s->tau_j = state.tau_J;
+  s->torque_xyz_nm = {state.O_F_ext_hat_K[3], state.O_F_ext_hat_K[4], state.O_F_ext_hat_K[5]};
+  s->o_t_ee = state.O_T_EE;
+  s->pose_valid = pose.valid;
+  const Eigen::Vector3d* points[4] = {&pose.hand, &pose.wrist, &pose.elbow, &pose.shoulder};
+  for (int k = 0; k < 4; ++k) {
+    for (int a = 0; a < 3; ++a) s->keypoints_m[3 * k + a] = (*points[k])[a];
+  }
+}
+
 std::vector<hw::InjectedFault> BackendFaults(const std::vector<scenarios::FaultSpec>& faults) {
   using Kind = hw::InjectedFault::Kind;
   std::vector<hw::InjectedFault> out;
@@ -192,14 +236,8 @@ void Session::BeforeWrite(const ArmState& state, const ArmCommand& /*command*/) 
 }
 
 void Session::Report(const ArmState& state) noexcept {
-  WorldReport r;
-  r.time_s = state.time_s;
-  r.progress = sim_.PathProgress();
+  WorldReport r = ReportWorld(sim_, state.time_s);
   r.force_n = controller_.telemetry().force_n;
-  r.person_forces_n = sim_.PersonForces();
-  r.sliding_speed_mps = sim_.SkinSlidingSpeed();
-  r.person_push_rad = sim_.PersonPush();
-  r.holding = sim_.HoldingSnag();
   reports_->Push(r);  // a full queue drops the report, never blocks
 }
 
@@ -219,34 +257,11 @@ void Session::ApplyAndSample(const ArmState& state) noexcept {
   controller_.SetPersonForces(sim_.PersonForces());  // what the monitors see at the next tick
   WorldSample w;
   const ControllerTelemetry& t = controller_.telemetry();
-  w.head.time_s = state.time_s;
-  w.head.force_xyz_n = {state.O_F_ext_hat_K[0], state.O_F_ext_hat_K[1], state.O_F_ext_hat_K[2]};
-  w.head.force_n = t.force_n;
-  w.head.ee_speed_mps = t.ee_speed_mps;
-  w.head.speed_factor = t.speed_factor;
-  w.head.state = t.state;
-  w.head.waypoint = t.last_waypoint;
-  w.head.band = t.band;
-  w.head.compliant = t.mode == ImpedanceMode::kCompliance;
-  w.head.recovering = t.recovering;
-  w.head.path_progress_m = t.path_progress_m;
-  w.head.reference_speed_mps = t.reference_speed_mps;
-  w.head.command_torque_nm = t.command_torque_nm;
-  w.head.home_distance_m = t.home_distance_m;
+  FillControlSample(state, t, pose_, &w.head);
   for (int i = 0; i < num_snags_; ++i) w.tensions[i] = sim_.Snag(i).tension_n;
   w.head.person_force_n = sim_.PersonForces();
   w.head.caught_region = sim_.CaughtRegion();
   w.head.skin_sliding_mps = sim_.SkinSlidingSpeed();
-  w.head.q = state.q;
-  w.head.dq = state.dq;
-  w.head.tau_j = state.tau_J;
-  w.head.torque_xyz_nm = {state.O_F_ext_hat_K[3], state.O_F_ext_hat_K[4], state.O_F_ext_hat_K[5]};
-  w.head.o_t_ee = state.O_T_EE;
-  w.head.pose_valid = pose_.valid;
-  const Eigen::Vector3d* points[4] = {&pose_.hand, &pose_.wrist, &pose_.elbow, &pose_.shoulder};
-  for (int k = 0; k < 4; ++k) {
-    for (int a = 0; a < 3; ++a) w.head.keypoints_m[3 * k + a] = (*points[k])[a];
-  }
   // A row every sample period, and at every tick with an event and the tick before it, so the
   // log has the signals exactly where the events happened (the offline check reads them there).
   const bool due = state.time_s + 1e-9 >= next_sample_s_;

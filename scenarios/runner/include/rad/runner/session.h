@@ -48,6 +48,9 @@ struct WorldReport {
 // What the person feels of the forces per region: the load on the whole arm, their sum [N].
 [[nodiscard]] double FeltForce(const RegionForces& forces);
 
+// The world's side of a report from the simulator at `time_s` (force_n left 0: the controller's).
+[[nodiscard]] WorldReport ReportWorld(const sim::SimBackend& sim, double time_s) noexcept;
+
 // The person's side of a session: the simulated participant, or someone at a console.
 class Person {
  public:
@@ -61,6 +64,16 @@ class Person {
 
 // What a driver adds to a session (stills, video, console output). Every hook runs on the
 // conversation side.
+// The trial's simulated participant (scenarios::SimulatedParticipant) fed what the world reports;
+// `segment_lengths_m` as SegmentLengths gives them.
+std::unique_ptr<Person> MakeSimulatedPerson(const scenarios::TrialSpec& trial,
+                                            const std::array<double, 3>& segment_lengths_m);
+
+// The controller's side of a time-series row: the robot's state, the controller's telemetry and
+// the person's pose it was given (the world's fields are the caller's).
+void FillControlSample(const ArmState& state, const ControllerTelemetry& telemetry,
+                       const PersonPose& pose, scenarios::TimeSample* sample) noexcept;
+
 class SessionHooks {
  public:
   virtual ~SessionHooks() = default;

@@ -1,0 +1,95 @@
+// A trial driven through the served world's person link on the wall clock (the controller and the
+// chatbot on this side, as `rad hw --participant served` runs them; the participant freeing a
+// snag on the other) ends as the same trial does in the batch replay, its peak force within 2 N.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <iostream>
+#include <string>
+
+#include "rad/hw/fixed_pose.h"
+#include "rad/runner/served_trial.h"
+#include "rad/runner/served_world.h"
+#include "rad/runner/trial_runner.h"
+#include "rad/scenarios/scenario.h"
+
+namespace rad::runner {
+namespace {
+
+namespace fs = std::filesystem;
+
+const char* const kScenario = RAD_SOURCE_DIR "/tests/hw/data/served_trial.yaml";
+
+ServedWorldOptions LinkOnAnyPort() {
+  ServedWorldOptions o;
+  o.models_dir = RAD_MODELS_DIR;
+  o.link_port = 0;
+  return o;
+}
+
+// The highest filtered force the controller read over the trial [N].
+double PeakForce(const scenarios::TrialRecord& r) {
+  double peak = 0.0;
+  for (const scenarios::TimeSample& s : r.samples) peak = std::max(peak, s.force_n);
+  return peak;
+}
+
+// The trial through the link on the wall clock (about a minute), against the same trial in the
+// batch replay. The served side sees the person's pose as `rad hw` does: fixed, from the start.
+TEST(ServedTrial, ATrialThroughThePersonLinkEndsAsInTheReplay) {
+  const scenarios::TrialSet set = scenarios::LoadTrialSet(kScenario);
+  const scenarios::TrialSpec& trial = set.trials.front();
+  const auto models = SharedModels::Load(RAD_MODELS_DIR);
+  RunOptions options;
+  options.models_dir = RAD_MODELS_DIR;
+  options.out_dir = fs::path(::testing::TempDir()) / "served_trial_replay";
+  const TrialResult replay = RunTrial(set, trial, *models, options);
+  ASSERT_TRUE(replay.error.empty()) << replay.error;
+
+  ServedWorld world(set, trial, LinkOnAnyPort());
+  world.Configure();
+  world.Start();
+  world.StartLink();
+  PersonLink link("127.0.0.1", world.link_port());
+  const sim::Keypoints& k = world.sim().StartKeypoints();
+  PersonPose fixed;
+  fixed.valid = true;
+  fixed.hand = k.hand;
+  fixed.wrist = k.wrist;
+  fixed.elbow = k.elbow;
+  fixed.shoulder = k.shoulder;
+  hw::FixedPoseSource pose(fixed);
+  hw::LoopOptions loop;
+  loop.overrun_limit = hw::kMaxOverrunLimit;  // a shared machine's stalls must not end it
+  loop.print_warnings = false;
+  options.out_dir = fs::path(::testing::TempDir()) / "served_trial_link";
+  const TrialResult served = RunServedTrial(set, trial, *models, options, &world, &pose, &link,
+                                            loop, [](const std::string& line) {
+                                              std::cout << "  " << line << "\n";
+                                            });
+  world.StopLink();
+  world.Stop();
+  ASSERT_TRUE(served.error.empty()) << served.error;
+  std::cout << "  replay: " << replay.summary.outcome << ", peak " << PeakForce(replay.record)
+            << " N, on the person " << replay.summary.PersonPeakN()
+            << " N; served: " << served.summary.outcome << ", peak " << PeakForce(served.record)
+            << " N, on the person " << served.summary.PersonPeakN() << " N, in "
+            << served.wall_time_s << " s\n";
+  EXPECT_EQ(served.summary.outcome, "completed");
+  EXPECT_EQ(served.summary.outcome, replay.summary.outcome);
+  EXPECT_EQ(served.summary.escalated_snags, replay.summary.escalated_snags);
+  EXPECT_GE(served.summary.escalated_resolved, 1);
+  EXPECT_NEAR(PeakForce(served.record), PeakForce(replay.record), 2.0);
+  EXPECT_GT(served.summary.PersonPeakN(), 0.0);  // the world's reports reached the time series
+  // The participant's words came over the link and the chatbot understood them.
+  int participant_lines = 0;
+  for (const scenarios::ChatLine& c : served.record.chat) participant_lines += c.speaker == "participant";
+  EXPECT_GE(participant_lines, 4);  // start, garment in, help, fixed
+  EXPECT_TRUE(fs::exists(options.out_dir / set.name / trial.id / "timeseries.csv"));
+  EXPECT_TRUE(fs::exists(options.out_dir / set.name / trial.id / "dialogue.jsonl"));
+  EXPECT_TRUE(served.verdict.Holds()) << "a safety property was violated";
+}
+
+}  // namespace
+}  // namespace rad::runner
