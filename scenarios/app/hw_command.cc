@@ -1,6 +1,8 @@
 // rad hw: the real arm. `--dry-run` checks configuration, thresholds and reachability without
 // moving (works on any build); `--robot IP` runs a dressing session on the Panda with the chatbot
-// in this terminal (needs a build with libfranka). See hw/README.md.
+// in this terminal, or, against `rad sim serve --scenario`, with the served trial's simulated
+// participant typing over the person link (`--participant served`) and the trial's outputs
+// written as `rad run` writes them (needs a build with libfranka). See hw/README.md.
 #include <atomic>
 #include <chrono>
 #include <csignal>
@@ -31,6 +33,9 @@
 #include "rad/dialogue/training_data.h"
 #include "rad/hw/franka_backend.h"
 #include "rad/hw/realtime_loop.h"
+#include "rad/runner/served_trial.h"
+#include "rad/runner/served_world.h"
+#include "rad/runner/trial_runner.h"
 #include "rad/verification/monitor.h"
 #endif
 
@@ -46,6 +51,9 @@ struct HwArgs {
   std::string robot_file = Data().hw_config + "/franka.yaml";
   std::string out_dir = "results/hw";
   std::string dialogue_dir = Data().models + "/dialogue";
+  std::string participant = "terminal";  // terminal | served
+  int participant_port = 1339;           // runner::kPersonLinkPort
+  bool pose_given = false;               // --pose on the command line
   bool dry_run = false;
 };
 
@@ -222,6 +230,66 @@ int RunSession(const HwArgs& a) {
   return clean ? 0 : 1;
 }
 
+// The served trial's participant at the other end of the person link (rad sim serve --scenario):
+// the controller and the chatbot here, the outputs under --out/SET/TRIAL as `rad run` writes them.
+int RunServedSession(const HwArgs& a) {
+  if (a.scenario.empty()) {
+    std::cerr << "rad hw: --participant served needs the served trial's --scenario FILE\n";
+    return 2;
+  }
+  const scenarios::TrialSet set = scenarios::LoadTrialSet(a.scenario);
+  const scenarios::TrialSpec* trial = set.trials.size() == 1 ? &set.trials.front() : nullptr;
+  for (const scenarios::TrialSpec& t : set.trials) {
+    if (t.id == a.trial) trial = &t;
+  }
+  if (trial == nullptr) {
+    std::cerr << "rad hw: choose the served trial with --trial ID\n";
+    return 2;
+  }
+  std::cout << "Connecting to the served participant at " << a.robot_ip << ":"
+            << a.participant_port << " ...\n";
+  runner::PersonLink link(a.robot_ip, static_cast<std::uint16_t>(a.participant_port));
+  if (link.set() != set.name || link.trial() != trial->id) {
+    std::cerr << "rad hw: the world at " << a.robot_ip << " serves " << link.set() << "/"
+              << link.trial() << ", not " << set.name << "/" << trial->id << "\n";
+    return 2;
+  }
+  const auto models = runner::SharedModels::Load(Data().models);
+  hw::DryRunInput input = MakeInput(a, trial->controller);
+  // The dry run checks the person's keypoints at the start, from the world's hello (or --pose);
+  // the session then sees the person through the world's simulated camera, over the link.
+  if (!a.pose_given && link.start_pose().valid) input.pose = link.start_pose();
+  const hw::DryRunReport report = hw::DryRun(input, models->kinematics);
+  if (!report.ok()) {
+    std::cout << hw::FormatReport(report);
+    std::cerr << "rad hw: the dry run failed; the arm was not moved\n";
+    return 2;
+  }
+  hw::FixedPoseSource fixed(input.pose);  // with --pose only
+  hw::FrankaBackend robot(input.robot, &models->kinematics);
+  std::cout << "Connecting to the Panda at " << input.robot.robot_ip << " ...\n";
+  robot.Configure();
+  robot.Start();
+  runner::RunOptions options;
+  options.models_dir = Data().models;
+  options.out_dir = a.out_dir;
+  std::cout << "Trial " << set.name << "/" << trial->id
+            << " started: the simulated participant speaks for themselves.\n";
+  const runner::TrialResult result = runner::RunServedTrial(
+      set, *trial, *models, options, &robot, a.pose_given ? &fixed : nullptr, &link, input.loop,
+      [](const std::string& line) { std::cout << line << "\n" << std::flush; });
+  robot.Stop();
+  if (!result.error.empty()) {
+    std::cerr << "rad hw: " << result.error << "\n";
+    return 1;
+  }
+  std::cout << "Outcome: " << result.summary.outcome << "; " << result.summary.escalated_snags
+            << " snags escalated, " << result.summary.escalated_resolved << " resolved; "
+            << "outputs in " << (std::filesystem::path(a.out_dir) / set.name / trial->id).string()
+            << "\n";
+  return 0;
+}
+
 #else
 
 int RunSession(const HwArgs&) {
@@ -234,6 +302,8 @@ int RunSession(const HwArgs&) {
          "  `rad hw --dry-run --scenario FILE` works without it.\n";
   return 2;
 }
+
+int RunServedSession(const HwArgs& a) { return RunSession(a); }
 
 #endif
 
@@ -253,8 +323,18 @@ void AddHwCommands(CLI::App& app, Handler* handler) {
                          ->check(CLI::ExistingFile);
   scenario->excludes(controller);
   hw->add_option("--trial", args->trial, "Trial id of the scenario (a session needs one)");
-  hw->add_option("--pose", args->pose_file, "The person's keypoints (YAML, robot base frame)")
-      ->check(CLI::ExistingFile)
+  CLI::Option* pose =
+      hw->add_option("--pose", args->pose_file, "The person's keypoints (YAML, robot base frame)")
+          ->check(CLI::ExistingFile)
+          ->capture_default_str();
+  hw->add_option("--participant", args->participant,
+                 "Who talks to the robot: someone at this terminal, or the simulated participant "
+                 "of the trial `rad sim serve --scenario` serves at --robot")
+      ->check(CLI::IsMember({"terminal", "served"}))
+      ->capture_default_str();
+  hw->add_option("--participant-port", args->participant_port,
+                 "The served world's person link port (--participant served)")
+      ->check(CLI::Range(1, 65535))
       ->capture_default_str();
   hw->add_option("--robot-config", args->robot_file,
                  "Robot settings: collision behaviour, gripper, filters (YAML)")
@@ -264,7 +344,8 @@ void AddHwCommands(CLI::App& app, Handler* handler) {
       ->capture_default_str();
   hw->add_option("--dialogue", args->dialogue_dir, "Folder with nlu.yml, domain.yml, config.yml")
       ->capture_default_str();
-  hw->callback([args, handler] {
+  hw->callback([args, handler, pose] {
+    args->pose_given = pose->count() > 0;
     *handler = [args]() -> int {
       if (args->scenario.empty() && args->controller_file.empty()) {
         std::cerr << "rad hw: give --scenario FILE (or --controller FILE)\n";
@@ -275,7 +356,7 @@ void AddHwCommands(CLI::App& app, Handler* handler) {
         std::cerr << "rad hw: give --robot IP for a session, or --dry-run to check only\n";
         return 2;
       }
-      return RunSession(*args);
+      return args->participant == "served" ? RunServedSession(*args) : RunSession(*args);
     };
   });
 }

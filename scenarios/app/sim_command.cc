@@ -1,7 +1,9 @@
 // rad sim serve: the simulated dressing scene behind the Panda's own network protocol
 // (research interface 5, rad::robot_server), so that libfranka programs, `rad hw --robot` among
-// them, connect to it as to a robot. Listens on loopback unless --bind says otherwise; serves
-// until SIGINT or SIGTERM or --duration; exit 2 for a bad scenario or an address it cannot use.
+// them, connect to it as to a robot. With --scenario, the trial's world and its simulated
+// participant (rad::runner::ServedWorld), who talks to `rad hw --participant served` over the
+// person link. Listens on loopback unless --bind says otherwise; serves until SIGINT or SIGTERM
+// or --duration; exit 2 for a bad scenario or an address it cannot use.
 #include <Eigen/Core>
 #include <atomic>
 #include <chrono>
@@ -15,8 +17,10 @@
 #include "commands.h"
 #include "data_paths.h"
 #include "rad/common/config_error.h"
+#include "rad/controller/kinematics.h"
 #include "rad/hw/franka_wire.h"
 #include "rad/hw/robot_server.h"
+#include "rad/runner/served_world.h"
 #include "rad/runner/trial_runner.h"
 #include "rad/scenarios/scenario.h"
 #include "rad/sim/sim_backend.h"
@@ -33,6 +37,7 @@ struct ServeOptions {
   std::string trial;
   std::string bind = "127.0.0.1";
   int port = hw::wire::kCommandPort;
+  int link_port = runner::kPersonLinkPort;
   double duration_s = 0.0;
   int lost_limit = 20;
   std::string pose_out;
@@ -54,11 +59,15 @@ bool WritePose(const sim::Keypoints& k, const std::string& path) {
 }
 
 int RunServe(const ServeOptions& o) {
-  sim::SimConfig config;
+  // Without a scenario: the shipped scene and nobody to talk to; with one: the trial's world.
+  std::unique_ptr<sim::SimBackend> bare;
+  std::unique_ptr<runner::ServedWorld> served;
   std::string world = "the shipped scene (models/scene/sim.yaml)";
+  auto log = [](const std::string& line) { std::cerr << line << "\n"; };
   try {
     if (o.scenario.empty()) {
-      config = sim::LoadSimConfig(Data().models + "/scene/sim.yaml", Data().models);
+      bare = std::make_unique<sim::SimBackend>(
+          sim::LoadSimConfig(Data().models + "/scene/sim.yaml", Data().models));
     } else {
       const scenarios::TrialSet set = scenarios::LoadTrialSet(o.scenario);
       const scenarios::TrialSpec* trial = &set.trials.front();
@@ -72,30 +81,41 @@ int RunServe(const ServeOptions& o) {
           return 2;
         }
       }
-      config = runner::BuildSimConfig(set, *trial, Data().models);
-      world = o.scenario + ", trial " + trial->id + " (posture, snags, person motions)";
+      runner::ServedWorldOptions wo;
+      wo.models_dir = Data().models;
+      wo.bind_address = o.bind;
+      wo.link_port = static_cast<std::uint16_t>(o.link_port);
+      wo.log = log;
+      served = std::make_unique<runner::ServedWorld>(set, *trial, wo);
+      world = o.scenario + ", trial " + trial->id + " (posture, snags, person motions, and the " +
+              "participant)";
     }
   } catch (const ConfigError& e) {
     std::cerr << "rad sim serve: " << e.what() << "\n";
     return 2;
   }
-  sim::SimBackend arm(config);
+  ArmBackend* arm = served ? static_cast<ArmBackend*>(served.get()) : bare.get();
+  sim::SimBackend& sim = served ? served->sim() : *bare;
   try {
-    arm.Configure();
+    arm->Configure();
+    if (served) served->StartLink();
   } catch (const std::exception& e) {
     std::cerr << "rad sim serve: " << e.what() << "\n";
     return 2;
   }
-  if (!o.pose_out.empty() && !WritePose(arm.StartKeypoints(), o.pose_out)) {
+  if (!o.pose_out.empty() && !WritePose(sim.StartKeypoints(), o.pose_out)) {
     std::cerr << "rad sim serve: cannot write " << o.pose_out << "\n";
     return 2;
   }
+  // The Jacobian for Cartesian motion generators (libfranka's Cartesian examples).
+  const PandaKinematics kinematics = PandaKinematics::FromUrdfFile(Data().models + "/panda.urdf");
   hw::RobotServerOptions so;
+  so.kinematics = &kinematics;
   so.bind_address = o.bind;
   so.command_port = static_cast<std::uint16_t>(o.port);
   so.lost_limit = o.lost_limit;
-  so.log = [](const std::string& line) { std::cerr << line << "\n"; };
-  hw::RobotServer server(&arm, so);
+  so.log = log;
+  hw::RobotServer server(arm, so);
   try {
     server.Start();
   } catch (const std::exception& e) {
@@ -104,9 +124,13 @@ int RunServe(const ServeOptions& o) {
   }
   std::cout << "Serving a simulated Panda (research interface " << hw::wire::kVersion << ") on "
             << o.bind << ":" << server.command_port() << ", " << world
-            << ". Connect with `rad hw --robot " << o.bind << "` or a libfranka program; Ctrl-C "
-            << "stops.\n"
-            << std::flush;
+            << ". Connect with `rad hw --robot " << o.bind << "` or a libfranka program";
+  if (served) {
+    std::cout << "; the participant talks on the person link, " << o.bind << ":"
+              << served->link_port() << " (`rad hw --robot " << o.bind << " --scenario "
+              << o.scenario << " --trial " << served->trial().id << " --participant served`)";
+  }
+  std::cout << ". Ctrl-C stops.\n" << std::flush;
   g_serve_stop = false;
   std::signal(SIGINT, OnServeSignal);
   std::signal(SIGTERM, OnServeSignal);
@@ -120,6 +144,13 @@ int RunServe(const ServeOptions& o) {
   std::signal(SIGINT, SIG_DFL);
   std::signal(SIGTERM, SIG_DFL);
   server.Stop();
+  if (served) {
+    served->StopLink();
+    const runner::PersonLinkStats p = served->stats();
+    std::cout << "Person link: " << p.connections << " drivers, " << p.lines_in
+              << " lines taken, " << p.refused << " refused; the participant said " << p.says
+              << " things (" << p.unheard << " unheard)\n";
+  }
   const hw::RobotServerStats s = server.stats();
   std::cout << "Served " << s.states_sent << " states, " << s.motions << " motions; commands "
             << s.commands_received << " in time, " << s.commands_lost << " lost; " << s.reflexes
@@ -145,6 +176,11 @@ void AddSimCommands(CLI::App& app, Handler* handler) {
   serve->add_option("--trial", o->trial, "Trial id (default: the first)");
   serve->add_option("--bind", o->bind, "IPv4 address to listen on")->capture_default_str();
   serve->add_option("--port", o->port, "TCP command port (0: any free one)")
+      ->check(CLI::Range(0, 65535))
+      ->capture_default_str();
+  serve
+      ->add_option("--link-port", o->link_port,
+                    "TCP port of the person link, with --scenario (0: any free one)")
       ->check(CLI::Range(0, 65535))
       ->capture_default_str();
   serve->add_option("--duration", o->duration_s, "Stop after this many seconds (0: until Ctrl-C)")

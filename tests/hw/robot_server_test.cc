@@ -76,11 +76,12 @@ struct Served {
   std::unique_ptr<hw::RobotServer> server;
   // A shared machine may stall the client for more than the robot's 20 periods; only the test of
   // that rule uses it.
-  explicit Served(int lost_limit = 1000) {
+  explicit Served(int lost_limit = 1000, const PandaKinematics* kinematics = nullptr) {
     hw::RobotServerOptions o;
     o.command_port = 0;  // free ports
     o.gripper_port = 0;
     o.lost_limit = lost_limit;
+    o.kinematics = kinematics;
     server = std::make_unique<hw::RobotServer>(&arm, o);
     server->Start();
   }
@@ -461,6 +462,139 @@ TEST(RobotServer, TheGripperServiceHomesGraspsAndReportsItsState) {
   std::memcpy(&r, refused.data() + sizeof(g::Header), sizeof(r));
   EXPECT_EQ(Copy(r.status), 1);
   ::close(udp);
+}
+
+// Starts a motion of `generator` under `controller` on a connected client; its Move status.
+std::uint8_t StartMotion(ProtocolClient* c, w::MoveControllerMode controller,
+                         w::MoveMotionGeneratorMode generator) {
+  const w::MoveRequest m{controller, generator, {0, 0, 0}, {0, 0, 0}};
+  c->Send(w::Command::kMove, &m, sizeof(m));
+  const auto r = MoveResponse(c);
+  return r ? r->status() : 0xff;
+}
+
+// Answers the next state with the joint generator's `q_c` or `dq_c`.
+bool AnswerMotion(ProtocolClient* c, const JointVector& q_c, const JointVector& dq_c) {
+  const auto s = c->ReceiveNewestState(200);
+  if (!s) return false;
+  w::RobotCommand cmd{};
+  cmd.message_id = s->message_id;
+  cmd.motion.q_c = q_c;
+  cmd.motion.dq_c = dq_c;
+  c->SendCommand(cmd);
+  return true;
+}
+
+// The error the robot shows once its motion was aborted by a reflex.
+::testing::AssertionResult AbortedWith(ProtocolClient* c, w::Error e) {
+  const auto aborted = MoveResponse(c);
+  if (!aborted || aborted->status() != static_cast<std::uint8_t>(w::MoveStatus::kReflexAborted)) {
+    return ::testing::AssertionFailure() << "the motion was not aborted by a reflex";
+  }
+  const auto state =
+      StateWhere(c, [](const w::RobotState& r) { return r.robot_mode == w::RobotMode::kReflex; });
+  if (!state) return ::testing::AssertionFailure() << "no reflex state";
+  if (!state->errors[static_cast<int>(e)]) {
+    return ::testing::AssertionFailure() << "error " << static_cast<int>(e) << " not set";
+  }
+  return ::testing::AssertionSuccess();
+}
+
+void Recover(ProtocolClient* c) {
+  c->Send(w::Command::kAutomaticErrorRecovery, nullptr, 0);
+  for (auto r = c->Receive(); r && r->header.command != w::Command::kAutomaticErrorRecovery;
+       r = c->Receive()) {
+  }
+}
+
+TEST(RobotServer, AJointPositionGeneratorIsCheckedAgainstThePandasLimits) {
+  Served s;
+  ProtocolClient c;
+  ASSERT_TRUE(c.Open(s.server->command_port()));
+  ASSERT_TRUE(c.Connect().has_value());
+  ASSERT_EQ(StartMotion(&c, w::MoveControllerMode::kJointImpedance,
+                        w::MoveMotionGeneratorMode::kJointPosition),
+            static_cast<std::uint8_t>(w::MoveStatus::kMotionStarted));
+  const auto first = c.ReceiveNewestState(200);
+  ASSERT_TRUE(first.has_value());
+  const JointVector q0 = first->q_d;
+  // Where the robot is, then a step a rate-limited client never sends: 0.01 rad in one period
+  // is 10 rad/s (joint 1 allows 2.175).
+  for (int k = 0; k < 20; ++k) ASSERT_TRUE(AnswerMotion(&c, q0, {}));
+  JointVector jumped = q0;
+  jumped[0] += 0.01;
+  for (int k = 0; k < 3; ++k) AnswerMotion(&c, jumped, {});
+  EXPECT_TRUE(AbortedWith(&c, w::Error::kJointMotionGeneratorVelocityLimitsViolation));
+  Recover(&c);
+  // A first command away from the robot's position.
+  ASSERT_EQ(StartMotion(&c, w::MoveControllerMode::kJointImpedance,
+                        w::MoveMotionGeneratorMode::kJointPosition),
+            static_cast<std::uint8_t>(w::MoveStatus::kMotionStarted));
+  const auto again = c.ReceiveNewestState(200);
+  ASSERT_TRUE(again.has_value());
+  JointVector away = again->q_d;
+  away[3] += 0.01;
+  for (int k = 0; k < 3; ++k) AnswerMotion(&c, away, {});
+  EXPECT_TRUE(AbortedWith(&c, w::Error::kJointPositionMotionGeneratorStartPoseInvalid));
+}
+
+TEST(RobotServer, AJointVelocityGeneratorMayRampButNotJump) {
+  Served s;
+  ProtocolClient c;
+  ASSERT_TRUE(c.Open(s.server->command_port()));
+  ASSERT_TRUE(c.Connect().has_value());
+  ASSERT_EQ(StartMotion(&c, w::MoveControllerMode::kJointImpedance,
+                        w::MoveMotionGeneratorMode::kJointVelocity),
+            static_cast<std::uint8_t>(w::MoveStatus::kMotionStarted));
+  // 1 rad/s^2 on joint 2 for 100 periods: inside every limit.
+  JointVector dq{};
+  for (int k = 0; k < 100; ++k) {
+    dq[1] = 1e-3 * k;
+    ASSERT_TRUE(AnswerMotion(&c, {}, dq));
+  }
+  EXPECT_EQ(s.server->stats().reflexes, 0u);
+  // 0.1 rad/s more in one period: 100 rad/s^2 (joint 2 allows 7.5).
+  dq[1] += 0.1;
+  for (int k = 0; k < 3; ++k) AnswerMotion(&c, {}, dq);
+  EXPECT_TRUE(AbortedWith(&c, w::Error::kJointMotionGeneratorVelocityDiscontinuity));
+}
+
+TEST(RobotServer, CartesianGeneratorsNeedTheArmsModelAndKeepToItsLimits) {
+  {
+    Served without;
+    ProtocolClient c;
+    ASSERT_TRUE(c.Open(without.server->command_port()));
+    ASSERT_TRUE(c.Connect().has_value());
+    EXPECT_EQ(StartMotion(&c, w::MoveControllerMode::kCartesianImpedance,
+                          w::MoveMotionGeneratorMode::kCartesianPosition),
+              static_cast<std::uint8_t>(w::MoveStatus::kInvalidArgumentRejected));
+  }
+  const PandaKinematics kin = PandaKinematics::FromUrdfFile(RAD_MODELS_DIR "/panda.urdf");
+  Served s(1000, &kin);
+  ProtocolClient c;
+  ASSERT_TRUE(c.Open(s.server->command_port()));
+  ASSERT_TRUE(c.Connect().has_value());
+  ASSERT_EQ(StartMotion(&c, w::MoveControllerMode::kCartesianImpedance,
+                        w::MoveMotionGeneratorMode::kCartesianPosition),
+            static_cast<std::uint8_t>(w::MoveStatus::kMotionStarted));
+  const auto first = c.ReceiveNewestState(200);
+  ASSERT_TRUE(first.has_value());
+  std::array<double, 16> pose = first->O_T_EE_c;  // libfranka's examples start from it
+  EXPECT_EQ(pose, Copy(first->O_T_EE));
+  auto answer = [&](const std::array<double, 16>& p) {
+    const auto st = c.ReceiveNewestState(200);
+    if (!st) return false;
+    w::RobotCommand cmd{};
+    cmd.message_id = st->message_id;
+    cmd.motion.O_T_EE_c = p;
+    c.SendCommand(cmd);
+    return true;
+  };
+  for (int k = 0; k < 50; ++k) ASSERT_TRUE(answer(pose));
+  EXPECT_EQ(s.server->stats().reflexes, 0u);
+  pose[12] += 0.01;  // 1 cm in one period: 10 m/s (the Panda allows 2)
+  for (int k = 0; k < 3; ++k) answer(pose);
+  EXPECT_TRUE(AbortedWith(&c, w::Error::kCartesianMotionGeneratorVelocityLimitsViolation));
 }
 
 }  // namespace

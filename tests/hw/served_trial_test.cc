@@ -8,7 +8,6 @@
 #include <iostream>
 #include <string>
 
-#include "rad/hw/fixed_pose.h"
 #include "rad/runner/served_trial.h"
 #include "rad/runner/served_world.h"
 #include "rad/runner/trial_runner.h"
@@ -36,7 +35,7 @@ double PeakForce(const scenarios::TrialRecord& r) {
 }
 
 // The trial through the link on the wall clock (about a minute), against the same trial in the
-// batch replay. The served side sees the person's pose as `rad hw` does: fixed, from the start.
+// batch replay. The driver sees the person through the world's camera, over the link.
 TEST(ServedTrial, ATrialThroughThePersonLinkEndsAsInTheReplay) {
   const scenarios::TrialSet set = scenarios::LoadTrialSet(kScenario);
   const scenarios::TrialSpec& trial = set.trials.front();
@@ -52,19 +51,13 @@ TEST(ServedTrial, ATrialThroughThePersonLinkEndsAsInTheReplay) {
   world.Start();
   world.StartLink();
   PersonLink link("127.0.0.1", world.link_port());
-  const sim::Keypoints& k = world.sim().StartKeypoints();
-  PersonPose fixed;
-  fixed.valid = true;
-  fixed.hand = k.hand;
-  fixed.wrist = k.wrist;
-  fixed.elbow = k.elbow;
-  fixed.shoulder = k.shoulder;
-  hw::FixedPoseSource pose(fixed);
+  ASSERT_TRUE(link.start_pose().valid);
+  EXPECT_NEAR((link.start_pose().elbow - world.sim().StartKeypoints().elbow).norm(), 0.0, 1e-9);
   hw::LoopOptions loop;
   loop.overrun_limit = hw::kMaxOverrunLimit;  // a shared machine's stalls must not end it
   loop.print_warnings = false;
   options.out_dir = fs::path(::testing::TempDir()) / "served_trial_link";
-  const TrialResult served = RunServedTrial(set, trial, *models, options, &world, &pose, &link,
+  const TrialResult served = RunServedTrial(set, trial, *models, options, &world, nullptr, &link,
                                             loop, [](const std::string& line) {
                                               std::cout << "  " << line << "\n";
                                             });
@@ -81,6 +74,11 @@ TEST(ServedTrial, ATrialThroughThePersonLinkEndsAsInTheReplay) {
   EXPECT_EQ(served.summary.escalated_snags, replay.summary.escalated_snags);
   EXPECT_GE(served.summary.escalated_resolved, 1);
   EXPECT_NEAR(PeakForce(served.record), PeakForce(replay.record), 2.0);
+  // The same path at the same pace, but not to the tick: the camera's frames reach the driver
+  // 10-20 ms later than in the replay, and how long the reference takes to settle on a waypoint
+  // that moves with the noisy keypoints depends on when each frame lands (measured: 37.1 s
+  // against 38.4 s; with a fixed pose instead of the camera, 34.9 s).
+  EXPECT_NEAR(served.summary.duration_s, replay.summary.duration_s, 4.0);
   EXPECT_GT(served.summary.PersonPeakN(), 0.0);  // the world's reports reached the time series
   // The participant's words came over the link and the chatbot understood them.
   int participant_lines = 0;

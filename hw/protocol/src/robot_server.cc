@@ -17,10 +17,12 @@
 #include <fstream>
 #include <iterator>
 #include <mutex>
+#include <optional>
 #include <stdexcept>
 #include <vector>
 
 #include "panda_model_params.h"
+#include "rad/controller/impedance_controller.h"
 #include "rad/hw/franka_wire.h"
 
 namespace rad::hw {
@@ -33,10 +35,189 @@ constexpr std::size_t kMaxMessageBytes = 4096;  // larger than any request of th
 constexpr std::array<double, 7> kTauLimitNm{87, 87, 87, 87, 12, 12, 12};  // Panda's [N m]
 // libfranka's default joint impedance (Robot::setJointImpedance's documentation) [N m/rad].
 constexpr std::array<double, 7> kDefaultKTheta{3000, 3000, 3000, 2500, 2500, 2000, 2000};
-constexpr double kImpedanceInertia = 0.5;
+constexpr double kImpedanceInertia = 0.5;  // [kg m^2] per joint, sets damping 2 sqrt(K I)
+// libfranka's default Cartesian impedance (Robot::setCartesianImpedance) [N/m, N m/rad].
+constexpr std::array<double, 6> kDefaultKX{3000, 3000, 3000, 300, 300, 300};
 // Largest change of a commanded torque from one period to the next: twice the 1000 N m/s
 // libfranka's rate limiter allows, over 1 ms [N m].
-constexpr double kTauJumpNm = 2.0;  // [kg m^2] per joint, sets damping 2 sqrt(K I)
+constexpr double kTauJumpNm = 2.0;
+
+// What the Panda allows a joint motion generator to command (its datasheet's limits, which
+// libfranka's rate limiter keeps inside with margins) [rad, rad/s, rad/s^2, rad/s^3].
+constexpr std::array<double, 7> kQMin{-2.8973, -1.7628, -2.8973, -3.0718, -2.8973, -0.0175, -2.8973};
+constexpr std::array<double, 7> kQMax{2.8973, 1.7628, 2.8973, -0.0698, 2.8973, 3.7525, 2.8973};
+constexpr std::array<double, 7> kDqMax{2.175, 2.175, 2.175, 2.175, 2.61, 2.61, 2.61};
+constexpr std::array<double, 7> kDdqMax{15, 7.5, 10, 12.5, 15, 20, 20};
+constexpr std::array<double, 7> kDddqMax{7500, 3750, 5000, 6250, 7500, 10000, 10000};
+// ... and a Cartesian one, translation then rotation [m or rad, /s, /s^2, /s^3].
+constexpr std::array<double, 2> kCartVMax{2.0, 2.5};
+constexpr std::array<double, 2> kCartAMax{13.0, 25.0};
+constexpr std::array<double, 2> kCartJMax{6500.0, 12500.0};
+// Finite differences of a rate-limited client's commands sit on the limits: 1 % beyond is a
+// violation.
+constexpr double kLimitSlack = 1.01;
+// The first command of a position generator must start where the robot is [rad, m].
+constexpr double kStartPoseTolerance = 1e-3;
+
+// libfranka's name of a motion generator's error, for the log.
+const char* ErrorName(w::Error e) {
+  switch (e) {
+    case w::Error::kJointPositionMotionGeneratorStartPoseInvalid:
+      return "joint_position_motion_generator_start_pose_invalid";
+    case w::Error::kJointMotionGeneratorPositionLimitsViolation:
+      return "joint_motion_generator_position_limits_violation";
+    case w::Error::kJointMotionGeneratorVelocityLimitsViolation:
+      return "joint_motion_generator_velocity_limits_violation";
+    case w::Error::kJointMotionGeneratorVelocityDiscontinuity:
+      return "joint_motion_generator_velocity_discontinuity";
+    case w::Error::kJointMotionGeneratorAccelerationDiscontinuity:
+      return "joint_motion_generator_acceleration_discontinuity";
+    case w::Error::kCartesianPositionMotionGeneratorStartPoseInvalid:
+      return "cartesian_position_motion_generator_start_pose_invalid";
+    case w::Error::kCartesianMotionGeneratorVelocityLimitsViolation:
+      return "cartesian_motion_generator_velocity_limits_violation";
+    case w::Error::kCartesianMotionGeneratorVelocityDiscontinuity:
+      return "cartesian_motion_generator_velocity_discontinuity";
+    case w::Error::kCartesianMotionGeneratorAccelerationDiscontinuity:
+      return "cartesian_motion_generator_acceleration_discontinuity";
+    default:
+      return "motion generator error";
+  }
+}
+
+// The robot's checks of a motion generator's commands: the position it asks for, and the
+// velocity, acceleration and jerk its commands imply, each against the Panda's limits. Fed the
+// commands that came in time; a lost period stretches the next difference and restarts the
+// acceleration and jerk history.
+class GeneratorCheck {
+ public:
+  // At rest at `q` with the end effector at `o_t_ee` (column-major).
+  void Start(const JointVector& q, const std::array<double, 16>& o_t_ee) {
+    q_ = q;
+    dq_ = {};
+    ddq_ = {};
+    pose_ = Eigen::Map<const Eigen::Matrix4d>(o_t_ee.data());
+    v_.setZero();
+    a_.setZero();
+    history_ = 2;  // at rest: velocity and acceleration are known to be zero
+    first_ = true;
+  }
+  // A joint generator's command, `periods` after the last one that came [count]; the error it
+  // raises, if any.
+  std::optional<w::Error> Joint(bool by_velocity, const w::MotionGeneratorCommand& c, int periods,
+                                double dt_s) {
+    const double span = dt_s * std::max(periods, 1);
+    const JointVector q_c = c.q_c;
+    const JointVector dq_c = c.dq_c;
+    JointVector q{};
+    JointVector dq{};
+    for (int j = 0; j < 7; ++j) {
+      if (by_velocity) {
+        dq[j] = dq_c[j];
+        q[j] = q_[j] + dq_c[j] * span;
+      } else {
+        q[j] = q_c[j];
+        dq[j] = (q_c[j] - q_[j]) / span;
+      }
+      if (!std::isfinite(q[j]) || !std::isfinite(dq[j])) {
+        return w::Error::kJointMotionGeneratorVelocityLimitsViolation;
+      }
+    }
+    if (!by_velocity && first_) {
+      for (int j = 0; j < 7; ++j) {
+        if (std::abs(q[j] - q_[j]) > kStartPoseTolerance) {
+          return w::Error::kJointPositionMotionGeneratorStartPoseInvalid;
+        }
+      }
+    }
+    first_ = false;
+    if (periods > 1) history_ = std::min(history_, 1);
+    JointVector ddq{};
+    for (int j = 0; j < 7; ++j) {
+      if (!by_velocity && (q[j] < kQMin[j] || q[j] > kQMax[j])) {
+        return w::Error::kJointMotionGeneratorPositionLimitsViolation;
+      }
+      if (std::abs(dq[j]) > kDqMax[j] * kLimitSlack) {
+        return w::Error::kJointMotionGeneratorVelocityLimitsViolation;
+      }
+      ddq[j] = (dq[j] - dq_[j]) / span;
+      if (history_ >= 1 && std::abs(ddq[j]) > kDdqMax[j] * kLimitSlack) {
+        return w::Error::kJointMotionGeneratorVelocityDiscontinuity;
+      }
+      if (history_ >= 2 && std::abs(ddq[j] - ddq_[j]) / span > kDddqMax[j] * kLimitSlack) {
+        return w::Error::kJointMotionGeneratorAccelerationDiscontinuity;
+      }
+    }
+    q_ = q;
+    dq_ = dq;
+    ddq_ = ddq;
+    history_ = std::min(history_ + 1, 2);
+    return std::nullopt;
+  }
+  // A Cartesian generator's command: the pose it asks for (by_velocity: integrated from
+  // O_dP_EE_c); nullopt and `*pose` set when it passes.
+  std::optional<w::Error> Cartesian(bool by_velocity, const w::MotionGeneratorCommand& c,
+                                    int periods, double dt_s, Eigen::Matrix4d* pose) {
+    const double span = dt_s * std::max(periods, 1);
+    Eigen::Matrix4d next = pose_;
+    Eigen::Matrix<double, 6, 1> v;
+    if (by_velocity) {
+      const std::array<double, 6> d = c.O_dP_EE_c;
+      v = Eigen::Map<const Eigen::Matrix<double, 6, 1>>(d.data());
+      next.block<3, 1>(0, 3) += v.head<3>() * span;
+      const Eigen::Vector3d w = v.tail<3>() * span;
+      if (w.norm() > 0.0) {
+        next.block<3, 3>(0, 0) =
+            Eigen::AngleAxisd(w.norm(), w.normalized()).toRotationMatrix() * pose_.block<3, 3>(0, 0);
+      }
+    } else {
+      const std::array<double, 16> m = c.O_T_EE_c;
+      next = Eigen::Map<const Eigen::Matrix4d>(m.data());
+      v.head<3>() = (next.block<3, 1>(0, 3) - pose_.block<3, 1>(0, 3)) / span;
+      const Eigen::AngleAxisd turn(next.block<3, 3>(0, 0) * pose_.block<3, 3>(0, 0).transpose());
+      v.tail<3>() = turn.axis() * turn.angle() / span;
+    }
+    if (!next.allFinite() || !v.allFinite()) {
+      return w::Error::kCartesianMotionGeneratorVelocityLimitsViolation;
+    }
+    if (!by_velocity && first_ && v.norm() * span > kStartPoseTolerance) {
+      return w::Error::kCartesianPositionMotionGeneratorStartPoseInvalid;
+    }
+    first_ = false;
+    if (periods > 1) history_ = std::min(history_, 1);
+    const Eigen::Matrix<double, 6, 1> a = (v - v_) / span;
+    for (int k = 0; k < 2; ++k) {
+      if (v.segment<3>(3 * k).norm() > kCartVMax[k] * kLimitSlack) {
+        return w::Error::kCartesianMotionGeneratorVelocityLimitsViolation;
+      }
+      if (history_ >= 1 && a.segment<3>(3 * k).norm() > kCartAMax[k] * kLimitSlack) {
+        return w::Error::kCartesianMotionGeneratorVelocityDiscontinuity;
+      }
+      if (history_ >= 2 &&
+          (a.segment<3>(3 * k) - a_.segment<3>(3 * k)).norm() / span > kCartJMax[k] * kLimitSlack) {
+        return w::Error::kCartesianMotionGeneratorAccelerationDiscontinuity;
+      }
+    }
+    pose_ = next;
+    v_ = v;
+    a_ = a;
+    history_ = std::min(history_ + 1, 2);
+    *pose = next;
+    return std::nullopt;
+  }
+  [[nodiscard]] const Eigen::Matrix4d& pose() const { return pose_; }
+  [[nodiscard]] const Eigen::Matrix<double, 6, 1>& twist() const { return v_; }
+
+ private:
+  JointVector q_{};
+  JointVector dq_{};
+  JointVector ddq_{};
+  Eigen::Matrix4d pose_ = Eigen::Matrix4d::Identity();
+  Eigen::Matrix<double, 6, 1> v_ = Eigen::Matrix<double, 6, 1>::Zero();
+  Eigen::Matrix<double, 6, 1> a_ = Eigen::Matrix<double, 6, 1>::Zero();
+  int history_ = 0;  // differences known: 1 velocity, 2 velocity and acceleration
+  bool first_ = true;
+};
 
 std::array<double, 16> Identity() {
   std::array<double, 16> m{};
@@ -146,6 +327,14 @@ struct RobotServer::State {
   std::array<double, 9> i_load{};
   JointVector q_desired{};
   JointVector tau_desired{};
+  GeneratorCheck generator;
+  int generator_periods = 0;  // periods of the motion since the last command came
+  // Cartesian motions: the pose the generator asks for, the law that pulls toward it, and the
+  // posture its redundant joint is held near.
+  std::array<double, 6> k_x = kDefaultKX;
+  Eigen::Matrix4d cartesian_target = Eigen::Matrix4d::Identity();
+  CartesianImpedanceController cartesian;
+  Vector7d q_nullspace = Vector7d::Zero();
   std::uint64_t message_id = 0;
   timespec sent_at{};                        // when the last state went out (CLOCK_REALTIME)
   std::array<std::uint64_t, 5001> rtt_us{};  // round trips per microsecond; the last: 5 ms or more
@@ -428,12 +617,19 @@ std::vector<std::uint8_t> RobotServer::HandleRequest(const wire::Header& h,
       const bool joint = r.controller_mode == w::MoveControllerMode::kJointImpedance &&
                          (r.motion_generator_mode == w::MoveMotionGeneratorMode::kJointPosition ||
                           r.motion_generator_mode == w::MoveMotionGeneratorMode::kJointVelocity);
+      // A Cartesian generator needs the arm's Jacobian; either impedance controller follows it.
+      const bool cartesian =
+          options_.kinematics != nullptr &&
+          (r.controller_mode == w::MoveControllerMode::kJointImpedance ||
+           r.controller_mode == w::MoveControllerMode::kCartesianImpedance) &&
+          (r.motion_generator_mode == w::MoveMotionGeneratorMode::kCartesianPosition ||
+           r.motion_generator_mode == w::MoveMotionGeneratorMode::kCartesianVelocity);
       const bool faulted = std::find(s.errors.begin(), s.errors.end(), true) != s.errors.end();
       if (s.moving || faulted || s.mode != w::RobotMode::kIdle) {
         AppendStatus(&out, h.command, h.command_id, U8(w::MoveStatus::kCommandNotPossibleRejected));
         break;
       }
-      if (!torque && !joint) {
+      if (!torque && !joint && !cartesian) {
         AppendStatus(&out, h.command, h.command_id, U8(w::MoveStatus::kInvalidArgumentRejected));
         break;
       }
@@ -452,6 +648,17 @@ std::vector<std::uint8_t> RobotServer::HandleRequest(const wire::Header& h,
       s.lost_in_row = 0;
       s.q_desired = s.arm.q;
       s.tau_desired = {};
+      s.generator.Start(s.arm.q, s.arm.O_T_EE);
+      s.generator_periods = 0;
+      s.cartesian_target = s.generator.pose();
+      s.q_nullspace = Eigen::Map<const Vector7d>(s.arm.q.data());
+      {
+        ImpedanceConfig ic;
+        ic.trajectory = {(s.k_x[0] + s.k_x[1] + s.k_x[2]) / 3.0,
+                         (s.k_x[3] + s.k_x[4] + s.k_x[5]) / 3.0};
+        s.cartesian = CartesianImpedanceController(ic);
+        s.cartesian.Reset(ImpedanceMode::kTrajectory);
+      }
       s.answered.fill(true);
       ++s.stats.motions;
       AppendStatus(&out, h.command, h.command_id, U8(w::MoveStatus::kMotionStarted));
@@ -516,7 +723,15 @@ std::vector<std::uint8_t> RobotServer::HandleRequest(const wire::Header& h,
       }
       break;
     }
-    case w::Command::kSetCartesianImpedance:
+    case w::Command::kSetCartesianImpedance: {
+      w::Aligned<w::SetCartesianImpedanceRequest> r{};
+      std::memcpy(&r, payload, sizeof(w::SetCartesianImpedanceRequest));
+      const bool ok =
+          AllFinite(r.K_x) && std::all_of(r.K_x.begin(), r.K_x.end(),
+                                          [](double k) { return k >= 0.0 && k <= 3000.0; });
+      if (setter(ok)) s.k_x = r.K_x;
+      break;
+    }
     case w::Command::kSetGuidingMode:
     case w::Command::kSetFilters:
       setter(true);  // accepted; the served motions do not use them
@@ -731,7 +946,31 @@ void RobotServer::LoopThread() {
       }
       if (fresh) break;
     }
-    // 2. The motion's bookkeeping: lost packets, the end of the motion.
+    // 2. The motion's bookkeeping: the generator's command against the robot's limits, lost
+    // packets, the end of the motion.
+    if (s.moving) {
+      ++s.generator_periods;
+      if (fresh) {
+        const w::MoveMotionGeneratorMode g = s.move.motion_generator_mode;
+        const bool by_velocity = g == w::MoveMotionGeneratorMode::kJointVelocity ||
+                                 g == w::MoveMotionGeneratorMode::kCartesianVelocity;
+        const bool joint_generator = g == w::MoveMotionGeneratorMode::kJointPosition ||
+                                     g == w::MoveMotionGeneratorMode::kJointVelocity;
+        Eigen::Matrix4d target;
+        const std::optional<w::Error> bad =
+            joint_generator ? s.generator.Joint(by_velocity, got.motion, s.generator_periods,
+                                                options_.period_s)
+                            : s.generator.Cartesian(by_velocity, got.motion, s.generator_periods,
+                                                    options_.period_s, &target);
+        s.generator_periods = 0;
+        if (bad) {
+          reflex(*bad, ErrorName(*bad));
+          fresh = false;
+        } else if (!joint_generator) {
+          s.cartesian_target = target;
+        }
+      }
+    }
     if (s.moving) {
       s.answered[s.answered_at] = fresh;
       s.answered_at = (s.answered_at + 1) % static_cast<int>(s.answered.size());
@@ -757,8 +996,23 @@ void RobotServer::LoopThread() {
     // 3. The torque this period: the client's, or the joint impedance toward its motion.
     ArmCommand command;
     if (s.moving && s.have_command) {
+      const bool cartesian_generator =
+          s.move.motion_generator_mode == w::MoveMotionGeneratorMode::kCartesianPosition ||
+          s.move.motion_generator_mode == w::MoveMotionGeneratorMode::kCartesianVelocity;
       if (s.move.controller_mode == w::MoveControllerMode::kExternalController) {
         command.tau_J_d = w::CommandTorque(s.last);
+      } else if (cartesian_generator) {
+        // Toward the generator's pose, with the Jacobian of the project's Panda model.
+        const Vector7d q = Eigen::Map<const Vector7d>(s.arm.q.data());
+        const Vector7d dq = Eigen::Map<const Vector7d>(s.arm.dq.data());
+        Eigen::Isometry3d tip;
+        tip.matrix() = Eigen::Map<const Eigen::Matrix4d>(s.arm.O_T_EE.data());
+        CartesianTarget goal;
+        goal.position = s.cartesian_target.block<3, 1>(0, 3);
+        goal.orientation = Eigen::Quaterniond(Eigen::Matrix3d(s.cartesian_target.block<3, 3>(0, 0)));
+        command.tau_J_d =
+            s.cartesian.Compute(s.arm.time_s, q, dq, tip, options_.kinematics->Jacobian(q),
+                                Vector7d::Zero(), goal, s.q_nullspace);
       } else {
         const bool by_velocity =
             s.move.motion_generator_mode == w::MoveMotionGeneratorMode::kJointVelocity;
@@ -836,6 +1090,12 @@ void RobotServer::LoopThread() {
     r.O_T_EE = s.arm.O_T_EE;
     r.O_T_EE_d = s.arm.O_T_EE;
     r.O_T_EE_c = s.arm.O_T_EE;
+    if (s.moving && (s.move.motion_generator_mode == w::MoveMotionGeneratorMode::kCartesianPosition ||
+                     s.move.motion_generator_mode == w::MoveMotionGeneratorMode::kCartesianVelocity)) {
+      // The generator's pose: what libfranka's Cartesian examples start from and integrate.
+      Eigen::Map<Eigen::Matrix4d>(r.O_T_EE_d.data()) = s.generator.pose();
+      r.O_T_EE_c = r.O_T_EE_d;
+    }
     r.F_T_NE = s.f_t_ne;
     r.NE_T_EE = s.ne_t_ee;
     r.F_T_EE = s.f_t_ee;

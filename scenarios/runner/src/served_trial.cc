@@ -147,6 +147,21 @@ PersonLink::PersonLink(const std::string& host, std::uint16_t port, double timeo
   }
   set_ = hello.value("set", "");
   trial_ = hello.value("trial", "");
+  const auto pose = hello.find("start_pose");
+  if (pose != hello.end() && pose->is_object()) {
+    auto point = [&](const char* name, Eigen::Vector3d* v) {
+      const auto p = pose->find(name);
+      if (p == pose->end() || !p->is_array() || p->size() != 3) return false;
+      for (int a = 0; a < 3; ++a) {
+        if (!(*p)[a].is_number()) return false;
+        (*v)[a] = (*p)[a].get<double>();
+      }
+      return true;
+    };
+    start_pose_.valid = point("hand", &start_pose_.hand) && point("wrist", &start_pose_.wrist) &&
+                        point("elbow", &start_pose_.elbow) &&
+                        point("shoulder", &start_pose_.shoulder);
+  }
 }
 
 PersonLink::~PersonLink() {
@@ -219,6 +234,24 @@ bool PersonLink::Poll(std::vector<Said>* said, World* world) {
           w.person_force_n[r] = (*f)[r].is_number() ? (*f)[r].get<double>() : 0.0;
         }
       }
+      const auto pose = j.find("pose");
+      if (pose != j.end() && pose->is_object() && pose->contains("stamp_s") &&
+          (*pose)["stamp_s"].is_number()) {
+        w.pose.stamp_s = (*pose)["stamp_s"].get<double>();
+        w.pose.valid = pose->value("valid", false);
+        auto point = [&](const char* name, Eigen::Vector3d* v) {
+          const auto p = pose->find(name);
+          if (p == pose->end() || !p->is_array() || p->size() != 3) return false;
+          for (int a = 0; a < 3; ++a) {
+            if (!(*p)[a].is_number()) return false;
+            (*v)[a] = (*p)[a].get<double>();
+          }
+          return true;
+        };
+        const bool whole = point("hand", &w.pose.hand) && point("wrist", &w.pose.wrist) &&
+                           point("elbow", &w.pose.elbow) && point("shoulder", &w.pose.shoulder);
+        w.pose.valid = w.pose.valid && whole;  // a frame with a missing point is a lost frame
+      }
       const auto t = j.find("snag_tension_n");
       if (t != j.end() && t->is_array()) {
         for (const auto& v : *t) w.snag_tension_n.push_back(v.is_number() ? v.get<double>() : 0.0);
@@ -230,6 +263,19 @@ bool PersonLink::Poll(std::vector<Said>* said, World* world) {
   }
   in_.erase(0, start);
   return open_;
+}
+
+void LinkedPoseSource::Set(const PersonPose& pose) {
+  std::lock_guard lock(m_);
+  shared_ = pose;
+}
+
+PersonPose LinkedPoseSource::Latest(double /*time_s*/) {
+  if (m_.try_lock()) {  // never waits: the control side keeps its copy when it would
+    cached_ = shared_;
+    m_.unlock();
+  }
+  return cached_;
 }
 
 TrialResult RunServedTrial(const scenarios::TrialSet& set, const scenarios::TrialSpec& trial,
@@ -255,6 +301,8 @@ TrialResult RunServedTrial(const scenarios::TrialSet& set, const scenarios::Tria
       throw std::runtime_error("the robot's first state: " + robot->LastError());
     }
     controller.Reset(state);
+    LinkedPoseSource camera;
+    if (pose == nullptr) pose = &camera;
     ControlSampler sampler(&controller, pose, options.sample_period_s);
     hw::LoopOptions lo = loop_options;
     if (lo.max_duration_s <= 0.0) lo.max_duration_s = trial.time_limit_s + options.abort_grace_s;
@@ -264,6 +312,7 @@ TrialResult RunServedTrial(const scenarios::TrialSet& set, const scenarios::Tria
     double now_s = state.time_s;  // the newest row's time, the driver's clock [s]
     bool limit_hit = false;
     bool world_gone = false;
+    double camera_stamp_s = -1.0;  // the newest camera frame handed over [s]
     PersonLink::World world;
     std::vector<PersonLink::Said> said;
     auto robot_says = [&](double t, const std::vector<std::string>& lines) {
@@ -300,6 +349,12 @@ TrialResult RunServedTrial(const scenarios::TrialSet& set, const scenarios::Tria
             requests.Push(Request::kAbort);
           }
           sampler.SetPersonForces(world.person_force_n);
+          // Each frame once, as a camera delivers it (stamps come on the 1 ms tick).
+          if (world.pose.stamp_s > camera_stamp_s + 0.5e-3) {
+            camera_stamp_s = world.pose.stamp_s;
+            camera.Set(world.pose);
+
+          }
           for (const PersonLink::Said& s : said) {
             record.chat.push_back({now_s, "participant", s.text, s.felt});
             say(Stamped(now_s, "participant", s.text));

@@ -52,7 +52,10 @@ BackendStatus ServedWorld::Read(ArmState* state) {
   return status;
 }
 
-void ServedWorld::PersonPeriod(double time_s) {
+void ServedWorld::PersonPeriod(double sim_time_s) {
+  // The trial's clock: control periods since the driver said start (the robot's own clock may
+  // restart with each motion).
+  if (trial_s_ >= 0.0) trial_s_ += sim_.ControlPeriod();
   std::deque<Inbound> inbox;
   {
     std::lock_guard lock(m_);
@@ -60,13 +63,17 @@ void ServedWorld::PersonPeriod(double time_s) {
   }
   for (Inbound& in : inbox) {
     if (in.start) {
-      if (!started_) person_->Start(time_s);
-      started_ = true;
-    } else {
-      in.event.time_s = time_s;  // the world's clock, not the driver's
+      if (trial_s_ < 0.0) {
+        trial_s_ = 0.0;
+        person_->Start(0.0);
+      }
+    } else if (trial_s_ >= 0.0) {
+      in.event.time_s = trial_s_;  // the world's clock, not the driver's
       person_->OnEvent(in.event);
     }
   }
+  if (trial_s_ < 0.0) return;  // the participant waits for the trial
+  const double time_s = trial_s_;
   const WorldReport report = ReportWorld(sim_, time_s);
   person_->OnWorld(report);
   for (const ParticipantAction& a : person_->Poll(time_s)) {
@@ -116,6 +123,20 @@ void ServedWorld::PersonPeriod(double time_s) {
   for (const double f : report.person_forces_n) forces.push_back(Num(f));
   nlohmann::json tensions = nlohmann::json::array();
   for (int i = 0; i < num_snags_; ++i) tensions.push_back(Num(sim_.Snag(i).tension_n));
+  // The camera's newest frame, its stamp on the trial's clock (the simulator's may have restarted).
+  const PersonPose cam = sim_.pose_source().Latest(sim_time_s);
+  nlohmann::json pose = {{"valid", cam.valid}};
+  if (cam.stamp_s >= 0.0) {
+    auto point = [](const Eigen::Vector3d& v) {
+      return nlohmann::json{Num(v.x()), Num(v.y()), Num(v.z())};
+    };
+    // On the tick, so that the driver sees each frame once whatever the clocks' rounding.
+    pose["stamp_s"] = RoundToTick(time_s - (sim_time_s - cam.stamp_s));
+    pose["hand"] = point(cam.hand);
+    pose["wrist"] = point(cam.wrist);
+    pose["elbow"] = point(cam.elbow);
+    pose["shoulder"] = point(cam.shoulder);
+  }
   const nlohmann::json j = {{"type", "world"},
                             {"time_s", RoundToTick(time_s)},
                             {"progress", Num(report.progress)},
@@ -124,7 +145,8 @@ void ServedWorld::PersonPeriod(double time_s) {
                             {"push_rad", Num(report.person_push_rad)},
                             {"holding", report.holding},
                             {"caught_region", sim_.CaughtRegion()},
-                            {"snag_tension_n", tensions}};
+                            {"snag_tension_n", tensions},
+                            {"pose", pose}};
   outbox_.push_back(j.dump());
   ++stats_.reports;
 }
@@ -274,10 +296,17 @@ void ServedWorld::LinkThread() {
         client = fd;
         const int yes = 1;
         ::setsockopt(client, IPPROTO_TCP, TCP_NODELAY, &yes, sizeof(yes));
+        const sim::Keypoints& k = sim_.StartKeypoints();  // fixed after Configure
+        auto point = [](const Eigen::Vector3d& v) { return nlohmann::json{v.x(), v.y(), v.z()}; };
         out = nlohmann::json({{"type", "hello"},
                               {"version", kPersonLinkVersion},
                               {"set", set_name_},
-                              {"trial", trial_.id}})
+                              {"trial", trial_.id},
+                              {"start_pose",
+                               {{"hand", point(k.hand)},
+                                {"wrist", point(k.wrist)},
+                                {"elbow", point(k.elbow)},
+                                {"shoulder", point(k.shoulder)}}}})
                   .dump() +
               "\n";
         std::lock_guard lock(m_);

@@ -12,13 +12,16 @@
 //    communication_constraints_violation reflex;
 //  - reflexes: an external joint torque or end-effector wrench above the collision behaviour's
 //    upper nominal thresholds (joint_reflex, cartesian_reflex), a commanded torque beyond the
-//    joints' limits (tau_J_range_violation), a torque that jumps (controller_torque_discontinuity);
-//    the arm brakes, the motion's Move response is kReflexAborted, and automatic error recovery
-//    clears it.
+//    joints' limits (tau_J_range_violation), a torque that jumps (controller_torque_discontinuity),
+//    a motion generator's command beyond the Panda's position, velocity, acceleration or jerk
+//    limits or not starting where the robot is (the joint_ and cartesian_motion_generator_
+//    errors that libfranka's rate limiter keeps a client from); the arm brakes, the motion's
+//    Move response is kReflexAborted, and automatic error recovery clears it.
 // Motions: torque control (external controller, any motion generator, whose commands are then
-// only read for motion_generation_finished) and the joint impedance controller with the joint
-// position or velocity generator (libfranka's motion examples). Cartesian generators and the
-// Cartesian impedance controller are refused (kInvalidArgumentRejected). The model library
+// checked and read for motion_generation_finished), the joint impedance controller with the
+// joint position or velocity generator, and with `kinematics` the Cartesian pose or velocity
+// generator under either impedance controller (a Cartesian impedance law toward the generator's
+// pose, setCartesianImpedance's stiffness): libfranka's motion examples. The model library
 // (libfranka's loadModel) is rad_panda_model, computed from the project's URDF. One client at a
 // time; loopback unless told otherwise. The
 // gripper's service (version 3, on its own port): connect, homing, grasp, move, stop and its UDP
@@ -34,6 +37,7 @@
 #include <vector>
 
 #include "rad/controller/arm_backend.h"
+#include "rad/controller/kinematics.h"
 #include "rad/hw/franka_wire.h"
 
 namespace rad::hw {
@@ -44,6 +48,9 @@ struct RobotServerOptions {
   std::uint16_t gripper_port = 1338;       // the gripper's TCP service; 0 picks a free one
   // The model library served to franka::Robot::loadModel (rad_panda_model); empty: none.
   std::string model_library = RAD_PANDA_MODEL_LIBRARY;
+  // The arm's model, for Cartesian motion generators (their pose followed by a Cartesian
+  // impedance law through its Jacobian); null: they are refused. Must outlive the server.
+  const PandaKinematics* kinematics = nullptr;
   int lost_limit = 20;                          // commands lost in a row before the reflex [count]
   double period_s = 1e-3;                       // the robot's control period [s]
   std::function<void(const std::string&)> log;  // one line per connection and reflex; may be empty

@@ -8,6 +8,7 @@
 #include <array>
 #include <cstdint>
 #include <functional>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -23,13 +24,13 @@ namespace rad::runner {
 class PersonLink {
  public:
   struct Said {
-    double time_s = 0.0;  // the world's clock [s]
+    double time_s = 0.0;  // the world's trial clock [s]
     std::string text;
     std::string felt;  // what made the participant say it (a pain report), else empty
   };
   struct World {
     bool valid = false;     // a report has come
-    double time_s = 0.0;    // the world's clock [s]
+    double time_s = 0.0;    // the world's trial clock [s]
     double progress = 0.0;  // share of the dressing path covered
     RegionForces person_force_n{};
     double sliding_mps = 0.0;
@@ -37,6 +38,7 @@ class PersonLink {
     int holding = -1;
     int caught_region = -1;
     std::vector<double> snag_tension_n;
+    PersonPose pose;  // the world's camera: its newest frame (stamp_s < 0: none yet)
   };
 
   // Connects and reads the world's hello. @throws std::runtime_error naming the address when
@@ -48,6 +50,8 @@ class PersonLink {
 
   [[nodiscard]] const std::string& set() const { return set_; }
   [[nodiscard]] const std::string& trial() const { return trial_; }
+  // The person's keypoints at the start, as the world's hello gave them (valid false if not).
+  [[nodiscard]] const PersonPose& start_pose() const { return start_pose_; }
   void SendStart();
   void SendEvent(const Event& e);
   // Takes in what has arrived, never waiting: the messages typed since the last call are
@@ -63,11 +67,27 @@ class PersonLink {
   std::string in_;
   std::string set_;
   std::string trial_;
+  PersonPose start_pose_;
   std::uint64_t malformed_ = 0;
 };
 
-// Runs `trial` against `robot` (configured and started) with the person's pose from `pose`, the
-// participant at the other end of `link`. On the control side, the RealtimeLoop with `loop`; the
+// The world's camera, as the person link brings it: each new frame handed over from the
+// conversation side, read by the control side without waiting (a frame being handed over is
+// read at the next tick).
+class LinkedPoseSource final : public PoseSource {
+ public:
+  void Set(const PersonPose& pose);  // conversation side
+  PersonPose Latest(double time_s) override;
+
+ private:
+  std::mutex m_;
+  PersonPose shared_;  // guarded by m_
+  PersonPose cached_;  // the control side's copy
+};
+
+// Runs `trial` against `robot` (configured and started) with the person's pose from `pose` (null:
+// the world's camera over the link, LinkedPoseSource), the participant at the other end of
+// `link`. On the control side, the RealtimeLoop with `loop`; the
 // trial's time limit then a safe abort as in RunTrial, an abort too when the world goes. Writes
 // options.out_dir/SET/TRIAL/ (events, time series with the world's reports, summary, verification,
 // dialogue.jsonl, latency.json). `print` (may be empty) gets the conversation as it happens.

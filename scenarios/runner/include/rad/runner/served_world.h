@@ -6,16 +6,22 @@
 //
 // The person link: JSON objects, one per line, over TCP on loopback (port kPersonLinkPort unless
 // told otherwise), one driver at a time:
-//   world -> driver  {"type":"hello","version":1,"set":S,"trial":T}      on connecting
+//   world -> driver  {"type":"hello","version":1,"set":S,"trial":T,      on connecting
+//                     "start_pose":{"hand":[x,y,z],"wrist":..,"elbow":..,"shoulder":..}}
 //                    {"type":"say","time_s":t,"text":"...","felt":"..."} the participant types
 //                    {"type":"world","time_s":t,"progress":p,"person_force_n":[5 regions],
 //                     "sliding_mps":v,"push_rad":a,"holding":i,"caught_region":r,
-//                     "snag_tension_n":[...]}                              every report period
+//                     "snag_tension_n":[...],"pose":{"valid":b,"stamp_s":t,
+//                     "hand":[x,y,z],"wrist":..,"elbow":..,"shoulder":..}}  every report period
 //                    {"type":"error","message":"..."}                      a line it refused
 //   driver -> world  {"type":"start"}                 the trial starts: the participant's clock
 //                    {"type":"event","event":{...}}   a controller event (events.jsonl's object)
-// Times are the world's (the simulator's clock); an event is stamped with the world's time when
-// it arrives (within a control period or two of its tick). A malformed line gets an error reply
+// (the person's keypoints at the start, robot base frame [m]); a report's "pose" is the simulated
+// camera's newest frame (noise, latency, dropouts), so the driver sees the person move as
+// `rad run` does.
+// Times are the trial's on the world's side: control periods since the driver's start (the
+// participant waits until then, as a participant does until the trial begins); an event is
+// stamped with that clock when it arrives (within a control period or two of its tick). A malformed line gets an error reply
 // and changes nothing; a line longer than kMaxLinkLine closes the connection.
 #pragma once
 
@@ -100,7 +106,7 @@ class ServedWorld final : public ArmBackend {
     Event event;
   };
   void LinkThread();
-  void PersonPeriod(double time_s);
+  void PersonPeriod(double sim_time_s);
 
   std::string set_name_;
   scenarios::TrialSpec trial_;
@@ -108,7 +114,7 @@ class ServedWorld final : public ArmBackend {
   sim::SimBackend sim_;
   std::unique_ptr<Person> person_;
   int num_snags_ = 0;
-  bool started_ = false;
+  double trial_s_ = -1.0;  // the trial's clock, < 0 before the driver's start [s]
   double next_report_s_ = 0.0;
 
   mutable std::mutex m_;  // guards inbox_, outbox_, connected_, stats_
