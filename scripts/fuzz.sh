@@ -12,7 +12,8 @@ seconds=${1:-60}
 [[ "$seconds" =~ ^[0-9]+$ ]] || { echo "fuzz.sh: SECONDS must be a whole number" >&2; exit 2; }
 shift $(( $# > 0 ? 1 : 0 ))
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(scenario controller_config nlu_data nlu_parse sim_config rasa_api robot_protocol)
+[ ${#targets[@]} -gt 0 ] || targets=(scenario controller_config nlu_data nlu_parse sim_config rasa_api robot_protocol
+  person_link)
 
 build_dir=build-fuzz
 CC=clang CXX=clang++ cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DRAD_FUZZ=ON \

@@ -1,9 +1,11 @@
 # Fuzz targets. With RAD_FUZZ=ON (clang only) each is a libFuzzer program fuzz_<target> in
 # build*/bin/; in every build the same entry points replay the seed corpus as a GoogleTest.
-set(rad_fuzz_targets scenario controller_config nlu_data nlu_parse sim_config rasa_api robot_protocol)
-set(rad_fuzz_libs rad::scenarios rad::dialogue rad::sim rad::controller rad::robot_server)
+set(rad_fuzz_targets scenario controller_config nlu_data nlu_parse sim_config rasa_api robot_protocol
+  person_link)
+set(rad_fuzz_libs rad::scenarios rad::dialogue rad::sim rad::controller rad::robot_server rad::runner)
 
-if(NOT TARGET rad::scenarios OR NOT TARGET rad::dialogue OR NOT TARGET rad::sim)
+if(NOT TARGET rad::scenarios OR NOT TARGET rad::dialogue OR NOT TARGET rad::sim OR
+   NOT TARGET rad::runner)
   return()
 endif()
 

@@ -134,6 +134,7 @@ TEST(FuzzCorpus, NluParse) { Replay("nlu_parse", FuzzNluParse); }
 TEST(FuzzCorpus, SimConfig) { Replay("sim_config", FuzzSimConfig); }
 TEST(FuzzCorpus, RasaApi) { Replay("rasa_api", FuzzRasaApi); }
 TEST(FuzzCorpus, RobotProtocol) { Replay("robot_protocol", FuzzRobotProtocol); }
+TEST(FuzzCorpus, PersonLink) { Replay("person_link", FuzzPersonLink); }
 
 }  // namespace
 }  // namespace rad::fuzz

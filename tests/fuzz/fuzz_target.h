@@ -22,5 +22,6 @@ int FuzzNluParse(const std::uint8_t* data, std::size_t size);
 int FuzzSimConfig(const std::uint8_t* data, std::size_t size);
 int FuzzRasaApi(const std::uint8_t* data, std::size_t size);
 int FuzzRobotProtocol(const std::uint8_t* data, std::size_t size);
+int FuzzPersonLink(const std::uint8_t* data, std::size_t size);
 
 }  // namespace rad::fuzz

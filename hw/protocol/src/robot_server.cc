@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <ctime>
 #include <fstream>
@@ -59,6 +60,13 @@ constexpr double kLimitSlack = 1.01;
 // The first command of a position generator must start where the robot is [rad, m].
 constexpr double kStartPoseTolerance = 1e-3;
 
+// A figure for the log, to 0.1.
+std::string Figure(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), "%.1f", v);
+  return buf;
+}
+
 // libfranka's name of a motion generator's error, for the log.
 const char* ErrorName(w::Error e) {
   switch (e) {
@@ -87,8 +95,9 @@ const char* ErrorName(w::Error e) {
 
 // The robot's checks of a motion generator's commands: the position it asks for, and the
 // velocity, acceleration and jerk its commands imply, each against the Panda's limits. Fed the
-// commands that came in time; a lost period stretches the next difference and restarts the
-// acceleration and jerk history.
+// commands that came in time; for a period whose command was lost the robot carries the motion
+// on (constant acceleration, Extrapolate) and reports that, so that libfranka's rate limiter,
+// which works from the reported q_d, dq_d and ddq_d, stays consistent with the checks.
 class GeneratorCheck {
  public:
   // At rest at `q` with the end effector at `o_t_ee` (column-major).
@@ -102,11 +111,10 @@ class GeneratorCheck {
     history_ = 2;  // at rest: velocity and acceleration are known to be zero
     first_ = true;
   }
-  // A joint generator's command, `periods` after the last one that came [count]; the error it
-  // raises, if any.
-  std::optional<w::Error> Joint(bool by_velocity, const w::MotionGeneratorCommand& c, int periods,
+  // A joint generator's command, one period after the last; the error it raises, if any.
+  std::optional<w::Error> Joint(bool by_velocity, const w::MotionGeneratorCommand& c,
                                 double dt_s) {
-    const double span = dt_s * std::max(periods, 1);
+    const double span = dt_s;
     const JointVector q_c = c.q_c;
     const JointVector dq_c = c.dq_c;
     JointVector q{};
@@ -131,7 +139,6 @@ class GeneratorCheck {
       }
     }
     first_ = false;
-    if (periods > 1) history_ = std::min(history_, 1);
     JointVector ddq{};
     for (int j = 0; j < 7; ++j) {
       if (!by_velocity && (q[j] < kQMin[j] || q[j] > kQMax[j])) {
@@ -155,10 +162,10 @@ class GeneratorCheck {
     return std::nullopt;
   }
   // A Cartesian generator's command: the pose it asks for (by_velocity: integrated from
-  // O_dP_EE_c); nullopt and `*pose` set when it passes.
+  // O_dP_EE_c) becomes pose() when it passes.
   std::optional<w::Error> Cartesian(bool by_velocity, const w::MotionGeneratorCommand& c,
-                                    int periods, double dt_s, Eigen::Matrix4d* pose) {
-    const double span = dt_s * std::max(periods, 1);
+                                    double dt_s) {
+    const double span = dt_s;
     Eigen::Matrix4d next = pose_;
     Eigen::Matrix<double, 6, 1> v;
     if (by_velocity) {
@@ -184,7 +191,6 @@ class GeneratorCheck {
       return w::Error::kCartesianPositionMotionGeneratorStartPoseInvalid;
     }
     first_ = false;
-    if (periods > 1) history_ = std::min(history_, 1);
     const Eigen::Matrix<double, 6, 1> a = (v - v_) / span;
     for (int k = 0; k < 2; ++k) {
       if (v.segment<3>(3 * k).norm() > kCartVMax[k] * kLimitSlack) {
@@ -202,11 +208,30 @@ class GeneratorCheck {
     v_ = v;
     a_ = a;
     history_ = std::min(history_ + 1, 2);
-    *pose = next;
     return std::nullopt;
   }
+  // A period with no command: the motion goes on at its acceleration.
+  void Extrapolate(double dt_s) {
+    for (int j = 0; j < 7; ++j) {
+      dq_[j] += ddq_[j] * dt_s;
+      q_[j] += dq_[j] * dt_s;
+    }
+    v_ += a_ * dt_s;
+    pose_.block<3, 1>(0, 3) += v_.head<3>() * dt_s;
+    const Eigen::Vector3d turn = v_.tail<3>() * dt_s;
+    if (turn.norm() > 0.0) {
+      pose_.block<3, 3>(0, 0) = Eigen::AngleAxisd(turn.norm(), turn.normalized()).toRotationMatrix() *
+                                pose_.block<3, 3>(0, 0);
+    }
+  }
+  // The motion commanded so far, as the robot reports it back (q_d, dq_d, ddq_d; O_T_EE_c,
+  // O_dP_EE_c, O_ddP_EE_c): libfranka's rate limiter works from these.
+  [[nodiscard]] const JointVector& q() const { return q_; }
+  [[nodiscard]] const JointVector& dq() const { return dq_; }
+  [[nodiscard]] const JointVector& ddq() const { return ddq_; }
   [[nodiscard]] const Eigen::Matrix4d& pose() const { return pose_; }
   [[nodiscard]] const Eigen::Matrix<double, 6, 1>& twist() const { return v_; }
+  [[nodiscard]] const Eigen::Matrix<double, 6, 1>& acceleration() const { return a_; }
 
  private:
   JointVector q_{};
@@ -328,11 +353,9 @@ struct RobotServer::State {
   JointVector q_desired{};
   JointVector tau_desired{};
   GeneratorCheck generator;
-  int generator_periods = 0;  // periods of the motion since the last command came
-  // Cartesian motions: the pose the generator asks for, the law that pulls toward it, and the
-  // posture its redundant joint is held near.
+  // Cartesian motions: the law that pulls toward the generator's pose, and the posture its
+  // redundant joint is held near.
   std::array<double, 6> k_x = kDefaultKX;
-  Eigen::Matrix4d cartesian_target = Eigen::Matrix4d::Identity();
   CartesianImpedanceController cartesian;
   Vector7d q_nullspace = Vector7d::Zero();
   std::uint64_t message_id = 0;
@@ -649,8 +672,6 @@ std::vector<std::uint8_t> RobotServer::HandleRequest(const wire::Header& h,
       s.q_desired = s.arm.q;
       s.tau_desired = {};
       s.generator.Start(s.arm.q, s.arm.O_T_EE);
-      s.generator_periods = 0;
-      s.cartesian_target = s.generator.pose();
       s.q_nullspace = Eigen::Map<const Vector7d>(s.arm.q.data());
       {
         ImpedanceConfig ic;
@@ -895,14 +916,14 @@ void RobotServer::LoopThread() {
   const auto period_ns = static_cast<long>(std::llround(options_.period_s * 1e9));
   timespec next{};
   ::clock_gettime(CLOCK_MONOTONIC, &next);
-  auto reflex = [&](w::Error e, const char* what) {
+  auto reflex = [&](w::Error e, const std::string& what) {
     s.errors[static_cast<int>(e)] = true;
     s.mode = w::RobotMode::kReflex;
     s.moving = false;
     ++s.stats.reflexes;
     arm_->Stop();
     RespondStatus(s.client_fd, w::Command::kMove, s.move_id, U8(w::MoveStatus::kReflexAborted));
-    if (options_.log) options_.log(std::string("sim serve: reflex: ") + what);
+    if (options_.log) options_.log("sim serve: reflex: " + what);
   };
   while (!stop_) {
     next.tv_nsec += period_ns;
@@ -949,25 +970,19 @@ void RobotServer::LoopThread() {
     // 2. The motion's bookkeeping: the generator's command against the robot's limits, lost
     // packets, the end of the motion.
     if (s.moving) {
-      ++s.generator_periods;
+      if (!fresh) s.generator.Extrapolate(options_.period_s);
       if (fresh) {
         const w::MoveMotionGeneratorMode g = s.move.motion_generator_mode;
         const bool by_velocity = g == w::MoveMotionGeneratorMode::kJointVelocity ||
                                  g == w::MoveMotionGeneratorMode::kCartesianVelocity;
         const bool joint_generator = g == w::MoveMotionGeneratorMode::kJointPosition ||
                                      g == w::MoveMotionGeneratorMode::kJointVelocity;
-        Eigen::Matrix4d target;
         const std::optional<w::Error> bad =
-            joint_generator ? s.generator.Joint(by_velocity, got.motion, s.generator_periods,
-                                                options_.period_s)
-                            : s.generator.Cartesian(by_velocity, got.motion, s.generator_periods,
-                                                    options_.period_s, &target);
-        s.generator_periods = 0;
+            joint_generator ? s.generator.Joint(by_velocity, got.motion, options_.period_s)
+                            : s.generator.Cartesian(by_velocity, got.motion, options_.period_s);
         if (bad) {
           reflex(*bad, ErrorName(*bad));
           fresh = false;
-        } else if (!joint_generator) {
-          s.cartesian_target = target;
         }
       }
     }
@@ -1008,24 +1023,20 @@ void RobotServer::LoopThread() {
         Eigen::Isometry3d tip;
         tip.matrix() = Eigen::Map<const Eigen::Matrix4d>(s.arm.O_T_EE.data());
         CartesianTarget goal;
-        goal.position = s.cartesian_target.block<3, 1>(0, 3);
-        goal.orientation = Eigen::Quaterniond(Eigen::Matrix3d(s.cartesian_target.block<3, 3>(0, 0)));
+        const Eigen::Matrix4d& pose = s.generator.pose();
+        goal.position = pose.block<3, 1>(0, 3);
+        goal.orientation = Eigen::Quaterniond(Eigen::Matrix3d(pose.block<3, 3>(0, 0)));
         command.tau_J_d =
             s.cartesian.Compute(s.arm.time_s, q, dq, tip, options_.kinematics->Jacobian(q),
                                 Vector7d::Zero(), goal, s.q_nullspace);
       } else {
-        const bool by_velocity =
-            s.move.motion_generator_mode == w::MoveMotionGeneratorMode::kJointVelocity;
+        // Toward the generator's motion (its command, or carried on over a lost period).
+        s.q_desired = s.generator.q();
         for (int j = 0; j < 7; ++j) {
-          if (by_velocity) {
-            s.q_desired[j] += s.last.motion.dq_c[j] * options_.period_s;
-          } else {
-            s.q_desired[j] = s.last.motion.q_c[j];
-          }
           const double k = s.k_theta[j];
           const double d = 2.0 * std::sqrt(k * kImpedanceInertia);
-          const double dq_d = by_velocity ? s.last.motion.dq_c[j] : 0.0;
-          command.tau_J_d[j] = k * (s.q_desired[j] - s.arm.q[j]) + d * (dq_d - s.arm.dq[j]);
+          command.tau_J_d[j] =
+              k * (s.q_desired[j] - s.arm.q[j]) + d * (s.generator.dq()[j] - s.arm.dq[j]);
         }
       }
       for (int j = 0; j < 7; ++j) {
@@ -1074,13 +1085,20 @@ void RobotServer::LoopThread() {
       for (int j = 0; j < 7 && s.moving; ++j) {
         if (std::abs(s.arm.tau_ext_hat_filtered[j]) >
             s.collision.upper_torque_thresholds_nominal[j]) {
-          reflex(w::Error::kJointReflex, "joint_reflex (external torque above the threshold)");
+          reflex(w::Error::kJointReflex,
+                 "joint_reflex (external torque " + Figure(s.arm.tau_ext_hat_filtered[j]) +
+                     " N m on joint " + std::to_string(j + 1) + ", threshold " +
+                     Figure(s.collision.upper_torque_thresholds_nominal[j]) + ")");
         }
       }
       for (int k = 0; k < 6 && s.moving; ++k) {
         if (std::abs(s.arm.O_F_ext_hat_K[k]) > s.collision.upper_force_thresholds_nominal[k]) {
+          static constexpr const char* kAxis[6] = {"force x",  "force y",  "force z",
+                                                   "torque x", "torque y", "torque z"};
           reflex(w::Error::kCartesianReflex,
-                 "cartesian_reflex (external force above the threshold)");
+                 std::string("cartesian_reflex (external ") + kAxis[k] + " " +
+                     Figure(s.arm.O_F_ext_hat_K[k]) + (k < 3 ? " N" : " N m") + ", threshold " +
+                     Figure(s.collision.upper_force_thresholds_nominal[k]) + ")");
         }
       }
     }
@@ -1090,11 +1108,15 @@ void RobotServer::LoopThread() {
     r.O_T_EE = s.arm.O_T_EE;
     r.O_T_EE_d = s.arm.O_T_EE;
     r.O_T_EE_c = s.arm.O_T_EE;
-    if (s.moving && (s.move.motion_generator_mode == w::MoveMotionGeneratorMode::kCartesianPosition ||
-                     s.move.motion_generator_mode == w::MoveMotionGeneratorMode::kCartesianVelocity)) {
+    const w::MoveMotionGeneratorMode generator = s.move.motion_generator_mode;
+    if (s.moving && (generator == w::MoveMotionGeneratorMode::kCartesianPosition ||
+                     generator == w::MoveMotionGeneratorMode::kCartesianVelocity)) {
       // The generator's pose: what libfranka's Cartesian examples start from and integrate.
       Eigen::Map<Eigen::Matrix4d>(r.O_T_EE_d.data()) = s.generator.pose();
       r.O_T_EE_c = r.O_T_EE_d;
+      Eigen::Map<Eigen::Matrix<double, 6, 1>>(r.O_dP_EE_c.data()) = s.generator.twist();
+      r.O_dP_EE_d = r.O_dP_EE_c;
+      Eigen::Map<Eigen::Matrix<double, 6, 1>>(r.O_ddP_EE_c.data()) = s.generator.acceleration();
     }
     r.F_T_NE = s.f_t_ne;
     r.NE_T_EE = s.ne_t_ee;
@@ -1109,7 +1131,14 @@ void RobotServer::LoopThread() {
     r.tau_J = s.arm.tau_J;
     r.tau_J_d = s.tau_desired;
     r.q = s.arm.q;
+    r.O_ddP_O = {0.0, 0.0, -9.81};  // an upright base: franka::Model::gravity reads it [m/s^2]
     r.q_d = s.q_desired;
+    if (s.moving && (generator == w::MoveMotionGeneratorMode::kJointPosition ||
+                     generator == w::MoveMotionGeneratorMode::kJointVelocity)) {
+      r.q_d = s.generator.q();
+      r.dq_d = s.generator.dq();
+      r.ddq_d = s.generator.ddq();
+    }
     r.dq = s.arm.dq;
     r.theta = s.arm.q;
     r.dtheta = s.arm.dq;

@@ -10,6 +10,7 @@
 
 #include <atomic>
 #include <cerrno>
+#include <cmath>
 #include <chrono>
 #include <cstring>
 #include <memory>
@@ -27,9 +28,24 @@ namespace rad::runner {
 
 namespace {
 
+// A field of a message from the world, or `fallback` when it is missing or of another type
+// (nlohmann's value() would throw).
 double NumberOr(const nlohmann::json& j, const char* key, double fallback) {
   const auto it = j.find(key);
   return it != j.end() && it->is_number() ? it->get<double>() : fallback;
+}
+std::string StringOr(const nlohmann::json& j, const char* key, const std::string& fallback) {
+  const auto it = j.find(key);
+  return it != j.end() && it->is_string() ? it->get<std::string>() : fallback;
+}
+bool BoolOr(const nlohmann::json& j, const char* key, bool fallback) {
+  const auto it = j.find(key);
+  return it != j.end() && it->is_boolean() ? it->get<bool>() : fallback;
+}
+// An index (a snag, a body region): -1 unless a whole number in [-1, 1e6].
+int IndexOr(const nlohmann::json& j, const char* key) {
+  const double v = NumberOr(j, key, -1.0);
+  return v >= -1.0 && v <= 1e6 && v == std::floor(v) ? static_cast<int>(v) : -1;
 }
 
 // The control side's rows (the controller's half), sampled as Session samples them: every
@@ -119,34 +135,37 @@ PersonLink::PersonLink(const std::string& host, std::uint16_t port, double timeo
   const int yes = 1;
   ::setsockopt(fd_, IPPROTO_TCP, TCP_NODELAY, &yes, sizeof(yes));
   // The hello: the first line.
+  auto fail = [&](const std::string& why) {
+    ::close(fd_);
+    fd_ = -1;
+    throw std::runtime_error("person link: " + why);
+  };
   while (in_.find('\n') == std::string::npos) {
     const auto left = std::chrono::duration<double, std::milli>(deadline -
                                                                 std::chrono::steady_clock::now());
     pollfd p{fd_, POLLIN, 0};
     char buf[1024];
     if (left.count() <= 0 || ::poll(&p, 1, static_cast<int>(left.count()) + 1) <= 0) {
-      throw std::runtime_error("person link: no hello from " + where);
+      fail("no hello from " + where);
     }
     const ssize_t n = ::recv(fd_, buf, sizeof(buf), 0);
-    if (n <= 0) throw std::runtime_error("person link: " + where + " closed the connection");
+    if (n <= 0) fail(where + " closed the connection");
     in_.append(buf, static_cast<std::size_t>(n));
-    if (in_.size() > kMaxLinkLine) throw std::runtime_error("person link: no hello from " + where);
+    if (in_.size() > kMaxLinkLine) fail("no hello from " + where);
   }
   const std::size_t end = in_.find('\n');
   const nlohmann::json hello = nlohmann::json::parse(in_.substr(0, end), nullptr, false);
   in_.erase(0, end + 1);
-  if (hello.is_discarded() || !hello.is_object() || hello.value("type", "") != "hello") {
-    ::close(fd_);
-    throw std::runtime_error("person link: " + where + " does not speak the person link");
+  if (hello.is_discarded() || !hello.is_object() || StringOr(hello, "type", "") != "hello") {
+    fail(where + " does not speak the person link");
   }
-  if (hello.value("version", -1) != kPersonLinkVersion) {
-    ::close(fd_);
-    throw std::runtime_error("person link: " + where + " speaks version " +
-                             hello.value("version", nlohmann::json()).dump() + ", this is " +
-                             std::to_string(kPersonLinkVersion));
+  if (NumberOr(hello, "version", -1.0) != kPersonLinkVersion) {
+    fail(where + " speaks version " +
+         (hello.contains("version") ? hello["version"].dump() : std::string("none")) +
+         ", this is " + std::to_string(kPersonLinkVersion));
   }
-  set_ = hello.value("set", "");
-  trial_ = hello.value("trial", "");
+  set_ = StringOr(hello, "set", "");
+  trial_ = StringOr(hello, "trial", "");
   const auto pose = hello.find("start_pose");
   if (pose != hello.end() && pose->is_object()) {
     auto point = [&](const char* name, Eigen::Vector3d* v) {
@@ -189,6 +208,57 @@ void PersonLink::SendEvent(const Event& e) {
   SendLine(nlohmann::json({{"type", "event"}, {"event", scenarios::EventToJson(e)}}).dump());
 }
 
+bool PersonLink::TakeLine(const std::string& line, std::vector<Said>* said, World* world) {
+  const nlohmann::json j = nlohmann::json::parse(line, nullptr, false);
+  if (j.is_discarded() || !j.is_object()) return false;
+  const std::string type = StringOr(j, "type", "");
+  if (type == "say" && j.contains("text") && j["text"].is_string()) {
+    said->push_back({NumberOr(j, "time_s", 0.0), j["text"].get<std::string>(),
+                     StringOr(j, "felt", "")});
+  } else if (type == "world") {
+    World w;
+    w.valid = true;
+    w.time_s = NumberOr(j, "time_s", 0.0);
+    w.progress = NumberOr(j, "progress", 0.0);
+    w.sliding_mps = NumberOr(j, "sliding_mps", 0.0);
+    w.push_rad = NumberOr(j, "push_rad", 0.0);
+    w.holding = IndexOr(j, "holding");
+    w.caught_region = IndexOr(j, "caught_region");
+    const auto f = j.find("person_force_n");
+    if (f != j.end() && f->is_array()) {
+      for (std::size_t r = 0; r < f->size() && r < w.person_force_n.size(); ++r) {
+        w.person_force_n[r] = (*f)[r].is_number() ? (*f)[r].get<double>() : 0.0;
+      }
+    }
+    const auto pose = j.find("pose");
+    if (pose != j.end() && pose->is_object() && pose->contains("stamp_s") &&
+        (*pose)["stamp_s"].is_number()) {
+      w.pose.stamp_s = (*pose)["stamp_s"].get<double>();
+      w.pose.valid = BoolOr(*pose, "valid", false);
+      auto point = [&](const char* name, Eigen::Vector3d* v) {
+        const auto p = pose->find(name);
+        if (p == pose->end() || !p->is_array() || p->size() != 3) return false;
+        for (int a = 0; a < 3; ++a) {
+          if (!(*p)[a].is_number()) return false;
+          (*v)[a] = (*p)[a].get<double>();
+        }
+        return true;
+      };
+      const bool whole = point("hand", &w.pose.hand) && point("wrist", &w.pose.wrist) &&
+                         point("elbow", &w.pose.elbow) && point("shoulder", &w.pose.shoulder);
+      w.pose.valid = w.pose.valid && whole;  // a frame with a missing point is a lost frame
+    }
+    const auto t = j.find("snag_tension_n");
+    if (t != j.end() && t->is_array()) {
+      for (const auto& v : *t) w.snag_tension_n.push_back(v.is_number() ? v.get<double>() : 0.0);
+    }
+    *world = std::move(w);
+  } else if (type != "error") {
+    return false;
+  }
+  return true;
+}
+
 bool PersonLink::Poll(std::vector<Said>* said, World* world) {
   while (open_) {
     pollfd p{fd_, POLLIN, 0};
@@ -208,58 +278,8 @@ bool PersonLink::Poll(std::vector<Said>* said, World* world) {
   }
   std::size_t start = 0;
   for (std::size_t end = in_.find('\n'); end != std::string::npos; end = in_.find('\n', start)) {
-    const nlohmann::json j = nlohmann::json::parse(in_.substr(start, end - start), nullptr, false);
+    if (!TakeLine(in_.substr(start, end - start), said, world)) ++malformed_;
     start = end + 1;
-    if (j.is_discarded() || !j.is_object()) {
-      ++malformed_;
-      continue;
-    }
-    const std::string type = j.value("type", "");
-    if (type == "say" && j.contains("text") && j["text"].is_string()) {
-      said->push_back({NumberOr(j, "time_s", 0.0), j["text"].get<std::string>(),
-                       j.contains("felt") && j["felt"].is_string() ? j["felt"].get<std::string>()
-                                                                   : std::string()});
-    } else if (type == "world") {
-      World w;
-      w.valid = true;
-      w.time_s = NumberOr(j, "time_s", 0.0);
-      w.progress = NumberOr(j, "progress", 0.0);
-      w.sliding_mps = NumberOr(j, "sliding_mps", 0.0);
-      w.push_rad = NumberOr(j, "push_rad", 0.0);
-      w.holding = static_cast<int>(NumberOr(j, "holding", -1));
-      w.caught_region = static_cast<int>(NumberOr(j, "caught_region", -1));
-      const auto f = j.find("person_force_n");
-      if (f != j.end() && f->is_array()) {
-        for (std::size_t r = 0; r < f->size() && r < w.person_force_n.size(); ++r) {
-          w.person_force_n[r] = (*f)[r].is_number() ? (*f)[r].get<double>() : 0.0;
-        }
-      }
-      const auto pose = j.find("pose");
-      if (pose != j.end() && pose->is_object() && pose->contains("stamp_s") &&
-          (*pose)["stamp_s"].is_number()) {
-        w.pose.stamp_s = (*pose)["stamp_s"].get<double>();
-        w.pose.valid = pose->value("valid", false);
-        auto point = [&](const char* name, Eigen::Vector3d* v) {
-          const auto p = pose->find(name);
-          if (p == pose->end() || !p->is_array() || p->size() != 3) return false;
-          for (int a = 0; a < 3; ++a) {
-            if (!(*p)[a].is_number()) return false;
-            (*v)[a] = (*p)[a].get<double>();
-          }
-          return true;
-        };
-        const bool whole = point("hand", &w.pose.hand) && point("wrist", &w.pose.wrist) &&
-                           point("elbow", &w.pose.elbow) && point("shoulder", &w.pose.shoulder);
-        w.pose.valid = w.pose.valid && whole;  // a frame with a missing point is a lost frame
-      }
-      const auto t = j.find("snag_tension_n");
-      if (t != j.end() && t->is_array()) {
-        for (const auto& v : *t) w.snag_tension_n.push_back(v.is_number() ? v.get<double>() : 0.0);
-      }
-      *world = std::move(w);
-    } else if (type != "error") {
-      ++malformed_;
-    }
   }
   in_.erase(0, start);
   return open_;

@@ -57,6 +57,10 @@ class PersonLink {
   // Takes in what has arrived, never waiting: the messages typed since the last call are
   // appended to `said`, `world` becomes the newest report. False once the world has gone.
   bool Poll(std::vector<Said>* said, World* world);
+  // One line from the world, as Poll takes it: a message typed is appended to `said`, a report
+  // replaces `world`; false when the line is not the link's (skipped; a report's field that is
+  // missing or not a number keeps its default).
+  static bool TakeLine(const std::string& line, std::vector<Said>* said, World* world);
   // Lines from the world that were not the link's (counted, skipped).
   [[nodiscard]] std::uint64_t malformed() const { return malformed_; }
 
