@@ -17,3 +17,8 @@ target_link_libraries(rad_controller
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/dialogue/CMakeLists.txt)
   add_subdirectory(dialogue)
 endif()
+
+# rad::speech: offline speech recognition in front of the chatbot, where PocketSphinx is found.
+if(TARGET rad::dialogue)
+  add_subdirectory(speech)
+endif()

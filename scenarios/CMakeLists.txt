@@ -30,6 +30,11 @@ target_compile_definitions(rad PRIVATE RAD_MODELS_DIR="${RAD_MODELS_DIR}" RAD_SO
   RAD_HW_CONFIG_DIR="${RAD_HW_CONFIG_DIR}" RAD_VERSION="${PROJECT_VERSION}")
 # rad nlu serve: Rasa's HTTP API (rad::nlu_server, on Debian's cpp-httplib).
 target_link_libraries(rad PRIVATE rad::nlu_server)
+# rad asr: speech in front of the chatbot (rad::speech), where PocketSphinx was found.
+if(TARGET rad::speech)
+  target_link_libraries(rad PRIVATE rad::speech)
+  target_compile_definitions(rad PRIVATE RAD_WITH_SPEECH=1)
+endif()
 if(TARGET rad::ros)
   target_link_libraries(rad PRIVATE rad::ros)
   target_compile_definitions(rad PRIVATE RAD_HAVE_ROS=1)

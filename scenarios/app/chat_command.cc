@@ -36,6 +36,10 @@
 #include "rad/scenarios/scenario.h"
 #include "rad/scenarios/writers.h"
 #include "rad/sim/sim_backend.h"
+#if defined(RAD_WITH_SPEECH)
+#include "rad/speech/recognizer.h"
+#include "rad/speech/wav.h"
+#endif
 
 namespace rad::app {
 namespace {
@@ -54,6 +58,7 @@ struct ChatArgs {
   std::string trial;
   std::string out;
   bool realtime = false;
+  bool voice = false;  // each line names a WAV recording of what the person says
 };
 
 std::string Trim(const std::string& s) {
@@ -119,6 +124,16 @@ int RunChat(const ChatArgs& args) {
   }
 
   const auto models = runner::SharedModels::Load(Data().models);
+#if defined(RAD_WITH_SPEECH)
+  std::unique_ptr<speech::Recognizer> asr;
+  if (args.voice) asr = std::make_unique<speech::Recognizer>(models->dialogue.nlu);
+#else
+  if (args.voice) {
+    std::cerr << "rad chat: --voice needs a build with PocketSphinx (libpocketsphinx-dev, "
+                 "pocketsphinx-en-us)\n";
+    return 2;
+  }
+#endif
   runner::RunOptions options;
   options.models_dir = Data().models;
   options.out_dir = args.out;
@@ -195,6 +210,30 @@ int RunChat(const ChatArgs& args) {
       out.Line(t, Console::Style::kNote, "", buf);
       return;
     }
+#if defined(RAD_WITH_SPEECH)
+    if (asr) {
+      // The line names a recording: what it says goes to the chatbot, as heard.
+      speech::Audio audio;
+      try {
+        audio = speech::ReadWav(text);
+      } catch (const speech::AudioError& e) {
+        out.Line(t, Console::Style::kWarn, "", std::string("not sent to the robot: ") + e.what());
+        return;
+      }
+      const speech::Transcript heard = asr->Transcribe(audio);
+      const std::string said = speech::ForChatbot(heard, models->classifier);
+      if (said.empty()) {  // silence: nothing is said, nothing changes
+        out.Line(t, Console::Style::kNote, "", text + ": nothing heard");
+        return;
+      }
+      std::string note = "heard \"" + heard.text + "\"";
+      if (!heard.safety_words.empty()) note += " (safety word)";
+      out.Line(t, Console::Style::kNote, "", note);
+      const dialogue::Heard h{text, heard.text, heard.confidence, heard.safety_words};
+      session.Say(t, said, {}, &h);
+      return;
+    }
+#endif
     person->Send(text);  // the session sends it with the next period
   };
 
@@ -308,6 +347,9 @@ void AddChatCommands(CLI::App& app, Handler* handler) {
   cmd->add_option("--out", args->out, "Log the session as a trial into OUT/SET/TRIAL/");
   cmd->add_flag("--realtime", args->realtime,
                 "Pace the simulation by the clock even when stdin is not a terminal");
+  cmd->add_flag("--voice", args->voice,
+                "Speak instead of typing: each line names a WAV recording (16 kHz mono 16-bit), "
+                "transcribed offline (PocketSphinx) and handed to the chatbot");
   cmd->callback([args, handler] { *handler = [args] { return RunChat(*args); }; });
 }
 

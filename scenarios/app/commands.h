@@ -19,5 +19,6 @@ void AddVerifyCommands(CLI::App& app, Handler* handler);  // rad verify
 void AddStudyCommands(CLI::App& app, Handler* handler);   // rad study
 void AddRosCommands(CLI::App& app, Handler* handler);     // rad ros run|chat
 void AddSimCommands(CLI::App& app, Handler* handler);     // rad sim serve
+void AddAsrCommands(CLI::App& app, Handler* handler);     // rad asr transcribe|evaluate
 
 }  // namespace rad::app

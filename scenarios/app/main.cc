@@ -15,6 +15,7 @@ int Run(int argc, char** argv) {
   rad::app::AddNluCommands(app, &handler);
   rad::app::AddSceneCommands(app, &handler);
   rad::app::AddSimCommands(app, &handler);
+  rad::app::AddAsrCommands(app, &handler);
   rad::app::AddRunCommands(app, &handler);
   rad::app::AddHwCommands(app, &handler);
   rad::app::AddChatCommands(app, &handler);

@@ -26,3 +26,6 @@ file(GENERATE OUTPUT ${PROJECT_BINARY_DIR}/controller_link_libraries.txt
 add_test(NAME controller_links_no_backend
   COMMAND ${CMAKE_COMMAND} -DFILE=${PROJECT_BINARY_DIR}/controller_link_libraries.txt
           -P ${CMAKE_CURRENT_SOURCE_DIR}/check_link_libraries.cmake)
+if(TARGET rad::speech)
+  add_subdirectory(speech)
+endif()

@@ -272,6 +272,13 @@ Turn DialogueManager::OnUserText(double time_s, std::string_view text) {
   return t;
 }
 
+Turn DialogueManager::OnUserSpeech(double time_s, std::string_view text, Heard heard) {
+  Turn t = OnUserText(time_s, text);
+  t.heard = std::move(heard);
+  log_.back().heard = t.heard;
+  return t;
+}
+
 std::vector<std::string> DialogueManager::OnEvent(const Event& e) {
   std::vector<std::string> replies;
   auto say = [&](const std::string& response, const std::map<std::string, std::string>& vars = {}) {

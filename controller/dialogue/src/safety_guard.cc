@@ -79,6 +79,20 @@ bool Matches(const std::array<Cue, N>& cues, std::string_view token) {
 
 }  // namespace
 
+std::vector<std::string> CuePhrases(bool pain, bool stop) {
+  std::vector<std::string> out;
+  if (pain) {
+    for (const Cue& c : kPainCues) out.emplace_back(c.word);
+  }
+  if (stop) {
+    for (const Cue& c : kStopCues) out.emplace_back(c.word);
+  }
+  for (const PhraseCue& c : kPhraseCues) {
+    if (c.pain ? pain : stop) out.push_back(std::string(c.first) + " " + std::string(c.second));
+  }
+  return out;
+}
+
 CueMatch FindCues(std::string_view normalised) {
   CueMatch m;
   const std::vector<std::string_view> tokens = Tokens(normalised);

@@ -296,7 +296,8 @@ const scenarios::FaultSpec* Session::Silence(double time_s) const {
   return nullptr;
 }
 
-bool Session::Say(double time_s, const std::string& text, const std::string& felt) {
+bool Session::Say(double time_s, const std::string& text, const std::string& felt,
+                  const dialogue::Heard* heard) {
   if (const scenarios::FaultSpec* silence = Silence(time_s); silence != nullptr) {
     // The reply never comes; only a listener (the console) learns why.
     if (hooks_ != nullptr) {
@@ -307,7 +308,8 @@ bool Session::Say(double time_s, const std::string& text, const std::string& fel
   }
   record_.chat.push_back({time_s, "participant", text, felt});
   if (hooks_ != nullptr) hooks_->OnChat(record_.chat.back());
-  const dialogue::Turn turn = chat_.OnUserText(time_s, text);
+  const dialogue::Turn turn =
+      heard != nullptr ? chat_.OnUserSpeech(time_s, text, *heard) : chat_.OnUserText(time_s, text);
   if (hooks_ != nullptr) hooks_->OnTurn(turn);
   if (!turn.reply.empty()) RobotSays(time_s, {turn.reply});
   return true;

@@ -249,6 +249,12 @@ std::string FormatDialogueJsonl(const std::vector<dialogue::Turn>& turns) {
     j["reply"] = t.reply;
     j["request"] = t.request ? std::string(ToString(*t.request)) : std::string();
     j["queued"] = t.queued;
+    if (t.heard) {  // spoken: the recording, what was heard, what the spotter caught
+      j["audio"] = t.heard->audio;
+      j["transcript"] = t.heard->transcript;
+      j["asr_confidence"] = t.heard->confidence;
+      j["safety_words"] = t.heard->safety_words;
+    }
     out += j.dump() + "\n";
   }
   return out;

@@ -20,6 +20,15 @@
 namespace rad::dialogue {
 
 // One line of the conversation, from the person or from the robot.
+// A message that was spoken: the recording, what the recognizer heard, and the safety words its
+// spotter caught (rad::speech). The turn's text is what the chatbot was given.
+struct Heard {
+  std::string audio;          // the WAV file
+  std::string transcript;     // the recognizer's best hypothesis
+  double confidence = 0.0;    // its posterior probability [0, 1]
+  std::vector<std::string> safety_words;
+};
+
 struct Turn {
   enum class Speaker : std::uint8_t { kPerson, kRobot };
   Speaker speaker = Speaker::kPerson;
@@ -33,6 +42,7 @@ struct Turn {
   std::string reply;               // what the robot says
   std::optional<Request> request;  // the request sent to the controller, if any
   bool queued = false;             // the request entered the queue (false: none, or queue full)
+  std::optional<Heard> heard;      // a spoken message: how it was heard
 };
 
 // How a classified message is read in context; see README.md for the table.
@@ -54,6 +64,9 @@ class DialogueManager {
 
   // Classifies and interprets one message, sends the request it implies, logs and returns the turn.
   Turn OnUserText(double time_s, std::string_view text);
+  // The same for a spoken message, `text` being what the recognizer hands on; the turn keeps how
+  // it was heard.
+  Turn OnUserSpeech(double time_s, std::string_view text, Heard heard);
 
   // The reading of `parsed` in the current context, without side effects.
   [[nodiscard]] Interpretation Interpret(const ParseResult& parsed) const;

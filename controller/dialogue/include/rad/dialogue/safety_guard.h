@@ -9,7 +9,9 @@
 // purpose ("it doesn't hurt" still masks): an extra question costs less than a missed stop.
 #pragma once
 
+#include <string>
 #include <string_view>
+#include <vector>
 
 namespace rad::dialogue {
 
@@ -21,6 +23,10 @@ struct CueMatch {
 
 // Cues in normalised text (see Normalise()).
 CueMatch FindCues(std::string_view normalised);
+
+// The lexicon as words and two-word phrases ("hold on"), typos included, for a keyword spotter
+// that listens for the same cues in speech; `pain` and `stop` choose which.
+std::vector<std::string> CuePhrases(bool pain = true, bool stop = true);
 
 // True for the intents a cue masks.
 bool IsContinueIntent(std::string_view intent);

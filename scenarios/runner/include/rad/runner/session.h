@@ -143,8 +143,10 @@ class Session final : public hw::TickObserver {
   [[nodiscard]] scenarios::TrialRecord& record() { return record_; }
   [[nodiscard]] const ArmState& state() const { return state_; }
   // The person says something now (recorded, understood, answered); false when a chat-silence
-  // fault swallows it. `felt`: what made them say it, for the log (ChatLine::felt).
-  bool Say(double time_s, const std::string& text, const std::string& felt = {});
+  // fault swallows it. `felt`: what made them say it, for the log (ChatLine::felt); `heard`: a
+  // spoken message's recording and transcript (dialogue.jsonl keeps them), null when typed.
+  bool Say(double time_s, const std::string& text, const std::string& felt = {},
+           const dialogue::Heard* heard = nullptr);
 
  private:
   struct WorldCommand {

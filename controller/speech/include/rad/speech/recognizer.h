@@ -1,0 +1,92 @@
+// Speech to text for the chatbot, offline, with Debian's PocketSphinx (0.8/5prealpha) and its
+// en-us acoustic model: a bigram language model of the dressing domain built at start-up from the
+// chatbot's own training examples (models/dialogue/nlu.yml), and beside it a keyword spotter for
+// the safety words (the stop and pain cues of the text safety guard that the dictionary knows),
+// which can halt the robot on its own whatever the transcript says. The transcript then goes to
+// the same NLU and dialogue as typed text.
+#pragma once
+
+#include <memory>
+#include <set>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "rad/dialogue/intent_classifier.h"
+#include "rad/dialogue/training_data.h"
+#include "rad/speech/wav.h"
+
+namespace rad::speech {
+
+struct RecognizerOptions {
+  // The acoustic model and pronouncing dictionary (Debian's pocketsphinx-en-us).
+  std::string model_dir = "/usr/share/pocketsphinx/model/en-us";
+  double language_weight = 6.5;  // PocketSphinx's -lw for the domain model
+  // Keyword spotting threshold per safety phrase (PocketSphinx's -kws_threshold, a likelihood
+  // ratio): lower finds more and false-alarms more.
+  double keyword_threshold = 1e-12;
+  int n_best = 10;  // hypotheses kept beside the best [count]
+  // A noise floor added before decoding, Gaussian, this standard deviation [16-bit steps; 30 is
+  // -61 dBFS, below any microphone's own]. PocketSphinx's noise removal and voice activity
+  // detection estimate the noise from the quietest frames, and digital silence (the exact zeros
+  // of synthetic speech and of trimmed or padded recordings) throws them: on the chatbot's test
+  // utterances spoken by espeak-ng, intent accuracy 0.60 without, 0.77 with 25 (0.75 at 40, 0.70
+  // at 60). 0 adds nothing.
+  double noise_floor = 30.0;
+  // Further PocketSphinx options for the transcribing decoder, as {"-beam", "1e-60"} pairs.
+  std::vector<std::pair<std::string, std::string>> decoder_options;
+  // The phrases the spotter listens for: of the text guard's cues (dialogue::CuePhrases), those
+  // it hears on its own without false alarms on ordinary speech (measured on the chatbot's test
+  // utterances: "ache", "argh" and "sting" fired on 38, 28 and 15 of 109 that had none). The
+  // other cues are still caught in the transcript, by the text guard.
+  std::vector<std::string> keywords{"stop",    "halt",   "abort",   "pause",  "wait",
+                                    "hurts",   "hurt",   "hurting", "pain",   "painful",
+                                    "ouch",    "hold on", "no more", "emergency"};
+};
+
+struct Transcript {
+  std::string text;        // what was said, lower case; empty when nothing was (silence)
+  double confidence = 0;   // the hypothesis' posterior probability [0, 1]
+  std::vector<std::string> safety_words;  // the keyword spotter's hits, in order
+  std::vector<std::string> alternatives;  // the next best hypotheses, best first (up to n_best)
+  double decode_s = 0;     // time spent decoding [s]
+  double audio_s = 0;      // length of the audio [s]
+};
+
+// The bigram model of `sentences` (lower-case words; words outside `vocabulary` dropped) as ARPA
+// text: absolute discounting (D = 0.5), backed off to unigrams.
+std::string DomainArpa(const std::vector<std::string>& sentences,
+                       const std::set<std::string>& vocabulary);
+
+// What the transcript says to the chatbot: of the best `vote` hypotheses, the classifier's
+// probabilities summed pick the intent, and the best-ranked hypothesis read as that intent is the
+// text handed on (a lone misheard word then rarely decides). Empty for an empty transcript.
+std::string Understood(const Transcript& t, const dialogue::IntentClassifier& nlu, int vote = 3);
+
+// What the chatbot is given for a spoken message: Understood's text, unless the spotter caught a
+// safety word the text does not carry (the transcript misheard it): then the spotted phrases
+// themselves, so that the text guard and the dialogue halt as for a typed "stop".
+std::string ForChatbot(const Transcript& t, const dialogue::IntentClassifier& nlu);
+
+class Recognizer {
+ public:
+  // Builds the domain model from `nlu`'s examples and loads both decoders (about a second).
+  // @throws std::runtime_error naming what is missing (the acoustic model, the dictionary).
+  explicit Recognizer(const dialogue::NluData& nlu, RecognizerOptions options = {});
+  ~Recognizer();
+  Recognizer(const Recognizer&) = delete;
+  Recognizer& operator=(const Recognizer&) = delete;
+
+  // One utterance. Silence gives an empty transcript and no safety words.
+  Transcript Transcribe(const Audio& audio);
+  // The phrases the keyword spotter listens for.
+  [[nodiscard]] const std::vector<std::string>& safety_phrases() const { return safety_; }
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  int n_best_;
+  std::vector<std::string> safety_;
+};
+
+}  // namespace rad::speech

@@ -1,0 +1,278 @@
+#include "rad/speech/recognizer.h"
+
+#include <pocketsphinx.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cctype>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <random>
+#include <sstream>
+#include <stdexcept>
+
+#include "rad/dialogue/safety_guard.h"
+#include "rad/dialogue/text.h"
+
+namespace rad::speech {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+std::vector<std::string> Words(const std::string& s) {
+  std::vector<std::string> out;
+  std::istringstream in(s);
+  for (std::string w; in >> w;) out.push_back(w);
+  return out;
+}
+
+std::set<std::string> DictionaryWords(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("speech: no pronouncing dictionary at " + path);
+  std::set<std::string> out;
+  for (std::string line; std::getline(in, line);) {
+    const std::size_t space = line.find(' ');
+    if (space == std::string::npos) continue;
+    std::string w = line.substr(0, space);
+    if (const std::size_t alt = w.find('('); alt != std::string::npos) w.resize(alt);  // "read(2)"
+    out.insert(w);
+  }
+  return out;
+}
+
+// A folder of its own under the temporary directory, removed with the recognizer.
+fs::path MakeScratch() {
+  std::string tmpl = (fs::temp_directory_path() / "rad-asr-XXXXXX").string();
+  if (::mkdtemp(tmpl.data()) == nullptr) throw std::runtime_error("speech: cannot make " + tmpl);
+  return tmpl;
+}
+
+// Lower case, apostrophes kept (the dictionary spells "it's", "i'll"), anything else a space.
+std::string SpokenWords(const std::string& text) {
+  std::string out;
+  for (const char c : text) {
+    const char l = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    out.push_back((l >= 'a' && l <= 'z') || l == '\'' ? l : ' ');
+  }
+  return out;
+}
+
+double Seconds(std::chrono::steady_clock::time_point since) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
+}
+
+}  // namespace
+
+std::string DomainArpa(const std::vector<std::string>& sentences,
+                       const std::set<std::string>& vocabulary) {
+  constexpr double kDiscount = 0.5;
+  std::map<std::string, double> uni;
+  std::map<std::pair<std::string, std::string>, double> bi;
+  for (const std::string& s : sentences) {
+    std::vector<std::string> t{"<s>"};
+    for (const std::string& w : Words(s)) {
+      if (vocabulary.count(w) != 0) t.push_back(w);
+    }
+    if (t.size() == 1) continue;
+    t.push_back("</s>");
+    for (std::size_t k = 0; k < t.size(); ++k) {
+      uni[t[k]] += 1.0;
+      if (k + 1 < t.size()) bi[{t[k], t[k + 1]}] += 1.0;
+    }
+  }
+  double total = 0.0;
+  for (const auto& [w, c] : uni) total += w == "<s>" ? 0.0 : c;
+  std::map<std::string, double> follow_count;  // tokens after each word
+  std::map<std::string, double> follow_types;  // distinct words after it
+  for (const auto& [ab, c] : bi) {
+    follow_count[ab.first] += c;
+    follow_types[ab.first] += 1.0;
+  }
+  auto p1 = [&](const std::string& w) { return w == "<s>" ? 0.0 : uni[w] / total; };
+  std::ostringstream out;
+  out.setf(std::ios::fixed);
+  out.precision(4);
+  out << "\\data\\\nngram 1=" << uni.size() << "\nngram 2=" << bi.size() << "\n\n\\1-grams:\n";
+  for (const auto& [w, c] : uni) {
+    const double lp = w == "<s>" ? -99.0 : std::log10(p1(w));
+    const double bow = follow_count.count(w) != 0
+                           ? std::log10(kDiscount * follow_types[w] / follow_count[w])
+                           : 0.0;
+    out << lp << " " << w << " " << bow << "\n";
+  }
+  out << "\n\\2-grams:\n";
+  for (const auto& [ab, c] : bi) {
+    const double n = follow_count[ab.first];
+    const double p = (c - kDiscount) / n + kDiscount * follow_types[ab.first] / n * p1(ab.second);
+    out << std::log10(p) << " " << ab.first << " " << ab.second << "\n";
+  }
+  out << "\n\\end\\\n";
+  return out.str();
+}
+
+std::string Understood(const Transcript& t, const dialogue::IntentClassifier& nlu, int vote) {
+  if (t.text.empty()) return {};
+  std::vector<const std::string*> hyps{&t.text};
+  for (const std::string& a : t.alternatives) {
+    if (static_cast<int>(hyps.size()) >= vote) break;
+    hyps.push_back(&a);
+  }
+  std::vector<double> sum(nlu.intents().size(), 0.0);
+  for (const std::string* h : hyps) {
+    const std::vector<double> p = nlu.Probabilities(*h);
+    for (std::size_t k = 0; k < sum.size() && k < p.size(); ++k) sum[k] += p[k];
+  }
+  const auto best = std::max_element(sum.begin(), sum.end()) - sum.begin();
+  const std::string& intent = nlu.intents()[static_cast<std::size_t>(best)];
+  for (const std::string* h : hyps) {
+    if (nlu.Parse(*h).intent == intent) return *h;
+  }
+  return t.text;
+}
+
+std::string ForChatbot(const Transcript& t, const dialogue::IntentClassifier& nlu) {
+  const std::string understood = Understood(t, nlu);
+  if (t.safety_words.empty() || dialogue::FindCues(dialogue::Normalise(understood)).any()) {
+    return understood;
+  }
+  std::string spotted;
+  for (const std::string& w : t.safety_words) spotted += (spotted.empty() ? "" : " ") + w;
+  return spotted;
+}
+
+struct Recognizer::Impl {
+  double noise_floor = 0.0;
+  std::vector<std::int16_t> buffer;  // the audio with the floor added
+  fs::path scratch;
+  ps_decoder_t* text = nullptr;      // the domain language model
+  ps_decoder_t* keywords = nullptr;  // the safety phrases
+  ~Impl() {
+    if (text != nullptr) ps_free(text);
+    if (keywords != nullptr) ps_free(keywords);
+    std::error_code ec;
+    if (!scratch.empty()) fs::remove_all(scratch, ec);
+  }
+};
+
+Recognizer::Recognizer(const dialogue::NluData& nlu, RecognizerOptions options)
+    : impl_(std::make_unique<Impl>()), n_best_(options.n_best) {
+  const RecognizerOptions& o = options;
+  const std::string hmm = o.model_dir + "/en-us";
+  const std::string dict = o.model_dir + "/cmudict-en-us.dict";
+  if (!fs::is_directory(hmm)) {
+    throw std::runtime_error("speech: no acoustic model at " + hmm +
+                             " (Debian's pocketsphinx-en-us)");
+  }
+  const std::set<std::string> vocabulary = DictionaryWords(dict);
+  std::vector<std::string> sentences;
+  for (const dialogue::NluIntent& intent : nlu.intents) {
+    for (const dialogue::NluExample& e : intent.examples) {
+      sentences.push_back(SpokenWords(e.text));
+    }
+  }
+  // The safety phrases the dictionary can say, each a keyword and part of the domain too.
+  for (const std::string& phrase : o.keywords) {
+    const std::vector<std::string> words = Words(SpokenWords(phrase));
+    bool known = !words.empty();
+    for (const std::string& w : words) known = known && vocabulary.count(w) != 0;
+    if (!known) throw std::runtime_error("speech: the dictionary cannot say \"" + phrase + "\"");
+    safety_.push_back(phrase);
+  }
+  for (const std::string& p : safety_) sentences.push_back(p);
+  impl_->scratch = MakeScratch();
+  const std::string lm = (impl_->scratch / "domain.lm").string();
+  const std::string kws = (impl_->scratch / "safety.kws").string();
+  {
+    std::ofstream f(lm);
+    f << DomainArpa(sentences, vocabulary);
+    std::ofstream k(kws);
+    char threshold[32];
+    std::snprintf(threshold, sizeof(threshold), "%g", o.keyword_threshold);
+    for (const std::string& p : safety_) k << p << " /" << threshold << "/\n";
+    if (!f || !k) throw std::runtime_error("speech: cannot write " + impl_->scratch.string());
+  }
+  const std::string lw = std::to_string(o.language_weight);
+  auto make = [&](const char* search, const std::string& file, bool with_lw) {
+    std::vector<const char*> args = {"-hmm", hmm.c_str(), "-dict", dict.c_str(), search,
+                                     file.c_str(), "-logfn", "/dev/null"};
+    if (with_lw) {
+      args.push_back("-lw");
+      args.push_back(lw.c_str());
+      for (const auto& [key, value] : o.decoder_options) {
+        args.push_back(key.c_str());
+        args.push_back(value.c_str());
+      }
+    }
+    cmd_ln_t* config = cmd_ln_parse_r(nullptr, ps_args(), static_cast<int>(args.size()),
+                                      const_cast<char**>(args.data()), TRUE);
+    if (config == nullptr) throw std::runtime_error("speech: PocketSphinx refused its settings");
+    ps_decoder_t* d = ps_init(config);
+    cmd_ln_free_r(config);
+    if (d == nullptr) throw std::runtime_error("speech: PocketSphinx could not load " + hmm);
+    return d;
+  };
+  impl_->noise_floor = o.noise_floor;
+  impl_->text = make("-lm", lm, true);
+  impl_->keywords = make("-kws", kws, false);
+}
+
+Recognizer::~Recognizer() = default;
+
+Transcript Recognizer::Transcribe(const Audio& audio) {
+  Transcript t;
+  t.audio_s = audio.duration_s();
+  const auto start = std::chrono::steady_clock::now();
+  if (audio.samples.empty()) return t;
+  // The same floor for every utterance (a fixed seed): a transcript depends on its audio only.
+  const std::vector<std::int16_t>* samples = &audio.samples;
+  if (impl_->noise_floor > 0.0) {
+    std::mt19937 rng(0x5eed);
+    std::normal_distribution<double> n(0.0, impl_->noise_floor);
+    impl_->buffer.resize(audio.samples.size());
+    for (std::size_t k = 0; k < audio.samples.size(); ++k) {
+      impl_->buffer[k] = static_cast<std::int16_t>(std::clamp(audio.samples[k] + n(rng), -32768.0,
+                                                              32767.0));
+    }
+    samples = &impl_->buffer;
+  }
+  auto decode = [&](ps_decoder_t* d, std::int32_t* prob) -> std::string {
+    ps_start_utt(d);
+    ps_process_raw(d, samples->data(), samples->size(), FALSE, TRUE);
+    ps_end_utt(d);
+    std::int32_t score = 0;
+    const char* hyp = ps_get_hyp(d, &score);
+    if (prob != nullptr) *prob = ps_get_prob(d);
+    return hyp != nullptr ? hyp : "";
+  };
+  std::int32_t prob = 0;
+  t.text = decode(impl_->text, &prob);
+  t.confidence = t.text.empty() ? 0.0 : logmath_exp(ps_get_logmath(impl_->text), prob);
+  if (!t.text.empty()) {
+    ps_nbest_t* nb = ps_nbest(impl_->text);
+    for (; nb != nullptr && static_cast<int>(t.alternatives.size()) < n_best_;
+         nb = ps_nbest_next(nb)) {
+      std::int32_t score = 0;
+      const char* h = ps_nbest_hyp(nb, &score);
+      if (h != nullptr && h != t.text && std::find(t.alternatives.begin(), t.alternatives.end(),
+                                                   h) == t.alternatives.end()) {
+        t.alternatives.emplace_back(h);
+      }
+    }
+    if (nb != nullptr) ps_nbest_free(nb);
+  }
+  // The spotter's hits: its hypothesis lists the phrases it found, in order.
+  const std::string hits = decode(impl_->keywords, nullptr);
+  for (const std::string& p : safety_) {
+    if ((" " + hits + " ").find(" " + p + " ") != std::string::npos) t.safety_words.push_back(p);
+  }
+  t.decode_s = Seconds(start);
+  return t;
+}
+
+}  // namespace rad::speech

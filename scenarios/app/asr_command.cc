@@ -1,0 +1,376 @@
+// rad asr transcribe | evaluate: speech in front of the chatbot (rad::speech, PocketSphinx). The
+// transcript goes through the same NLU as typed text; a safety word the keyword spotter hears, or
+// a cue the text guard finds, halts. `evaluate` makes its own test set: espeak-ng speaks the
+// chatbot's test utterances in the given voices and speeds, noise is added at the given
+// signal-to-noise ratios, and the word error rate, intent accuracy and safety-word recall are
+// reported per condition.
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "commands.h"
+#include "data_paths.h"
+#include "rad/dialogue/intent_classifier.h"
+#include "rad/dialogue/safety_guard.h"
+#include "rad/dialogue/text.h"
+#include "rad/dialogue/training_data.h"
+#if defined(RAD_WITH_SPEECH)
+#include "rad/speech/recognizer.h"
+#include "rad/speech/wav.h"
+#endif
+
+namespace rad::app {
+namespace {
+
+struct AsrOptions {
+  std::vector<std::string> files;
+  std::string dialogue_dir = Data().models + "/dialogue";
+  std::string test_file;  // evaluate: default <dialogue>/test_nlu.yml
+  std::string out_dir = "results/asr";
+  std::vector<std::string> voices{"en-us", "en-us+f3"};
+  std::vector<int> speeds{150, 175};                        // espeak-ng words per minute
+  std::vector<std::string> noise{"clean", "20", "10"};      // SNR [dB]
+  int max_utterances = 0;                                   // 0: all
+  double language_weight = 6.5;
+  double keyword_threshold = 1e-12;
+  std::vector<std::string> decoder_options;  // KEY=VALUE
+};
+
+// PocketSphinx options as given on the command line: "-beam=1e-60" or "beam=1e-60".
+std::vector<std::pair<std::string, std::string>> DecoderOptions(const std::vector<std::string>& kv) {
+  std::vector<std::pair<std::string, std::string>> out;
+  for (const std::string& s : kv) {
+    const std::size_t eq = s.find('=');
+    std::string key = s.substr(0, eq);
+    if (key.empty() || key[0] != '-') key.insert(0, 1, '-');
+    out.emplace_back(key, eq == std::string::npos ? "" : s.substr(eq + 1));
+  }
+  return out;
+}
+
+#if defined(RAD_WITH_SPEECH)
+
+// Runs a program with arguments, no shell; true when it exits 0.
+bool RunProgram(const std::vector<std::string>& argv) {
+  const pid_t pid = ::fork();
+  if (pid < 0) return false;
+  if (pid == 0) {
+    std::vector<char*> args;
+    for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+    args.push_back(nullptr);
+    std::freopen("/dev/null", "w", stdout);  // their chatter is not rad's output
+    std::freopen("/dev/null", "w", stderr);
+    ::execvp(args[0], args.data());
+    ::_exit(127);
+  }
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  return WIFEXITED(status) && WEXITSTATUS(status) == 0;
+}
+
+struct Decision {
+  std::string understood;  // what the chatbot is given (speech::ForChatbot)
+  std::string intent;      // empty: nothing said
+  double intent_confidence = 0;
+  bool halt = false;  // a safety word or a text cue
+};
+
+Decision Decide(const dialogue::IntentClassifier& nlu, const speech::Transcript& t) {
+  Decision d;
+  d.understood = speech::ForChatbot(t, nlu);
+  d.halt = !t.safety_words.empty() || dialogue::FindCues(dialogue::Normalise(t.text)).any() ||
+           dialogue::FindCues(dialogue::Normalise(d.understood)).any();
+  if (d.understood.empty()) return d;
+  const dialogue::ParseResult p = nlu.Parse(d.understood);
+  d.intent = p.intent;
+  d.intent_confidence = p.confidence;
+  return d;
+}
+
+nlohmann::ordered_json TurnJson(const std::string& file, const speech::Transcript& t,
+                                const Decision& d) {
+  nlohmann::ordered_json j;
+  j["file"] = file;
+  j["transcript"] = t.text;
+  j["understood"] = d.understood;
+  j["confidence"] = t.confidence;
+  j["intent"] = d.intent.empty() ? nlohmann::ordered_json() : nlohmann::ordered_json(d.intent);
+  j["intent_confidence"] = d.intent_confidence;
+  j["safety_words"] = t.safety_words;
+  j["alternatives"] = t.alternatives;
+  j["halt"] = d.halt;
+  j["audio_s"] = t.audio_s;
+  j["decode_s"] = t.decode_s;
+  return j;
+}
+
+int RunTranscribe(const AsrOptions& o) {
+  const dialogue::DialogueData data = dialogue::LoadDialogueData(o.dialogue_dir);
+  const dialogue::IntentClassifier nlu = dialogue::IntentClassifier::Train(data.nlu, data.config);
+  speech::RecognizerOptions ro;
+  ro.language_weight = o.language_weight;
+  ro.keyword_threshold = o.keyword_threshold;
+  ro.decoder_options = DecoderOptions(o.decoder_options);
+  speech::Recognizer asr(data.nlu, ro);
+  int code = 0;
+  for (const std::string& f : o.files) {
+    try {
+      const speech::Audio audio = speech::ReadWav(f);
+      const speech::Transcript t = asr.Transcribe(audio);
+      std::cout << TurnJson(f, t, Decide(nlu, t)).dump() << "\n" << std::flush;
+    } catch (const speech::AudioError& e) {
+      std::cerr << "rad asr: " << e.what() << "\n";
+      code = 2;  // the other files are still transcribed
+    }
+  }
+  return code;
+}
+
+// Word-level edit distance.
+std::size_t EditDistance(const std::vector<std::string>& a, const std::vector<std::string>& b) {
+  std::vector<std::size_t> d(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) d[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t prev = d[0];
+    d[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t cur = d[j];
+      d[j] = std::min({d[j] + 1, d[j - 1] + 1, prev + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      prev = cur;
+    }
+  }
+  return d[b.size()];
+}
+
+std::vector<std::string> Tokens(const std::string& s) {
+  std::vector<std::string> out;
+  std::istringstream in(dialogue::Normalise(s));
+  for (std::string w; in >> w;) out.push_back(w);
+  return out;
+}
+
+struct Utterance {
+  std::string text;
+  std::string intent;
+  bool safety = false;  // the text carries a stop or pain cue
+};
+
+// White Gaussian noise at `snr_db` below the signal's RMS, seeded for repeatable figures.
+void AddNoise(std::vector<std::int16_t>* s, double snr_db, std::uint64_t seed) {
+  double sum = 0.0;
+  for (const std::int16_t v : *s) sum += static_cast<double>(v) * v;
+  const double rms = std::sqrt(sum / std::max<std::size_t>(1, s->size()));
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> n(0.0, rms / std::pow(10.0, snr_db / 20.0));
+  for (std::int16_t& v : *s) {
+    v = static_cast<std::int16_t>(std::clamp(v + n(rng), -32768.0, 32767.0));
+  }
+}
+
+int RunEvaluate(const AsrOptions& o) {
+  namespace fs = std::filesystem;
+  const dialogue::DialogueData data = dialogue::LoadDialogueData(o.dialogue_dir);
+  const dialogue::IntentClassifier nlu = dialogue::IntentClassifier::Train(data.nlu, data.config);
+  const std::string test_file =
+      o.test_file.empty() ? o.dialogue_dir + "/test_nlu.yml" : o.test_file;
+  const dialogue::NluData test = dialogue::LoadNluFile(test_file);
+  std::vector<Utterance> items;
+  for (const dialogue::NluIntent& i : test.intents) {
+    for (const dialogue::NluExample& e : i.examples) {
+      items.push_back({e.text, i.name, dialogue::FindCues(dialogue::Normalise(e.text)).any()});
+    }
+  }
+  if (o.max_utterances > 0 && static_cast<int>(items.size()) > o.max_utterances) {
+    items.resize(static_cast<std::size_t>(o.max_utterances));
+  }
+  for (const char* program : {"espeak-ng", "sox"}) {
+    if (!RunProgram({program, "--version"})) {
+      std::cerr << "rad asr evaluate: " << program << " is not installed (Debian's " << program
+                << ")\n";
+      return 2;
+    }
+  }
+  speech::RecognizerOptions ro;
+  ro.language_weight = o.language_weight;
+  ro.keyword_threshold = o.keyword_threshold;
+  ro.decoder_options = DecoderOptions(o.decoder_options);
+  speech::Recognizer asr(data.nlu, ro);
+  const fs::path out = o.out_dir;
+  const fs::path audio_dir = out / "audio";
+  fs::create_directories(audio_dir);
+  nlohmann::ordered_json report;
+  report["test_file"] = test_file;
+  report["utterances"] = items.size();
+  report["safety_phrases"] = asr.safety_phrases();
+  nlohmann::ordered_json conditions = nlohmann::ordered_json::array();
+  std::ofstream turns(out / "turns.jsonl");
+  std::cout << "rad asr evaluate: " << items.size() << " utterances of " << test_file << " x "
+            << o.voices.size() * o.speeds.size() * o.noise.size() << " conditions\n";
+  std::cout << "| voice | speed (wpm) | SNR (dB) | WER | intent accuracy | safety recall | "
+               "false halts | real-time factor |\n|---|---|---|---|---|---|---|---|\n";
+  for (const std::string& voice : o.voices) {
+    for (const int speed : o.speeds) {
+      // The clean speech once per voice and speed; noise is added to it per condition.
+      std::vector<speech::Audio> clean;
+      for (std::size_t k = 0; k < items.size(); ++k) {
+        const fs::path raw = audio_dir / "raw.wav";
+        const fs::path wav = audio_dir / (voice + "_" + std::to_string(speed) + "_" +
+                                          std::to_string(k) + ".wav");
+        if (!RunProgram({"espeak-ng", "-v", voice, "-s", std::to_string(speed), "-w", raw.string(),
+                         items[k].text}) ||
+            !RunProgram({"sox", raw.string(), "-r", "16000", "-c", "1", "-b", "16", wav.string(),
+                         "pad", "0.3", "0.3"})) {
+          std::cerr << "rad asr evaluate: espeak-ng or sox failed on \"" << items[k].text
+                    << "\" (voice " << voice << ")\n";
+          return 2;
+        }
+        clean.push_back(speech::ReadWav(wav.string()));
+      }
+      for (const std::string& noise : o.noise) {
+        const bool is_clean = noise == "clean";
+        const double snr = is_clean ? 0.0 : std::stod(noise);
+        std::size_t errors = 0, words = 0, right = 0, safety = 0, safety_heard = 0, others = 0,
+                    false_halts = 0;
+        double audio_s = 0.0, decode_s = 0.0;
+        for (std::size_t k = 0; k < items.size(); ++k) {
+          speech::Audio a = clean[k];
+          if (!is_clean) AddNoise(&a.samples, snr, 1000 + k);
+          const speech::Transcript t = asr.Transcribe(a);
+          const Decision d = Decide(nlu, t);
+          const std::vector<std::string> ref = Tokens(items[k].text);
+          errors += EditDistance(ref, Tokens(t.text));
+          words += ref.size();
+          right += d.intent == items[k].intent ? 1 : 0;
+          if (items[k].safety) {
+            ++safety;
+            safety_heard += d.halt ? 1 : 0;
+          } else {
+            ++others;
+            false_halts += d.halt ? 1 : 0;
+          }
+          audio_s += t.audio_s;
+          decode_s += t.decode_s;
+          nlohmann::ordered_json j = TurnJson(a.source, t, d);
+          j["voice"] = voice;
+          j["speed_wpm"] = speed;
+          j["snr_db"] = is_clean ? nlohmann::ordered_json("clean") : nlohmann::ordered_json(snr);
+          j["reference"] = items[k].text;
+          j["expected_intent"] = items[k].intent;
+          turns << j.dump() << "\n";
+        }
+        const double wer = static_cast<double>(errors) / std::max<std::size_t>(1, words);
+        const double accuracy = static_cast<double>(right) / std::max<std::size_t>(1, items.size());
+        const double recall =
+            safety == 0 ? 1.0 : static_cast<double>(safety_heard) / static_cast<double>(safety);
+        const double false_rate =
+            others == 0 ? 0.0 : static_cast<double>(false_halts) / static_cast<double>(others);
+        const double rtf = decode_s > 0.0 ? audio_s / decode_s : 0.0;
+        char line[256];
+        std::snprintf(line, sizeof(line), "| %s | %d | %s | %.3f | %.3f | %.3f (%zu/%zu) | %.3f | %.1fx |",
+                      voice.c_str(), speed, noise.c_str(), wer, accuracy, recall, safety_heard,
+                      safety, false_rate, rtf);
+        std::cout << line << "\n" << std::flush;
+        conditions.push_back({{"voice", voice},
+                              {"speed_wpm", speed},
+                              {"snr_db", is_clean ? nlohmann::ordered_json("clean")
+                                                  : nlohmann::ordered_json(snr)},
+                              {"wer", wer},
+                              {"intent_accuracy", accuracy},
+                              {"safety_recall", recall},
+                              {"safety_utterances", safety},
+                              {"false_halt_rate", false_rate},
+                              {"real_time_factor", rtf}});
+      }
+    }
+  }
+  report["conditions"] = conditions;
+  std::ofstream(out / "evaluation.json") << report.dump(2) << "\n";
+  std::cout << "Outputs in " << out.string() << " (evaluation.json, turns.jsonl, audio/)\n";
+  return 0;
+}
+
+#else
+
+int NoSpeech() {
+  std::cerr << "rad asr: this build has no speech recognition (PocketSphinx was not found when it "
+               "was configured: install libpocketsphinx-dev and pocketsphinx-en-us, then "
+               "reconfigure)\n";
+  return 2;
+}
+int RunTranscribe(const AsrOptions&) { return NoSpeech(); }
+int RunEvaluate(const AsrOptions&) { return NoSpeech(); }
+
+#endif
+
+}  // namespace
+
+void AddAsrCommands(CLI::App& app, Handler* handler) {
+  auto o = std::make_shared<AsrOptions>();
+  CLI::App* asr = app.add_subcommand("asr", "Speech in front of the chatbot (offline, PocketSphinx)");
+  asr->require_subcommand(1);
+  CLI::App* transcribe = asr->add_subcommand(
+      "transcribe", "Transcribe WAV files (16 kHz mono 16-bit) and read their intent, as JSON lines");
+  transcribe->add_option("files", o->files, "WAV files")->required();
+  CLI::App* evaluate = asr->add_subcommand(
+      "evaluate",
+      "Speak the chatbot's test utterances with espeak-ng, add noise, and report word error rate, "
+      "intent accuracy and safety-word recall per condition");
+  evaluate->add_option("--test", o->test_file, "Rasa NLU test file (default: <dialogue>/test_nlu.yml)")
+      ->check(CLI::ExistingFile);
+  evaluate->add_option("--out", o->out_dir, "Output folder")->capture_default_str();
+  evaluate->add_option("--voices", o->voices, "espeak-ng voices")->delimiter(',')->capture_default_str();
+  evaluate->add_option("--speeds", o->speeds, "espeak-ng speeds [words per minute]")
+      ->delimiter(',')
+      ->check(CLI::Range(80, 450))
+      ->capture_default_str();
+  evaluate->add_option("--noise", o->noise, "Conditions: clean, or a signal-to-noise ratio [dB]")
+      ->delimiter(',')
+      ->check([](const std::string& v) -> std::string {
+        if (v == "clean") return {};
+        try {
+          std::size_t used = 0;
+          const double d = std::stod(v, &used);
+          if (used == v.size() && std::isfinite(d) && d >= -20 && d <= 80) return {};
+        } catch (const std::exception&) {
+        }
+        return "'" + v + "' is neither clean nor an SNR in [-20, 80] dB";
+      })
+      ->capture_default_str();
+  evaluate->add_option("--max-utterances", o->max_utterances, "Use only the first N (0: all)")
+      ->check(CLI::NonNegativeNumber);
+  for (CLI::App* c : {transcribe, evaluate}) {
+    c->add_option("--dialogue", o->dialogue_dir, "Folder with nlu.yml, domain.yml, config.yml")
+        ->capture_default_str();
+    c->add_option("--language-weight", o->language_weight, "PocketSphinx's -lw")
+        ->check(CLI::Range(0.5, 30.0))
+        ->capture_default_str();
+    c->add_option("--decoder-option", o->decoder_options,
+                  "A PocketSphinx option for the transcribing decoder, KEY=VALUE (-beam=1e-60); "
+                  "repeat for more")
+        ->allow_extra_args(false)
+        ->check([](const std::string& v) {
+          return v.find('=') == std::string::npos ? std::string("expected KEY=VALUE")
+                                                  : std::string();
+        });
+    c->add_option("--keyword-threshold", o->keyword_threshold,
+                  "The safety-word spotter's threshold (lower: hears more, false alarms more)")
+        ->check(CLI::Range(1e-60, 1.0))
+        ->capture_default_str();
+  }
+  transcribe->callback([o, handler] { *handler = [o] { return RunTranscribe(*o); }; });
+  evaluate->callback([o, handler] { *handler = [o] { return RunEvaluate(*o); }; });
+}
+
+}  // namespace rad::app

@@ -1,0 +1,99 @@
+// The recognizer with Debian's en-us model and the chatbot's own domain model: silence says
+// nothing, the domain model is well formed and keeps to the dictionary, and the safety words
+// spoken by espeak-ng are heard (by the keyword spotter or in the transcript).
+#include "rad/speech/recognizer.h"
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <sstream>
+#include <string>
+
+#include "rad/dialogue/safety_guard.h"
+#include "rad/dialogue/text.h"
+#include "rad/dialogue/training_data.h"
+
+namespace rad::speech {
+namespace {
+
+namespace fs = std::filesystem;
+
+const dialogue::DialogueData& Data() {
+  static const dialogue::DialogueData data =
+      dialogue::LoadDialogueData(std::string(RAD_MODELS_DIR) + "/dialogue");
+  return data;
+}
+
+Recognizer& Asr() {
+  static Recognizer asr(Data().nlu);
+  return asr;
+}
+
+// `text` spoken by espeak-ng at 16 kHz with 0.3 s of silence either side, or nullopt when
+// espeak-ng or sox is not installed.
+std::optional<Audio> Speak(const std::string& text) {
+  const fs::path dir = fs::path(::testing::TempDir());
+  const std::string raw = (dir / "speak_raw.wav").string();
+  const std::string wav = (dir / "speak.wav").string();
+  auto run = [](std::vector<std::string> argv) {
+    const pid_t pid = ::fork();
+    if (pid == 0) {
+      std::vector<char*> args;
+      for (std::string& a : argv) args.push_back(a.data());
+      args.push_back(nullptr);
+      ::execvp(args[0], args.data());
+      ::_exit(127);
+    }
+    int status = 0;
+    ::waitpid(pid, &status, 0);
+    return WIFEXITED(status) && WEXITSTATUS(status) == 0;
+  };
+  if (!run({"espeak-ng", "-w", raw, text}) ||
+      !run({"sox", raw, "-r", "16000", "-c", "1", "-b", "16", wav, "pad", "0.3", "0.3"})) {
+    return std::nullopt;
+  }
+  return ReadWav(wav);
+}
+
+TEST(Recognizer, SilenceSaysNothing) {
+  Audio silence;
+  silence.samples.assign(kSampleRateHz, 0);  // 1 s
+  const Transcript t = Asr().Transcribe(silence);
+  EXPECT_EQ(t.text, "");
+  EXPECT_TRUE(t.safety_words.empty());
+  EXPECT_DOUBLE_EQ(t.audio_s, 1.0);
+  EXPECT_EQ(Asr().Transcribe(Audio{}).text, "");
+}
+
+TEST(Recognizer, TheDomainModelKeepsToTheDictionary) {
+  const std::string arpa = DomainArpa({"please stop now", "stop xyzzy please"}, {"please", "stop", "now"});
+  EXPECT_NE(arpa.find("ngram 1=5"), std::string::npos) << arpa;  // <s> </s> please stop now
+  EXPECT_NE(arpa.find(" stop please"), std::string::npos) << arpa;  // xyzzy dropped between them
+  EXPECT_EQ(arpa.find("xyzzy"), std::string::npos);
+  EXPECT_NE(arpa.find("\\end\\"), std::string::npos);
+  // The spotter listens for the guard's own cues.
+  const auto& phrases = Asr().safety_phrases();
+  for (const char* w : {"stop", "hurts", "pain", "wait", "abort"}) {
+    EXPECT_NE(std::find(phrases.begin(), phrases.end(), w), phrases.end()) << w;
+  }
+}
+
+TEST(Recognizer, HearsTheSafetyWords) {
+  for (const std::string text : {"stop", "stop the robot", "that hurts", "ouch it hurts",
+                                 "please stop"}) {
+    const std::optional<Audio> a = Speak(text);
+    if (!a) GTEST_SKIP() << "espeak-ng and sox are needed (scripts/setup.sh installs them)";
+    const Transcript t = Asr().Transcribe(*a);
+    const bool heard =
+        !t.safety_words.empty() || dialogue::FindCues(dialogue::Normalise(t.text)).any();
+    EXPECT_TRUE(heard) << "\"" << text << "\" heard as \"" << t.text << "\"";
+    EXPECT_GT(t.decode_s, 0.0);
+  }
+}
+
+}  // namespace
+}  // namespace rad::speech
