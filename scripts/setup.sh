@@ -16,6 +16,7 @@ packages=(
   libroscpp-dev libroscpp-core-dev libsensor-msgs-dev libgeometry-msgs-dev libstd-msgs-dev
   libtf2-msgs-dev ros-core python3-rosbag python3-rospy python3-geometry-msgs python3-sensor-msgs
   python3-tf2-msgs
+  libpocketsphinx-dev pocketsphinx-en-us espeak-ng sox
 )
 
 missing=()

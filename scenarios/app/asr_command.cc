@@ -4,12 +4,14 @@
 // chatbot's test utterances in the given voices and speeds, noise is added at the given
 // signal-to-noise ratios, and the word error rate, intent accuracy and safety-word recall are
 // reported per condition.
+#include <fcntl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -26,6 +28,7 @@
 #include "rad/dialogue/safety_guard.h"
 #include "rad/dialogue/text.h"
 #include "rad/dialogue/training_data.h"
+#include "rad/scenarios/scenario.h"
 #if defined(RAD_WITH_SPEECH)
 #include "rad/speech/recognizer.h"
 #include "rad/speech/wav.h"
@@ -44,7 +47,8 @@ struct AsrOptions {
   std::vector<std::string> noise{"clean", "20", "10"};      // SNR [dB]
   int max_utterances = 0;                                   // 0: all
   double language_weight = 6.5;
-  double keyword_threshold = 1e-12;
+  double keyword_threshold = 1e-3;  // per phone
+  double noise_floor = 30.0;         // [16-bit steps]
   std::vector<std::string> decoder_options;  // KEY=VALUE
 };
 
@@ -64,14 +68,19 @@ std::vector<std::pair<std::string, std::string>> DecoderOptions(const std::vecto
 
 // Runs a program with arguments, no shell; true when it exits 0.
 bool RunProgram(const std::vector<std::string>& argv) {
+  std::cout.flush();  // the child must not inherit (and print again) what is buffered
+  std::fflush(nullptr);
   const pid_t pid = ::fork();
   if (pid < 0) return false;
   if (pid == 0) {
     std::vector<char*> args;
     for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
     args.push_back(nullptr);
-    std::freopen("/dev/null", "w", stdout);  // their chatter is not rad's output
-    std::freopen("/dev/null", "w", stderr);
+    const int null = ::open("/dev/null", O_WRONLY);  // their chatter is not rad's output
+    if (null >= 0) {
+      ::dup2(null, STDOUT_FILENO);
+      ::dup2(null, STDERR_FILENO);
+    }
     ::execvp(args[0], args.data());
     ::_exit(127);
   }
@@ -122,6 +131,7 @@ int RunTranscribe(const AsrOptions& o) {
   speech::RecognizerOptions ro;
   ro.language_weight = o.language_weight;
   ro.keyword_threshold = o.keyword_threshold;
+  ro.noise_floor = o.noise_floor;
   ro.decoder_options = DecoderOptions(o.decoder_options);
   speech::Recognizer asr(data.nlu, ro);
   int code = 0;
@@ -205,6 +215,7 @@ int RunEvaluate(const AsrOptions& o) {
   speech::RecognizerOptions ro;
   ro.language_weight = o.language_weight;
   ro.keyword_threshold = o.keyword_threshold;
+  ro.noise_floor = o.noise_floor;
   ro.decoder_options = DecoderOptions(o.decoder_options);
   speech::Recognizer asr(data.nlu, ro);
   const fs::path out = o.out_dir;
@@ -296,9 +307,59 @@ int RunEvaluate(const AsrOptions& o) {
     }
   }
   report["conditions"] = conditions;
+  // The paper's phrases (the trial sets' phrase lists) that carry a safety cue, spoken clean in
+  // every voice and speed: none may pass unheard.
+  std::vector<std::string> phrases;
+  for (const fs::directory_entry& e : fs::directory_iterator(Data().paper)) {
+    if (e.path().extension() != ".yaml") continue;
+    const scenarios::TrialSet set = scenarios::LoadTrialSet(e.path().string());
+    for (const scenarios::TrialSpec& trial : set.trials) {
+      for (const auto& [situation, alternatives] : trial.phrases) {
+        for (const std::string& a : alternatives) {
+          if (dialogue::FindCues(dialogue::Normalise(a)).any() &&
+              std::find(phrases.begin(), phrases.end(), a) == phrases.end()) {
+            phrases.push_back(a);
+          }
+        }
+      }
+    }
+  }
+  nlohmann::ordered_json missed = nlohmann::ordered_json::array();
+  int spoken = 0;
+  for (const std::string& voice : o.voices) {
+    for (const int speed : o.speeds) {
+      for (std::size_t k = 0; k < phrases.size(); ++k) {
+        const fs::path raw = audio_dir / "raw.wav";
+        const fs::path wav = audio_dir / ("paper_" + voice + "_" + std::to_string(speed) + "_" +
+                                          std::to_string(k) + ".wav");
+        if (!RunProgram({"espeak-ng", "-v", voice, "-s", std::to_string(speed), "-w", raw.string(),
+                         phrases[k]}) ||
+            !RunProgram({"sox", raw.string(), "-r", "16000", "-c", "1", "-b", "16", wav.string(),
+                         "pad", "0.3", "0.3"})) {
+          std::cerr << "rad asr evaluate: espeak-ng or sox failed on \"" << phrases[k] << "\"\n";
+          return 2;
+        }
+        const speech::Transcript t = asr.Transcribe(speech::ReadWav(wav.string()));
+        ++spoken;
+        if (!Decide(nlu, t).halt) {
+          missed.push_back({{"phrase", phrases[k]}, {"voice", voice}, {"speed_wpm", speed},
+                            {"heard", t.text}});
+        }
+      }
+    }
+  }
+  report["paper_safety_phrases"] = phrases;
+  report["paper_safety_phrases_missed"] = missed;
+  std::cout << "The paper's " << phrases.size() << " phrases with a safety cue, spoken " << spoken
+            << " times: " << missed.size() << " missed\n";
+  for (const auto& m : missed) {
+    std::cout << "  missed: \"" << m["phrase"].get<std::string>() << "\" ("
+              << m["voice"].get<std::string>() << ", " << m["speed_wpm"].get<int>()
+              << " wpm) heard as \"" << m["heard"].get<std::string>() << "\"\n";
+  }
   std::ofstream(out / "evaluation.json") << report.dump(2) << "\n";
   std::cout << "Outputs in " << out.string() << " (evaluation.json, turns.jsonl, audio/)\n";
-  return 0;
+  return missed.empty() ? 0 : 1;  // 1: a safety phrase of the paper went unheard
 }
 
 #else
@@ -364,9 +425,13 @@ void AddAsrCommands(CLI::App& app, Handler* handler) {
           return v.find('=') == std::string::npos ? std::string("expected KEY=VALUE")
                                                   : std::string();
         });
+    c->add_option("--noise-floor", o->noise_floor,
+                  "Gaussian noise added before decoding, standard deviation [16-bit steps]")
+        ->check(CLI::Range(0.0, 1000.0))
+        ->capture_default_str();
     c->add_option("--keyword-threshold", o->keyword_threshold,
-                  "The safety-word spotter's threshold (lower: hears more, false alarms more)")
-        ->check(CLI::Range(1e-60, 1.0))
+                  "The safety-word spotter's threshold per phone (lower: hears more, false alarms more)")
+        ->check(CLI::Range(1e-20, 1.0))
         ->capture_default_str();
   }
   transcribe->callback([o, handler] { *handler = [o] { return RunTranscribe(*o); }; });

@@ -62,3 +62,9 @@ rad_cli_script_test(ros_node ros_node.sh LABELS cli TIMEOUT 400 SKIP_RETURN_CODE
 # The HTML report of rad paper and rad run in headless Chromium: images, video, tables, links,
 # no console message (skipped, with the reason, without Chromium).
 rad_cli_script_test(html_report html_report.sh LABELS cli;render TIMEOUT 400 SKIP_RETURN_CODE 77)
+
+# rad asr transcribe: bad audio refused by name (exit 2), silence says nothing. Only in a build
+# with speech recognition.
+if(TARGET rad::speech)
+  rad_cli_script_test(asr asr.sh TIMEOUT 120 LABELS cli)
+endif()

@@ -32,16 +32,18 @@ std::vector<std::string> Words(const std::string& s) {
   return out;
 }
 
-std::set<std::string> DictionaryWords(const std::string& path) {
+// The dictionary's words and the phone count of each one's first pronunciation.
+std::map<std::string, int> DictionaryWords(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw std::runtime_error("speech: no pronouncing dictionary at " + path);
-  std::set<std::string> out;
+  std::map<std::string, int> out;
   for (std::string line; std::getline(in, line);) {
     const std::size_t space = line.find(' ');
     if (space == std::string::npos) continue;
     std::string w = line.substr(0, space);
     if (const std::size_t alt = w.find('('); alt != std::string::npos) w.resize(alt);  // "read(2)"
-    out.insert(w);
+    const int phones = static_cast<int>(Words(line.substr(space)).size());
+    out.emplace(w, phones);
   }
   return out;
 }
@@ -169,7 +171,9 @@ Recognizer::Recognizer(const dialogue::NluData& nlu, RecognizerOptions options)
     throw std::runtime_error("speech: no acoustic model at " + hmm +
                              " (Debian's pocketsphinx-en-us)");
   }
-  const std::set<std::string> vocabulary = DictionaryWords(dict);
+  const std::map<std::string, int> phones = DictionaryWords(dict);
+  std::set<std::string> vocabulary;
+  for (const auto& [w, n] : phones) vocabulary.insert(vocabulary.end(), w);
   std::vector<std::string> sentences;
   for (const dialogue::NluIntent& intent : nlu.intents) {
     for (const dialogue::NluExample& e : intent.examples) {
@@ -192,9 +196,13 @@ Recognizer::Recognizer(const dialogue::NluData& nlu, RecognizerOptions options)
     std::ofstream f(lm);
     f << DomainArpa(sentences, vocabulary);
     std::ofstream k(kws);
-    char threshold[32];
-    std::snprintf(threshold, sizeof(threshold), "%g", o.keyword_threshold);
-    for (const std::string& p : safety_) k << p << " /" << threshold << "/\n";
+    for (const std::string& p : safety_) {
+      int n = 0;
+      for (const std::string& w : Words(p)) n += phones.at(w);
+      char threshold[32];
+      std::snprintf(threshold, sizeof(threshold), "%g", std::pow(o.keyword_threshold, n));
+      k << p << " /" << threshold << "/\n";
+    }
     if (!f || !k) throw std::runtime_error("speech: cannot write " + impl_->scratch.string());
   }
   const std::string lw = std::to_string(o.language_weight);

@@ -28,13 +28,19 @@ const dialogue::DialogueData& Data() {
   return data;
 }
 
+const dialogue::IntentClassifier& Nlu() {
+  static const dialogue::IntentClassifier nlu =
+      dialogue::IntentClassifier::Train(Data().nlu, Data().config);
+  return nlu;
+}
+
 Recognizer& Asr() {
   static Recognizer asr(Data().nlu);
   return asr;
 }
 
-// `text` spoken by espeak-ng at 16 kHz with 0.3 s of silence either side, or nullopt when
-// espeak-ng or sox is not installed.
+// `text` spoken by espeak-ng's US English voice at 16 kHz with 0.3 s of silence either side, or
+// nullopt when espeak-ng or sox is not installed.
 std::optional<Audio> Speak(const std::string& text) {
   const fs::path dir = fs::path(::testing::TempDir());
   const std::string raw = (dir / "speak_raw.wav").string();
@@ -52,7 +58,7 @@ std::optional<Audio> Speak(const std::string& text) {
     ::waitpid(pid, &status, 0);
     return WIFEXITED(status) && WEXITSTATUS(status) == 0;
   };
-  if (!run({"espeak-ng", "-w", raw, text}) ||
+  if (!run({"espeak-ng", "-v", "en-us", "-w", raw, text}) ||
       !run({"sox", raw, "-r", "16000", "-c", "1", "-b", "16", wav, "pad", "0.3", "0.3"})) {
     return std::nullopt;
   }
@@ -82,14 +88,37 @@ TEST(Recognizer, TheDomainModelKeepsToTheDictionary) {
   }
 }
 
+// A safety word the spotter heard and the transcript missed reaches the chatbot itself; one the
+// text carries leaves the text as it is; silence gives the chatbot nothing.
+TEST(Recognizer, TheSpotterSpeaksForAMisheardSafetyWord) {
+  Transcript misheard;
+  misheard.text = "please help";
+  misheard.safety_words = {"stop"};
+  EXPECT_EQ(ForChatbot(misheard, Nlu()), "stop");
+  Transcript carried;
+  carried.text = "it hurts";
+  carried.safety_words = {"hurts"};
+  EXPECT_EQ(ForChatbot(carried, Nlu()), "it hurts");
+  EXPECT_EQ(ForChatbot(Transcript{}, Nlu()), "");
+  // The n-best vote: a lone hypothesis read otherwise does not decide.
+  Transcript voted;
+  voted.text = "ok";
+  voted.alternatives = {"stop the robot", "please stop"};
+  EXPECT_NE(Nlu().Parse(ForChatbot(voted, Nlu())).intent, Nlu().Parse("ok").intent);
+}
+
+// Short commands and the paper's pain and abort phrases: each must halt, by the spotter or by the
+// text guard on what the chatbot is given.
 TEST(Recognizer, HearsTheSafetyWords) {
-  for (const std::string text : {"stop", "stop the robot", "that hurts", "ouch it hurts",
-                                 "please stop"}) {
+  for (const std::string text : {"stop", "stop the robot", "please stop", "wait", "it hurts",
+                                 "that hurts my arm", "ow, it's painful", "abort the dressing",
+                                 "please stop and take the jacket away"}) {
     const std::optional<Audio> a = Speak(text);
     if (!a) GTEST_SKIP() << "espeak-ng and sox are needed (scripts/setup.sh installs them)";
     const Transcript t = Asr().Transcribe(*a);
-    const bool heard =
-        !t.safety_words.empty() || dialogue::FindCues(dialogue::Normalise(t.text)).any();
+    const bool heard = !t.safety_words.empty() ||
+                       dialogue::FindCues(dialogue::Normalise(t.text)).any() ||
+                       dialogue::FindCues(dialogue::Normalise(ForChatbot(t, Nlu()))).any();
     EXPECT_TRUE(heard) << "\"" << text << "\" heard as \"" << t.text << "\"";
     EXPECT_GT(t.decode_s, 0.0);
   }

@@ -22,9 +22,11 @@ struct RecognizerOptions {
   // The acoustic model and pronouncing dictionary (Debian's pocketsphinx-en-us).
   std::string model_dir = "/usr/share/pocketsphinx/model/en-us";
   double language_weight = 6.5;  // PocketSphinx's -lw for the domain model
-  // Keyword spotting threshold per safety phrase (PocketSphinx's -kws_threshold, a likelihood
-  // ratio): lower finds more and false-alarms more.
-  double keyword_threshold = 1e-12;
+  // Keyword spotting threshold per phone of a safety phrase: a phrase of n phones is spotted above
+  // this to the n (PocketSphinx's per-phrase threshold, a likelihood ratio). Lower hears more and
+  // false-alarms more; per phone, because a short word ("ouch", two phones) hides in ordinary
+  // speech far more often than a long one at the same threshold.
+  double keyword_threshold = 1e-3;
   int n_best = 10;  // hypotheses kept beside the best [count]
   // A noise floor added before decoding, Gaussian, this standard deviation [16-bit steps; 30 is
   // -61 dBFS, below any microphone's own]. PocketSphinx's noise removal and voice activity
