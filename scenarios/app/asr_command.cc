@@ -74,6 +74,7 @@ bool RunProgram(const std::vector<std::string>& argv) {
   if (pid < 0) return false;
   if (pid == 0) {
     std::vector<char*> args;
+    args.reserve(argv.size() + 1);
     for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
     args.push_back(nullptr);
     const int null = ::open("/dev/null", O_WRONLY);  // their chatter is not rad's output

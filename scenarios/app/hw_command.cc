@@ -38,6 +38,9 @@
 #include "rad/runner/trial_runner.h"
 #include "rad/verification/monitor.h"
 #endif
+#if defined(RAD_HW_WITH_FRANKA) && defined(RAD_WITH_SPEECH)
+#include "rad/speech/recognizer.h"
+#endif
 
 namespace rad::app {
 namespace {
@@ -273,6 +276,9 @@ int RunServedSession(const HwArgs& a) {
   runner::RunOptions options;
   options.models_dir = Data().models;
   options.out_dir = a.out_dir;
+#if defined(RAD_WITH_SPEECH)
+  options.listen = speech::MakeReplayListener(models->dialogue.nlu, models->classifier);
+#endif
   std::cout << "Trial " << set.name << "/" << trial->id
             << " started: the simulated participant speaks for themselves.\n";
   const runner::TrialResult result = runner::RunServedTrial(

@@ -17,6 +17,9 @@
 #ifdef RAD_HAVE_ROS
 #include "rad/ros/trial_bag.h"
 #endif
+#if defined(RAD_WITH_SPEECH)
+#include "rad/speech/recognizer.h"
+#endif
 
 namespace rad::app {
 namespace {
@@ -166,6 +169,10 @@ int RunAndReport(const std::vector<std::string>& files, const RunArgs& a,
   options.max_trials_per_set = a.max_trials;
   options.progress = !a.quiet;
   const auto models = runner::SharedModels::Load(Data().models, a.properties);
+#if defined(RAD_WITH_SPEECH)
+  // Recorded phrases ("audio:FILE") go through speech recognition.
+  options.run.listen = speech::MakeReplayListener(models->dialogue.nlu, models->classifier);
+#endif
   if (a.rosbag) {
 #ifdef RAD_HAVE_ROS
     options.run.extra_output = [models](const std::filesystem::path& dir,

@@ -41,7 +41,7 @@ std::string SimulatedParticipant::Type(const std::string& situation) {
   std::string text = alternatives[std::min(
       alternatives.size() - 1, static_cast<std::size_t>(Uniform() * alternatives.size()))];
   const double p = trial_.participant.typo_probability;
-  if (p <= 0.0) return text;
+  if (p <= 0.0 || IsAudioPhrase(text)) return text;  // a recording has no typos
   // Per word, with probability p, two neighbouring letters trade places.
   std::size_t start = 0;
   while (start < text.size()) {
@@ -70,8 +70,10 @@ double SimulatedParticipant::Say(double at_s, const std::string& situation, bool
   a.situation = situation;
   a.text = Type(situation);
   const auto& p = trial_.participant;
-  a.time_s = at_s + (after_reaction ? p.reaction_delay_s : 0.0) +
-             static_cast<double>(a.text.size()) / p.typing_speed_cps;
+  // A recording is said, not typed: it goes once the person has reacted.
+  const double typing_s =
+      IsAudioPhrase(a.text) ? 0.0 : static_cast<double>(a.text.size()) / p.typing_speed_cps;
+  a.time_s = at_s + (after_reaction ? p.reaction_delay_s : 0.0) + typing_s;
   const double sent_s = a.time_s;
   Schedule(std::move(a));
   return sent_s;

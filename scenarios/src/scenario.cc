@@ -2,6 +2,7 @@
 // and writing it back resolved.
 #include "rad/scenarios/scenario.h"
 
+#include <filesystem>
 #include <set>
 #include <string>
 #include <utility>
@@ -72,7 +73,32 @@ TrialSet ParseTrialSet(const std::string& text, const std::string& source_name) 
   return ParseTrialSet(LoadYamlString(text, source_name), source_name);
 }
 
-TrialSet LoadTrialSet(const std::string& path) { return ParseTrialSet(LoadYamlFile(path), path); }
+bool IsAudioPhrase(std::string_view phrase) { return phrase.starts_with(kAudioPhrasePrefix); }
+
+std::string AudioPhrasePath(std::string_view phrase, const std::string& scenario_file) {
+  const std::filesystem::path file(std::string(phrase.substr(kAudioPhrasePrefix.size())));
+  if (file.is_absolute() || scenario_file.empty()) return file.string();
+  return (std::filesystem::path(scenario_file).parent_path() / file).string();
+}
+
+TrialSet LoadTrialSet(const std::string& path) {
+  TrialSet set = ParseTrialSet(LoadYamlFile(path), path);
+  // A recording the participant would say must be there before any trial runs.
+  for (const TrialSpec& t : set.trials) {
+    for (const auto& [situation, alternatives] : t.phrases) {
+      for (const std::string& a : alternatives) {
+        if (!IsAudioPhrase(a)) continue;
+        const std::string wav = AudioPhrasePath(a, path);
+        if (a.size() == kAudioPhrasePrefix.size() || !std::filesystem::is_regular_file(wav)) {
+          throw ConfigError(path, 0, 0,
+                            "trial '" + t.id + "', phrase '" + situation + "': no recording at '" +
+                                wav + "'");
+        }
+      }
+    }
+  }
+  return set;
+}
 
 YAML::Node ToYaml(const TrialSet& set) {
   YAML::Node n;

@@ -139,13 +139,26 @@ std::string Understood(const Transcript& t, const dialogue::IntentClassifier& nl
 }
 
 std::string ForChatbot(const Transcript& t, const dialogue::IntentClassifier& nlu) {
-  const std::string understood = Understood(t, nlu);
+  std::string understood = Understood(t, nlu);
   if (t.safety_words.empty() || dialogue::FindCues(dialogue::Normalise(understood)).any()) {
     return understood;
   }
   std::string spotted;
   for (const std::string& w : t.safety_words) spotted += (spotted.empty() ? "" : " ") + w;
   return spotted;
+}
+
+std::function<std::string(const std::string&, dialogue::Heard*)> MakeReplayListener(
+    const dialogue::NluData& nlu, const dialogue::IntentClassifier& classifier,
+    const RecognizerOptions& options) {
+  return [&nlu, &classifier, options](const std::string& wav, dialogue::Heard* heard) {
+    // One recognizer per thread: a decoder is not shared.
+    thread_local std::unique_ptr<Recognizer> asr;
+    if (!asr) asr = std::make_unique<Recognizer>(nlu, options);
+    const Transcript t = asr->Transcribe(ReadWav(wav));
+    *heard = {wav, t.text, t.confidence, t.safety_words};
+    return ForChatbot(t, classifier);
+  };
 }
 
 struct Recognizer::Impl {

@@ -126,8 +126,9 @@ PersonLink::PersonLink(const std::string& host, std::uint16_t port, double timeo
     fd_ = -1;
     if (std::chrono::steady_clock::now() >= deadline) {
       ::freeaddrinfo(found);
-      throw std::runtime_error("person link: nothing answers at " + where + " (" + why +
-                               "); is `rad sim serve --scenario ...` running there?");
+      std::string message = "person link: nothing answers at " + where;
+      message += " (" + why + "); is `rad sim serve --scenario ...` running there?";
+      throw std::runtime_error(message);
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
   }
@@ -214,7 +215,7 @@ bool PersonLink::TakeLine(const std::string& line, std::vector<Said>* said, Worl
   const std::string type = StringOr(j, "type", "");
   if (type == "say" && j.contains("text") && j["text"].is_string()) {
     said->push_back({NumberOr(j, "time_s", 0.0), j["text"].get<std::string>(),
-                     StringOr(j, "felt", "")});
+                     StringOr(j, "felt", ""), StringOr(j, "audio", "")});
   } else if (type == "world") {
     World w;
     w.valid = true;
@@ -376,9 +377,25 @@ TrialResult RunServedTrial(const scenarios::TrialSet& set, const scenarios::Tria
 
           }
           for (const PersonLink::Said& s : said) {
-            record.chat.push_back({now_s, "participant", s.text, s.felt});
-            say(Stamped(now_s, "participant", s.text));
-            const dialogue::Turn turn = chat.OnUserText(now_s, s.text);
+            std::string text = s.text;
+            dialogue::Heard heard;
+            if (!s.audio.empty()) {  // a recording: heard here, as the replay hears it
+              if (!options.listen) {
+                say("a recorded phrase (" + s.audio + ") went unheard: no speech recognition");
+                continue;
+              }
+              try {
+                text = options.listen(s.audio, &heard);
+              } catch (const std::exception& e) {
+                say(std::string("a recorded phrase went unheard: ") + e.what());
+                continue;
+              }
+              if (text.empty()) continue;  // silence
+            }
+            record.chat.push_back({now_s, "participant", text, s.felt});
+            say(Stamped(now_s, "participant", text));
+            const dialogue::Turn turn = s.audio.empty() ? chat.OnUserText(now_s, text)
+                                                        : chat.OnUserSpeech(now_s, text, heard);
             if (!turn.reply.empty()) robot_says(now_s, {turn.reply});
           }
           if (!limit_hit && now_s >= trial.time_limit_s) {

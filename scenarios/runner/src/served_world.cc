@@ -35,10 +35,10 @@ nlohmann::json Num(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlo
 }  // namespace
 
 ServedWorld::ServedWorld(const scenarios::TrialSet& set, const scenarios::TrialSpec& trial,
-                         ServedWorldOptions options)
+                         const ServedWorldOptions& options)
     : set_name_(set.name),
       trial_(trial),
-      options_(std::move(options)),
+      options_(options),
       sim_(BuildSimConfig(set, trial, options_.models_dir)) {
   person_ = MakeSimulatedPerson(trial_, SegmentLengths(sim_.config()));
 }
@@ -97,6 +97,10 @@ void ServedWorld::PersonPeriod(double sim_time_s) {
         }
         if (silent || !connected_) break;
         nlohmann::json j = {{"type", "say"}, {"time_s", RoundToTick(time_s)}, {"text", a.text}};
+        if (scenarios::IsAudioPhrase(a.text)) {  // a recording: the driver transcribes it
+          j["text"] = "";
+          j["audio"] = scenarios::AudioPhrasePath(a.text, trial_.source_file);
+        }
         if (!a.cause.empty()) j["felt"] = a.cause;
         outbox_.push_back(j.dump());
         break;

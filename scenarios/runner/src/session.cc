@@ -175,6 +175,16 @@ Session::Session(const scenarios::TrialSet& set, const scenarios::TrialSpec& tri
                           " snags; a session takes at most " + std::to_string(kMaxSnags));
   }
   if (!person_) person_ = std::make_unique<SimulatedPerson>(trial_, SegmentLengths(sim_.config()));
+  for (const auto& [situation, alternatives] : trial_.phrases) {
+    for (const std::string& a : alternatives) {
+      if (scenarios::IsAudioPhrase(a) && !options_.listen) {
+        throw ConfigError(set.source_file, 0, 0,
+                          "trial '" + trial_.id + "', phrase '" + situation +
+                              "' is a recording, and this run has no speech recognition (a build "
+                              "with PocketSphinx transcribes it)");
+      }
+    }
+  }
 }
 
 Session::~Session() = default;
@@ -335,7 +345,15 @@ void Session::Converse(double time_s) {
   for (const ParticipantAction& a : person_->Poll(t)) {
     switch (a.kind) {
       case ParticipantAction::Kind::kSay:
-        Say(t, a.text, a.cause);
+        if (scenarios::IsAudioPhrase(a.text)) {
+          // Spoken: what the recognizer heard goes to the chatbot; silence says nothing.
+          dialogue::Heard heard;
+          const std::string text =
+              options_.listen(scenarios::AudioPhrasePath(a.text, trial_.source_file), &heard);
+          if (!text.empty()) Say(t, text, a.cause, &heard);
+        } else {
+          Say(t, a.text, a.cause);
+        }
         break;
       case ParticipantAction::Kind::kFreeSnag:
         commands_->Push({WorldCommand::Kind::kReleaseSnag, a.snag});

@@ -3,3 +3,9 @@
 rad_add_test(speech_test
   SOURCES wav_test.cc recognizer_test.cc
   LIBS rad::speech)
+# A replay whose participant speaks a recorded phrase.
+if(TARGET rad::runner)
+  rad_add_test(speech_replay_test
+    SOURCES speech_replay_test.cc
+    LIBS rad::speech rad::runner)
+endif()

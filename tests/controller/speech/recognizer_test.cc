@@ -23,15 +23,15 @@ namespace {
 namespace fs = std::filesystem;
 
 const dialogue::DialogueData& Data() {
-  static const dialogue::DialogueData data =
+  static const dialogue::DialogueData kData =
       dialogue::LoadDialogueData(std::string(RAD_MODELS_DIR) + "/dialogue");
-  return data;
+  return kData;
 }
 
 const dialogue::IntentClassifier& Nlu() {
-  static const dialogue::IntentClassifier nlu =
+  static const dialogue::IntentClassifier kNlu =
       dialogue::IntentClassifier::Train(Data().nlu, Data().config);
-  return nlu;
+  return kNlu;
 }
 
 Recognizer& Asr() {
@@ -49,6 +49,7 @@ std::optional<Audio> Speak(const std::string& text) {
     const pid_t pid = ::fork();
     if (pid == 0) {
       std::vector<char*> args;
+      args.reserve(argv.size() + 1);
       for (std::string& a : argv) args.push_back(a.data());
       args.push_back(nullptr);
       ::execvp(args[0], args.data());

@@ -154,6 +154,15 @@ struct ParticipantSpec {
 const std::vector<std::string>& PhraseKeys();
 using Phrases = std::map<std::string, std::vector<std::string>>;
 
+// A phrase alternative "audio:FILE" is a recording (a 16 kHz mono WAV, FILE relative to the
+// scenario file) the participant says instead of typing: after the reaction delay, with no
+// typing time and no typos; the replay transcribes it (runner::RunOptions::listen) and hands
+// the chatbot what was heard.
+inline constexpr std::string_view kAudioPhrasePrefix = "audio:";
+[[nodiscard]] bool IsAudioPhrase(std::string_view phrase);
+// The recording's path: FILE as given when absolute, else beside `scenario_file`.
+[[nodiscard]] std::string AudioPhrasePath(std::string_view phrase, const std::string& scenario_file);
+
 // A fault injected into a trial, for robustness checks (not part of the paper's protocol).
 enum class FaultKind : std::uint8_t {
   kForceNan,       // the force reading is NaN

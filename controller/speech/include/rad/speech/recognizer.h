@@ -6,12 +6,14 @@
 // the same NLU and dialogue as typed text.
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <set>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "rad/dialogue/dialogue_manager.h"
 #include "rad/dialogue/intent_classifier.h"
 #include "rad/dialogue/training_data.h"
 #include "rad/speech/wav.h"
@@ -69,6 +71,16 @@ std::string Understood(const Transcript& t, const dialogue::IntentClassifier& nl
 // safety word the text does not carry (the transcript misheard it): then the spotted phrases
 // themselves, so that the text guard and the dialogue halt as for a typed "stop".
 std::string ForChatbot(const Transcript& t, const dialogue::IntentClassifier& nlu);
+
+class Recognizer;
+
+// For replays with recorded phrases (runner::RunOptions::listen): reads the WAV (AudioError naming
+// it), transcribes it with a recognizer of the calling thread's own (built at its first use from
+// `nlu`, about a second), fills `heard` and returns what the chatbot is given (ForChatbot).
+// `nlu` and `classifier` must outlive every call.
+std::function<std::string(const std::string& wav, dialogue::Heard* heard)> MakeReplayListener(
+    const dialogue::NluData& nlu, const dialogue::IntentClassifier& classifier,
+    const RecognizerOptions& options = {});
 
 class Recognizer {
  public:

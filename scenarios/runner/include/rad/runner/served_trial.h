@@ -26,7 +26,8 @@ class PersonLink {
   struct Said {
     double time_s = 0.0;  // the world's trial clock [s]
     std::string text;
-    std::string felt;  // what made the participant say it (a pain report), else empty
+    std::string felt;   // what made the participant say it (a pain report), else empty
+    std::string audio;  // a recorded phrase: its WAV file (RunOptions::listen transcribes it)
   };
   struct World {
     bool valid = false;     // a report has come

@@ -9,6 +9,7 @@
 //   world -> driver  {"type":"hello","version":1,"set":S,"trial":T,      on connecting
 //                     "start_pose":{"hand":[x,y,z],"wrist":..,"elbow":..,"shoulder":..}}
 //                    {"type":"say","time_s":t,"text":"...","felt":"..."} the participant types
+//                    (a recorded phrase: "text" empty, "audio" its WAV path on this machine)
 //                    {"type":"world","time_s":t,"progress":p,"person_force_n":[5 regions],
 //                     "sliding_mps":v,"push_rad":a,"holding":i,"caught_region":r,
 //                     "snag_tension_n":[...],"pose":{"valid":b,"stamp_s":t,
@@ -70,7 +71,7 @@ class ServedWorld final : public ArmBackend {
  public:
   // @throws ConfigError when the trial's world cannot be built.
   ServedWorld(const scenarios::TrialSet& set, const scenarios::TrialSpec& trial,
-              ServedWorldOptions options);
+              const ServedWorldOptions& options);
   ~ServedWorld() override;
   ServedWorld(const ServedWorld&) = delete;
   ServedWorld& operator=(const ServedWorld&) = delete;

@@ -39,6 +39,11 @@ struct RunOptions {
   long long seed_override = -1;   // >= 0: replaces every trial's seed
   // Real-time mode: missed deadlines within 0.1 s that stop the run (the robot's rule: 10).
   int overrun_limit = 10;  // [count]
+  // Transcribes a recording the participant says (a phrase "audio:FILE", scenario.h): the text
+  // the chatbot is given (empty for silence) and how it was heard; throws, naming the file, when
+  // the recording cannot be read. Empty: trials with recorded phrases are refused. Called from
+  // every thread that runs trials (rad::speech::MakeReplayListener keeps one recognizer each).
+  std::function<std::string(const std::string& wav, dialogue::Heard* heard)> listen;
   // Called with each trial's folder and record once its outputs are written (a rosbag, say);
   // what it throws fails that trial.
   std::function<void(const std::filesystem::path& trial_dir, const scenarios::TrialRecord&)>

@@ -1,0 +1,113 @@
+// A replay through speech: a scenario whose participant says a recorded phrase ("audio:FILE")
+// has it transcribed and handed to the chatbot, and the trial goes as the words say; a missing
+// recording is refused at load, and a run with no speech recognition refuses such a trial.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "rad/common/config_error.h"
+#include "rad/runner/trial_runner.h"
+#include "rad/scenarios/scenario.h"
+#include "rad/speech/recognizer.h"
+
+namespace rad::runner {
+namespace {
+
+namespace fs = std::filesystem;
+
+bool RunProgram(std::vector<std::string> argv) {
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    std::vector<char*> args;
+    args.reserve(argv.size() + 1);
+    for (std::string& a : argv) args.push_back(a.data());
+    args.push_back(nullptr);
+    ::execvp(args[0], args.data());
+    ::_exit(127);
+  }
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  return WIFEXITED(status) && WEXITSTATUS(status) == 0;
+}
+
+// A human-intervention trial whose snag never lets go and whose participant, asked, says the
+// recording `abort_wav` (relative to the scenario).
+std::string Scenario(const std::string& abort_wav) {
+  return R"(set: spoken
+description: "the participant speaks their answer"
+controller: {}
+sim: {}
+defaults:
+  mode: human
+  time_limit_s: 150
+  participant: {reaction_delay_s: 1.0, typing_speed_cps: 20.0, fixing_time_s: 2.0}
+  phrases:
+    abort: ["audio:)" + abort_wav + R"("]
+trials:
+  - id: trial_01
+    seed: 5
+    snags:
+      - {at: {path_fraction: 0.3}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 1100, slack_m: 0.005, release: never, response: abort}
+)";
+}
+
+class SpeechReplay : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::path(::testing::TempDir()) / "speech_replay";
+    fs::create_directories(dir_);
+    const std::string raw = (dir_ / "raw.wav").string();
+    if (!RunProgram({"espeak-ng", "-v", "en-us", "-w", raw, "please stop and take the jacket away"}) ||
+        !RunProgram({"sox", raw, "-r", "16000", "-c", "1", "-b", "16", (dir_ / "abort.wav").string(),
+              "pad", "0.3", "0.3"})) {
+      GTEST_SKIP() << "espeak-ng and sox are needed (scripts/setup.sh installs them)";
+    }
+    std::ofstream(dir_ / "spoken.yaml") << Scenario("abort.wav");
+    std::ofstream(dir_ / "missing.yaml") << Scenario("no_such.wav");
+  }
+  fs::path dir_;
+};
+
+TEST_F(SpeechReplay, TheSpokenAnswerIsHeardAndTheTrialAborts) {
+  const scenarios::TrialSet set = scenarios::LoadTrialSet((dir_ / "spoken.yaml").string());
+  const auto models = SharedModels::Load(RAD_MODELS_DIR);
+  RunOptions options;
+  options.models_dir = RAD_MODELS_DIR;
+  options.out_dir = dir_ / "out";
+  options.listen = speech::MakeReplayListener(models->dialogue.nlu, models->classifier);
+  const TrialResult r = RunTrial(set, set.trials.front(), *models, options);
+  ASSERT_TRUE(r.error.empty()) << r.error;
+  EXPECT_EQ(r.summary.outcome, "aborted");
+  EXPECT_EQ(r.summary.escalated_aborted, 1);
+  std::ifstream in(options.out_dir / "spoken" / "trial_01" / "dialogue.jsonl");
+  std::stringstream dialogue;
+  dialogue << in.rdbuf();
+  EXPECT_NE(dialogue.str().find("\"audio\":\"" + (dir_ / "abort.wav").string()), std::string::npos)
+      << dialogue.str();
+  EXPECT_NE(dialogue.str().find("\"transcript\":"), std::string::npos);
+}
+
+TEST_F(SpeechReplay, AMissingRecordingOrNoRecognizerIsRefused) {
+  try {
+    scenarios::LoadTrialSet((dir_ / "missing.yaml").string());
+    ADD_FAILURE() << "a missing recording was accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("no recording at"), std::string::npos) << e.what();
+  }
+  const scenarios::TrialSet set = scenarios::LoadTrialSet((dir_ / "spoken.yaml").string());
+  const auto models = SharedModels::Load(RAD_MODELS_DIR);
+  RunOptions options;  // no listen
+  options.models_dir = RAD_MODELS_DIR;
+  options.out_dir = dir_ / "out_none";
+  const TrialResult r = RunTrial(set, set.trials.front(), *models, options);
+  EXPECT_NE(r.error.find("no speech recognition"), std::string::npos) << r.error;
+}
+
+}  // namespace
+}  // namespace rad::runner
