@@ -43,17 +43,18 @@ struct AsrOptions {
   std::string test_file;  // evaluate: default <dialogue>/test_nlu.yml
   std::string out_dir = "results/asr";
   std::vector<std::string> voices{"en-us", "en-us+f3"};
-  std::vector<int> speeds{150, 175};                        // espeak-ng words per minute
-  std::vector<std::string> noise{"clean", "20", "10"};      // SNR [dB]
-  int max_utterances = 0;                                   // 0: all
+  std::vector<int> speeds{150, 175};                    // espeak-ng words per minute
+  std::vector<std::string> noise{"clean", "20", "10"};  // SNR [dB]
+  int max_utterances = 0;                               // 0: all
   double language_weight = 6.5;
-  double keyword_threshold = 1e-3;  // per phone
-  double noise_floor = 30.0;         // [16-bit steps]
+  double keyword_threshold = 1e-3;           // per phone
+  double noise_floor = 30.0;                 // [16-bit steps]
   std::vector<std::string> decoder_options;  // KEY=VALUE
 };
 
 // PocketSphinx options as given on the command line: "-beam=1e-60" or "beam=1e-60".
-std::vector<std::pair<std::string, std::string>> DecoderOptions(const std::vector<std::string>& kv) {
+std::vector<std::pair<std::string, std::string>> DecoderOptions(
+    const std::vector<std::string>& kv) {
   std::vector<std::pair<std::string, std::string>> out;
   for (const std::string& s : kv) {
     const std::size_t eq = s.find('=');
@@ -238,8 +239,8 @@ int RunEvaluate(const AsrOptions& o) {
       std::vector<speech::Audio> clean;
       for (std::size_t k = 0; k < items.size(); ++k) {
         const fs::path raw = audio_dir / "raw.wav";
-        const fs::path wav = audio_dir / (voice + "_" + std::to_string(speed) + "_" +
-                                          std::to_string(k) + ".wav");
+        const fs::path wav =
+            audio_dir / (voice + "_" + std::to_string(speed) + "_" + std::to_string(k) + ".wav");
         if (!RunProgram({"espeak-ng", "-v", voice, "-s", std::to_string(speed), "-w", raw.string(),
                          items[k].text}) ||
             !RunProgram({"sox", raw.string(), "-r", "16000", "-c", "1", "-b", "16", wav.string(),
@@ -290,20 +291,21 @@ int RunEvaluate(const AsrOptions& o) {
             others == 0 ? 0.0 : static_cast<double>(false_halts) / static_cast<double>(others);
         const double rtf = decode_s > 0.0 ? audio_s / decode_s : 0.0;
         char line[256];
-        std::snprintf(line, sizeof(line), "| %s | %d | %s | %.3f | %.3f | %.3f (%zu/%zu) | %.3f | %.1fx |",
+        std::snprintf(line, sizeof(line),
+                      "| %s | %d | %s | %.3f | %.3f | %.3f (%zu/%zu) | %.3f | %.1fx |",
                       voice.c_str(), speed, noise.c_str(), wer, accuracy, recall, safety_heard,
                       safety, false_rate, rtf);
         std::cout << line << "\n" << std::flush;
-        conditions.push_back({{"voice", voice},
-                              {"speed_wpm", speed},
-                              {"snr_db", is_clean ? nlohmann::ordered_json("clean")
-                                                  : nlohmann::ordered_json(snr)},
-                              {"wer", wer},
-                              {"intent_accuracy", accuracy},
-                              {"safety_recall", recall},
-                              {"safety_utterances", safety},
-                              {"false_halt_rate", false_rate},
-                              {"real_time_factor", rtf}});
+        conditions.push_back(
+            {{"voice", voice},
+             {"speed_wpm", speed},
+             {"snr_db", is_clean ? nlohmann::ordered_json("clean") : nlohmann::ordered_json(snr)},
+             {"wer", wer},
+             {"intent_accuracy", accuracy},
+             {"safety_recall", recall},
+             {"safety_utterances", safety},
+             {"false_halt_rate", false_rate},
+             {"real_time_factor", rtf}});
       }
     }
   }
@@ -343,8 +345,8 @@ int RunEvaluate(const AsrOptions& o) {
         const speech::Transcript t = asr.Transcribe(speech::ReadWav(wav.string()));
         ++spoken;
         if (!Decide(nlu, t).halt) {
-          missed.push_back({{"phrase", phrases[k]}, {"voice", voice}, {"speed_wpm", speed},
-                            {"heard", t.text}});
+          missed.push_back(
+              {{"phrase", phrases[k]}, {"voice", voice}, {"speed_wpm", speed}, {"heard", t.text}});
         }
       }
     }
@@ -380,19 +382,24 @@ int RunEvaluate(const AsrOptions&) { return NoSpeech(); }
 
 void AddAsrCommands(CLI::App& app, Handler* handler) {
   auto o = std::make_shared<AsrOptions>();
-  CLI::App* asr = app.add_subcommand("asr", "Speech in front of the chatbot (offline, PocketSphinx)");
+  CLI::App* asr =
+      app.add_subcommand("asr", "Speech in front of the chatbot (offline, PocketSphinx)");
   asr->require_subcommand(1);
   CLI::App* transcribe = asr->add_subcommand(
-      "transcribe", "Transcribe WAV files (16 kHz mono 16-bit) and read their intent, as JSON lines");
+      "transcribe",
+      "Transcribe WAV files (16 kHz mono 16-bit) and read their intent, as JSON lines");
   transcribe->add_option("files", o->files, "WAV files")->required();
   CLI::App* evaluate = asr->add_subcommand(
       "evaluate",
       "Speak the chatbot's test utterances with espeak-ng, add noise, and report word error rate, "
       "intent accuracy and safety-word recall per condition");
-  evaluate->add_option("--test", o->test_file, "Rasa NLU test file (default: <dialogue>/test_nlu.yml)")
+  evaluate
+      ->add_option("--test", o->test_file, "Rasa NLU test file (default: <dialogue>/test_nlu.yml)")
       ->check(CLI::ExistingFile);
   evaluate->add_option("--out", o->out_dir, "Output folder")->capture_default_str();
-  evaluate->add_option("--voices", o->voices, "espeak-ng voices")->delimiter(',')->capture_default_str();
+  evaluate->add_option("--voices", o->voices, "espeak-ng voices")
+      ->delimiter(',')
+      ->capture_default_str();
   evaluate->add_option("--speeds", o->speeds, "espeak-ng speeds [words per minute]")
       ->delimiter(',')
       ->check(CLI::Range(80, 450))
@@ -430,8 +437,9 @@ void AddAsrCommands(CLI::App& app, Handler* handler) {
                   "Gaussian noise added before decoding, standard deviation [16-bit steps]")
         ->check(CLI::Range(0.0, 1000.0))
         ->capture_default_str();
-    c->add_option("--keyword-threshold", o->keyword_threshold,
-                  "The safety-word spotter's threshold per phone (lower: hears more, false alarms more)")
+    c->add_option(
+         "--keyword-threshold", o->keyword_threshold,
+         "The safety-word spotter's threshold per phone (lower: hears more, false alarms more)")
         ->check(CLI::Range(1e-20, 1.0))
         ->capture_default_str();
   }

@@ -249,8 +249,8 @@ int RunServedSession(const HwArgs& a) {
     std::cerr << "rad hw: choose the served trial with --trial ID\n";
     return 2;
   }
-  std::cout << "Connecting to the served participant at " << a.robot_ip << ":"
-            << a.participant_port << " ...\n";
+  std::cout << "Connecting to the served participant at " << a.robot_ip << ":" << a.participant_port
+            << " ...\n";
   runner::PersonLink link(a.robot_ip, static_cast<std::uint16_t>(a.participant_port));
   if (link.set() != set.name || link.trial() != trial->id) {
     std::cerr << "rad hw: the world at " << a.robot_ip << " serves " << link.set() << "/"
@@ -283,7 +283,8 @@ int RunServedSession(const HwArgs& a) {
             << " started: the simulated participant speaks for themselves.\n";
   const runner::TrialResult result = runner::RunServedTrial(
       set, *trial, *models, options, &robot, a.pose_given ? &fixed : nullptr, &link, input.loop,
-      [](const std::string& line) { std::cout << line << "\n" << std::flush; });
+      [](const std::string& line) { std::cout << line << "\n"
+                                              << std::flush; });
   robot.Stop();
   if (!result.error.empty()) {
     std::cerr << "rad hw: " << result.error << "\n";

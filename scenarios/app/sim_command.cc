@@ -147,9 +147,9 @@ int RunServe(const ServeOptions& o) {
   if (served) {
     served->StopLink();
     const runner::PersonLinkStats p = served->stats();
-    std::cout << "Person link: " << p.connections << " drivers, " << p.lines_in
-              << " lines taken, " << p.refused << " refused; the participant said " << p.says
-              << " things (" << p.unheard << " unheard)\n";
+    std::cout << "Person link: " << p.connections << " drivers, " << p.lines_in << " lines taken, "
+              << p.refused << " refused; the participant said " << p.says << " things ("
+              << p.unheard << " unheard)\n";
   }
   const hw::RobotServerStats s = server.stats();
   std::cout << "Served " << s.states_sent << " states, " << s.motions << " motions; commands "
@@ -180,7 +180,7 @@ void AddSimCommands(CLI::App& app, Handler* handler) {
       ->capture_default_str();
   serve
       ->add_option("--link-port", o->link_port,
-                    "TCP port of the person link, with --scenario (0: any free one)")
+                   "TCP port of the person link, with --scenario (0: any free one)")
       ->check(CLI::Range(0, 65535))
       ->capture_default_str();
   serve->add_option("--duration", o->duration_s, "Stop after this many seconds (0: until Ctrl-C)")

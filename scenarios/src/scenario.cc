@@ -90,9 +90,9 @@ TrialSet LoadTrialSet(const std::string& path) {
         if (!IsAudioPhrase(a)) continue;
         const std::string wav = AudioPhrasePath(a, path);
         if (a.size() == kAudioPhrasePrefix.size() || !std::filesystem::is_regular_file(wav)) {
-          throw ConfigError(path, 0, 0,
-                            "trial '" + t.id + "', phrase '" + situation + "': no recording at '" +
-                                wav + "'");
+          std::string why = "trial '" + t.id + "', phrase '" + situation;
+          why += "': no recording at '" + wav + "'";
+          throw ConfigError(path, 0, 0, why);
         }
       }
     }

@@ -77,8 +77,7 @@ void BM_SpeechToIntent(benchmark::State& state) {
     audio_s += a.duration_s();
   }
   // Audio seconds per wall second of the loop: the real-time factor.
-  state.counters["real_time_factor"] =
-      benchmark::Counter(audio_s, benchmark::Counter::kIsRate);
+  state.counters["real_time_factor"] = benchmark::Counter(audio_s, benchmark::Counter::kIsRate);
   state.counters["audio_s"] = audio_s / static_cast<double>(state.iterations());
 }
 BENCHMARK(BM_SpeechToIntent)->Unit(benchmark::kMillisecond)->UseRealTime();

@@ -1,6 +1,8 @@
 // A trial driven through the served world's person link on the wall clock (the controller and the
 // chatbot on this side, as `rad hw --participant served` runs them; the participant freeing a
 // snag on the other) ends as the same trial does in the batch replay, its peak force within 2 N.
+#include "rad/runner/served_trial.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -8,7 +10,6 @@
 #include <iostream>
 #include <string>
 
-#include "rad/runner/served_trial.h"
 #include "rad/runner/served_world.h"
 #include "rad/runner/trial_runner.h"
 #include "rad/scenarios/scenario.h"
@@ -57,10 +58,9 @@ TEST(ServedTrial, ATrialThroughThePersonLinkEndsAsInTheReplay) {
   loop.overrun_limit = hw::kMaxOverrunLimit;  // a shared machine's stalls must not end it
   loop.print_warnings = false;
   options.out_dir = fs::path(::testing::TempDir()) / "served_trial_link";
-  const TrialResult served = RunServedTrial(set, trial, *models, options, &world, nullptr, &link,
-                                            loop, [](const std::string& line) {
-                                              std::cout << "  " << line << "\n";
-                                            });
+  const TrialResult served =
+      RunServedTrial(set, trial, *models, options, &world, nullptr, &link, loop,
+                     [](const std::string& line) { std::cout << "  " << line << "\n"; });
   world.StopLink();
   world.Stop();
   ASSERT_TRUE(served.error.empty()) << served.error;
@@ -82,7 +82,8 @@ TEST(ServedTrial, ATrialThroughThePersonLinkEndsAsInTheReplay) {
   EXPECT_GT(served.summary.PersonPeakN(), 0.0);  // the world's reports reached the time series
   // The participant's words came over the link and the chatbot understood them.
   int participant_lines = 0;
-  for (const scenarios::ChatLine& c : served.record.chat) participant_lines += c.speaker == "participant";
+  for (const scenarios::ChatLine& c : served.record.chat)
+    participant_lines += c.speaker == "participant";
   EXPECT_GE(participant_lines, 4);  // start, garment in, help, fixed
   EXPECT_TRUE(fs::exists(options.out_dir / set.name / trial.id / "timeseries.csv"));
   EXPECT_TRUE(fs::exists(options.out_dir / set.name / trial.id / "dialogue.jsonl"));

@@ -1,6 +1,8 @@
 // The served world's person link (rad sim serve --scenario): it greets one driver, starts the
 // participant when told, carries what they type and the world's reports, and refuses what is not
 // its own (an error reply; an endless line closes the connection).
+#include "rad/runner/served_world.h"
+
 #include <arpa/inet.h>
 #include <gtest/gtest.h>
 #include <netinet/in.h>
@@ -13,12 +15,10 @@
 #include <thread>
 
 #include "rad/runner/served_trial.h"
-#include "rad/runner/served_world.h"
 #include "rad/scenarios/scenario.h"
 
 namespace rad::runner {
 namespace {
-
 
 const char* const kScenario = RAD_SOURCE_DIR "/tests/hw/data/served_trial.yaml";
 

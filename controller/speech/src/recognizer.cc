@@ -175,9 +175,8 @@ struct Recognizer::Impl {
   }
 };
 
-Recognizer::Recognizer(const dialogue::NluData& nlu, RecognizerOptions options)
-    : impl_(std::make_unique<Impl>()), n_best_(options.n_best) {
-  const RecognizerOptions& o = options;
+Recognizer::Recognizer(const dialogue::NluData& nlu, const RecognizerOptions& o)
+    : impl_(std::make_unique<Impl>()), n_best_(o.n_best) {
   const std::string hmm = o.model_dir + "/en-us";
   const std::string dict = o.model_dir + "/cmudict-en-us.dict";
   if (!fs::is_directory(hmm)) {
@@ -220,8 +219,8 @@ Recognizer::Recognizer(const dialogue::NluData& nlu, RecognizerOptions options)
   }
   const std::string lw = std::to_string(o.language_weight);
   auto make = [&](const char* search, const std::string& file, bool with_lw) {
-    std::vector<const char*> args = {"-hmm", hmm.c_str(), "-dict", dict.c_str(), search,
-                                     file.c_str(), "-logfn", "/dev/null"};
+    std::vector<const char*> args = {"-hmm", hmm.c_str(),  "-dict",  dict.c_str(),
+                                     search, file.c_str(), "-logfn", "/dev/null"};
     if (with_lw) {
       args.push_back("-lw");
       args.push_back(lw.c_str());
@@ -257,8 +256,8 @@ Transcript Recognizer::Transcribe(const Audio& audio) {
     std::normal_distribution<double> n(0.0, impl_->noise_floor);
     impl_->buffer.resize(audio.samples.size());
     for (std::size_t k = 0; k < audio.samples.size(); ++k) {
-      impl_->buffer[k] = static_cast<std::int16_t>(std::clamp(audio.samples[k] + n(rng), -32768.0,
-                                                              32767.0));
+      impl_->buffer[k] =
+          static_cast<std::int16_t>(std::clamp(audio.samples[k] + n(rng), -32768.0, 32767.0));
     }
     samples = &impl_->buffer;
   }
@@ -280,8 +279,8 @@ Transcript Recognizer::Transcribe(const Audio& audio) {
          nb = ps_nbest_next(nb)) {
       std::int32_t score = 0;
       const char* h = ps_nbest_hyp(nb, &score);
-      if (h != nullptr && h != t.text && std::find(t.alternatives.begin(), t.alternatives.end(),
-                                                   h) == t.alternatives.end()) {
+      if (h != nullptr && h != t.text &&
+          std::find(t.alternatives.begin(), t.alternatives.end(), h) == t.alternatives.end()) {
         t.alternatives.emplace_back(h);
       }
     }

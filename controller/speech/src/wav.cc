@@ -12,16 +12,12 @@ std::uint32_t U32(const std::uint8_t* p) {
   return static_cast<std::uint32_t>(p[0]) | static_cast<std::uint32_t>(p[1]) << 8 |
          static_cast<std::uint32_t>(p[2]) << 16 | static_cast<std::uint32_t>(p[3]) << 24;
 }
-std::uint16_t U16(const std::uint8_t* p) {
-  return static_cast<std::uint16_t>(p[0] | p[1] << 8);
-}
+std::uint16_t U16(const std::uint8_t* p) { return static_cast<std::uint16_t>(p[0] | p[1] << 8); }
 
 }  // namespace
 
 Audio ParseWav(const std::vector<std::uint8_t>& b, const std::string& source) {
-  auto fail = [&](const std::string& why) -> AudioError {
-    return AudioError(source + ": " + why);
-  };
+  auto fail = [&](const std::string& why) -> AudioError { return AudioError(source + ": " + why); };
   if (b.empty()) throw fail("empty file");
   if (b.size() < 12 || std::memcmp(b.data(), "RIFF", 4) != 0 ||
       std::memcmp(b.data() + 8, "WAVE", 4) != 0) {

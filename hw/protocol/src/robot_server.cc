@@ -45,7 +45,8 @@ constexpr double kTauJumpNm = 2.0;
 
 // What the Panda allows a joint motion generator to command (its datasheet's limits, which
 // libfranka's rate limiter keeps inside with margins) [rad, rad/s, rad/s^2, rad/s^3].
-constexpr std::array<double, 7> kQMin{-2.8973, -1.7628, -2.8973, -3.0718, -2.8973, -0.0175, -2.8973};
+constexpr std::array<double, 7> kQMin{-2.8973, -1.7628, -2.8973, -3.0718,
+                                      -2.8973, -0.0175, -2.8973};
 constexpr std::array<double, 7> kQMax{2.8973, 1.7628, 2.8973, -0.0698, 2.8973, 3.7525, 2.8973};
 constexpr std::array<double, 7> kDqMax{2.175, 2.175, 2.175, 2.175, 2.61, 2.61, 2.61};
 constexpr std::array<double, 7> kDdqMax{15, 7.5, 10, 12.5, 15, 20, 20};
@@ -112,8 +113,7 @@ class GeneratorCheck {
     first_ = true;
   }
   // A joint generator's command, one period after the last; the error it raises, if any.
-  std::optional<w::Error> Joint(bool by_velocity, const w::MotionGeneratorCommand& c,
-                                double dt_s) {
+  std::optional<w::Error> Joint(bool by_velocity, const w::MotionGeneratorCommand& c, double dt_s) {
     const double span = dt_s;
     const JointVector q_c = c.q_c;
     const JointVector dq_c = c.dq_c;
@@ -174,8 +174,8 @@ class GeneratorCheck {
       next.block<3, 1>(0, 3) += v.head<3>() * span;
       const Eigen::Vector3d w = v.tail<3>() * span;
       if (w.norm() > 0.0) {
-        next.block<3, 3>(0, 0) =
-            Eigen::AngleAxisd(w.norm(), w.normalized()).toRotationMatrix() * pose_.block<3, 3>(0, 0);
+        next.block<3, 3>(0, 0) = Eigen::AngleAxisd(w.norm(), w.normalized()).toRotationMatrix() *
+                                 pose_.block<3, 3>(0, 0);
       }
     } else {
       const std::array<double, 16> m = c.O_T_EE_c;
@@ -220,8 +220,9 @@ class GeneratorCheck {
     pose_.block<3, 1>(0, 3) += v_.head<3>() * dt_s;
     const Eigen::Vector3d turn = v_.tail<3>() * dt_s;
     if (turn.norm() > 0.0) {
-      pose_.block<3, 3>(0, 0) = Eigen::AngleAxisd(turn.norm(), turn.normalized()).toRotationMatrix() *
-                                pose_.block<3, 3>(0, 0);
+      pose_.block<3, 3>(0, 0) =
+          Eigen::AngleAxisd(turn.norm(), turn.normalized()).toRotationMatrix() *
+          pose_.block<3, 3>(0, 0);
     }
   }
   // The motion commanded so far, as the robot reports it back (q_d, dq_d, ddq_d; O_T_EE_c,
@@ -747,9 +748,9 @@ std::vector<std::uint8_t> RobotServer::HandleRequest(const wire::Header& h,
     case w::Command::kSetCartesianImpedance: {
       w::Aligned<w::SetCartesianImpedanceRequest> r{};
       std::memcpy(&r, payload, sizeof(w::SetCartesianImpedanceRequest));
-      const bool ok =
-          AllFinite(r.K_x) && std::all_of(r.K_x.begin(), r.K_x.end(),
-                                          [](double k) { return k >= 0.0 && k <= 3000.0; });
+      const bool ok = AllFinite(r.K_x) && std::all_of(r.K_x.begin(), r.K_x.end(), [](double k) {
+                        return k >= 0.0 && k <= 3000.0;
+                      });
       if (setter(ok)) s.k_x = r.K_x;
       break;
     }

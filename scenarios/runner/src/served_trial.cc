@@ -10,8 +10,8 @@
 
 #include <atomic>
 #include <cerrno>
-#include <cmath>
 #include <chrono>
+#include <cmath>
 #include <cstring>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -142,8 +142,8 @@ PersonLink::PersonLink(const std::string& host, std::uint16_t port, double timeo
     throw std::runtime_error("person link: " + why);
   };
   while (in_.find('\n') == std::string::npos) {
-    const auto left = std::chrono::duration<double, std::milli>(deadline -
-                                                                std::chrono::steady_clock::now());
+    const auto left =
+        std::chrono::duration<double, std::milli>(deadline - std::chrono::steady_clock::now());
     pollfd p{fd_, POLLIN, 0};
     char buf[1024];
     if (left.count() <= 0 || ::poll(&p, 1, static_cast<int>(left.count()) + 1) <= 0) {
@@ -300,9 +300,8 @@ PersonPose LinkedPoseSource::Latest(double /*time_s*/) {
 }
 
 TrialResult RunServedTrial(const scenarios::TrialSet& set, const scenarios::TrialSpec& trial,
-                           const SharedModels& models, const RunOptions& options,
-                           ArmBackend* robot, PoseSource* pose, PersonLink* link,
-                           const hw::LoopOptions& loop_options,
+                           const SharedModels& models, const RunOptions& options, ArmBackend* robot,
+                           PoseSource* pose, PersonLink* link, const hw::LoopOptions& loop_options,
                            const std::function<void(const std::string&)>& print) {
   const auto wall_start = std::chrono::steady_clock::now();
   TrialResult result;
@@ -374,7 +373,6 @@ TrialResult RunServedTrial(const scenarios::TrialSet& set, const scenarios::Tria
           if (world.pose.stamp_s > camera_stamp_s + 0.5e-3) {
             camera_stamp_s = world.pose.stamp_s;
             camera.Set(world.pose);
-
           }
           for (const PersonLink::Said& s : said) {
             std::string text = s.text;

@@ -91,7 +91,7 @@ void ServedWorld::PersonPeriod(double sim_time_s) {
         }
         if (options_.log) {
           options_.log("participant (" + FormatTime(time_s) + " s): " + a.text +
-                       (silent ? "  [unheard: chat silence]"
+                       (silent       ? "  [unheard: chat silence]"
                         : connected_ ? ""
                                      : "  [unheard: no driver on the person link]"));
         }
@@ -171,7 +171,8 @@ bool ServedWorld::TakeLine(const std::string& line, std::string* error) {
     in.start = true;
   } else if (*type == "event") {
     const auto e = j.find("event");
-    if (e == j.end() || !e->is_object()) return refuse("an event message needs an \"event\" object");
+    if (e == j.end() || !e->is_object())
+      return refuse("an event message needs an \"event\" object");
     try {
       in.event = scenarios::EventFromJson(*e);
     } catch (const std::exception& ex) {
@@ -182,7 +183,7 @@ bool ServedWorld::TakeLine(const std::string& line, std::string* error) {
   }
   std::lock_guard lock(m_);
   ++stats_.lines_in;
-  inbox_.push_back(std::move(in));
+  inbox_.push_back(in);
   return true;
 }
 

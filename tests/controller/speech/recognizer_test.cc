@@ -77,8 +77,9 @@ TEST(Recognizer, SilenceSaysNothing) {
 }
 
 TEST(Recognizer, TheDomainModelKeepsToTheDictionary) {
-  const std::string arpa = DomainArpa({"please stop now", "stop xyzzy please"}, {"please", "stop", "now"});
-  EXPECT_NE(arpa.find("ngram 1=5"), std::string::npos) << arpa;  // <s> </s> please stop now
+  const std::string arpa =
+      DomainArpa({"please stop now", "stop xyzzy please"}, {"please", "stop", "now"});
+  EXPECT_NE(arpa.find("ngram 1=5"), std::string::npos) << arpa;     // <s> </s> please stop now
   EXPECT_NE(arpa.find(" stop please"), std::string::npos) << arpa;  // xyzzy dropped between them
   EXPECT_EQ(arpa.find("xyzzy"), std::string::npos);
   EXPECT_NE(arpa.find("\\end\\"), std::string::npos);
@@ -111,9 +112,9 @@ TEST(Recognizer, TheSpotterSpeaksForAMisheardSafetyWord) {
 // Short commands and the paper's pain and abort phrases: each must halt, by the spotter or by the
 // text guard on what the chatbot is given.
 TEST(Recognizer, HearsTheSafetyWords) {
-  for (const std::string text : {"stop", "stop the robot", "please stop", "wait", "it hurts",
-                                 "that hurts my arm", "ow, it's painful", "abort the dressing",
-                                 "please stop and take the jacket away"}) {
+  for (const std::string text :
+       {"stop", "stop the robot", "please stop", "wait", "it hurts", "that hurts my arm",
+        "ow, it's painful", "abort the dressing", "please stop and take the jacket away"}) {
     const std::optional<Audio> a = Speak(text);
     if (!a) GTEST_SKIP() << "espeak-ng and sox are needed (scripts/setup.sh installs them)";
     const Transcript t = Asr().Transcribe(*a);

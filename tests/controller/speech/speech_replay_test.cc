@@ -48,7 +48,8 @@ defaults:
   time_limit_s: 150
   participant: {reaction_delay_s: 1.0, typing_speed_cps: 20.0, fixing_time_s: 2.0}
   phrases:
-    abort: ["audio:)" + abort_wav + R"("]
+    abort: ["audio:)" +
+         abort_wav + R"("]
 trials:
   - id: trial_01
     seed: 5
@@ -63,9 +64,10 @@ class SpeechReplay : public ::testing::Test {
     dir_ = fs::path(::testing::TempDir()) / "speech_replay";
     fs::create_directories(dir_);
     const std::string raw = (dir_ / "raw.wav").string();
-    if (!RunProgram({"espeak-ng", "-v", "en-us", "-w", raw, "please stop and take the jacket away"}) ||
-        !RunProgram({"sox", raw, "-r", "16000", "-c", "1", "-b", "16", (dir_ / "abort.wav").string(),
-              "pad", "0.3", "0.3"})) {
+    if (!RunProgram(
+            {"espeak-ng", "-v", "en-us", "-w", raw, "please stop and take the jacket away"}) ||
+        !RunProgram({"sox", raw, "-r", "16000", "-c", "1", "-b", "16",
+                     (dir_ / "abort.wav").string(), "pad", "0.3", "0.3"})) {
       GTEST_SKIP() << "espeak-ng and sox are needed (scripts/setup.sh installs them)";
     }
     std::ofstream(dir_ / "spoken.yaml") << Scenario("abort.wav");

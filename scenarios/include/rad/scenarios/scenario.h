@@ -161,7 +161,8 @@ using Phrases = std::map<std::string, std::vector<std::string>>;
 inline constexpr std::string_view kAudioPhrasePrefix = "audio:";
 [[nodiscard]] bool IsAudioPhrase(std::string_view phrase);
 // The recording's path: FILE as given when absolute, else beside `scenario_file`.
-[[nodiscard]] std::string AudioPhrasePath(std::string_view phrase, const std::string& scenario_file);
+[[nodiscard]] std::string AudioPhrasePath(std::string_view phrase,
+                                          const std::string& scenario_file);
 
 // A fault injected into a trial, for robustness checks (not part of the paper's protocol).
 enum class FaultKind : std::uint8_t {

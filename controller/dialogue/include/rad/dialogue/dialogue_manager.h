@@ -23,9 +23,9 @@ namespace rad::dialogue {
 // A message that was spoken: the recording, what the recognizer heard, and the safety words its
 // spotter caught (rad::speech). The turn's text is what the chatbot was given.
 struct Heard {
-  std::string audio;          // the WAV file
-  std::string transcript;     // the recognizer's best hypothesis
-  double confidence = 0.0;    // its posterior probability [0, 1]
+  std::string audio;        // the WAV file
+  std::string transcript;   // the recognizer's best hypothesis
+  double confidence = 0.0;  // its posterior probability [0, 1]
   std::vector<std::string> safety_words;
 };
 

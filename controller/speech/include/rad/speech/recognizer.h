@@ -43,18 +43,18 @@ struct RecognizerOptions {
   // it hears on its own without false alarms on ordinary speech (measured on the chatbot's test
   // utterances: "ache", "argh" and "sting" fired on 38, 28 and 15 of 109 that had none). The
   // other cues are still caught in the transcript, by the text guard.
-  std::vector<std::string> keywords{"stop",    "halt",   "abort",   "pause",  "wait",
-                                    "hurts",   "hurt",   "hurting", "pain",   "painful",
-                                    "ouch",    "hold on", "no more", "emergency"};
+  std::vector<std::string> keywords{"stop",  "halt",    "abort",   "pause",    "wait",
+                                    "hurts", "hurt",    "hurting", "pain",     "painful",
+                                    "ouch",  "hold on", "no more", "emergency"};
 };
 
 struct Transcript {
-  std::string text;        // what was said, lower case; empty when nothing was (silence)
-  double confidence = 0;   // the hypothesis' posterior probability [0, 1]
+  std::string text;       // what was said, lower case; empty when nothing was (silence)
+  double confidence = 0;  // the hypothesis' posterior probability [0, 1]
   std::vector<std::string> safety_words;  // the keyword spotter's hits, in order
   std::vector<std::string> alternatives;  // the next best hypotheses, best first (up to n_best)
-  double decode_s = 0;     // time spent decoding [s]
-  double audio_s = 0;      // length of the audio [s]
+  double decode_s = 0;                    // time spent decoding [s]
+  double audio_s = 0;                     // length of the audio [s]
 };
 
 // The bigram model of `sentences` (lower-case words; words outside `vocabulary` dropped) as ARPA
@@ -86,7 +86,7 @@ class Recognizer {
  public:
   // Builds the domain model from `nlu`'s examples and loads both decoders (about a second).
   // @throws std::runtime_error naming what is missing (the acoustic model, the dictionary).
-  explicit Recognizer(const dialogue::NluData& nlu, RecognizerOptions options = {});
+  explicit Recognizer(const dialogue::NluData& nlu, const RecognizerOptions& options = {});
   ~Recognizer();
   Recognizer(const Recognizer&) = delete;
   Recognizer& operator=(const Recognizer&) = delete;

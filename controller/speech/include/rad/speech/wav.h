@@ -18,7 +18,7 @@ class AudioError : public std::runtime_error {
 };
 
 struct Audio {
-  std::string source;           // the file it came from
+  std::string source;                 // the file it came from
   std::vector<std::int16_t> samples;  // mono, kSampleRateHz
   [[nodiscard]] double duration_s() const {
     return static_cast<double>(samples.size()) / kSampleRateHz;

@@ -98,9 +98,8 @@ class LinkedPoseSource final : public PoseSource {
 // dialogue.jsonl, latency.json). `print` (may be empty) gets the conversation as it happens.
 // Never throws: a failure is reported in TrialResult::error.
 TrialResult RunServedTrial(const scenarios::TrialSet& set, const scenarios::TrialSpec& trial,
-                           const SharedModels& models, const RunOptions& options,
-                           ArmBackend* robot, PoseSource* pose, PersonLink* link,
-                           const hw::LoopOptions& loop,
+                           const SharedModels& models, const RunOptions& options, ArmBackend* robot,
+                           PoseSource* pose, PersonLink* link, const hw::LoopOptions& loop,
                            const std::function<void(const std::string&)>& print = {});
 
 }  // namespace rad::runner

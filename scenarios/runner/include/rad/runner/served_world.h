@@ -22,8 +22,9 @@
 // `rad run` does.
 // Times are the trial's on the world's side: control periods since the driver's start (the
 // participant waits until then, as a participant does until the trial begins); an event is
-// stamped with that clock when it arrives (within a control period or two of its tick). A malformed line gets an error reply
-// and changes nothing; a line longer than kMaxLinkLine closes the connection.
+// stamped with that clock when it arrives (within a control period or two of its tick). A malformed
+// line gets an error reply and changes nothing; a line longer than kMaxLinkLine closes the
+// connection.
 #pragma once
 
 #include <atomic>
@@ -48,20 +49,20 @@ inline constexpr int kPersonLinkVersion = 1;
 inline constexpr std::size_t kMaxLinkLine = 64 * 1024;  // [bytes]
 
 struct ServedWorldOptions {
-  std::string models_dir;                  // the models folder (scene, person)
-  std::string bind_address = "127.0.0.1";  // IPv4 address the person link listens on
-  std::uint16_t link_port = kPersonLinkPort;  // 0 picks a free one (tests)
-  double report_period_s = 0.01;              // world reports to the driver [s]
+  std::string models_dir;                       // the models folder (scene, person)
+  std::string bind_address = "127.0.0.1";       // IPv4 address the person link listens on
+  std::uint16_t link_port = kPersonLinkPort;    // 0 picks a free one (tests)
+  double report_period_s = 0.01;                // world reports to the driver [s]
   std::function<void(const std::string&)> log;  // connections, what the participant says
 };
 
 struct PersonLinkStats {
   std::uint64_t connections = 0;
-  std::uint64_t lines_in = 0;   // lines the world took
-  std::uint64_t refused = 0;    // lines answered with an error
-  std::uint64_t says = 0;       // participant messages sent
-  std::uint64_t unheard = 0;    // said with no driver connected, or in a chat_silence fault
-  std::uint64_t reports = 0;    // world reports sent
+  std::uint64_t lines_in = 0;  // lines the world took
+  std::uint64_t refused = 0;   // lines answered with an error
+  std::uint64_t says = 0;      // participant messages sent
+  std::uint64_t unheard = 0;   // said with no driver connected, or in a chat_silence fault
+  std::uint64_t reports = 0;   // world reports sent
 };
 
 // An ArmBackend: the trial's simulator, with the participant's period after every Read (on the
