@@ -546,11 +546,19 @@ TEST(RobotServer, AJointVelocityGeneratorMayRampButNotJump) {
   ASSERT_EQ(StartMotion(&c, w::MoveControllerMode::kJointImpedance,
                         w::MoveMotionGeneratorMode::kJointVelocity),
             static_cast<std::uint8_t>(w::MoveStatus::kMotionStarted));
-  // 1 rad/s^2 on joint 2 for 100 periods: inside every limit.
+  // 1 rad/s^2 on joint 2 for 100 periods, inside every limit, from the motion the robot reports
+  // (dq_d), as libfranka's rate limiter works: a period whose command was lost, which the robot
+  // carries on, then makes no step.
   JointVector dq{};
   for (int k = 0; k < 100; ++k) {
-    dq[1] = 1e-3 * k;
-    ASSERT_TRUE(AnswerMotion(&c, {}, dq));
+    const auto st = c.ReceiveNewestState(200);
+    ASSERT_TRUE(st.has_value());
+    const JointVector reported = st->dq_d;
+    dq[1] = reported[1] + 1e-3;
+    w::RobotCommand cmd{};
+    cmd.message_id = st->message_id;
+    cmd.motion.dq_c = dq;
+    c.SendCommand(cmd);
   }
   EXPECT_EQ(s.server->stats().reflexes, 0u);
   // 0.1 rad/s more in one period: 100 rad/s^2 (joint 2 allows 7.5).
