@@ -37,4 +37,18 @@ code=$(exit_code "$rad" asr transcribe silence.wav)
 grep -q '"transcript":""' out.txt || fail "silence was heard as words: $(cat out.txt)"
 grep -q '"intent":null' out.txt || fail "silence has an intent: $(cat out.txt)"
 grep -q '"halt":false' out.txt || fail "silence halts: $(cat out.txt)"
-echo "asr: bad audio refused by name, silence says nothing"
+# rad chat --voice: lines name recordings; what was heard reaches the chatbot and dialogue.jsonl
+# keeps the recording and the transcript.
+if command -v espeak-ng >/dev/null && command -v sox >/dev/null; then
+  espeak-ng -v en-us -w raw.wav "could you help me with my jacket"
+  sox raw.wav -r 16000 -c 1 -b 16 start.wav pad 0.3 0.3
+  printf '%s\n' "$PWD/start.wav" "$PWD/missing.wav" > voice_script.txt
+  code=0
+  "$rad" chat --voice --out chat_out <voice_script.txt >chat.txt 2>&1 || code=$?
+  [ "$code" = 0 ] || { cat chat.txt >&2; fail "rad chat --voice: exit $code"; }
+  grep -q "missing.wav: cannot open" chat.txt || fail "chat --voice: the missing recording is not named"
+  dialogue=$(ls chat_out/*/*/dialogue.jsonl)
+  grep -q "\"audio\":\"$PWD/start.wav\"" "$dialogue" || fail "dialogue.jsonl lacks the recording"
+  grep -q '"intent":"start_dressing"' "$dialogue" || fail "the spoken start was not understood"
+fi
+echo "asr: bad audio refused by name, silence says nothing, a spoken session logged"
