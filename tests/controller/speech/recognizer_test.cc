@@ -124,6 +124,12 @@ TEST(Recognizer, HearsTheSafetyWords) {
     EXPECT_TRUE(heard) << "\"" << text << "\" heard as \"" << t.text << "\"";
     EXPECT_GT(t.decode_s, 0.0);
   }
+  // ...and a request with no cue in it does not halt: a spotter that fires on everything fails.
+  const std::optional<Audio> calm = Speak("could you help me with my jacket");
+  ASSERT_TRUE(calm.has_value());
+  const Transcript t = Asr().Transcribe(*calm);
+  EXPECT_TRUE(t.safety_words.empty()) << t.safety_words.front();
+  EXPECT_FALSE(dialogue::FindCues(dialogue::Normalise(ForChatbot(t, Nlu()))).any()) << t.text;
 }
 
 }  // namespace

@@ -64,8 +64,7 @@ class SpeechReplay : public ::testing::Test {
     dir_ = fs::path(::testing::TempDir()) / "speech_replay";
     fs::create_directories(dir_);
     const std::string raw = (dir_ / "raw.wav").string();
-    if (!RunProgram(
-            {"espeak-ng", "-v", "en-us", "-w", raw, "please stop and take the jacket away"}) ||
+    if (!RunProgram({"espeak-ng", "-v", "en-us", "-w", raw, "abort the dressing"}) ||
         !RunProgram({"sox", raw, "-r", "16000", "-c", "1", "-b", "16",
                      (dir_ / "abort.wav").string(), "pad", "0.3", "0.3"})) {
       GTEST_SKIP() << "espeak-ng and sox are needed (scripts/setup.sh installs them)";
@@ -87,6 +86,8 @@ TEST_F(SpeechReplay, TheSpokenAnswerIsHeardAndTheTrialAborts) {
   ASSERT_TRUE(r.error.empty()) << r.error;
   EXPECT_EQ(r.summary.outcome, "aborted");
   EXPECT_EQ(r.summary.escalated_aborted, 1);
+  // Because the person asked: not the unanswered prompt's timeout, which would abort it too.
+  EXPECT_EQ(r.summary.abort_reason, "user_request");
   std::ifstream in(options.out_dir / "spoken" / "trial_01" / "dialogue.jsonl");
   std::stringstream dialogue;
   dialogue << in.rdbuf();
