@@ -8,7 +8,7 @@ if(NOT RAD_POCKETSPHINX_FOUND)
   message(STATUS "rad: PocketSphinx not found (libpocketsphinx-dev): no rad::speech")
   return()
 endif()
-add_library(rad_speech src/wav.cc src/recognizer.cc)
+add_library(rad_speech src/wav.cc src/recognizer.cc src/synthesis.cc)
 add_library(rad::speech ALIAS rad_speech)
 target_include_directories(rad_speech PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

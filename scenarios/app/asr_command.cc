@@ -4,9 +4,6 @@
 // chatbot's test utterances in the given voices and speeds, noise is added at the given
 // signal-to-noise ratios, and the word error rate, intent accuracy and safety-word recall are
 // reported per condition.
-#include <fcntl.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
@@ -17,6 +14,7 @@
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <random>
 #include <sstream>
 #include <string>
@@ -31,6 +29,7 @@
 #include "rad/scenarios/scenario.h"
 #if defined(RAD_WITH_SPEECH)
 #include "rad/speech/recognizer.h"
+#include "rad/speech/synthesis.h"
 #include "rad/speech/wav.h"
 #endif
 
@@ -67,30 +66,6 @@ std::vector<std::pair<std::string, std::string>> DecoderOptions(
 
 #if defined(RAD_WITH_SPEECH)
 
-// Runs a program with arguments, no shell; true when it exits 0.
-bool RunProgram(const std::vector<std::string>& argv) {
-  std::cout.flush();  // the child must not inherit (and print again) what is buffered
-  std::fflush(nullptr);
-  const pid_t pid = ::fork();
-  if (pid < 0) return false;
-  if (pid == 0) {
-    std::vector<char*> args;
-    args.reserve(argv.size() + 1);
-    for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-    args.push_back(nullptr);
-    const int null = ::open("/dev/null", O_WRONLY);  // their chatter is not rad's output
-    if (null >= 0) {
-      ::dup2(null, STDOUT_FILENO);
-      ::dup2(null, STDERR_FILENO);
-    }
-    ::execvp(args[0], args.data());
-    ::_exit(127);
-  }
-  int status = 0;
-  ::waitpid(pid, &status, 0);
-  return WIFEXITED(status) && WEXITSTATUS(status) == 0;
-}
-
 struct Decision {
   std::string understood;  // what the chatbot is given (speech::ForChatbot)
   std::string intent;      // empty: nothing said
@@ -101,8 +76,7 @@ struct Decision {
 Decision Decide(const dialogue::IntentClassifier& nlu, const speech::Transcript& t) {
   Decision d;
   d.understood = speech::ForChatbot(t, nlu);
-  d.halt = !t.safety_words.empty() || dialogue::FindCues(dialogue::Normalise(t.text)).any() ||
-           dialogue::FindCues(dialogue::Normalise(d.understood)).any();
+  d.halt = speech::Halts(t, d.understood);
   if (d.understood.empty()) return d;
   const dialogue::ParseResult p = nlu.Parse(d.understood);
   d.intent = p.intent;
@@ -208,7 +182,7 @@ int RunEvaluate(const AsrOptions& o) {
     items.resize(static_cast<std::size_t>(o.max_utterances));
   }
   for (const char* program : {"espeak-ng", "sox"}) {
-    if (!RunProgram({program, "--version"})) {
+    if (!speech::RunQuietly({program, "--version"})) {
       std::cerr << "rad asr evaluate: " << program << " is not installed (Debian's " << program
                 << ")\n";
       return 2;
@@ -238,18 +212,15 @@ int RunEvaluate(const AsrOptions& o) {
       // The clean speech once per voice and speed; noise is added to it per condition.
       std::vector<speech::Audio> clean;
       for (std::size_t k = 0; k < items.size(); ++k) {
-        const fs::path raw = audio_dir / "raw.wav";
         const fs::path wav =
             audio_dir / (voice + "_" + std::to_string(speed) + "_" + std::to_string(k) + ".wav");
-        if (!RunProgram({"espeak-ng", "-v", voice, "-s", std::to_string(speed), "-w", raw.string(),
-                         items[k].text}) ||
-            !RunProgram({"sox", raw.string(), "-r", "16000", "-c", "1", "-b", "16", wav.string(),
-                         "pad", "0.3", "0.3"})) {
+        std::optional<speech::Audio> a = speech::Speak(items[k].text, wav.string(), voice, speed);
+        if (!a) {
           std::cerr << "rad asr evaluate: espeak-ng or sox failed on \"" << items[k].text
                     << "\" (voice " << voice << ")\n";
           return 2;
         }
-        clean.push_back(speech::ReadWav(wav.string()));
+        clean.push_back(std::move(*a));
       }
       for (const std::string& noise : o.noise) {
         const bool is_clean = noise == "clean";
@@ -332,17 +303,15 @@ int RunEvaluate(const AsrOptions& o) {
   for (const std::string& voice : o.voices) {
     for (const int speed : o.speeds) {
       for (std::size_t k = 0; k < phrases.size(); ++k) {
-        const fs::path raw = audio_dir / "raw.wav";
         const fs::path wav = audio_dir / ("paper_" + voice + "_" + std::to_string(speed) + "_" +
                                           std::to_string(k) + ".wav");
-        if (!RunProgram({"espeak-ng", "-v", voice, "-s", std::to_string(speed), "-w", raw.string(),
-                         phrases[k]}) ||
-            !RunProgram({"sox", raw.string(), "-r", "16000", "-c", "1", "-b", "16", wav.string(),
-                         "pad", "0.3", "0.3"})) {
+        const std::optional<speech::Audio> a =
+            speech::Speak(phrases[k], wav.string(), voice, speed);
+        if (!a) {
           std::cerr << "rad asr evaluate: espeak-ng or sox failed on \"" << phrases[k] << "\"\n";
           return 2;
         }
-        const speech::Transcript t = asr.Transcribe(speech::ReadWav(wav.string()));
+        const speech::Transcript t = asr.Transcribe(*a);
         ++spoken;
         if (!Decide(nlu, t).halt) {
           missed.push_back(

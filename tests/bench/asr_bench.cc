@@ -3,38 +3,22 @@
 // to the chatbot's NLU. Reported: the real-time factor (seconds of audio per second of decoding;
 // the target is at least 5) and, per iteration, the latency from the end of speech to the intent.
 #include <benchmark/benchmark.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
-#include <cstdlib>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "rad/dialogue/intent_classifier.h"
 #include "rad/dialogue/training_data.h"
 #include "rad/speech/recognizer.h"
+#include "rad/speech/synthesis.h"
 #include "rad/speech/wav.h"
 
 namespace {
 
 using rad::speech::Audio;
-
-bool Run(std::vector<std::string> argv) {
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    std::vector<char*> args;
-    args.reserve(argv.size() + 1);
-    for (std::string& a : argv) args.push_back(a.data());
-    args.push_back(nullptr);
-    ::execvp(args[0], args.data());
-    ::_exit(127);
-  }
-  int status = 0;
-  ::waitpid(pid, &status, 0);
-  return WIFEXITED(status) && WEXITSTATUS(status) == 0;
-}
 
 struct Fixture {
   rad::dialogue::DialogueData data =
@@ -44,14 +28,11 @@ struct Fixture {
   rad::speech::Recognizer asr{data.nlu};
   std::vector<Audio> utterances;
   Fixture() {
-    const auto dir = std::filesystem::temp_directory_path();
-    const std::string raw = (dir / "asr_bench_raw.wav").string();
-    const std::string wav = (dir / "asr_bench.wav").string();
+    const std::string wav = (std::filesystem::temp_directory_path() / "asr_bench.wav").string();
     for (const char* text : {"could you help me get my jacket on", "stop, that hurts",
                              "the sleeve is caught on my elbow"}) {
-      if (Run({"espeak-ng", "-w", raw, text}) &&
-          Run({"sox", raw, "-r", "16000", "-c", "1", "-b", "16", wav, "pad", "0.3", "0.3"})) {
-        utterances.push_back(rad::speech::ReadWav(wav));
+      if (std::optional<Audio> a = rad::speech::Speak(text, wav, "en", 175)) {
+        utterances.push_back(std::move(*a));
       }
     }
   }

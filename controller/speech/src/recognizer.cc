@@ -148,6 +148,11 @@ std::string ForChatbot(const Transcript& t, const dialogue::IntentClassifier& nl
   return spotted;
 }
 
+bool Halts(const Transcript& t, const std::string& for_chatbot) {
+  return !t.safety_words.empty() || dialogue::FindCues(dialogue::Normalise(t.text)).any() ||
+         dialogue::FindCues(dialogue::Normalise(for_chatbot)).any();
+}
+
 std::function<std::string(const std::string&, dialogue::Heard*)> MakeReplayListener(
     const dialogue::NluData& nlu, const dialogue::IntentClassifier& classifier,
     const RecognizerOptions& options) {

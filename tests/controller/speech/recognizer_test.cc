@@ -4,18 +4,13 @@
 #include "rad/speech/recognizer.h"
 
 #include <gtest/gtest.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <algorithm>
-#include <cstdlib>
 #include <filesystem>
-#include <sstream>
 #include <string>
 
-#include "rad/dialogue/safety_guard.h"
-#include "rad/dialogue/text.h"
 #include "rad/dialogue/training_data.h"
+#include "rad/speech/synthesis.h"
 
 namespace rad::speech {
 namespace {
@@ -39,31 +34,9 @@ Recognizer& Asr() {
   return asr;
 }
 
-// `text` spoken by espeak-ng's US English voice at 16 kHz with 0.3 s of silence either side, or
-// nullopt when espeak-ng or sox is not installed.
+// `text` spoken by espeak-ng's US English voice, or nullopt when espeak-ng or sox is missing.
 std::optional<Audio> Speak(const std::string& text) {
-  const fs::path dir = fs::path(::testing::TempDir());
-  const std::string raw = (dir / "speak_raw.wav").string();
-  const std::string wav = (dir / "speak.wav").string();
-  auto run = [](std::vector<std::string> argv) {
-    const pid_t pid = ::fork();
-    if (pid == 0) {
-      std::vector<char*> args;
-      args.reserve(argv.size() + 1);
-      for (std::string& a : argv) args.push_back(a.data());
-      args.push_back(nullptr);
-      ::execvp(args[0], args.data());
-      ::_exit(127);
-    }
-    int status = 0;
-    ::waitpid(pid, &status, 0);
-    return WIFEXITED(status) && WEXITSTATUS(status) == 0;
-  };
-  if (!run({"espeak-ng", "-v", "en-us", "-w", raw, text}) ||
-      !run({"sox", raw, "-r", "16000", "-c", "1", "-b", "16", wav, "pad", "0.3", "0.3"})) {
-    return std::nullopt;
-  }
-  return ReadWav(wav);
+  return speech::Speak(text, (fs::path(::testing::TempDir()) / "speak.wav").string());
 }
 
 TEST(Recognizer, SilenceSaysNothing) {
@@ -118,18 +91,15 @@ TEST(Recognizer, HearsTheSafetyWords) {
     const std::optional<Audio> a = Speak(text);
     if (!a) GTEST_SKIP() << "espeak-ng and sox are needed (scripts/setup.sh installs them)";
     const Transcript t = Asr().Transcribe(*a);
-    const bool heard = !t.safety_words.empty() ||
-                       dialogue::FindCues(dialogue::Normalise(t.text)).any() ||
-                       dialogue::FindCues(dialogue::Normalise(ForChatbot(t, Nlu()))).any();
-    EXPECT_TRUE(heard) << "\"" << text << "\" heard as \"" << t.text << "\"";
+    EXPECT_TRUE(Halts(t, ForChatbot(t, Nlu())))
+        << "\"" << text << "\" heard as \"" << t.text << "\"";
     EXPECT_GT(t.decode_s, 0.0);
   }
   // ...and a request with no cue in it does not halt: a spotter that fires on everything fails.
   const std::optional<Audio> calm = Speak("could you help me with my jacket");
   ASSERT_TRUE(calm.has_value());
   const Transcript t = Asr().Transcribe(*calm);
-  EXPECT_TRUE(t.safety_words.empty()) << t.safety_words.front();
-  EXPECT_FALSE(dialogue::FindCues(dialogue::Normalise(ForChatbot(t, Nlu()))).any()) << t.text;
+  EXPECT_FALSE(Halts(t, ForChatbot(t, Nlu()))) << t.text;
 }
 
 }  // namespace

@@ -2,39 +2,22 @@
 // has it transcribed and handed to the chatbot, and the trial goes as the words say; a missing
 // recording is refused at load, and a run with no speech recognition refuses such a trial.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
-#include <vector>
 
 #include "rad/common/config_error.h"
 #include "rad/runner/trial_runner.h"
 #include "rad/scenarios/scenario.h"
 #include "rad/speech/recognizer.h"
+#include "rad/speech/synthesis.h"
 
 namespace rad::runner {
 namespace {
 
 namespace fs = std::filesystem;
-
-bool RunProgram(std::vector<std::string> argv) {
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    std::vector<char*> args;
-    args.reserve(argv.size() + 1);
-    for (std::string& a : argv) args.push_back(a.data());
-    args.push_back(nullptr);
-    ::execvp(args[0], args.data());
-    ::_exit(127);
-  }
-  int status = 0;
-  ::waitpid(pid, &status, 0);
-  return WIFEXITED(status) && WEXITSTATUS(status) == 0;
-}
 
 // A human-intervention trial whose snag never lets go and whose participant, asked, says the
 // recording `abort_wav` (relative to the scenario).
@@ -63,10 +46,7 @@ class SpeechReplay : public ::testing::Test {
   void SetUp() override {
     dir_ = fs::path(::testing::TempDir()) / "speech_replay";
     fs::create_directories(dir_);
-    const std::string raw = (dir_ / "raw.wav").string();
-    if (!RunProgram({"espeak-ng", "-v", "en-us", "-w", raw, "abort the dressing"}) ||
-        !RunProgram({"sox", raw, "-r", "16000", "-c", "1", "-b", "16",
-                     (dir_ / "abort.wav").string(), "pad", "0.3", "0.3"})) {
+    if (!speech::Speak("abort the dressing", (dir_ / "abort.wav").string())) {
       GTEST_SKIP() << "espeak-ng and sox are needed (scripts/setup.sh installs them)";
     }
     std::ofstream(dir_ / "spoken.yaml") << Scenario("abort.wav");

@@ -72,6 +72,10 @@ std::string Understood(const Transcript& t, const dialogue::IntentClassifier& nl
 // themselves, so that the text guard and the dialogue halt as for a typed "stop".
 std::string ForChatbot(const Transcript& t, const dialogue::IntentClassifier& nlu);
 
+// True when a spoken message must halt the robot: the spotter heard a safety word, or the
+// transcript or `for_chatbot` (ForChatbot's text) carries a cue of the text guard.
+bool Halts(const Transcript& t, const std::string& for_chatbot);
+
 class Recognizer;
 
 // For replays with recorded phrases (runner::RunOptions::listen): reads the WAV (AudioError naming
