@@ -223,9 +223,12 @@ Recognizer::Recognizer(const dialogue::NluData& nlu, const RecognizerOptions& o)
     if (!f || !k) throw std::runtime_error("speech: cannot write " + impl_->scratch.string());
   }
   const std::string lw = std::to_string(o.language_weight);
+  // Batch cepstral mean normalisation: each utterance's own mean, so that what the decoder heard
+  // before does not shift the features (the noise estimate still carries over: the posterior can
+  // differ in its second digit).
   auto make = [&](const char* search, const std::string& file, bool with_lw) {
-    std::vector<const char*> args = {"-hmm", hmm.c_str(),  "-dict",  dict.c_str(),
-                                     search, file.c_str(), "-logfn", "/dev/null"};
+    std::vector<const char*> args = {"-hmm",       hmm.c_str(), "-dict", dict.c_str(), search,
+                                     file.c_str(), "-cmn",      "batch", "-logfn",     "/dev/null"};
     if (with_lw) {
       args.push_back("-lw");
       args.push_back(lw.c_str());

@@ -82,6 +82,20 @@ TEST(Recognizer, TheSpotterSpeaksForAMisheardSafetyWord) {
   EXPECT_NE(Nlu().Parse(ForChatbot(voted, Nlu())).intent, Nlu().Parse("ok").intent);
 }
 
+// What a recording is heard as does not depend on what was heard before (its posterior still does
+// a little: the noise estimate carries over).
+TEST(Recognizer, AnUtteranceIsHeardTheSameWhateverCameBefore) {
+  const std::optional<Audio> a = Speak("the sleeve is caught on my elbow");
+  ASSERT_TRUE(a.has_value());
+  const Transcript first = Asr().Transcribe(*a);
+  const std::optional<Audio> other = Speak("stop that hurts please be gentler with my arm");
+  ASSERT_TRUE(other.has_value());
+  for (int k = 0; k < 3; ++k) Asr().Transcribe(*other);
+  const Transcript again = Asr().Transcribe(*a);
+  EXPECT_EQ(again.text, first.text);
+  EXPECT_EQ(again.safety_words, first.safety_words);
+}
+
 // Short commands and the paper's pain and abort phrases: each must halt, by the spotter or by the
 // text guard on what the chatbot is given.
 TEST(Recognizer, HearsTheSafetyWords) {
