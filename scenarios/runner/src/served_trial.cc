@@ -42,6 +42,22 @@ bool BoolOr(const nlohmann::json& j, const char* key, bool fallback) {
   const auto it = j.find(key);
   return it != j.end() && it->is_boolean() ? it->get<bool>() : fallback;
 }
+// The four keypoints of a link message ({"hand": [x, y, z], ...}) into `pose`; false when one is
+// missing or not three numbers (those read so far are kept).
+bool ReadKeypoints(const nlohmann::json& j, PersonPose* pose) {
+  auto point = [&](const char* name, Eigen::Vector3d* v) {
+    const auto p = j.find(name);
+    if (p == j.end() || !p->is_array() || p->size() != 3) return false;
+    for (int a = 0; a < 3; ++a) {
+      if (!(*p)[a].is_number()) return false;
+      (*v)[a] = (*p)[a].get<double>();
+    }
+    return true;
+  };
+  return point("hand", &pose->hand) && point("wrist", &pose->wrist) &&
+         point("elbow", &pose->elbow) && point("shoulder", &pose->shoulder);
+}
+
 // An index (a snag, a body region): -1 unless a whole number in [-1, 1e6].
 int IndexOr(const nlohmann::json& j, const char* key) {
   const double v = NumberOr(j, key, -1.0);
@@ -169,18 +185,7 @@ PersonLink::PersonLink(const std::string& host, std::uint16_t port, double timeo
   trial_ = StringOr(hello, "trial", "");
   const auto pose = hello.find("start_pose");
   if (pose != hello.end() && pose->is_object()) {
-    auto point = [&](const char* name, Eigen::Vector3d* v) {
-      const auto p = pose->find(name);
-      if (p == pose->end() || !p->is_array() || p->size() != 3) return false;
-      for (int a = 0; a < 3; ++a) {
-        if (!(*p)[a].is_number()) return false;
-        (*v)[a] = (*p)[a].get<double>();
-      }
-      return true;
-    };
-    start_pose_.valid = point("hand", &start_pose_.hand) && point("wrist", &start_pose_.wrist) &&
-                        point("elbow", &start_pose_.elbow) &&
-                        point("shoulder", &start_pose_.shoulder);
+    start_pose_.valid = ReadKeypoints(*pose, &start_pose_);
   }
 }
 
@@ -236,17 +241,7 @@ bool PersonLink::TakeLine(const std::string& line, std::vector<Said>* said, Worl
         (*pose)["stamp_s"].is_number()) {
       w.pose.stamp_s = (*pose)["stamp_s"].get<double>();
       w.pose.valid = BoolOr(*pose, "valid", false);
-      auto point = [&](const char* name, Eigen::Vector3d* v) {
-        const auto p = pose->find(name);
-        if (p == pose->end() || !p->is_array() || p->size() != 3) return false;
-        for (int a = 0; a < 3; ++a) {
-          if (!(*p)[a].is_number()) return false;
-          (*v)[a] = (*p)[a].get<double>();
-        }
-        return true;
-      };
-      const bool whole = point("hand", &w.pose.hand) && point("wrist", &w.pose.wrist) &&
-                         point("elbow", &w.pose.elbow) && point("shoulder", &w.pose.shoulder);
+      const bool whole = ReadKeypoints(*pose, &w.pose);
       w.pose.valid = w.pose.valid && whole;  // a frame with a missing point is a lost frame
     }
     const auto t = j.find("snag_tension_n");

@@ -32,6 +32,18 @@ void CloseFd(int* fd) {
 // A finite number, or null: JSON has no NaN.
 nlohmann::json Num(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
 
+// The person's four keypoints as the link carries them: {"hand": [x, y, z], ...} [m].
+nlohmann::json KeypointsJson(const Eigen::Vector3d& hand, const Eigen::Vector3d& wrist,
+                             const Eigen::Vector3d& elbow, const Eigen::Vector3d& shoulder) {
+  auto point = [](const Eigen::Vector3d& v) {
+    return nlohmann::json{Num(v.x()), Num(v.y()), Num(v.z())};
+  };
+  return {{"hand", point(hand)},
+          {"wrist", point(wrist)},
+          {"elbow", point(elbow)},
+          {"shoulder", point(shoulder)}};
+}
+
 }  // namespace
 
 ServedWorld::ServedWorld(const scenarios::TrialSet& set, const scenarios::TrialSpec& trial,
@@ -47,7 +59,6 @@ ServedWorld::~ServedWorld() { StopLink(); }
 
 BackendStatus ServedWorld::Read(ArmState* state) {
   const BackendStatus status = sim_.Read(state);
-  if (num_snags_ == 0) num_snags_ = sim_.SnagCount();
   PersonPeriod(state->time_s);
   return status;
 }
@@ -56,10 +67,10 @@ void ServedWorld::PersonPeriod(double sim_time_s) {
   // The trial's clock: control periods since the driver said start (the robot's own clock may
   // restart with each motion).
   if (trial_s_ >= 0.0) trial_s_ += sim_.ControlPeriod();
-  std::deque<Inbound> inbox;
+  std::deque<Inbound> inbox;  // empty: constructed only when something came
   {
     std::lock_guard lock(m_);
-    inbox.swap(inbox_);
+    if (!inbox_.empty()) inbox.swap(inbox_);
   }
   for (Inbound& in : inbox) {
     if (in.start) {
@@ -121,8 +132,8 @@ void ServedWorld::PersonPeriod(double sim_time_s) {
   }
   if (time_s + 1e-9 < next_report_s_) return;
   next_report_s_ = time_s + options_.report_period_s;
-  std::lock_guard lock(m_);
-  if (!connected_) return;
+  if (!driver_connected()) return;
+  // Built outside the lock: the link's thread only waits for the finished line.
   nlohmann::json forces = nlohmann::json::array();
   for (const double f : report.person_forces_n) forces.push_back(Num(f));
   nlohmann::json tensions = nlohmann::json::array();
@@ -131,15 +142,10 @@ void ServedWorld::PersonPeriod(double sim_time_s) {
   const PersonPose cam = sim_.pose_source().Latest(sim_time_s);
   nlohmann::json pose = {{"valid", cam.valid}};
   if (cam.stamp_s >= 0.0) {
-    auto point = [](const Eigen::Vector3d& v) {
-      return nlohmann::json{Num(v.x()), Num(v.y()), Num(v.z())};
-    };
+    pose = KeypointsJson(cam.hand, cam.wrist, cam.elbow, cam.shoulder);
+    pose["valid"] = cam.valid;
     // On the tick, so that the driver sees each frame once whatever the clocks' rounding.
     pose["stamp_s"] = RoundToTick(time_s - (sim_time_s - cam.stamp_s));
-    pose["hand"] = point(cam.hand);
-    pose["wrist"] = point(cam.wrist);
-    pose["elbow"] = point(cam.elbow);
-    pose["shoulder"] = point(cam.shoulder);
   }
   const nlohmann::json j = {{"type", "world"},
                             {"time_s", RoundToTick(time_s)},
@@ -151,7 +157,10 @@ void ServedWorld::PersonPeriod(double sim_time_s) {
                             {"caught_region", sim_.CaughtRegion()},
                             {"snag_tension_n", tensions},
                             {"pose", pose}};
-  outbox_.push_back(j.dump());
+  std::string line = j.dump();
+  std::lock_guard lock(m_);
+  if (!connected_) return;  // the driver left meanwhile
+  outbox_.push_back(std::move(line));
   ++stats_.reports;
 }
 
@@ -302,16 +311,11 @@ void ServedWorld::LinkThread() {
         const int yes = 1;
         ::setsockopt(client, IPPROTO_TCP, TCP_NODELAY, &yes, sizeof(yes));
         const sim::Keypoints& k = sim_.StartKeypoints();  // fixed after Configure
-        auto point = [](const Eigen::Vector3d& v) { return nlohmann::json{v.x(), v.y(), v.z()}; };
         out = nlohmann::json({{"type", "hello"},
                               {"version", kPersonLinkVersion},
                               {"set", set_name_},
                               {"trial", trial_.id},
-                              {"start_pose",
-                               {{"hand", point(k.hand)},
-                                {"wrist", point(k.wrist)},
-                                {"elbow", point(k.elbow)},
-                                {"shoulder", point(k.shoulder)}}}})
+                              {"start_pose", KeypointsJson(k.hand, k.wrist, k.elbow, k.shoulder)}})
                   .dump() +
               "\n";
         std::lock_guard lock(m_);

@@ -77,7 +77,10 @@ class ServedWorld final : public ArmBackend {
   ServedWorld(const ServedWorld&) = delete;
   ServedWorld& operator=(const ServedWorld&) = delete;
 
-  void Configure() override { sim_.Configure(); }
+  void Configure() override {
+    sim_.Configure();
+    num_snags_ = sim_.SnagCount();
+  }
   void Start() override { sim_.Start(); }
   BackendStatus Read(ArmState* state) override;
   BackendStatus Write(const ArmCommand& command) override { return sim_.Write(command); }
