@@ -351,7 +351,6 @@ struct RobotServer::State {
   double m_load = 0.0;
   std::array<double, 3> f_x_cload{};
   std::array<double, 9> i_load{};
-  JointVector q_desired{};
   JointVector tau_desired{};
   GeneratorCheck generator;
   // Cartesian motions: the law that pulls toward the generator's pose, and the posture its
@@ -428,7 +427,7 @@ void RobotServer::Start() {
   ArmState first;
   arm_->Read(&first);
   s.arm = first;
-  s.q_desired = first.q;
+  s.generator.Start(first.q, first.O_T_EE);  // q_d: where the arm stands until a motion
   stop_ = false;
   command_thread_ = std::thread([this] { CommandThread(); });
   loop_thread_ = std::thread([this] { LoopThread(); });
@@ -670,7 +669,6 @@ std::vector<std::uint8_t> RobotServer::HandleRequest(const wire::Header& h,
       s.mode = w::RobotMode::kMove;
       s.have_command = false;
       s.lost_in_row = 0;
-      s.q_desired = s.arm.q;
       s.tau_desired = {};
       s.generator.Start(s.arm.q, s.arm.O_T_EE);
       s.q_nullspace = Eigen::Map<const Vector7d>(s.arm.q.data());
@@ -1032,12 +1030,11 @@ void RobotServer::LoopThread() {
                                 Vector7d::Zero(), goal, s.q_nullspace);
       } else {
         // Toward the generator's motion (its command, or carried on over a lost period).
-        s.q_desired = s.generator.q();
         for (int j = 0; j < 7; ++j) {
           const double k = s.k_theta[j];
           const double d = 2.0 * std::sqrt(k * kImpedanceInertia);
           command.tau_J_d[j] =
-              k * (s.q_desired[j] - s.arm.q[j]) + d * (s.generator.dq()[j] - s.arm.dq[j]);
+              k * (s.generator.q()[j] - s.arm.q[j]) + d * (s.generator.dq()[j] - s.arm.dq[j]);
         }
       }
       for (int j = 0; j < 7; ++j) {
@@ -1133,10 +1130,9 @@ void RobotServer::LoopThread() {
     r.tau_J_d = s.tau_desired;
     r.q = s.arm.q;
     r.O_ddP_O = {0.0, 0.0, -9.81};  // an upright base: franka::Model::gravity reads it [m/s^2]
-    r.q_d = s.q_desired;
+    r.q_d = s.generator.q();        // the motion commanded so far, or where the last one left it
     if (s.moving && (generator == w::MoveMotionGeneratorMode::kJointPosition ||
                      generator == w::MoveMotionGeneratorMode::kJointVelocity)) {
-      r.q_d = s.generator.q();
       r.dq_d = s.generator.dq();
       r.ddq_d = s.generator.ddq();
     }
