@@ -391,13 +391,7 @@ TrialResult RunServedTrial(const scenarios::TrialSet& set, const scenarios::Tria
                                                         : chat.OnUserSpeech(now_s, text, heard);
             if (!turn.reply.empty()) robot_says(now_s, {turn.reply});
           }
-          if (!limit_hit && now_s >= trial.time_limit_s) {
-            limit_hit = true;  // out of time: end it the safe way
-            requests.Push(Request::kAbort);
-          }
-          if (limit_hit && now_s >= trial.time_limit_s + options.abort_grace_s) {
-            requests.Push(Request::kEmergencyStop);
-          }
+          EnforceTimeLimit(now_s, trial, options.abort_grace_s, &limit_hit, &requests);
         });
     drain_rows();
     result.record = record;

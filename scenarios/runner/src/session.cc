@@ -63,6 +63,17 @@ std::unique_ptr<hw::LossyBackend> RobotModel(sim::SimBackend* sim, const hw::Fau
 
 double FeltForce(const RegionForces& forces) { return TotalForce(forces); }
 
+bool EnforceTimeLimit(double time_s, const scenarios::TrialSpec& trial, double abort_grace_s,
+                      bool* hit, RequestQueue* requests) {
+  const bool first = !*hit && time_s >= trial.time_limit_s;
+  if (first) {
+    *hit = true;  // out of time: end it the safe way
+    requests->Push(Request::kAbort);
+  }
+  if (*hit && time_s >= trial.time_limit_s + abort_grace_s) requests->Push(Request::kEmergencyStop);
+  return first;
+}
+
 WorldReport ReportWorld(const sim::SimBackend& sim, double time_s) noexcept {
   WorldReport r;
   r.time_s = time_s;
@@ -366,13 +377,9 @@ void Session::Converse(double time_s) {
         break;
     }
   }
-  if (!limit_hit_ && t >= trial_.time_limit_s) {
-    limit_hit_ = true;  // out of time: end it the safe way
-    if (hooks_ != nullptr) hooks_->OnTimeLimit(t);
-    queue_.Push(Request::kAbort);
-  }
-  if (limit_hit_ && t >= trial_.time_limit_s + options_.abort_grace_s) {
-    queue_.Push(Request::kEmergencyStop);
+  if (EnforceTimeLimit(t, trial_, options_.abort_grace_s, &limit_hit_, &queue_) &&
+      hooks_ != nullptr) {
+    hooks_->OnTimeLimit(t);
   }
 }
 

@@ -64,6 +64,11 @@ class Person {
 
 // What a driver adds to a session (stills, video, console output). Every hook runs on the
 // conversation side.
+// A trial's time limit at `time_s`: the first time it is reached, a safe abort is asked for and
+// true returned (`*hit` set); from abort_grace_s after it, the emergency stop, every call.
+bool EnforceTimeLimit(double time_s, const scenarios::TrialSpec& trial, double abort_grace_s,
+                      bool* hit, RequestQueue* requests);
+
 // The trial's simulated participant (scenarios::SimulatedParticipant) fed what the world reports;
 // `segment_lengths_m` as SegmentLengths gives them.
 std::unique_ptr<Person> MakeSimulatedPerson(const scenarios::TrialSpec& trial,
