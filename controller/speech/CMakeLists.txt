@@ -8,7 +8,8 @@ if(NOT RAD_POCKETSPHINX_FOUND)
   message(STATUS "rad: PocketSphinx not found (libpocketsphinx-dev): no rad::speech")
   return()
 endif()
-add_library(rad_speech src/wav.cc src/recognizer.cc src/synthesis.cc)
+add_library(rad_speech src/wav.cc src/dictionary.cc src/recognizer.cc src/adaptation.cc
+  src/synthesis.cc)
 add_library(rad::speech ALIAS rad_speech)
 target_include_directories(rad_speech PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
@@ -23,4 +24,5 @@ endforeach()
 target_include_directories(rad_speech SYSTEM PRIVATE ${rad_pocketsphinx_includes})
 target_link_libraries(rad_speech
   PUBLIC rad::dialogue
+  PRIVATE Eigen3::Eigen
   PRIVATE ${RAD_POCKETSPHINX_LIBRARIES} rad_warnings)

@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -28,6 +29,7 @@
 #include "rad/dialogue/training_data.h"
 #include "rad/scenarios/scenario.h"
 #if defined(RAD_WITH_SPEECH)
+#include "rad/speech/adaptation.h"
 #include "rad/speech/recognizer.h"
 #include "rad/speech/synthesis.h"
 #include "rad/speech/wav.h"
@@ -46,9 +48,18 @@ struct AsrOptions {
   std::vector<std::string> noise{"clean", "20", "10"};  // SNR [dB]
   int max_utterances = 0;                               // 0: all
   double language_weight = 6.5;
-  double keyword_threshold = 1e-3;           // per phone
+  double keyword_threshold = 1e-2;           // per phone (speech::RecognizerOptions)
   double noise_floor = 30.0;                 // [16-bit steps]
   std::vector<std::string> decoder_options;  // KEY=VALUE
+  std::string speaker;                       // a speaker's adaptation (rad asr adapt's folder)
+  std::vector<std::string> keywords;         // the spotter's phrases (empty: the default list)
+  std::string prompts;                       // adapt: the recordings' list (TSV)
+  std::string speaker_out;                   // adapt: where the adaptation goes
+  bool adapt = false;  // evaluate: adapt to each voice from its renderings of nlu.yml
+  int adapt_utterances = 200;  // evaluate --adapt: training examples spoken per voice and speed
+  int iterations = 2;         // adapt: align and estimate this many times
+  double prior_frames = 50.0;  // adapt: weight of the unadapted model [frames]
+  double map_tau = 10.0;       // adapt: MAP's prior weight per Gaussian [frames]; 0: MLLR only
 };
 
 // PocketSphinx options as given on the command line: "-beam=1e-60" or "beam=1e-60".
@@ -101,15 +112,29 @@ nlohmann::ordered_json TurnJson(const std::string& file, const speech::Transcrip
   return j;
 }
 
-int RunTranscribe(const AsrOptions& o) {
-  const dialogue::DialogueData data = dialogue::LoadDialogueData(o.dialogue_dir);
-  const dialogue::IntentClassifier nlu = dialogue::IntentClassifier::Train(data.nlu, data.config);
+speech::AdaptationOptions AdaptationOptionsOf(const AsrOptions& o) {
+  speech::AdaptationOptions a;
+  a.iterations = o.iterations;
+  a.prior_frames = o.prior_frames;
+  a.map_tau = o.map_tau;
+  return a;
+}
+
+speech::RecognizerOptions RecognizerOptionsOf(const AsrOptions& o) {
   speech::RecognizerOptions ro;
   ro.language_weight = o.language_weight;
   ro.keyword_threshold = o.keyword_threshold;
   ro.noise_floor = o.noise_floor;
   ro.decoder_options = DecoderOptions(o.decoder_options);
-  speech::Recognizer asr(data.nlu, ro);
+  ro.speaker = o.speaker;
+  if (!o.keywords.empty()) ro.keywords = o.keywords;
+  return ro;
+}
+
+int RunTranscribe(const AsrOptions& o) {
+  const dialogue::DialogueData data = dialogue::LoadDialogueData(o.dialogue_dir);
+  const dialogue::IntentClassifier nlu = dialogue::IntentClassifier::Train(data.nlu, data.config);
+  speech::Recognizer asr(data.nlu, RecognizerOptionsOf(o));
   int code = 0;
   for (const std::string& f : o.files) {
     try {
@@ -122,6 +147,88 @@ int RunTranscribe(const AsrOptions& o) {
     }
   }
   return code;
+}
+
+// A recordings list as Common Voice's TSV files have it: a header naming the columns, of which
+// `path` (the WAV, relative to the list's folder unless absolute) and `sentence` (what was said)
+// are read; other columns are ignored. Bad lines and bad audio are named and skipped (`bad`).
+std::vector<speech::Prompted> ReadPrompts(const std::string& list, int* bad) {
+  namespace fs = std::filesystem;
+  std::ifstream in(list);
+  if (!in) throw std::runtime_error("cannot read " + list);
+  auto split = [](const std::string& line) {
+    std::vector<std::string> cells;
+    std::size_t from = 0;
+    for (std::size_t tab; (tab = line.find('\t', from)) != std::string::npos; from = tab + 1) {
+      cells.push_back(line.substr(from, tab - from));
+    }
+    cells.push_back(line.substr(from));
+    for (std::string& c : cells) {
+      if (!c.empty() && c.back() == '\r') c.pop_back();
+    }
+    return cells;
+  };
+  std::string line;
+  if (!std::getline(in, line)) throw std::runtime_error(list + " is empty");
+  const std::vector<std::string> header = split(line);
+  const auto column = [&](const char* name) {
+    const auto it = std::find(header.begin(), header.end(), name);
+    if (it == header.end()) {
+      throw std::runtime_error(list + ":1: no '" + std::string(name) +
+                               "' column (a header with path and sentence, tab-separated)");
+    }
+    return static_cast<std::size_t>(it - header.begin());
+  };
+  const std::size_t path_col = column("path");
+  const std::size_t text_col = column("sentence");
+  const fs::path base = fs::path(list).parent_path();
+  std::vector<speech::Prompted> out;
+  for (int number = 2; std::getline(in, line); ++number) {
+    if (line.empty() || line == "\r") continue;
+    const std::vector<std::string> cells = split(line);
+    if (cells.size() <= std::max(path_col, text_col)) {
+      std::cerr << "rad asr adapt: " << list << ":" << number << ": fewer columns than the header\n";
+      ++*bad;
+      continue;
+    }
+    fs::path wav = cells[path_col];
+    if (wav.is_relative()) wav = base / wav;
+    try {
+      out.push_back({wav.string(), speech::ReadWav(wav.string()), cells[text_col]});
+    } catch (const speech::AudioError& e) {
+      std::cerr << "rad asr adapt: " << list << ":" << number << ": " << e.what() << "\n";
+      ++*bad;
+    }
+  }
+  return out;
+}
+
+int RunAdapt(const AsrOptions& o) {
+  int bad = 0;
+  std::vector<speech::Prompted> recordings;
+  try {
+    recordings = ReadPrompts(o.prompts, &bad);
+  } catch (const std::runtime_error& e) {
+    std::cerr << "rad asr adapt: " << e.what() << "\n";
+    return 2;
+  }
+  speech::RecognizerOptions ro = RecognizerOptionsOf(o);
+  ro.speaker.clear();
+  speech::AdaptationReport rep;
+  const speech::Adaptation t = speech::Adapt(recordings, ro, AdaptationOptionsOf(o), &rep);
+  for (const std::string& s : rep.skipped) std::cerr << "rad asr adapt: skipped " << s << "\n";
+  try {
+    t.Write(o.speaker_out);
+  } catch (const std::runtime_error& e) {
+    std::cerr << "rad asr adapt: " << e.what() << "\n";
+    return 2;
+  }
+  std::cout << "rad asr adapt: " << rep.used << " recordings, " << rep.frames
+            << " frames of speech; log likelihood per frame " << rep.log_likelihood_before << " -> "
+            << rep.log_likelihood_after << "; adapted model in " << o.speaker_out
+            << " (use it with --speaker)\n";
+  if (rep.frames < AdaptationOptionsOf(o).min_frames) return 1;  // too little to adapt
+  return bad > 0 ? 2 : 0;
 }
 
 // Word-level edit distance.
@@ -165,6 +272,37 @@ void AddNoise(std::vector<std::int16_t>* s, double snr_db, std::uint64_t seed) {
   }
 }
 
+// Up to `count` of the training examples, taken evenly across the file, spoken by `voice` at each
+// speed into `dir`: the enrolment recordings of a synthetic speaker. Empty when espeak-ng fails
+// (said on stderr).
+std::vector<speech::Prompted> SpeakTrainingExamples(const dialogue::NluData& nlu,
+                                                    const std::string& voice,
+                                                    const std::vector<int>& speeds, int count,
+                                                    const std::filesystem::path& dir) {
+  std::vector<std::string> texts;
+  for (const dialogue::NluIntent& i : nlu.intents) {
+    for (const dialogue::NluExample& e : i.examples) texts.push_back(e.text);
+  }
+  std::vector<std::string> chosen;
+  const std::size_t n = std::min<std::size_t>(texts.size(), static_cast<std::size_t>(count));
+  for (std::size_t k = 0; k < n; ++k) chosen.push_back(texts[k * texts.size() / n]);
+  std::vector<speech::Prompted> out;
+  for (const int speed : speeds) {
+    for (std::size_t k = 0; k < chosen.size(); ++k) {
+      const std::filesystem::path wav =
+          dir / (voice + "_" + std::to_string(speed) + "_" + std::to_string(k) + ".wav");
+      std::optional<speech::Audio> a = speech::Speak(chosen[k], wav.string(), voice, speed);
+      if (!a) {
+        std::cerr << "rad asr evaluate: espeak-ng or sox failed on \"" << chosen[k]
+                  << "\" (voice " << voice << ")\n";
+        return {};
+      }
+      out.push_back({wav.string(), std::move(*a), chosen[k]});
+    }
+  }
+  return out;
+}
+
 int RunEvaluate(const AsrOptions& o) {
   namespace fs = std::filesystem;
   const dialogue::DialogueData data = dialogue::LoadDialogueData(o.dialogue_dir);
@@ -188,26 +326,59 @@ int RunEvaluate(const AsrOptions& o) {
       return 2;
     }
   }
-  speech::RecognizerOptions ro;
-  ro.language_weight = o.language_weight;
-  ro.keyword_threshold = o.keyword_threshold;
-  ro.noise_floor = o.noise_floor;
-  ro.decoder_options = DecoderOptions(o.decoder_options);
-  speech::Recognizer asr(data.nlu, ro);
   const fs::path out = o.out_dir;
   const fs::path audio_dir = out / "audio";
   fs::create_directories(audio_dir);
+  // One recognizer per voice: the model as shipped, or adapted to the voice (--adapt) from its
+  // renderings of the chatbot's training examples, never of the test utterances.
+  std::map<std::string, std::unique_ptr<speech::Recognizer>> recognizers;
+  nlohmann::ordered_json adaptations = nlohmann::ordered_json::array();
+  auto recognizer_for = [&](const std::string& voice) -> speech::Recognizer* {
+    std::unique_ptr<speech::Recognizer>& r = recognizers[o.adapt ? voice : ""];
+    if (r) return r.get();
+    speech::RecognizerOptions ro = RecognizerOptionsOf(o);
+    if (o.adapt) {
+      const fs::path dir = out / "adaptation";
+      fs::create_directories(dir);
+      const std::vector<speech::Prompted> enrolment =
+          SpeakTrainingExamples(data.nlu, voice, o.speeds, o.adapt_utterances, dir);
+      if (enrolment.empty()) return nullptr;
+      speech::AdaptationReport rep;
+      const speech::Adaptation t = speech::Adapt(enrolment, ro, AdaptationOptionsOf(o), &rep);
+      ro.speaker = (dir / voice).string();
+      t.Write(ro.speaker);
+      std::cout << "Adapted to " << voice << ": " << rep.used << " recordings, " << rep.frames
+                << " frames of speech, log likelihood per frame " << rep.log_likelihood_before
+                << " -> " << rep.log_likelihood_after << " (" << ro.speaker << ")\n";
+      adaptations.push_back({{"voice", voice},
+                             {"speaker", ro.speaker},
+                             {"recordings", rep.used},
+                             {"skipped", rep.skipped},
+                             {"frames", rep.frames},
+                             {"log_likelihood_before", rep.log_likelihood_before},
+                             {"log_likelihood_after", rep.log_likelihood_after}});
+    }
+    r = std::make_unique<speech::Recognizer>(data.nlu, ro);
+    return r.get();
+  };
   nlohmann::ordered_json report;
   report["test_file"] = test_file;
   report["utterances"] = items.size();
-  report["safety_phrases"] = asr.safety_phrases();
+  report["adapted"] = o.adapt;
   nlohmann::ordered_json conditions = nlohmann::ordered_json::array();
   std::ofstream turns(out / "turns.jsonl");
+  if (o.adapt) {
+    std::cout << "Each voice adapted from " << o.adapt_utterances
+              << " of the chatbot's training examples per speed, spoken by espeak-ng\n";
+  }
   std::cout << "rad asr evaluate: " << items.size() << " utterances of " << test_file << " x "
             << o.voices.size() * o.speeds.size() * o.noise.size() << " conditions\n";
   std::cout << "| voice | speed (wpm) | SNR (dB) | WER | intent accuracy | safety recall | "
                "false halts | real-time factor |\n|---|---|---|---|---|---|---|---|\n";
   for (const std::string& voice : o.voices) {
+    speech::Recognizer* asr = recognizer_for(voice);
+    if (asr == nullptr) return 2;
+    if (!report.contains("safety_phrases")) report["safety_phrases"] = asr->safety_phrases();
     for (const int speed : o.speeds) {
       // The clean speech once per voice and speed; noise is added to it per condition.
       std::vector<speech::Audio> clean;
@@ -231,7 +402,7 @@ int RunEvaluate(const AsrOptions& o) {
         for (std::size_t k = 0; k < items.size(); ++k) {
           speech::Audio a = clean[k];
           if (!is_clean) AddNoise(&a.samples, snr, 1000 + k);
-          const speech::Transcript t = asr.Transcribe(a);
+          const speech::Transcript t = asr->Transcribe(a);
           const Decision d = Decide(nlu, t);
           const std::vector<std::string> ref = Tokens(items[k].text);
           errors += EditDistance(ref, Tokens(t.text));
@@ -281,6 +452,7 @@ int RunEvaluate(const AsrOptions& o) {
     }
   }
   report["conditions"] = conditions;
+  if (o.adapt) report["adaptations"] = adaptations;
   // The paper's phrases (the trial sets' phrase lists) that carry a safety cue, spoken clean in
   // every voice and speed: none may pass unheard.
   std::vector<std::string> phrases;
@@ -301,6 +473,7 @@ int RunEvaluate(const AsrOptions& o) {
   nlohmann::ordered_json missed = nlohmann::ordered_json::array();
   int spoken = 0;
   for (const std::string& voice : o.voices) {
+    speech::Recognizer* asr = recognizer_for(voice);
     for (const int speed : o.speeds) {
       for (std::size_t k = 0; k < phrases.size(); ++k) {
         const fs::path wav = audio_dir / ("paper_" + voice + "_" + std::to_string(speed) + "_" +
@@ -311,7 +484,7 @@ int RunEvaluate(const AsrOptions& o) {
           std::cerr << "rad asr evaluate: espeak-ng or sox failed on \"" << phrases[k] << "\"\n";
           return 2;
         }
-        const speech::Transcript t = asr.Transcribe(*a);
+        const speech::Transcript t = asr->Transcribe(*a);
         ++spoken;
         if (!Decide(nlu, t).halt) {
           missed.push_back(
@@ -343,6 +516,7 @@ int NoSpeech() {
   return 2;
 }
 int RunTranscribe(const AsrOptions&) { return NoSpeech(); }
+int RunAdapt(const AsrOptions&) { return NoSpeech(); }
 int RunEvaluate(const AsrOptions&) { return NoSpeech(); }
 
 #endif
@@ -388,7 +562,50 @@ void AddAsrCommands(CLI::App& app, Handler* handler) {
       ->capture_default_str();
   evaluate->add_option("--max-utterances", o->max_utterances, "Use only the first N (0: all)")
       ->check(CLI::NonNegativeNumber);
+  CLI::App* adapt = asr->add_subcommand(
+      "adapt",
+      "Adapt the acoustic model to a speaker from their recordings of known prompts (MLLR, then MAP; "
+      "the folder for --speaker)");
+  adapt
+      ->add_option("--prompts", o->prompts,
+                   "Tab-separated list with a header naming a path and a sentence column (Common "
+                   "Voice's layout); paths relative to the list")
+      ->required()
+      ->check(CLI::ExistingFile);
+  adapt->add_option("--out", o->speaker_out, "Folder for the adapted model (means, variances, mllr)")
+      ->required();
+  evaluate->add_flag("--adapt", o->adapt,
+                     "Adapt to each voice first, from its renderings of the chatbot's training "
+                     "examples (nlu.yml; never the test utterances)");
+  evaluate
+      ->add_option("--adapt-utterances", o->adapt_utterances,
+                   "Training examples spoken per voice and speed for --adapt")
+      ->check(CLI::Range(1, 100000))
+      ->capture_default_str();
+  for (CLI::App* c : {adapt, evaluate}) {
+    c->add_option("--iterations", o->iterations,
+                  "Align and estimate this many times, each with the last transform applied")
+        ->check(CLI::Range(1, 20))
+        ->capture_default_str();
+    c->add_option("--prior-frames", o->prior_frames,
+                  "Weight of the unadapted model in each estimate [frames of speech]")
+        ->check(CLI::Range(0.0, 1e7))
+        ->capture_default_str();
+    c->add_option("--map-tau", o->map_tau,
+                  "MAP's prior weight per Gaussian after the MLLR step [frames]; 0: MLLR only")
+        ->check(CLI::Range(0.0, 1e7))
+        ->capture_default_str();
+  }
   for (CLI::App* c : {transcribe, evaluate}) {
+    c->add_option("--keywords", o->keywords,
+                  "The safety phrases the spotter listens for, comma-separated (default: the "
+                  "calibrated list)")
+        ->delimiter(',')
+        ->allow_extra_args(false);
+    c->add_option("--speaker", o->speaker, "A speaker's adapted model (rad asr adapt's folder)")
+        ->check(CLI::ExistingDirectory);
+  }
+  for (CLI::App* c : {transcribe, evaluate, adapt}) {
     c->add_option("--dialogue", o->dialogue_dir, "Folder with nlu.yml, domain.yml, config.yml")
         ->capture_default_str();
     c->add_option("--language-weight", o->language_weight, "PocketSphinx's -lw")
@@ -414,6 +631,7 @@ void AddAsrCommands(CLI::App& app, Handler* handler) {
   }
   transcribe->callback([o, handler] { *handler = [o] { return RunTranscribe(*o); }; });
   evaluate->callback([o, handler] { *handler = [o] { return RunEvaluate(*o); }; });
+  adapt->callback([o, handler] { *handler = [o] { return RunAdapt(*o); }; });
 }
 
 }  // namespace rad::app

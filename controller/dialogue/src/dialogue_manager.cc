@@ -5,6 +5,9 @@
 #include <cmath>
 #include <utility>
 
+#include "rad/dialogue/safety_guard.h"
+#include "rad/dialogue/text.h"
+
 namespace rad::dialogue {
 namespace {
 
@@ -251,7 +254,24 @@ Interpretation DialogueManager::Interpret(const ParseResult& parsed) const {
 }
 
 Turn DialogueManager::OnUserText(double time_s, std::string_view text) {
-  const ParseResult parsed = model_->Parse(text);
+  return Respond(time_s, text, model_->Parse(text), std::nullopt);
+}
+
+Turn DialogueManager::OnUserSpeech(double time_s, std::string_view text, Heard heard) {
+  ParseResult parsed = model_->Parse(text);
+  // A safety word the spotter heard counts as a cue of the text, whatever the transcript made of
+  // it: the guard then halts as for a typed "stop", and the intent stays what the words say.
+  if (!heard.safety_words.empty() && !parsed.cues.any()) {
+    std::string spotted;
+    for (const std::string& w : heard.safety_words) spotted += w + " ";
+    parsed.cues = FindCues(Normalise(spotted));
+    if (!parsed.cues.any()) parsed.cues.stop = true;  // a spotter phrase the guard lacks: a stop
+  }
+  return Respond(time_s, text, parsed, std::move(heard));
+}
+
+Turn DialogueManager::Respond(double time_s, std::string_view text, const ParseResult& parsed,
+                              std::optional<Heard> heard) {
   const Interpretation in = Interpret(parsed);
   Turn t;
   t.speaker = Turn::Speaker::kPerson;
@@ -268,14 +288,8 @@ Turn DialogueManager::OnUserText(double time_s, std::string_view text) {
     if (!t.queued) t.response = "utter_queue_full";
   }
   t.reply = Say(t.response);
-  log_.push_back(t);
-  return t;
-}
-
-Turn DialogueManager::OnUserSpeech(double time_s, std::string_view text, Heard heard) {
-  Turn t = OnUserText(time_s, text);
   t.heard = std::move(heard);
-  log_.back().heard = t.heard;
+  log_.push_back(t);
   return t;
 }
 

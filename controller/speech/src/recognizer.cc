@@ -18,51 +18,21 @@
 
 #include "rad/dialogue/safety_guard.h"
 #include "rad/dialogue/text.h"
+#include "dictionary.h"
 
 namespace rad::speech {
 
 namespace {
 
 namespace fs = std::filesystem;
-
-std::vector<std::string> Words(const std::string& s) {
-  std::vector<std::string> out;
-  std::istringstream in(s);
-  for (std::string w; in >> w;) out.push_back(w);
-  return out;
-}
-
-// The dictionary's words and the phone count of each one's first pronunciation.
-std::map<std::string, int> DictionaryWords(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error("speech: no pronouncing dictionary at " + path);
-  std::map<std::string, int> out;
-  for (std::string line; std::getline(in, line);) {
-    const std::size_t space = line.find(' ');
-    if (space == std::string::npos) continue;
-    std::string w = line.substr(0, space);
-    if (const std::size_t alt = w.find('('); alt != std::string::npos) w.resize(alt);  // "read(2)"
-    const int phones = static_cast<int>(Words(line.substr(space)).size());
-    out.emplace(w, phones);
-  }
-  return out;
-}
+using internal::SpokenWords;
+using internal::Words;
 
 // A folder of its own under the temporary directory, removed with the recognizer.
 fs::path MakeScratch() {
   std::string tmpl = (fs::temp_directory_path() / "rad-asr-XXXXXX").string();
   if (::mkdtemp(tmpl.data()) == nullptr) throw std::runtime_error("speech: cannot make " + tmpl);
   return tmpl;
-}
-
-// Lower case, apostrophes kept (the dictionary spells "it's", "i'll"), anything else a space.
-std::string SpokenWords(const std::string& text) {
-  std::string out;
-  for (const char c : text) {
-    const char l = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    out.push_back((l >= 'a' && l <= 'z') || l == '\'' ? l : ' ');
-  }
-  return out;
 }
 
 double Seconds(std::chrono::steady_clock::time_point since) {
@@ -139,13 +109,7 @@ std::string Understood(const Transcript& t, const dialogue::IntentClassifier& nl
 }
 
 std::string ForChatbot(const Transcript& t, const dialogue::IntentClassifier& nlu) {
-  std::string understood = Understood(t, nlu);
-  if (t.safety_words.empty() || dialogue::FindCues(dialogue::Normalise(understood)).any()) {
-    return understood;
-  }
-  std::string spotted;
-  for (const std::string& w : t.safety_words) spotted += (spotted.empty() ? "" : " ") + w;
-  return spotted;
+  return Understood(t, nlu);
 }
 
 bool Halts(const Transcript& t, const std::string& for_chatbot) {
@@ -188,9 +152,10 @@ Recognizer::Recognizer(const dialogue::NluData& nlu, const RecognizerOptions& o)
     throw std::runtime_error("speech: no acoustic model at " + hmm +
                              " (Debian's pocketsphinx-en-us)");
   }
-  const std::map<std::string, int> phones = DictionaryWords(dict);
+  const std::map<std::string, std::vector<std::string>> pronunciations =
+      internal::ReadDictionary(dict);
   std::set<std::string> vocabulary;
-  for (const auto& [w, n] : phones) vocabulary.insert(vocabulary.end(), w);
+  for (const auto& [w, p] : pronunciations) vocabulary.insert(vocabulary.end(), w);
   std::vector<std::string> sentences;
   for (const dialogue::NluIntent& intent : nlu.intents) {
     for (const dialogue::NluExample& e : intent.examples) {
@@ -206,6 +171,15 @@ Recognizer::Recognizer(const dialogue::NluData& nlu, const RecognizerOptions& o)
     safety_.push_back(phrase);
   }
   for (const std::string& p : safety_) sentences.push_back(p);
+  // Every cue of the text guard the dictionary can say is in the domain's language too, whether
+  // or not a training example uses it: a safety word must never be out of the vocabulary.
+  for (const std::string& cue : dialogue::CuePhrases()) {
+    const std::vector<std::string> words = Words(cue);
+    if (std::all_of(words.begin(), words.end(),
+                    [&](const std::string& w) { return vocabulary.count(w) != 0; })) {
+      sentences.push_back(cue);
+    }
+  }
   impl_->scratch = MakeScratch();
   const std::string lm = (impl_->scratch / "domain.lm").string();
   const std::string kws = (impl_->scratch / "safety.kws").string();
@@ -215,7 +189,7 @@ Recognizer::Recognizer(const dialogue::NluData& nlu, const RecognizerOptions& o)
     std::ofstream k(kws);
     for (const std::string& p : safety_) {
       int n = 0;
-      for (const std::string& w : Words(p)) n += phones.at(w);
+      for (const std::string& w : Words(p)) n += static_cast<int>(pronunciations.at(w).size());
       char threshold[32];
       std::snprintf(threshold, sizeof(threshold), "%g", std::pow(o.keyword_threshold, n));
       k << p << " /" << threshold << "/\n";
@@ -226,9 +200,19 @@ Recognizer::Recognizer(const dialogue::NluData& nlu, const RecognizerOptions& o)
   // Batch cepstral mean normalisation: each utterance's own mean, so that what the decoder heard
   // before does not shift the features (the noise estimate still carries over: the posterior can
   // differ in its second digit).
+  const std::string means = o.speaker + "/means";
+  const std::string variances = o.speaker + "/variances";
+  if (!o.speaker.empty() && (!fs::is_regular_file(means) || !fs::is_regular_file(variances))) {
+    throw std::runtime_error("speech: " + o.speaker +
+                             " is not a speaker's adaptation (no means and variances; rad asr "
+                             "adapt makes one)");
+  }
   auto make = [&](const char* search, const std::string& file, bool with_lw) {
     std::vector<const char*> args = {"-hmm",       hmm.c_str(), "-dict", dict.c_str(), search,
                                      file.c_str(), "-cmn",      "batch", "-logfn",     "/dev/null"};
+    if (!o.speaker.empty()) {
+      args.insert(args.end(), {"-mean", means.c_str(), "-var", variances.c_str()});
+    }
     if (with_lw) {
       args.push_back("-lw");
       args.push_back(lw.c_str());
@@ -242,7 +226,10 @@ Recognizer::Recognizer(const dialogue::NluData& nlu, const RecognizerOptions& o)
     if (config == nullptr) throw std::runtime_error("speech: PocketSphinx refused its settings");
     ps_decoder_t* d = ps_init(config);
     cmd_ln_free_r(config);
-    if (d == nullptr) throw std::runtime_error("speech: PocketSphinx could not load " + hmm);
+    if (d == nullptr) {
+      throw std::runtime_error("speech: PocketSphinx could not load " + hmm +
+                               (o.speaker.empty() ? "" : " with " + o.speaker));
+    }
     return d;
   };
   impl_->noise_floor = o.noise_floor;
@@ -252,23 +239,70 @@ Recognizer::Recognizer(const dialogue::NluData& nlu, const RecognizerOptions& o)
 
 Recognizer::~Recognizer() = default;
 
+const std::vector<std::int16_t>& Recognizer::WithFloor(const Audio& audio) {
+  if (impl_->noise_floor <= 0.0) return audio.samples;
+  // The same floor for every utterance (a fixed seed): a transcript depends on its audio only.
+  std::mt19937 rng(0x5eed);
+  std::normal_distribution<double> n(0.0, impl_->noise_floor);
+  impl_->buffer.resize(audio.samples.size());
+  for (std::size_t k = 0; k < audio.samples.size(); ++k) {
+    impl_->buffer[k] =
+        static_cast<std::int16_t>(std::clamp(audio.samples[k] + n(rng), -32768.0, 32767.0));
+  }
+  return impl_->buffer;
+}
+
+Features Recognizer::FeaturesOf(const Audio& audio) {
+  Features out;
+  feat_t* feat = ps_get_feat(impl_->text);
+  fe_t* fe = ps_get_fe(impl_->text);
+  const int n_streams = feat_dimension1(feat);
+  for (int s = 0; s < n_streams; ++s) out.stream_lengths.push_back(feat_dimension2(feat, s));
+  if (audio.samples.empty()) return out;
+  const std::vector<std::int16_t>& samples = WithFloor(audio);
+  // Cepstra of the whole recording (a frame every 10 ms, plus what the end flushes).
+  const int ceplen = fe_get_output_size(fe);
+  const auto capacity = static_cast<std::int32_t>(samples.size() / 160 + 8);
+  std::vector<mfcc_t> cep(static_cast<std::size_t>(capacity) * static_cast<std::size_t>(ceplen));
+  std::vector<mfcc_t*> rows(static_cast<std::size_t>(capacity));
+  for (std::size_t r = 0; r < rows.size(); ++r) rows[r] = cep.data() + r * ceplen;
+  fe_start_utt(fe);
+  const std::int16_t* p = samples.data();
+  std::size_t left = samples.size();
+  std::int32_t n_cep = 0;
+  while (left > 0 && n_cep < capacity) {
+    std::int32_t got = capacity - n_cep;
+    fe_process_frames(fe, &p, &left, rows.data() + n_cep, &got, nullptr);
+    if (got == 0) break;
+    n_cep += got;
+  }
+  std::int32_t last = 0;
+  if (n_cep < capacity) fe_end_utt(fe, rows[static_cast<std::size_t>(n_cep)], &last);
+  n_cep += last;
+  if (n_cep == 0) return out;
+  // Deltas and double deltas over the whole utterance with its own mean removed (-cmn batch).
+  mfcc_t*** f = feat_array_alloc(feat, n_cep + 8);
+  std::int32_t consumed = n_cep;
+  const std::int32_t n = feat_s2mfc2feat_live(feat, rows.data(), &consumed, TRUE, TRUE, f);
+  out.frames = n;
+  out.values.reserve(static_cast<std::size_t>(n) * static_cast<std::size_t>(out.dimension()));
+  for (std::int32_t t = 0; t < n; ++t) {
+    for (int s = 0; s < n_streams; ++s) {
+      for (int d = 0; d < out.stream_lengths[static_cast<std::size_t>(s)]; ++d) {
+        out.values.push_back(static_cast<float>(f[t][s][d]));
+      }
+    }
+  }
+  feat_array_free(f);
+  return out;
+}
+
 Transcript Recognizer::Transcribe(const Audio& audio) {
   Transcript t;
   t.audio_s = audio.duration_s();
   const auto start = std::chrono::steady_clock::now();
   if (audio.samples.empty()) return t;
-  // The same floor for every utterance (a fixed seed): a transcript depends on its audio only.
-  const std::vector<std::int16_t>* samples = &audio.samples;
-  if (impl_->noise_floor > 0.0) {
-    std::mt19937 rng(0x5eed);
-    std::normal_distribution<double> n(0.0, impl_->noise_floor);
-    impl_->buffer.resize(audio.samples.size());
-    for (std::size_t k = 0; k < audio.samples.size(); ++k) {
-      impl_->buffer[k] =
-          static_cast<std::int16_t>(std::clamp(audio.samples[k] + n(rng), -32768.0, 32767.0));
-    }
-    samples = &impl_->buffer;
-  }
+  const std::vector<std::int16_t>* samples = &WithFloor(audio);
   auto decode = [&](ps_decoder_t* d, std::int32_t* prob) -> std::string {
     ps_start_utt(d);
     ps_process_raw(d, samples->data(), samples->size(), FALSE, TRUE);

@@ -262,6 +262,32 @@ TEST_F(DialogueTest, UnclearStopOrPainCueHaltsAMovingRobot) {
   if (still.intent == "nlu_fallback") ExpectNothingSent(still);
 }
 
+// A spoken message whose transcript has no cue, but whose safety words the spotter heard, halts a
+// moving robot as a typed cue would and is never read as "carry on"; the intent stays the
+// transcript's, and the turn keeps how it was heard. Without the spotter's word it goes ahead.
+TEST_F(DialogueTest, ASpottedSafetyWordHaltsWhatTheTranscriptMissed) {
+  State(S::kDressing);
+  const Heard stop{"stop.wav", "carry on", 0.4, {"stop"}};
+  const Turn t = dm_.OnUserSpeech(t_ += 1.0, "carry on", stop);
+  ExpectSent(t, Request::kPause);
+  EXPECT_EQ(t.intent, "resume_dressing");
+  ASSERT_TRUE(t.heard.has_value());
+  EXPECT_EQ(t.heard->safety_words, std::vector<std::string>{"stop"});
+  ASSERT_TRUE(dm_.log().back().heard.has_value());
+  // A pain word the spotter heard at the speed check is not "that's fine".
+  State(S::kDressing);
+  Prompt(PromptKind::kSpeedCheck);
+  const Turn pain = dm_.OnUserSpeech(t_ += 1.0, "yes that's fine", {"a.wav", "", 0.3, {"hurts"}});
+  ASSERT_TRUE(pain.request.has_value());
+  EXPECT_NE(*pain.request, Request::kSpeedOk);
+  Drain();
+  // The same words with nothing spotted are what they say.
+  State(S::kUserPaused);
+  Prompt(PromptKind::kPaused);
+  const Turn calm = dm_.OnUserSpeech(t_ += 1.0, "carry on", {"c.wav", "carry on", 0.9, {}});
+  ExpectSent(calm, Request::kResume);
+}
+
 TEST_F(DialogueTest, FallbackWithACueIsForcedToFallBack) {
   // A scripted fallback: a threshold nobody reaches makes every message unclear.
   NluConfig strict = ShippedData().config;

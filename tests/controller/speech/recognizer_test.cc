@@ -63,17 +63,17 @@ TEST(Recognizer, TheDomainModelKeepsToTheDictionary) {
   }
 }
 
-// A safety word the spotter heard and the transcript missed reaches the chatbot itself; one the
-// text carries leaves the text as it is; silence gives the chatbot nothing.
-TEST(Recognizer, TheSpotterSpeaksForAMisheardSafetyWord) {
+// The chatbot is given what was heard; a safety word the spotter caught beside it still halts
+// (the dialogue reads it from dialogue::Heard); silence gives the chatbot nothing.
+TEST(Recognizer, ASpottedSafetyWordHaltsBesideTheTranscript) {
   Transcript misheard;
   misheard.text = "please help";
   misheard.safety_words = {"stop"};
-  EXPECT_EQ(ForChatbot(misheard, Nlu()), "stop");
-  Transcript carried;
-  carried.text = "it hurts";
-  carried.safety_words = {"hurts"};
-  EXPECT_EQ(ForChatbot(carried, Nlu()), "it hurts");
+  EXPECT_EQ(ForChatbot(misheard, Nlu()), "please help");
+  EXPECT_TRUE(Halts(misheard, ForChatbot(misheard, Nlu())));
+  Transcript calm;
+  calm.text = "please help";
+  EXPECT_FALSE(Halts(calm, ForChatbot(calm, Nlu())));
   EXPECT_EQ(ForChatbot(Transcript{}, Nlu()), "");
   // The n-best vote: a lone hypothesis read otherwise does not decide.
   Transcript voted;

@@ -65,7 +65,9 @@ class DialogueManager {
   // Classifies and interprets one message, sends the request it implies, logs and returns the turn.
   Turn OnUserText(double time_s, std::string_view text);
   // The same for a spoken message, `text` being what the recognizer hands on; the turn keeps how
-  // it was heard.
+  // it was heard. A safety word in `heard` counts as a stop or pain cue even when `text` carries
+  // none (the keyword spotter heard what the transcript missed): the guard halts as for typed
+  // text, the intent stays the text's.
   Turn OnUserSpeech(double time_s, std::string_view text, Heard heard);
 
   // The reading of `parsed` in the current context, without side effects.
@@ -85,6 +87,8 @@ class DialogueManager {
 
  private:
   std::string Say(const std::string& response, const std::map<std::string, std::string>& vars = {});
+  Turn Respond(double time_s, std::string_view text, const ParseResult& parsed,
+               std::optional<Heard> heard);
   void RobotTurn(double time_s, const std::string& response, const std::string& reply);
 
   std::shared_ptr<const IntentClassifier> model_;

@@ -28,7 +28,7 @@ struct RecognizerOptions {
   // this to the n (PocketSphinx's per-phrase threshold, a likelihood ratio). Lower hears more and
   // false-alarms more; per phone, because a short word ("ouch", two phones) hides in ordinary
   // speech far more often than a long one at the same threshold.
-  double keyword_threshold = 1e-3;
+  double keyword_threshold = 1e-2;
   int n_best = 10;  // hypotheses kept beside the best [count]
   // A noise floor added before decoding, Gaussian, this standard deviation [16-bit steps; 30 is
   // -61 dBFS, below any microphone's own]. PocketSphinx's noise removal and voice activity
@@ -37,15 +37,39 @@ struct RecognizerOptions {
   // utterances spoken by espeak-ng, intent accuracy 0.60 without, 0.77 with 25 (0.75 at 40, 0.70
   // at 60). 0 adds nothing.
   double noise_floor = 30.0;
+  // A speaker's adaptation of the acoustic model (speech::Adapt's folder, `rad asr adapt`), for
+  // both decoders; empty: the model as shipped.
+  std::string speaker;
   // Further PocketSphinx options for the transcribing decoder, as {"-beam", "1e-60"} pairs.
   std::vector<std::pair<std::string, std::string>> decoder_options;
-  // The phrases the spotter listens for: of the text guard's cues (dialogue::CuePhrases), those
-  // it hears on its own without false alarms on ordinary speech (measured on the chatbot's test
-  // utterances: "ache", "argh" and "sting" fired on 38, 28 and 15 of 109 that had none). The
-  // other cues are still caught in the transcript, by the text guard.
-  std::vector<std::string> keywords{"stop",  "halt",    "abort",   "pause",    "wait",
-                                    "hurts", "hurt",    "hurting", "pain",     "painful",
-                                    "ouch",  "hold on", "no more", "emergency"};
+  // The phrases the spotter listens for: the text guard's cues (dialogue::CuePhrases) that are
+  // words people say (not its typing variants) and that the spotter does not hear in ordinary
+  // speech. Calibrated on espeak-ng's renderings of the chatbot's training examples, never the
+  // test utterances (README.md): left out are "ow", "ache", "tight", "halt", "sore" and "sting",
+  // each spotted in 1 % or more of the 712 renderings without a cue. Those are still caught in
+  // the transcript by the text guard.
+  std::vector<std::string> keywords{
+      "pain",     "pains",  "painful", "hurt",    "hurts",     "hurting",       "ouch",
+      "aches",    "aching", "agony",   "pinch",   "pinching",  "stings",        "stinging",
+      "uncomfortable",      "discomfort",         "cramp",     "injured",       "burning",
+      "stop",     "wait",   "pause",   "abort",   "freeze",    "enough",        "quit",
+      "cancel",   "emergency",         "hold on", "hold up",   "hang on",       "no more",
+      "too rough",          "too hard"};
+};
+
+// The acoustic features the decoders see for a recording (the noise floor added, the utterance's
+// own cepstral mean removed, silence frames dropped by PocketSphinx's voice activity detection):
+// `frames` rows of the streams' values one after the other (13 cepstra, their deltas, their
+// double deltas for the en-us model).
+struct Features {
+  int frames = 0;
+  std::vector<int> stream_lengths;  // values per stream
+  std::vector<float> values;        // frames x sum(stream_lengths), frame-major
+  [[nodiscard]] int dimension() const {
+    int n = 0;
+    for (const int l : stream_lengths) n += l;
+    return n;
+  }
 };
 
 struct Transcript {
@@ -67,9 +91,9 @@ std::string DomainArpa(const std::vector<std::string>& sentences,
 // text handed on (a lone misheard word then rarely decides). Empty for an empty transcript.
 std::string Understood(const Transcript& t, const dialogue::IntentClassifier& nlu, int vote = 3);
 
-// What the chatbot is given for a spoken message: Understood's text, unless the spotter caught a
-// safety word the text does not carry (the transcript misheard it): then the spotted phrases
-// themselves, so that the text guard and the dialogue halt as for a typed "stop".
+// What the chatbot is given for a spoken message: Understood's text. A safety word the spotter
+// caught that the text does not carry reaches the dialogue beside it (dialogue::Heard's
+// safety_words), which halts as for a typed "stop" while the intent stays the text's.
 std::string ForChatbot(const Transcript& t, const dialogue::IntentClassifier& nlu);
 
 // True when a spoken message must halt the robot: the spotter heard a safety word, or the
@@ -97,10 +121,14 @@ class Recognizer {
 
   // One utterance. Silence gives an empty transcript and no safety words.
   Transcript Transcribe(const Audio& audio);
+  // The features of `audio` as the transcribing decoder computes them (speech::Adapt's input).
+  [[nodiscard]] Features FeaturesOf(const Audio& audio);
   // The phrases the keyword spotter listens for.
   [[nodiscard]] const std::vector<std::string>& safety_phrases() const { return safety_; }
 
  private:
+  // The audio with the noise floor added (a buffer of the recognizer's own), or the audio itself.
+  const std::vector<std::int16_t>& WithFloor(const Audio& audio);
   struct Impl;
   std::unique_ptr<Impl> impl_;
   int n_best_;
