@@ -57,7 +57,7 @@ struct AsrOptions {
   std::string speaker_out;                   // adapt: where the adaptation goes
   bool adapt = false;  // evaluate: adapt to each voice from its renderings of nlu.yml
   int adapt_utterances = 200;  // evaluate --adapt: training examples spoken per voice and speed
-  int iterations = 2;         // adapt: align and estimate this many times
+  int iterations = 4;         // adapt: align and estimate this many times
   double prior_frames = 50.0;  // adapt: weight of the unadapted model [frames]
   double map_tau = 10.0;       // adapt: MAP's prior weight per Gaussian [frames]; 0: MLLR only
 };
@@ -203,6 +203,59 @@ std::vector<speech::Prompted> ReadPrompts(const std::string& list, int* bad) {
   return out;
 }
 
+// Adapts the model to `recordings` into `dir` (speech::Adapt), then calibrates the adapted
+// model's spotter on the same recordings (`dir`/keywords, speech::CalibrateKeywords), and says
+// so on stdout. The summary goes to evaluation.json; `enough` is false when there was too little
+// speech to adapt (the folder then holds the model as shipped).
+// @throws std::runtime_error when the folder cannot be written.
+nlohmann::ordered_json AdaptSpeaker(const std::vector<speech::Prompted>& recordings,
+                                    const AsrOptions& o, const std::string& dir, bool* enough) {
+  speech::RecognizerOptions ro = RecognizerOptionsOf(o);
+  ro.speaker.clear();
+  ro.keywords.clear();
+  const speech::AdaptationOptions ao = AdaptationOptionsOf(o);
+  speech::AdaptationReport rep;
+  const speech::Adaptation t = speech::Adapt(recordings, ro, ao, &rep);
+  t.Write(dir);
+  ro.speaker = dir;
+  std::map<std::string, int> false_alarms;
+  int without_cue = 0;
+  const std::vector<std::string> keywords =
+      speech::CalibrateKeywords(recordings, ro, 0.01, &false_alarms, &without_cue);
+  {
+    std::ofstream k(dir + "/keywords");
+    k << "# spotted in fewer than 1 % of the " << without_cue
+      << " recordings without a cue (rad asr adapt)\n";
+    for (const std::string& w : keywords) k << w << "\n";
+    if (!k) throw std::runtime_error("cannot write " + dir + "/keywords");
+  }
+  *enough = rep.frames >= ao.min_frames;
+  std::vector<std::string> dropped;
+  for (const std::string& c : speech::SpokenCues()) {
+    if (std::find(keywords.begin(), keywords.end(), c) == keywords.end()) {
+      dropped.push_back(c + " " + std::to_string(false_alarms[c]));
+    }
+  }
+  std::string left_out;
+  for (const std::string& d : dropped) left_out += (left_out.empty() ? "" : ", ") + d;
+  std::cout << "Adapted to " << rep.used << " recordings (" << rep.frames
+            << " frames of speech): log likelihood per frame " << rep.log_likelihood_before
+            << " -> " << rep.log_likelihood_after << "; spotter: " << keywords.size() << " of "
+            << speech::SpokenCues().size() << " phrases"
+            << (left_out.empty() ? "" : " (false alarms in " + std::to_string(without_cue) +
+                                            " recordings without a cue: " + left_out + ")")
+            << "; in " << dir << "\n";
+  return {{"speaker", dir},
+          {"recordings", rep.used},
+          {"skipped", rep.skipped},
+          {"frames", rep.frames},
+          {"log_likelihood_before", rep.log_likelihood_before},
+          {"log_likelihood_after", rep.log_likelihood_after},
+          {"keywords", keywords},
+          {"keyword_false_alarms", false_alarms},
+          {"recordings_without_cue", without_cue}};
+}
+
 int RunAdapt(const AsrOptions& o) {
   int bad = 0;
   std::vector<speech::Prompted> recordings;
@@ -212,22 +265,45 @@ int RunAdapt(const AsrOptions& o) {
     std::cerr << "rad asr adapt: " << e.what() << "\n";
     return 2;
   }
-  speech::RecognizerOptions ro = RecognizerOptionsOf(o);
-  ro.speaker.clear();
-  speech::AdaptationReport rep;
-  const speech::Adaptation t = speech::Adapt(recordings, ro, AdaptationOptionsOf(o), &rep);
-  for (const std::string& s : rep.skipped) std::cerr << "rad asr adapt: skipped " << s << "\n";
+  bool enough = false;
   try {
-    t.Write(o.speaker_out);
+    const nlohmann::ordered_json summary = AdaptSpeaker(recordings, o, o.speaker_out, &enough);
+    for (const auto& s : summary["skipped"]) {
+      std::cerr << "rad asr adapt: skipped " << s.get<std::string>() << "\n";
+    }
   } catch (const std::runtime_error& e) {
     std::cerr << "rad asr adapt: " << e.what() << "\n";
     return 2;
   }
-  std::cout << "rad asr adapt: " << rep.used << " recordings, " << rep.frames
-            << " frames of speech; log likelihood per frame " << rep.log_likelihood_before << " -> "
-            << rep.log_likelihood_after << "; adapted model in " << o.speaker_out
-            << " (use it with --speaker)\n";
-  if (rep.frames < AdaptationOptionsOf(o).min_frames) return 1;  // too little to adapt
+  std::cout << "Use it with --speaker " << o.speaker_out << "\n";
+  if (!enough) return 1;  // too little speech: the model is as shipped
+  return bad > 0 ? 2 : 0;
+}
+
+int RunCalibrate(const AsrOptions& o) {
+  int bad = 0;
+  std::vector<speech::Prompted> recordings;
+  try {
+    recordings = ReadPrompts(o.prompts, &bad);
+  } catch (const std::runtime_error& e) {
+    std::cerr << "rad asr calibrate: " << e.what() << "\n";
+    return 2;
+  }
+  speech::RecognizerOptions ro = RecognizerOptionsOf(o);
+  std::map<std::string, int> false_alarms;
+  int without_cue = 0;
+  const std::vector<std::string> keywords =
+      speech::CalibrateKeywords(recordings, ro, 0.01, &false_alarms, &without_cue);
+  std::cout << "# spotted in fewer than 1 % of the " << without_cue
+            << " recordings without a cue; false alarms of the others:";
+  for (const std::string& c : speech::SpokenCues()) {
+    if (std::find(keywords.begin(), keywords.end(), c) == keywords.end()) {
+      std::cout << " " << c << " " << false_alarms[c];
+    }
+  }
+  std::cout << "\n";
+  for (const std::string& k : keywords) std::cout << k << "\n";
+  if (without_cue == 0) return 1;  // nothing to calibrate on
   return bad > 0 ? 2 : 0;
 }
 
@@ -287,6 +363,9 @@ std::vector<speech::Prompted> SpeakTrainingExamples(const dialogue::NluData& nlu
   const std::size_t n = std::min<std::size_t>(texts.size(), static_cast<std::size_t>(count));
   for (std::size_t k = 0; k < n; ++k) chosen.push_back(texts[k * texts.size() / n]);
   std::vector<speech::Prompted> out;
+  // The list as `rad asr adapt` and `rad asr calibrate` read it, to redo either by hand.
+  std::ofstream list(dir / (voice + ".tsv"));
+  list << "path\tsentence\n";
   for (const int speed : speeds) {
     for (std::size_t k = 0; k < chosen.size(); ++k) {
       const std::filesystem::path wav =
@@ -298,6 +377,7 @@ std::vector<speech::Prompted> SpeakTrainingExamples(const dialogue::NluData& nlu
         return {};
       }
       out.push_back({wav.string(), std::move(*a), chosen[k]});
+      list << wav.filename().string() << "\t" << chosen[k] << "\n";
     }
   }
   return out;
@@ -343,20 +423,12 @@ int RunEvaluate(const AsrOptions& o) {
       const std::vector<speech::Prompted> enrolment =
           SpeakTrainingExamples(data.nlu, voice, o.speeds, o.adapt_utterances, dir);
       if (enrolment.empty()) return nullptr;
-      speech::AdaptationReport rep;
-      const speech::Adaptation t = speech::Adapt(enrolment, ro, AdaptationOptionsOf(o), &rep);
       ro.speaker = (dir / voice).string();
-      t.Write(ro.speaker);
-      std::cout << "Adapted to " << voice << ": " << rep.used << " recordings, " << rep.frames
-                << " frames of speech, log likelihood per frame " << rep.log_likelihood_before
-                << " -> " << rep.log_likelihood_after << " (" << ro.speaker << ")\n";
-      adaptations.push_back({{"voice", voice},
-                             {"speaker", ro.speaker},
-                             {"recordings", rep.used},
-                             {"skipped", rep.skipped},
-                             {"frames", rep.frames},
-                             {"log_likelihood_before", rep.log_likelihood_before},
-                             {"log_likelihood_after", rep.log_likelihood_after}});
+      std::cout << voice << ": ";
+      bool enough = false;
+      nlohmann::ordered_json summary = AdaptSpeaker(enrolment, o, ro.speaker, &enough);
+      summary["voice"] = voice;
+      adaptations.push_back(std::move(summary));
     }
     r = std::make_unique<speech::Recognizer>(data.nlu, ro);
     return r.get();
@@ -517,6 +589,7 @@ int NoSpeech() {
 }
 int RunTranscribe(const AsrOptions&) { return NoSpeech(); }
 int RunAdapt(const AsrOptions&) { return NoSpeech(); }
+int RunCalibrate(const AsrOptions&) { return NoSpeech(); }
 int RunEvaluate(const AsrOptions&) { return NoSpeech(); }
 
 #endif
@@ -574,7 +647,16 @@ void AddAsrCommands(CLI::App& app, Handler* handler) {
       ->check(CLI::ExistingFile);
   adapt->add_option("--out", o->speaker_out, "Folder for the adapted model (means, variances, mllr)")
       ->required();
-  evaluate->add_flag("--adapt", o->adapt,
+  CLI::App* calibrate = asr->add_subcommand(
+      "calibrate",
+      "Print the safety phrases the spotter does not hear in recordings without a cue (the list "
+      "a speaker folder's keywords file holds)");
+  calibrate
+      ->add_option("--prompts", o->prompts,
+                   "Tab-separated list with a header naming a path and a sentence column")
+      ->required()
+      ->check(CLI::ExistingFile);
+  CLI::Option* adapt_flag = evaluate->add_flag("--adapt", o->adapt,
                      "Adapt to each voice first, from its renderings of the chatbot's training "
                      "examples (nlu.yml; never the test utterances)");
   evaluate
@@ -602,10 +684,14 @@ void AddAsrCommands(CLI::App& app, Handler* handler) {
                   "calibrated list)")
         ->delimiter(',')
         ->allow_extra_args(false);
-    c->add_option("--speaker", o->speaker, "A speaker's adapted model (rad asr adapt's folder)")
-        ->check(CLI::ExistingDirectory);
   }
-  for (CLI::App* c : {transcribe, evaluate, adapt}) {
+  for (CLI::App* c : {transcribe, evaluate, calibrate}) {
+    CLI::Option* speaker =
+        c->add_option("--speaker", o->speaker, "A speaker's adapted model (rad asr adapt's folder)")
+            ->check(CLI::ExistingDirectory);
+    if (c == evaluate) speaker->excludes(adapt_flag);
+  }
+  for (CLI::App* c : {transcribe, evaluate, adapt, calibrate}) {
     c->add_option("--dialogue", o->dialogue_dir, "Folder with nlu.yml, domain.yml, config.yml")
         ->capture_default_str();
     c->add_option("--language-weight", o->language_weight, "PocketSphinx's -lw")
@@ -632,6 +718,7 @@ void AddAsrCommands(CLI::App& app, Handler* handler) {
   transcribe->callback([o, handler] { *handler = [o] { return RunTranscribe(*o); }; });
   evaluate->callback([o, handler] { *handler = [o] { return RunEvaluate(*o); }; });
   adapt->callback([o, handler] { *handler = [o] { return RunAdapt(*o); }; });
+  calibrate->callback([o, handler] { *handler = [o] { return RunCalibrate(*o); }; });
 }
 
 }  // namespace rad::app

@@ -59,6 +59,7 @@ struct ChatArgs {
   std::string out;
   bool realtime = false;
   bool voice = false;  // each line names a WAV recording of what the person says
+  std::string speaker;  // --voice: a speaker's adapted model (rad asr adapt)
 };
 
 std::string Trim(const std::string& s) {
@@ -126,7 +127,11 @@ int RunChat(const ChatArgs& args) {
   const auto models = runner::SharedModels::Load(Data().models);
 #if defined(RAD_WITH_SPEECH)
   std::unique_ptr<speech::Recognizer> asr;
-  if (args.voice) asr = std::make_unique<speech::Recognizer>(models->dialogue.nlu);
+  if (args.voice) {
+    speech::RecognizerOptions ro;
+    ro.speaker = args.speaker;
+    asr = std::make_unique<speech::Recognizer>(models->dialogue.nlu, ro);
+  }
 #else
   if (args.voice) {
     std::cerr << "rad chat: --voice needs a build with PocketSphinx (libpocketsphinx-dev, "
@@ -350,6 +355,9 @@ void AddChatCommands(CLI::App& app, Handler* handler) {
   cmd->add_flag("--voice", args->voice,
                 "Speak instead of typing: each line names a WAV recording (16 kHz mono 16-bit), "
                 "transcribed offline (PocketSphinx) and handed to the chatbot");
+  cmd->add_option("--speaker", args->speaker,
+                  "With --voice: the speaker's adapted model (rad asr adapt's folder)")
+      ->check(CLI::ExistingDirectory);
   cmd->callback([args, handler] { *handler = [args] { return RunChat(*args); }; });
 }
 

@@ -47,6 +47,7 @@ struct RunArgs {
   std::string out = "results/run";
   int jobs = 1;
   std::string trial;
+  std::string speaker;  // recorded phrases: the speaker's adapted model (rad asr adapt)
   long long seed = -1;
   std::string render = "none";
   std::string camera = "side";
@@ -91,6 +92,10 @@ void AddCommonOptions(CLI::App* cmd, RunArgs* a) {
   cmd->add_option("--max-trials", a->max_trials, "Run only the first N trials of each set")
       ->check(CLI::PositiveNumber);
   cmd->add_flag("--quiet", a->quiet, "No progress display");
+  cmd->add_option("--speaker", a->speaker,
+                  "Recorded phrases (audio:FILE) are heard with this speaker's adapted model "
+                  "(rad asr adapt's folder)")
+      ->check(CLI::ExistingDirectory);
   cmd->add_flag("--rosbag", a->rosbag,
                 "Also write each trial as a ROS 1 bag (trial.bag: joint states, wrench, force on "
                 "the person, keypoints, tf, state, events, chat; simulated time stamps)");
@@ -171,7 +176,9 @@ int RunAndReport(const std::vector<std::string>& files, const RunArgs& a,
   const auto models = runner::SharedModels::Load(Data().models, a.properties);
 #if defined(RAD_WITH_SPEECH)
   // Recorded phrases ("audio:FILE") go through speech recognition.
-  options.run.listen = speech::MakeReplayListener(models->dialogue.nlu, models->classifier);
+  speech::RecognizerOptions ro;
+  ro.speaker = a.speaker;
+  options.run.listen = speech::MakeReplayListener(models->dialogue.nlu, models->classifier, ro);
 #endif
   if (a.rosbag) {
 #ifdef RAD_HAVE_ROS

@@ -51,4 +51,61 @@ if command -v espeak-ng >/dev/null && command -v sox >/dev/null; then
   grep -q "\"audio\":\"$PWD/start.wav\"" "$dialogue" || fail "dialogue.jsonl lacks the recording"
   grep -q '"intent":"start_dressing"' "$dialogue" || fail "the spoken start was not understood"
 fi
-echo "asr: bad audio refused by name, silence says nothing, a spoken session logged"
+# rad asr adapt: a list without the columns is refused by line, a missing recording is named and
+# the others used; too little speech leaves the model as shipped (exit 1); enough adapts it, and
+# the folder is what --speaker takes.
+printf 'file\ttext\nsilence.wav\tplease stop\n' > nocolumns.tsv
+code=$(exit_code "$rad" asr adapt --prompts nocolumns.tsv --out sp_bad)
+[ "$code" = 2 ] || fail "adapt without the columns: exit $code, expected 2"
+grep -q "nocolumns.tsv:1: no 'path' column" err.txt || fail "adapt: the header is not explained: $(cat err.txt)"
+printf 'client_id\tpath\tsentence\nx\tsilence.wav\tplease stop\nx\tgone.wav\tstop\n' > little.tsv
+code=$(exit_code "$rad" asr adapt --prompts little.tsv --out sp_little)
+[ "$code" = 1 ] || fail "adapt on half a second of silence: exit $code, expected 1"
+grep -q "little.tsv:3: .*gone.wav" err.txt || fail "adapt: the missing recording is not named: $(cat err.txt)"
+grep -q "left as shipped" err.txt || fail "adapt: too little speech is not said: $(cat err.txt)"
+if command -v espeak-ng >/dev/null && command -v sox >/dev/null; then
+  printf 'path\tsentence\n' > enrol.tsv
+  n=0
+  while IFS= read -r line; do
+    espeak-ng -v en-us+f3 -w raw.wav "$line"
+    sox raw.wav -r 16000 -c 1 -b 16 "enrol$n.wav" pad 0.3 0.3
+    printf 'enrol%s.wav\t%s\n' "$n" "$line" >> enrol.tsv
+    n=$((n + 1))
+  done <<'PROMPTS'
+please put my jacket on
+the garment is in your gripper now
+the sleeve is caught on my wrist
+I will free the fabric for you
+go a little slower please
+that is much better thank you
+please carry on with the dressing
+no I would rather you did it
+yes please go ahead
+the jacket is stuck at my elbow
+PROMPTS
+  code=$(exit_code "$rad" asr adapt --prompts enrol.tsv --out sp_f3)
+  [ "$code" = 0 ] || fail "adapt: exit $code: $(cat err.txt)"
+  for f in means variances mllr keywords; do [ -s "sp_f3/$f" ] || fail "adapt: no sp_f3/$f"; done
+  grep -q "Use it with --speaker sp_f3" out.txt || fail "adapt: the folder is not named: $(cat out.txt)"
+  code=$(exit_code "$rad" asr transcribe --speaker sp_f3 start.wav)
+  [ "$code" = 0 ] || fail "transcribe --speaker: exit $code: $(cat err.txt)"
+  grep -q '"file":"start.wav"' out.txt || fail "transcribe --speaker said nothing"
+  code=$(exit_code "$rad" asr transcribe --speaker "$PWD" start.wav)
+  [ "$code" != 0 ] || fail "transcribe --speaker with a folder that is no adaptation: exit 0"
+  # rad asr evaluate --adapt, small: the voice is adapted from training examples, then evaluated.
+  code=$(exit_code "$rad" asr evaluate --adapt --adapt-utterances 20 --max-utterances 6 \
+    --voices en-us --speeds 175 --noise clean --out eval_adapt)
+  [ "$code" != 2 ] || fail "evaluate --adapt: exit 2: $(cat err.txt)"
+  python3 - <<'PY' || fail "evaluate --adapt: evaluation.json is not as expected"
+import json
+e = json.load(open("eval_adapt/evaluation.json"))
+assert e["adapted"] is True
+a = e["adaptations"][0]
+assert a["voice"] == "en-us" and a["recordings"] >= 15, a
+assert a["log_likelihood_after"] > a["log_likelihood_before"], a
+assert a["keywords"] and len(e["conditions"]) == 1, e["conditions"]
+PY
+  code=$(exit_code "$rad" asr evaluate --adapt --speaker sp_f3 --max-utterances 1)
+  [ "$code" = 2 ] || fail "evaluate --adapt --speaker: exit $code, expected 2"
+fi
+echo "asr: bad audio refused by name, silence says nothing, a spoken session logged, adaptation"

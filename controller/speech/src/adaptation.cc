@@ -9,10 +9,13 @@
 #include <fstream>
 #include <limits>
 #include <map>
+#include <numbers>
 #include <sstream>
 #include <stdexcept>
 
 #include "dictionary.h"
+#include "rad/dialogue/safety_guard.h"
+#include "rad/dialogue/text.h"
 
 namespace rad::speech {
 
@@ -137,7 +140,7 @@ std::vector<std::string> ReadPhones(const std::string& path) {
 // The model's Gaussians, with what each log density needs precomputed.
 class Model {
  public:
-  Model(const std::string& hmm_dir) {
+  explicit Model(const std::string& hmm_dir) {
     GaussianFile m = ReadGaussians(hmm_dir + "/means");
     GaussianFile v = ReadGaussians(hmm_dir + "/variances");
     if (m.codebooks != v.codebooks || m.densities != v.densities || m.veclen != v.veclen) {
@@ -197,7 +200,7 @@ class Model {
                                     t.h[static_cast<std::size_t>(s)][static_cast<std::size_t>(i)]);
             mean_[base + static_cast<std::size_t>(i)] = static_cast<float>(mu);
             inv_var_[base + static_cast<std::size_t>(i)] = static_cast<float>(1.0 / var);
-            lc -= 0.5 * std::log(2.0 * M_PI * var);
+            lc -= 0.5 * std::log(2.0 * std::numbers::pi * var);
           }
           log_const_[Index(c, s, g)] = lc;
         }
@@ -601,8 +604,9 @@ Adaptation Adapt(const std::vector<Prompted>& recordings, const RecognizerOption
           const std::size_t base = model.Offset(c, st, g);
           for (int i = 0; i < model.veclen()[static_cast<std::size_t>(st)]; ++i) {
             float& mu = out.means[base + static_cast<std::size_t>(i)];
-            mu = static_cast<float>((adaptation.map_tau * mu + last.sum[base + i]) /
-                                    (adaptation.map_tau + occ));
+            mu = static_cast<float>(
+                (adaptation.map_tau * mu + last.sum[base + static_cast<std::size_t>(i)]) /
+                (adaptation.map_tau + occ));
           }
         }
       }
@@ -616,6 +620,30 @@ Adaptation Adapt(const std::vector<Prompted>& recordings, const RecognizerOption
                         " needed: the model is left as shipped");
   }
   if (report != nullptr) *report = r;
+  return out;
+}
+
+std::vector<std::string> CalibrateKeywords(const std::vector<Prompted>& recordings,
+                                           RecognizerOptions options, double max_false_alarm_rate,
+                                           std::map<std::string, int>* false_alarms,
+                                           int* without_cue) {
+  const std::vector<std::string> candidates = SpokenCues();
+  options.keywords = candidates;
+  Recognizer spotter(dialogue::NluData{}, options);
+  std::map<std::string, int> count;
+  int n = 0;
+  for (const Prompted& p : recordings) {
+    if (dialogue::FindCues(dialogue::Normalise(p.text)).any()) continue;
+    ++n;
+    for (const std::string& w : spotter.Spot(p.audio)) ++count[w];
+  }
+  if (false_alarms != nullptr) *false_alarms = count;
+  if (without_cue != nullptr) *without_cue = n;
+  std::vector<std::string> out;
+  if (n == 0) return out;
+  for (const std::string& c : candidates) {
+    if (count[c] < max_false_alarm_rate * n) out.push_back(c);
+  }
   return out;
 }
 

@@ -41,6 +41,27 @@ double Seconds(std::chrono::steady_clock::time_point since) {
 
 }  // namespace
 
+std::vector<std::string> SpokenCues() {
+  return {"pain",     "pains",  "painful", "hurt",          "hurts",      "hurting", "ouch",
+          "ow",       "ache",   "aches",   "aching",        "sore",       "agony",   "tight",
+          "pinch",    "pinching",          "sting",         "stings",     "stinging",
+          "uncomfortable",      "discomfort",               "cramp",      "injured", "burning",
+          "stop",     "halt",   "wait",    "pause",         "abort",      "freeze",  "enough",
+          "quit",     "cancel", "emergency",                "hold on",    "hold up", "hang on",
+          "no more",  "too rough",         "too hard"};
+}
+
+std::vector<std::string> ShippedKeywords() {
+  // `rad asr calibrate` on the 800 renderings (700 without a cue; threshold 1e-2 per phone):
+  // left out, with their false alarms, ow 411, ache 204, aches 118, sting 34, freeze 24,
+  // aching 23, quit 17, wait 17, tight 12, stinging 9, enough 9, cramp 7.
+  return {"pain",    "pains",   "painful",    "hurt",      "hurts",      "hurting", "ouch",
+          "sore",    "agony",   "pinch",      "pinching",  "stings",     "uncomfortable",
+          "discomfort",         "injured",    "burning",   "stop",       "halt",    "pause",
+          "abort",   "cancel",  "emergency",  "hold on",   "hold up",    "hang on", "no more",
+          "too rough",          "too hard"};
+}
+
 std::string DomainArpa(const std::vector<std::string>& sentences,
                        const std::set<std::string>& vocabulary) {
   constexpr double kDiscount = 0.5;
@@ -163,7 +184,15 @@ Recognizer::Recognizer(const dialogue::NluData& nlu, const RecognizerOptions& o)
     }
   }
   // The safety phrases the dictionary can say, each a keyword and part of the domain too.
-  for (const std::string& phrase : o.keywords) {
+  std::vector<std::string> keywords = o.keywords;
+  if (keywords.empty() && !o.speaker.empty() && fs::is_regular_file(o.speaker + "/keywords")) {
+    std::ifstream in(o.speaker + "/keywords");
+    for (std::string line; std::getline(in, line);) {
+      if (!line.empty() && line[0] != '#') keywords.push_back(line);
+    }
+  }
+  if (keywords.empty()) keywords = ShippedKeywords();
+  for (const std::string& phrase : keywords) {
     const std::vector<std::string> words = Words(SpokenWords(phrase));
     bool known = !words.empty();
     for (const std::string& w : words) known = known && vocabulary.count(w) != 0;
@@ -297,23 +326,44 @@ Features Recognizer::FeaturesOf(const Audio& audio) {
   return out;
 }
 
+namespace {
+
+// One utterance through decoder `d`: its best hypothesis ("" for none) and, if asked, its
+// posterior probability (log).
+std::string Decode(ps_decoder_t* d, const std::vector<std::int16_t>& samples, std::int32_t* prob) {
+  ps_start_utt(d);
+  ps_process_raw(d, samples.data(), samples.size(), FALSE, TRUE);
+  ps_end_utt(d);
+  std::int32_t score = 0;
+  const char* hyp = ps_get_hyp(d, &score);
+  if (prob != nullptr) *prob = ps_get_prob(d);
+  return hyp != nullptr ? hyp : "";
+}
+
+}  // namespace
+
+std::vector<std::string> Recognizer::SpottedIn(const std::string& hits) const {
+  // The spotter's hypothesis lists the phrases it found, in order.
+  std::vector<std::string> out;
+  for (const std::string& p : safety_) {
+    if ((" " + hits + " ").find(" " + p + " ") != std::string::npos) out.push_back(p);
+  }
+  return out;
+}
+
+std::vector<std::string> Recognizer::Spot(const Audio& audio) {
+  if (audio.samples.empty()) return {};
+  return SpottedIn(Decode(impl_->keywords, WithFloor(audio), nullptr));
+}
+
 Transcript Recognizer::Transcribe(const Audio& audio) {
   Transcript t;
   t.audio_s = audio.duration_s();
   const auto start = std::chrono::steady_clock::now();
   if (audio.samples.empty()) return t;
-  const std::vector<std::int16_t>* samples = &WithFloor(audio);
-  auto decode = [&](ps_decoder_t* d, std::int32_t* prob) -> std::string {
-    ps_start_utt(d);
-    ps_process_raw(d, samples->data(), samples->size(), FALSE, TRUE);
-    ps_end_utt(d);
-    std::int32_t score = 0;
-    const char* hyp = ps_get_hyp(d, &score);
-    if (prob != nullptr) *prob = ps_get_prob(d);
-    return hyp != nullptr ? hyp : "";
-  };
+  const std::vector<std::int16_t>& samples = WithFloor(audio);
   std::int32_t prob = 0;
-  t.text = decode(impl_->text, &prob);
+  t.text = Decode(impl_->text, samples, &prob);
   t.confidence = t.text.empty() ? 0.0 : logmath_exp(ps_get_logmath(impl_->text), prob);
   if (!t.text.empty()) {
     ps_nbest_t* nb = ps_nbest(impl_->text);
@@ -328,11 +378,7 @@ Transcript Recognizer::Transcribe(const Audio& audio) {
     }
     if (nb != nullptr) ps_nbest_free(nb);
   }
-  // The spotter's hits: its hypothesis lists the phrases it found, in order.
-  const std::string hits = decode(impl_->keywords, nullptr);
-  for (const std::string& p : safety_) {
-    if ((" " + hits + " ").find(" " + p + " ") != std::string::npos) t.safety_words.push_back(p);
-  }
+  t.safety_words = SpottedIn(Decode(impl_->keywords, samples, nullptr));
   t.decode_s = Seconds(start);
   return t;
 }

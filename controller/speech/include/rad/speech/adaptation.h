@@ -5,9 +5,11 @@
 // update of each mean the recordings saw enough of (Gauvain and Lee), as CMU Sphinx's own
 // adaptation recipe does. The recordings are aligned to their prompts' phones with the model
 // itself (Viterbi over the dictionary's pronunciations), each frame's Gaussians weighted by their
-// posterior; the MLLR step is repeated, each time aligned with the last transform applied.
+// posterior; the MLLR step is repeated (four times by default), each time aligned with the last transform
+// applied.
 #pragma once
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -57,7 +59,7 @@ struct AdaptationReport {
 };
 
 struct AdaptationOptions {
-  int iterations = 2;             // align, estimate; again with the transform applied
+  int iterations = 4;             // align, estimate; again with the transform applied
   bool adapt_variances = true;    // also estimate h (else h = 1)
   // Frames of speech below which the identity is kept: 13 x 14 unknowns per stream need data.
   long min_frames = 500;
@@ -76,5 +78,16 @@ struct AdaptationOptions {
 // @throws std::runtime_error naming a missing or malformed model file.
 Adaptation Adapt(const std::vector<Prompted>& recordings, const RecognizerOptions& options,
                  const AdaptationOptions& adaptation = {}, AdaptationReport* report = nullptr);
+
+// Of SpokenCues(), the phrases the spotter of `options`' model (as shipped, or options.speaker's)
+// hears in fewer than `max_false_alarm_rate` of the recordings whose prompt has no cue of the
+// text guard: the ones it can be trusted with on its own. Empty when no recording is without a
+// cue. `false_alarms`, if given, receives each phrase's count and `without_cue` the number of
+// such recordings.
+std::vector<std::string> CalibrateKeywords(const std::vector<Prompted>& recordings,
+                                           RecognizerOptions options,
+                                           double max_false_alarm_rate = 0.01,
+                                           std::map<std::string, int>* false_alarms = nullptr,
+                                           int* without_cue = nullptr);
 
 }  // namespace rad::speech

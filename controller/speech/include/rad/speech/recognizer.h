@@ -42,19 +42,9 @@ struct RecognizerOptions {
   std::string speaker;
   // Further PocketSphinx options for the transcribing decoder, as {"-beam", "1e-60"} pairs.
   std::vector<std::pair<std::string, std::string>> decoder_options;
-  // The phrases the spotter listens for: the text guard's cues (dialogue::CuePhrases) that are
-  // words people say (not its typing variants) and that the spotter does not hear in ordinary
-  // speech. Calibrated on espeak-ng's renderings of the chatbot's training examples, never the
-  // test utterances (README.md): left out are "ow", "ache", "tight", "halt", "sore" and "sting",
-  // each spotted in 1 % or more of the 712 renderings without a cue. Those are still caught in
-  // the transcript by the text guard.
-  std::vector<std::string> keywords{
-      "pain",     "pains",  "painful", "hurt",    "hurts",     "hurting",       "ouch",
-      "aches",    "aching", "agony",   "pinch",   "pinching",  "stings",        "stinging",
-      "uncomfortable",      "discomfort",         "cramp",     "injured",       "burning",
-      "stop",     "wait",   "pause",   "abort",   "freeze",    "enough",        "quit",
-      "cancel",   "emergency",         "hold on", "hold up",   "hang on",       "no more",
-      "too rough",          "too hard"};
+  // The phrases the spotter listens for; empty: the speaker's calibrated list (`keywords` in the
+  // `speaker` folder, written by `rad asr adapt`), else ShippedKeywords().
+  std::vector<std::string> keywords;
 };
 
 // The acoustic features the decoders see for a recording (the noise floor added, the utterance's
@@ -71,6 +61,16 @@ struct Features {
     return n;
   }
 };
+
+// The text guard's stop and pain cues (dialogue::CuePhrases) as people say them, without its
+// typing variants: what the keyword spotter may listen for.
+std::vector<std::string> SpokenCues();
+
+// Of SpokenCues(), those the spotter does not hear in ordinary speech with the en-us model as
+// shipped: CalibrateKeywords on espeak-ng's renderings of the chatbot's training examples (two
+// voices, two speeds; never the test utterances; README.md). The others are still caught in the
+// transcript by the text guard.
+std::vector<std::string> ShippedKeywords();
 
 struct Transcript {
   std::string text;       // what was said, lower case; empty when nothing was (silence)
@@ -121,6 +121,8 @@ class Recognizer {
 
   // One utterance. Silence gives an empty transcript and no safety words.
   Transcript Transcribe(const Audio& audio);
+  // The keyword spotter alone: the safety phrases it hears in `audio`, in order.
+  std::vector<std::string> Spot(const Audio& audio);
   // The features of `audio` as the transcribing decoder computes them (speech::Adapt's input).
   [[nodiscard]] Features FeaturesOf(const Audio& audio);
   // The phrases the keyword spotter listens for.
@@ -129,6 +131,7 @@ class Recognizer {
  private:
   // The audio with the noise floor added (a buffer of the recognizer's own), or the audio itself.
   const std::vector<std::int16_t>& WithFloor(const Audio& audio);
+  [[nodiscard]] std::vector<std::string> SpottedIn(const std::string& hits) const;
   struct Impl;
   std::unique_ptr<Impl> impl_;
   int n_best_;
