@@ -19,6 +19,7 @@
 #include <random>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "commands.h"
@@ -31,6 +32,7 @@
 #if defined(RAD_WITH_SPEECH)
 #include "rad/speech/adaptation.h"
 #include "rad/speech/recognizer.h"
+#include "rad/speech/stream.h"
 #include "rad/speech/synthesis.h"
 #include "rad/speech/wav.h"
 #endif
@@ -55,9 +57,9 @@ struct AsrOptions {
   std::vector<std::string> keywords;         // the spotter's phrases (empty: the default list)
   std::string prompts;                       // adapt: the recordings' list (TSV)
   std::string speaker_out;                   // adapt: where the adaptation goes
-  bool adapt = false;  // evaluate: adapt to each voice from its renderings of nlu.yml
+  bool adapt = false;          // evaluate: adapt to each voice from its renderings of nlu.yml
   int adapt_utterances = 200;  // evaluate --adapt: training examples spoken per voice and speed
-  int iterations = 4;         // adapt: align and estimate this many times
+  int iterations = 4;          // adapt: align and estimate this many times
   double prior_frames = 50.0;  // adapt: weight of the unadapted model [frames]
   double map_tau = 10.0;       // adapt: MAP's prior weight per Gaussian [frames]; 0: MLLR only
 };
@@ -187,7 +189,8 @@ std::vector<speech::Prompted> ReadPrompts(const std::string& list, int* bad) {
     if (line.empty() || line == "\r") continue;
     const std::vector<std::string> cells = split(line);
     if (cells.size() <= std::max(path_col, text_col)) {
-      std::cerr << "rad asr adapt: " << list << ":" << number << ": fewer columns than the header\n";
+      std::cerr << "rad asr adapt: " << list << ":" << number
+                << ": fewer columns than the header\n";
       ++*bad;
       continue;
     }
@@ -242,8 +245,9 @@ nlohmann::ordered_json AdaptSpeaker(const std::vector<speech::Prompted>& recordi
             << " frames of speech): log likelihood per frame " << rep.log_likelihood_before
             << " -> " << rep.log_likelihood_after << "; spotter: " << keywords.size() << " of "
             << speech::SpokenCues().size() << " phrases"
-            << (left_out.empty() ? "" : " (false alarms in " + std::to_string(without_cue) +
-                                            " recordings without a cue: " + left_out + ")")
+            << (left_out.empty() ? ""
+                                 : " (false alarms in " + std::to_string(without_cue) +
+                                       " recordings without a cue: " + left_out + ")")
             << "; in " << dir << "\n";
   return {{"speaker", dir},
           {"recordings", rep.used},
@@ -305,6 +309,36 @@ int RunCalibrate(const AsrOptions& o) {
   for (const std::string& k : keywords) std::cout << k << "\n";
   if (without_cue == 0) return 1;  // nothing to calibrate on
   return bad > 0 ? 2 : 0;
+}
+
+// A continuous stream cut into utterances, each transcribed as it ends.
+int RunListen(const AsrOptions& o) {
+  const dialogue::DialogueData data = dialogue::LoadDialogueData(o.dialogue_dir);
+  const dialogue::IntentClassifier nlu = dialogue::IntentClassifier::Train(data.nlu, data.config);
+  speech::Recognizer asr(data.nlu, RecognizerOptionsOf(o));
+  std::unique_ptr<speech::StreamListener> stream;
+  try {
+    stream = std::make_unique<speech::StreamListener>(o.files.front());
+  } catch (const speech::AudioError& e) {
+    std::cerr << "rad asr listen: " << e.what() << "\n";
+    return 2;
+  }
+  for (bool last = false; !last;) {
+    last = stream->ended();  // whatever ended before this was queued before it
+    for (const speech::Segment& s : stream->Take()) {
+      const speech::Transcript t = asr.Transcribe(s.audio);
+      nlohmann::ordered_json j = TurnJson(s.audio.source, t, Decide(nlu, t));
+      j["start_s"] = s.start_s;
+      j["end_s"] = s.end_s;
+      std::cout << j.dump() << "\n" << std::flush;
+    }
+    if (!last) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  if (const std::string e = stream->error(); !e.empty()) {
+    std::cerr << "rad asr listen: " << e << "\n";
+    return 2;
+  }
+  return 0;
 }
 
 // Word-level edit distance.
@@ -372,8 +406,8 @@ std::vector<speech::Prompted> SpeakTrainingExamples(const dialogue::NluData& nlu
           dir / (voice + "_" + std::to_string(speed) + "_" + std::to_string(k) + ".wav");
       std::optional<speech::Audio> a = speech::Speak(chosen[k], wav.string(), voice, speed);
       if (!a) {
-        std::cerr << "rad asr evaluate: espeak-ng or sox failed on \"" << chosen[k]
-                  << "\" (voice " << voice << ")\n";
+        std::cerr << "rad asr evaluate: espeak-ng or sox failed on \"" << chosen[k] << "\" (voice "
+                  << voice << ")\n";
         return {};
       }
       out.push_back({wav.string(), std::move(*a), chosen[k]});
@@ -590,6 +624,7 @@ int NoSpeech() {
 int RunTranscribe(const AsrOptions&) { return NoSpeech(); }
 int RunAdapt(const AsrOptions&) { return NoSpeech(); }
 int RunCalibrate(const AsrOptions&) { return NoSpeech(); }
+int RunListen(const AsrOptions&) { return NoSpeech(); }
 int RunEvaluate(const AsrOptions&) { return NoSpeech(); }
 
 #endif
@@ -635,18 +670,26 @@ void AddAsrCommands(CLI::App& app, Handler* handler) {
       ->capture_default_str();
   evaluate->add_option("--max-utterances", o->max_utterances, "Use only the first N (0: all)")
       ->check(CLI::NonNegativeNumber);
-  CLI::App* adapt = asr->add_subcommand(
-      "adapt",
-      "Adapt the acoustic model to a speaker from their recordings of known prompts (MLLR, then MAP; "
-      "the folder for --speaker)");
+  CLI::App* adapt = asr->add_subcommand("adapt",
+                                        "Adapt the acoustic model to a speaker from their "
+                                        "recordings of known prompts (MLLR, then MAP; "
+                                        "the folder for --speaker)");
   adapt
       ->add_option("--prompts", o->prompts,
                    "Tab-separated list with a header naming a path and a sentence column (Common "
                    "Voice's layout); paths relative to the list")
       ->required()
       ->check(CLI::ExistingFile);
-  adapt->add_option("--out", o->speaker_out, "Folder for the adapted model (means, variances, mllr)")
+  adapt
+      ->add_option("--out", o->speaker_out, "Folder for the adapted model (means, variances, mllr)")
       ->required();
+  CLI::App* listen = asr->add_subcommand(
+      "listen",
+      "Cut a continuous stream (16 kHz mono 16-bit PCM, raw or WAV; - for stdin) into utterances "
+      "and transcribe each as it ends, as JSON lines");
+  listen->add_option("source", o->files, "The stream: a file, a FIFO, or - (stdin)")
+      ->required()
+      ->expected(1);
   CLI::App* calibrate = asr->add_subcommand(
       "calibrate",
       "Print the safety phrases the spotter does not hear in recordings without a cue (the list "
@@ -656,9 +699,10 @@ void AddAsrCommands(CLI::App& app, Handler* handler) {
                    "Tab-separated list with a header naming a path and a sentence column")
       ->required()
       ->check(CLI::ExistingFile);
-  CLI::Option* adapt_flag = evaluate->add_flag("--adapt", o->adapt,
-                     "Adapt to each voice first, from its renderings of the chatbot's training "
-                     "examples (nlu.yml; never the test utterances)");
+  CLI::Option* adapt_flag =
+      evaluate->add_flag("--adapt", o->adapt,
+                         "Adapt to each voice first, from its renderings of the chatbot's training "
+                         "examples (nlu.yml; never the test utterances)");
   evaluate
       ->add_option("--adapt-utterances", o->adapt_utterances,
                    "Training examples spoken per voice and speed for --adapt")
@@ -678,20 +722,20 @@ void AddAsrCommands(CLI::App& app, Handler* handler) {
         ->check(CLI::Range(0.0, 1e7))
         ->capture_default_str();
   }
-  for (CLI::App* c : {transcribe, evaluate}) {
+  for (CLI::App* c : {transcribe, evaluate, listen}) {
     c->add_option("--keywords", o->keywords,
                   "The safety phrases the spotter listens for, comma-separated (default: the "
                   "calibrated list)")
         ->delimiter(',')
         ->allow_extra_args(false);
   }
-  for (CLI::App* c : {transcribe, evaluate, calibrate}) {
+  for (CLI::App* c : {transcribe, evaluate, calibrate, listen}) {
     CLI::Option* speaker =
         c->add_option("--speaker", o->speaker, "A speaker's adapted model (rad asr adapt's folder)")
             ->check(CLI::ExistingDirectory);
     if (c == evaluate) speaker->excludes(adapt_flag);
   }
-  for (CLI::App* c : {transcribe, evaluate, adapt, calibrate}) {
+  for (CLI::App* c : {transcribe, evaluate, adapt, calibrate, listen}) {
     c->add_option("--dialogue", o->dialogue_dir, "Folder with nlu.yml, domain.yml, config.yml")
         ->capture_default_str();
     c->add_option("--language-weight", o->language_weight, "PocketSphinx's -lw")
@@ -719,6 +763,7 @@ void AddAsrCommands(CLI::App& app, Handler* handler) {
   evaluate->callback([o, handler] { *handler = [o] { return RunEvaluate(*o); }; });
   adapt->callback([o, handler] { *handler = [o] { return RunAdapt(*o); }; });
   calibrate->callback([o, handler] { *handler = [o] { return RunCalibrate(*o); }; });
+  listen->callback([o, handler] { *handler = [o] { return RunListen(*o); }; });
 }
 
 }  // namespace rad::app

@@ -38,6 +38,7 @@
 #include "rad/sim/sim_backend.h"
 #if defined(RAD_WITH_SPEECH)
 #include "rad/speech/recognizer.h"
+#include "rad/speech/stream.h"
 #include "rad/speech/wav.h"
 #endif
 
@@ -58,8 +59,9 @@ struct ChatArgs {
   std::string trial;
   std::string out;
   bool realtime = false;
-  bool voice = false;  // each line names a WAV recording of what the person says
+  bool voice = false;   // each line names a WAV recording of what the person says
   std::string speaker;  // --voice: a speaker's adapted model (rad asr adapt)
+  std::string listen;   // a continuous audio stream the person speaks into ("-": stdin)
 };
 
 std::string Trim(const std::string& s) {
@@ -103,7 +105,7 @@ int RunChat(const ChatArgs& args) {
     std::string text;
   };
   std::deque<ScriptLine> script;
-  if (!interactive) {
+  if (!interactive && args.listen != "-") {
     std::string line;
     while (std::getline(std::cin, line)) {
       line = Trim(line);
@@ -127,13 +129,13 @@ int RunChat(const ChatArgs& args) {
   const auto models = runner::SharedModels::Load(Data().models);
 #if defined(RAD_WITH_SPEECH)
   std::unique_ptr<speech::Recognizer> asr;
-  if (args.voice) {
+  if (args.voice || !args.listen.empty()) {
     speech::RecognizerOptions ro;
     ro.speaker = args.speaker;
     asr = std::make_unique<speech::Recognizer>(models->dialogue.nlu, ro);
   }
 #else
-  if (args.voice) {
+  if (args.voice || !args.listen.empty()) {
     std::cerr << "rad chat: --voice needs a build with PocketSphinx (libpocketsphinx-dev, "
                  "pocketsphinx-en-us)\n";
     return 2;
@@ -187,6 +189,47 @@ int RunChat(const ChatArgs& args) {
     out.Line(t, Console::Style::kNote, "", why + ": asking the robot to abort safely");
     session.requests().Push(Request::kAbort);
   };
+#if defined(RAD_WITH_SPEECH)
+  // A spoken message: transcribed, shown, and handed to the chatbot as heard.
+  auto hear = [&](double t, const speech::Audio& audio, const std::string& name) {
+    const speech::Transcript heard = asr->Transcribe(audio);
+    const std::string said = speech::ForChatbot(heard, models->classifier);
+    if (said.empty()) {  // silence: nothing is said, nothing changes
+      out.Line(t, Console::Style::kNote, "", name + ": nothing heard");
+      return;
+    }
+    std::string note = "heard \"" + heard.text + "\"";
+    if (!heard.safety_words.empty()) note += " (safety word)";
+    out.Line(t, Console::Style::kNote, "", note);
+    const dialogue::Heard h{name, heard.text, heard.confidence, heard.safety_words};
+    session.Say(t, said, {}, &h);
+  };
+  // The stream the person speaks into: its utterances are heard once the session's time reaches
+  // the end of each (a file then plays at its own pace, whatever the simulation's).
+  std::unique_ptr<speech::StreamListener> listener;
+  if (!args.listen.empty()) {
+    try {
+      listener = std::make_unique<speech::StreamListener>(args.listen);
+    } catch (const speech::AudioError& e) {
+      std::cerr << "rad chat: " << e.what() << "\n";
+      return 2;
+    }
+    out.Text("  Listening to " + args.listen + " (16 kHz mono 16-bit PCM).");
+  }
+  std::deque<speech::Segment> utterances;
+  auto listen = [&](double t) {
+    if (!listener) return;
+    for (speech::Segment& s : listener->Take()) utterances.push_back(std::move(s));
+    while (!utterances.empty() && t - t_start >= utterances.front().end_s) {
+      hear(t, utterances.front().audio, utterances.front().audio.source);
+      utterances.pop_front();
+    }
+  };
+  auto listening = [&] { return listener && (!listener->ended() || !utterances.empty()); };
+#else
+  auto listen = [](double) {};
+  auto listening = [] { return false; };
+#endif
   auto handle_text = [&](double t, const std::string& raw) {
     const std::string text = Trim(raw);
     if (text.empty()) return;
@@ -216,7 +259,7 @@ int RunChat(const ChatArgs& args) {
       return;
     }
 #if defined(RAD_WITH_SPEECH)
-    if (asr) {
+    if (asr && args.voice) {
       // The line names a recording: what it says goes to the chatbot, as heard.
       speech::Audio audio;
       try {
@@ -225,17 +268,7 @@ int RunChat(const ChatArgs& args) {
         out.Line(t, Console::Style::kWarn, "", std::string("not sent to the robot: ") + e.what());
         return;
       }
-      const speech::Transcript heard = asr->Transcribe(audio);
-      const std::string said = speech::ForChatbot(heard, models->classifier);
-      if (said.empty()) {  // silence: nothing is said, nothing changes
-        out.Line(t, Console::Style::kNote, "", text + ": nothing heard");
-        return;
-      }
-      std::string note = "heard \"" + heard.text + "\"";
-      if (!heard.safety_words.empty()) note += " (safety word)";
-      out.Line(t, Console::Style::kNote, "", note);
-      const dialogue::Heard h{text, heard.text, heard.confidence, heard.safety_words};
-      session.Say(t, said, {}, &h);
+      hear(t, audio, text);
       return;
     }
 #endif
@@ -271,6 +304,7 @@ int RunChat(const ChatArgs& args) {
           ask_abort(t, "Ctrl-C (again for the emergency stop)");
         }
       }
+      listen(t);
       if (interactive && input_open) {
         input_open = out.Poll(&typed);
         while (!typed.empty()) {
@@ -298,7 +332,7 @@ int RunChat(const ChatArgs& args) {
         handle_text(t, script.front().text);
         script.pop_front();
         waiting_since = t;
-      } else if (ready && script.empty() && !IsTerminal(tm.state)) {
+      } else if (ready && script.empty() && !listening() && !IsTerminal(tm.state)) {
         ask_abort(t, "end of input");
       }
     }
@@ -355,8 +389,14 @@ void AddChatCommands(CLI::App& app, Handler* handler) {
   cmd->add_flag("--voice", args->voice,
                 "Speak instead of typing: each line names a WAV recording (16 kHz mono 16-bit), "
                 "transcribed offline (PocketSphinx) and handed to the chatbot");
+  cmd->add_option(
+      "--listen", args->listen,
+      "Speak into a continuous stream instead: 16 kHz mono 16-bit PCM, raw or WAV, from "
+      "a file, a FIFO or - (stdin), e.g. sox -d -t raw -r 16000 -c 1 -b 16 -e "
+      "signed-integer - | rad chat --listen -; cut into utterances, each heard as it "
+      "ends");
   cmd->add_option("--speaker", args->speaker,
-                  "With --voice: the speaker's adapted model (rad asr adapt's folder)")
+                  "With --voice or --listen: the speaker's adapted model (rad asr adapt's folder)")
       ->check(CLI::ExistingDirectory);
   cmd->callback([args, handler] { *handler = [args] { return RunChat(*args); }; });
 }

@@ -50,6 +50,30 @@ if command -v espeak-ng >/dev/null && command -v sox >/dev/null; then
   dialogue=$(ls chat_out/*/*/dialogue.jsonl)
   grep -q "\"audio\":\"$PWD/start.wav\"" "$dialogue" || fail "dialogue.jsonl lacks the recording"
   grep -q '"intent":"start_dressing"' "$dialogue" || fail "the spoken start was not understood"
+  # A continuous stream: rad asr listen cuts it into utterances as they end; rad chat --listen
+  # hears each at its time in the stream and dialogue.jsonl names where it was.
+  espeak-ng -v en-us -w raw.wav "please stop"
+  sox raw.wav -r 16000 -c 1 -b 16 stop.wav
+  sox -n -r 16000 -c 1 -b 16 quiet.wav trim 0 1
+  sox quiet.wav start.wav quiet.wav quiet.wav stop.wav quiet.wav -t raw stream.raw
+  code=0
+  cat stream.raw | "$rad" asr listen - >out.txt 2>err.txt || code=$?
+  [ "$code" = 0 ] || fail "asr listen: exit $code: $(cat err.txt)"
+  [ "$(wc -l < out.txt)" = 2 ] || fail "asr listen: expected two utterances: $(cat out.txt)"
+  head -1 out.txt | grep -q '"file":"-@' || fail "asr listen: the utterance is not placed in the stream"
+  head -1 out.txt | grep -q '"intent":"start_dressing"' || fail "asr listen: the start was not heard"
+  tail -1 out.txt | grep -q '"halt":true' || fail "asr listen: the stop does not halt: $(tail -1 out.txt)"
+  sox -n -r 44100 -c 1 -b 16 wrong.wav trim 0 1
+  code=$(exit_code "$rad" asr listen wrong.wav)
+  [ "$code" = 2 ] || fail "asr listen on a 44.1 kHz stream: exit $code, expected 2"
+  grep -q "wrong.wav: the stream is not 16 kHz mono 16-bit PCM" err.txt || fail "asr listen: the format is not named"
+  code=0
+  "$rad" chat --listen stream.raw --out listen_out </dev/null >listen.txt 2>&1 || code=$?
+  [ "$code" = 0 ] || { cat listen.txt >&2; fail "rad chat --listen: exit $code"; }
+  dialogue=$(ls listen_out/*/*/dialogue.jsonl)
+  grep -q '"audio":"stream.raw@' "$dialogue" || fail "chat --listen: dialogue.jsonl lacks the stream's place"
+  grep -q '"intent":"start_dressing"' "$dialogue" || fail "chat --listen: the spoken start was not understood"
+  grep -q '"request":"pause"' "$dialogue" || fail "chat --listen: the spoken stop did not pause"
 fi
 # rad asr adapt: a list without the columns is refused by line, a missing recording is named and
 # the others used; too little speech leaves the model as shipped (exit 1); enough adapts it, and

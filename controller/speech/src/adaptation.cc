@@ -23,6 +23,11 @@ namespace {
 
 constexpr double kVarianceFloor = 1e-4;  // PocketSphinx's -varfloor
 
+// Element (i, j) of a row-major l x l matrix.
+std::size_t At(int i, int j, int l) {
+  return static_cast<std::size_t>(i) * static_cast<std::size_t>(l) + static_cast<std::size_t>(j);
+}
+
 std::string ReadAll(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error("speech: cannot read the acoustic model's " + path);
@@ -170,7 +175,7 @@ class Model {
     Mllr t;
     for (const int l : veclen_) {
       std::vector<double> a(static_cast<std::size_t>(l * l), 0.0);
-      for (int i = 0; i < l; ++i) a[static_cast<std::size_t>(i * l + i)] = 1.0;
+      for (int i = 0; i < l; ++i) a[At(i, i, l)] = 1.0;
       t.a.push_back(std::move(a));
       t.b.emplace_back(static_cast<std::size_t>(l), 0.0);
       t.h.emplace_back(static_cast<std::size_t>(l), 1.0);
@@ -192,7 +197,7 @@ class Model {
           for (int i = 0; i < l; ++i) {
             double mu = t.b[static_cast<std::size_t>(s)][static_cast<std::size_t>(i)];
             for (int j = 0; j < l; ++j) {
-              mu += t.a[static_cast<std::size_t>(s)][static_cast<std::size_t>(i * l + j)] *
+              mu += t.a[static_cast<std::size_t>(s)][At(i, j, l)] *
                     mean0_[base + static_cast<std::size_t>(j)];
             }
             const double var = std::max(
@@ -334,7 +339,8 @@ std::vector<int> Align(const Model& model, const Utterance& u, double* log_likel
       }
       // Into a phone's first state past an optional silence before it.
       const int phone = j / kStatesPerPhone;
-      if (j % kStatesPerPhone == 0 && phone >= 2 && u.optional[static_cast<std::size_t>(phone - 1)]) {
+      if (j % kStatesPerPhone == 0 && phone >= 2 &&
+          u.optional[static_cast<std::size_t>(phone - 1)]) {
         const int skip = (phone - 1) * kStatesPerPhone - 1;
         if (score[static_cast<std::size_t>(skip)] > best) {
           best = score[static_cast<std::size_t>(skip)];
@@ -365,7 +371,7 @@ std::vector<int> Align(const Model& model, const Utterance& u, double* log_likel
 
 // Per codebook, stream and density: the posterior-weighted count, sum and sum of squares.
 struct Statistics {
-  std::vector<double> occupancy;  // Model::Index order
+  std::vector<double> occupancy;    // Model::Index order
   std::vector<double> sum, sum_sq;  // Model::Offset order
   long frames = 0;
   double log_likelihood = 0.0;  // of the aligned speech frames, summed
@@ -441,7 +447,7 @@ Mllr Solve(const Model& model, const Statistics& st, const AdaptationOptions& o)
       const Eigen::VectorXd w = ldlt.solve(k_reg);
       if (!w.allFinite()) continue;
       for (int j = 0; j < l; ++j) {
-        t.a[static_cast<std::size_t>(s)][static_cast<std::size_t>(i * l + j)] = w[j];
+        t.a[static_cast<std::size_t>(s)][At(i, j, l)] = w[j];
       }
       t.b[static_cast<std::size_t>(s)][static_cast<std::size_t>(i)] = w[l];
     }
@@ -458,7 +464,7 @@ Mllr Solve(const Model& model, const Statistics& st, const AdaptationOptions& o)
           const std::size_t base = model.Offset(c, s, d);
           double m = t.b[static_cast<std::size_t>(s)][static_cast<std::size_t>(i)];
           for (int j = 0; j < l; ++j) {
-            m += t.a[static_cast<std::size_t>(s)][static_cast<std::size_t>(i * l + j)] *
+            m += t.a[static_cast<std::size_t>(s)][At(i, j, l)] *
                  mu[base + static_cast<std::size_t>(j)];
           }
           const double sum = st.sum[base + static_cast<std::size_t>(i)];

@@ -16,9 +16,9 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "dictionary.h"
 #include "rad/dialogue/safety_guard.h"
 #include "rad/dialogue/text.h"
-#include "dictionary.h"
 
 namespace rad::speech {
 
@@ -42,24 +42,22 @@ double Seconds(std::chrono::steady_clock::time_point since) {
 }  // namespace
 
 std::vector<std::string> SpokenCues() {
-  return {"pain",     "pains",  "painful", "hurt",          "hurts",      "hurting", "ouch",
-          "ow",       "ache",   "aches",   "aching",        "sore",       "agony",   "tight",
-          "pinch",    "pinching",          "sting",         "stings",     "stinging",
-          "uncomfortable",      "discomfort",               "cramp",      "injured", "burning",
-          "stop",     "halt",   "wait",    "pause",         "abort",      "freeze",  "enough",
-          "quit",     "cancel", "emergency",                "hold on",    "hold up", "hang on",
-          "no more",  "too rough",         "too hard"};
+  return {"pain",    "pains",    "painful", "hurt",      "hurts",    "hurting",       "ouch",
+          "ow",      "ache",     "aches",   "aching",    "sore",     "agony",         "tight",
+          "pinch",   "pinching", "sting",   "stings",    "stinging", "uncomfortable", "discomfort",
+          "cramp",   "injured",  "burning", "stop",      "halt",     "wait",          "pause",
+          "abort",   "freeze",   "enough",  "quit",      "cancel",   "emergency",     "hold on",
+          "hold up", "hang on",  "no more", "too rough", "too hard"};
 }
 
 std::vector<std::string> ShippedKeywords() {
   // `rad asr calibrate` on the 800 renderings (700 without a cue; threshold 1e-2 per phone):
   // left out, with their false alarms, ow 411, ache 204, aches 118, sting 34, freeze 24,
   // aching 23, quit 17, wait 17, tight 12, stinging 9, enough 9, cramp 7.
-  return {"pain",    "pains",   "painful",    "hurt",      "hurts",      "hurting", "ouch",
-          "sore",    "agony",   "pinch",      "pinching",  "stings",     "uncomfortable",
-          "discomfort",         "injured",    "burning",   "stop",       "halt",    "pause",
-          "abort",   "cancel",  "emergency",  "hold on",   "hold up",    "hang on", "no more",
-          "too rough",          "too hard"};
+  return {"pain",      "pains",   "painful", "hurt",     "hurts",   "hurting",       "ouch",
+          "sore",      "agony",   "pinch",   "pinching", "stings",  "uncomfortable", "discomfort",
+          "injured",   "burning", "stop",    "halt",     "pause",   "abort",         "cancel",
+          "emergency", "hold on", "hold up", "hang on",  "no more", "too rough",     "too hard"};
 }
 
 std::string DomainArpa(const std::vector<std::string>& sentences,

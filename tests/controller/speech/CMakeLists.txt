@@ -1,7 +1,7 @@
 # rad::speech: WAV input and the recognizer with Debian's en-us model (scripts/setup.sh installs
 # it, espeak-ng and sox).
 rad_add_test(speech_test
-  SOURCES wav_test.cc recognizer_test.cc adaptation_test.cc
+  SOURCES wav_test.cc recognizer_test.cc adaptation_test.cc endpointer_test.cc
   LIBS rad::speech)
 # A replay whose participant speaks a recorded phrase.
 if(TARGET rad::runner)

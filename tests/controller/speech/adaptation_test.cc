@@ -23,8 +23,8 @@ namespace fs = std::filesystem;
 
 std::optional<Audio> Spoken(const std::string& text, const std::string& voice = "en-us+f3") {
   static int n = 0;
-  const std::string wav = (fs::path(::testing::TempDir()) / ("adapt" + std::to_string(n++) + ".wav"))
-                              .string();
+  const std::string wav =
+      (fs::path(::testing::TempDir()) / ("adapt" + std::to_string(n++) + ".wav")).string();
   return Speak(text, wav, voice, 160);
 }
 
@@ -102,7 +102,8 @@ TEST(Adaptation, AnAdaptedModelExplainsItsSpeakerBetterAndLoads) {
   EXPECT_FALSE(out.means.empty());
   const std::string dir = (fs::path(::testing::TempDir()) / "speaker").string();
   out.Write(dir);
-  for (const char* f : {"means", "variances", "mllr"}) EXPECT_TRUE(fs::is_regular_file(dir + "/" + f));
+  for (const char* f : {"means", "variances", "mllr"})
+    EXPECT_TRUE(fs::is_regular_file(dir + "/" + f));
   RecognizerOptions o;
   o.speaker = dir;
   Recognizer asr(Training(), o);

@@ -9,6 +9,8 @@
 #include <filesystem>
 #include <string>
 
+#include "rad/dialogue/safety_guard.h"
+#include "rad/dialogue/text.h"
 #include "rad/dialogue/training_data.h"
 #include "rad/speech/synthesis.h"
 
@@ -56,10 +58,19 @@ TEST(Recognizer, TheDomainModelKeepsToTheDictionary) {
   EXPECT_NE(arpa.find(" stop please"), std::string::npos) << arpa;  // xyzzy dropped between them
   EXPECT_EQ(arpa.find("xyzzy"), std::string::npos);
   EXPECT_NE(arpa.find("\\end\\"), std::string::npos);
-  // The spotter listens for the guard's own cues.
+  // The spotter listens for the guard's own cues, as said aloud: the shipped list is drawn from
+  // them, and each of them is a cue the text guard knows.
   const auto& phrases = Asr().safety_phrases();
-  for (const char* w : {"stop", "hurts", "pain", "wait", "abort"}) {
+  EXPECT_EQ(phrases, ShippedKeywords());
+  for (const char* w : {"stop", "hurts", "pain", "abort", "emergency"}) {
     EXPECT_NE(std::find(phrases.begin(), phrases.end(), w), phrases.end()) << w;
+  }
+  const std::vector<std::string> spoken = SpokenCues();
+  for (const std::string& p : phrases) {
+    EXPECT_NE(std::find(spoken.begin(), spoken.end(), p), spoken.end()) << p;
+  }
+  for (const std::string& c : spoken) {
+    EXPECT_TRUE(dialogue::FindCues(dialogue::Normalise(c)).any()) << c;
   }
 }
 

@@ -5,8 +5,8 @@
 // update of each mean the recordings saw enough of (Gauvain and Lee), as CMU Sphinx's own
 // adaptation recipe does. The recordings are aligned to their prompts' phones with the model
 // itself (Viterbi over the dictionary's pronunciations), each frame's Gaussians weighted by their
-// posterior; the MLLR step is repeated (four times by default), each time aligned with the last transform
-// applied.
+// posterior; the MLLR step is repeated (four times by default), each time aligned with the last
+// transform applied.
 #pragma once
 
 #include <map>
@@ -51,16 +51,16 @@ struct Adaptation {
 };
 
 struct AdaptationReport {
-  int used = 0;                       // recordings aligned and counted
-  std::vector<std::string> skipped;   // "name: why" for the others
-  long frames = 0;                    // speech frames counted (silence left out)
-  double log_likelihood_before = 0;   // per frame, aligned, the model as shipped [nats]
-  double log_likelihood_after = 0;    // per frame, aligned, the adapted model [nats]
+  int used = 0;                      // recordings aligned and counted
+  std::vector<std::string> skipped;  // "name: why" for the others
+  long frames = 0;                   // speech frames counted (silence left out)
+  double log_likelihood_before = 0;  // per frame, aligned, the model as shipped [nats]
+  double log_likelihood_after = 0;   // per frame, aligned, the adapted model [nats]
 };
 
 struct AdaptationOptions {
-  int iterations = 4;             // align, estimate; again with the transform applied
-  bool adapt_variances = true;    // also estimate h (else h = 1)
+  int iterations = 4;           // align, estimate; again with the transform applied
+  bool adapt_variances = true;  // also estimate h (else h = 1)
   // Frames of speech below which the identity is kept: 13 x 14 unknowns per stream need data.
   long min_frames = 500;
   // Weight of the identity transform in each row's estimate, as frames' worth of evidence: a few
