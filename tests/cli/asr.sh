@@ -66,7 +66,7 @@ if command -v espeak-ng >/dev/null && command -v sox >/dev/null; then
   sox -n -r 44100 -c 1 -b 16 wrong.wav trim 0 1
   code=$(exit_code "$rad" asr listen wrong.wav)
   [ "$code" = 2 ] || fail "asr listen on a 44.1 kHz stream: exit $code, expected 2"
-  grep -q "wrong.wav: the stream is not 16 kHz mono 16-bit PCM" err.txt || fail "asr listen: the format is not named"
+  grep -q "wrong.wav: 44100 Hz; 16000 Hz needed" err.txt || fail "asr listen: the format is not named"
   code=0
   "$rad" chat --listen stream.raw --out listen_out </dev/null >listen.txt 2>&1 || code=$?
   [ "$code" = 0 ] || { cat listen.txt >&2; fail "rad chat --listen: exit $code"; }

@@ -6,19 +6,8 @@
 
 #include <cerrno>
 #include <cstring>
-#include <string_view>
 
 namespace rad::speech {
-
-namespace {
-
-std::uint32_t Le32(const unsigned char* p) {
-  return static_cast<std::uint32_t>(p[0]) | static_cast<std::uint32_t>(p[1]) << 8U |
-         static_cast<std::uint32_t>(p[2]) << 16U | static_cast<std::uint32_t>(p[3]) << 24U;
-}
-std::uint16_t Le16(const unsigned char* p) { return static_cast<std::uint16_t>(p[0] | p[1] << 8U); }
-
-}  // namespace
 
 StreamListener::StreamListener(const std::string& source, const EndpointerOptions& options)
     : source_(source), endpointer_(options) {
@@ -95,45 +84,21 @@ void StreamListener::Run() {
     if (!header_checked) {
       // A WAV header, if there is one, comes first: its format must be the model's.
       bytes.insert(bytes.end(), data, data + size);
-      if (bytes.size() < 12) continue;
-      header_checked = true;
+      if (bytes.size() < 4) continue;
       std::size_t skip = 0;
-      if (std::string_view(reinterpret_cast<const char*>(bytes.data()), 4) == "RIFF") {
-        if (std::string_view(reinterpret_cast<const char*>(bytes.data()) + 8, 4) != "WAVE") {
-          fail("a RIFF stream that is not WAVE");
+      if (std::memcmp(bytes.data(), "RIFF", 4) == 0) {
+        std::optional<WavData> header;
+        try {
+          header = ParseWavHeader(bytes, source_, bytes.size() >= 4096);
+        } catch (const AudioError& e) {
+          const std::lock_guard<std::mutex> lock(mutex_);
+          error_ = e.what();
           break;
         }
-        std::size_t at = 12;
-        bool found = false;
-        while (at + 8 <= bytes.size()) {
-          const std::string_view id(reinterpret_cast<const char*>(bytes.data()) + at, 4);
-          const std::uint32_t len = Le32(bytes.data() + at + 4);
-          if (id == "data") {
-            skip = at + 8;
-            found = true;
-            break;
-          }
-          if (id == "fmt " && at + 24 <= bytes.size()) {
-            const unsigned char* f = bytes.data() + at + 8;
-            if (Le16(f) != 1 || Le16(f + 2) != 1 || Le32(f + 4) != kSampleRateHz ||
-                Le16(f + 14) != 16) {
-              fail("the stream is not 16 kHz mono 16-bit PCM");
-              stop_ = true;
-              break;
-            }
-          }
-          at += 8 + len + (len & 1U);
-        }
-        if (stop_) break;
-        if (!found && bytes.size() < 4096) {  // the header may come in more than one read
-          header_checked = false;
-          continue;
-        }
-        if (!found) {
-          fail("no data chunk in the stream's first " + std::to_string(bytes.size()) + " bytes");
-          break;
-        }
+        if (!header) continue;  // the header may come in more than one read
+        skip = header->offset;
       }
+      header_checked = true;
       data = bytes.data() + skip;
       size = bytes.size() - skip;
     }

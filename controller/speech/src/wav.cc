@@ -16,11 +16,15 @@ std::uint16_t U16(const std::uint8_t* p) { return static_cast<std::uint16_t>(p[0
 
 }  // namespace
 
-Audio ParseWav(const std::vector<std::uint8_t>& b, const std::string& source) {
+std::optional<WavData> ParseWavHeader(const std::vector<std::uint8_t>& b, const std::string& source,
+                                      bool complete) {
   auto fail = [&](const std::string& why) -> AudioError { return AudioError(source + ": " + why); };
-  if (b.empty()) throw fail("empty file");
-  if (b.size() < 12 || std::memcmp(b.data(), "RIFF", 4) != 0 ||
-      std::memcmp(b.data() + 8, "WAVE", 4) != 0) {
+  if (b.empty() && complete) throw fail("empty file");
+  if (b.size() < 12) {
+    if (complete) throw fail("not a WAV file (no RIFF/WAVE header)");
+    return std::nullopt;
+  }
+  if (std::memcmp(b.data(), "RIFF", 4) != 0 || std::memcmp(b.data() + 8, "WAVE", 4) != 0) {
     throw fail("not a WAV file (no RIFF/WAVE header)");
   }
   bool have_format = false;
@@ -29,6 +33,7 @@ Audio ParseWav(const std::vector<std::uint8_t>& b, const std::string& source) {
     const std::uint32_t size = U32(b.data() + at + 4);
     const std::size_t body = at + 8;
     if (std::memcmp(b.data() + at, "fmt ", 4) == 0) {
+      if (body + 16 > b.size() && !complete) return std::nullopt;
       if (size < 16 || body + 16 > b.size()) throw fail("truncated format chunk");
       const std::uint16_t format = U16(b.data() + body);
       const std::uint16_t channels = U16(b.data() + body + 2);
@@ -47,24 +52,31 @@ Audio ParseWav(const std::vector<std::uint8_t>& b, const std::string& source) {
       have_format = true;
     } else if (std::memcmp(b.data() + at, "data", 4) == 0) {
       if (!have_format) throw fail("data before the format chunk");
-      if (body + size > b.size()) {
-        throw fail("truncated: the data chunk holds " + std::to_string(size) + " bytes, the file " +
-                   std::to_string(b.size() - body));
-      }
-      if (size % 2 != 0) throw fail("an odd number of data bytes for 16-bit samples");
-      Audio a;
-      a.source = source;
-      a.samples.resize(size / 2);
-      for (std::size_t k = 0; k < a.samples.size(); ++k) {
-        a.samples[k] = static_cast<std::int16_t>(U16(b.data() + body + 2 * k));
-      }
-      return a;
+      return WavData{body, size};
     }
     const std::size_t next = body + size + (size % 2);  // chunks are padded to even sizes
     if (next <= at) break;
     at = next;
   }
+  if (!complete) return std::nullopt;
   throw fail(have_format ? "no data chunk" : "no format chunk");
+}
+
+Audio ParseWav(const std::vector<std::uint8_t>& b, const std::string& source) {
+  const WavData d = *ParseWavHeader(b, source, true);
+  if (d.offset + d.size > b.size()) {
+    throw AudioError(source + ": truncated: the data chunk holds " + std::to_string(d.size) +
+                     " bytes, the file " + std::to_string(b.size() - d.offset));
+  }
+  if (d.size % 2 != 0)
+    throw AudioError(source + ": an odd number of data bytes for 16-bit samples");
+  Audio a;
+  a.source = source;
+  a.samples.resize(d.size / 2);
+  for (std::size_t k = 0; k < a.samples.size(); ++k) {
+    a.samples[k] = static_cast<std::int16_t>(U16(b.data() + d.offset + 2 * k));
+  }
+  return a;
 }
 
 Audio ReadWav(const std::string& path) {

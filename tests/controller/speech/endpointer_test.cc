@@ -131,7 +131,7 @@ TEST(StreamListener, ReadsRawAndWavStreamsAndRefusesOtherFormats) {
   EXPECT_EQ(b[0].audio.samples, a[0].audio.samples);
   StreamListener wrong(Write("wrong.wav", WavHeader(44100) + pcm));
   EXPECT_TRUE(ReadAll(wrong).empty());
-  EXPECT_NE(wrong.error().find("wrong.wav: the stream is not 16 kHz mono 16-bit PCM"),
+  EXPECT_NE(wrong.error().find("wrong.wav: 44100 Hz; 16000 Hz needed"),
             std::string::npos)
       << wrong.error();
   EXPECT_THROW(StreamListener("/nonexistent/stream.raw"), AudioError);

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -30,6 +31,18 @@ struct Audio {
 Audio ReadWav(const std::string& path);
 // The same from bytes already read (`source` names them in errors).
 Audio ParseWav(const std::vector<std::uint8_t>& bytes, const std::string& source);
+
+// Where a WAV file's or stream's samples start, and the size its data chunk declares (a stream's
+// is often a placeholder: 0 or 0xFFFFFFFF).
+struct WavData {
+  std::size_t offset = 0;
+  std::uint32_t size = 0;
+};
+// The header of `bytes`. @throws AudioError naming `source` as ParseWav does (not WAV, not 16 kHz
+// mono PCM16, no data chunk). With `complete` false (a stream's first bytes), nullopt while the
+// bytes end before the data chunk.
+std::optional<WavData> ParseWavHeader(const std::vector<std::uint8_t>& bytes,
+                                      const std::string& source, bool complete);
 // A 16 kHz mono PCM16 file of `samples`. @throws AudioError when it cannot be written.
 void WriteWav(const std::string& path, const std::vector<std::int16_t>& samples);
 
