@@ -154,7 +154,8 @@ int RunTranscribe(const AsrOptions& o) {
 // A recordings list as Common Voice's TSV files have it: a header naming the columns, of which
 // `path` (the WAV, relative to the list's folder unless absolute) and `sentence` (what was said)
 // are read; other columns are ignored. Bad lines and bad audio are named and skipped (`bad`).
-std::vector<speech::Prompted> ReadPrompts(const std::string& list, int* bad) {
+std::vector<speech::Prompted> ReadPrompts(const std::string& list, const std::string& who,
+                                          int* bad) {
   namespace fs = std::filesystem;
   std::ifstream in(list);
   if (!in) throw std::runtime_error("cannot read " + list);
@@ -199,11 +200,22 @@ std::vector<speech::Prompted> ReadPrompts(const std::string& list, int* bad) {
     try {
       out.push_back({wav.string(), speech::ReadWav(wav.string()), cells[text_col]});
     } catch (const speech::AudioError& e) {
-      std::cerr << "rad asr adapt: " << list << ":" << number << ": " << e.what() << "\n";
+      std::cerr << who << ": " << list << ":" << number << ": " << e.what() << "\n";
       ++*bad;
     }
   }
   return out;
+}
+
+// ReadPrompts, its refusal said on stderr by `who`: nullopt when the list cannot be used at all.
+std::optional<std::vector<speech::Prompted>> LoadPrompts(const std::string& list,
+                                                         const std::string& who, int* bad) {
+  try {
+    return ReadPrompts(list, who, bad);
+  } catch (const std::runtime_error& e) {
+    std::cerr << who << ": " << e.what() << "\n";
+    return std::nullopt;
+  }
 }
 
 // Adapts the model to `recordings` into `dir` (speech::Adapt), then calibrates the adapted
@@ -262,16 +274,11 @@ nlohmann::ordered_json AdaptSpeaker(const std::vector<speech::Prompted>& recordi
 
 int RunAdapt(const AsrOptions& o) {
   int bad = 0;
-  std::vector<speech::Prompted> recordings;
-  try {
-    recordings = ReadPrompts(o.prompts, &bad);
-  } catch (const std::runtime_error& e) {
-    std::cerr << "rad asr adapt: " << e.what() << "\n";
-    return 2;
-  }
+  const auto recordings = LoadPrompts(o.prompts, "rad asr adapt", &bad);
+  if (!recordings) return 2;
   bool enough = false;
   try {
-    const nlohmann::ordered_json summary = AdaptSpeaker(recordings, o, o.speaker_out, &enough);
+    const nlohmann::ordered_json summary = AdaptSpeaker(*recordings, o, o.speaker_out, &enough);
     for (const auto& s : summary["skipped"]) {
       std::cerr << "rad asr adapt: skipped " << s.get<std::string>() << "\n";
     }
@@ -286,18 +293,12 @@ int RunAdapt(const AsrOptions& o) {
 
 int RunCalibrate(const AsrOptions& o) {
   int bad = 0;
-  std::vector<speech::Prompted> recordings;
-  try {
-    recordings = ReadPrompts(o.prompts, &bad);
-  } catch (const std::runtime_error& e) {
-    std::cerr << "rad asr calibrate: " << e.what() << "\n";
-    return 2;
-  }
-  speech::RecognizerOptions ro = RecognizerOptionsOf(o);
+  const auto recordings = LoadPrompts(o.prompts, "rad asr calibrate", &bad);
+  if (!recordings) return 2;
   std::map<std::string, int> false_alarms;
   int without_cue = 0;
-  const std::vector<std::string> keywords =
-      speech::CalibrateKeywords(recordings, ro, 0.01, &false_alarms, &without_cue);
+  const std::vector<std::string> keywords = speech::CalibrateKeywords(
+      *recordings, RecognizerOptionsOf(o), 0.01, &false_alarms, &without_cue);
   std::cout << "# spotted in fewer than 1 % of the " << without_cue
             << " recordings without a cue; false alarms of the others:";
   for (const std::string& c : speech::SpokenCues()) {

@@ -35,9 +35,11 @@ bool RunQuietly(const std::vector<std::string>& argv) {
 std::optional<Audio> Speak(const std::string& text, const std::string& wav_path,
                            const std::string& voice, int speed_wpm) {
   const std::string raw = wav_path + ".espeak.wav";  // espeak-ng's own rate, 22.05 kHz
+  // sox -R: its dither seeded the same every time, so the same text gives the same samples (and
+  // an evaluation the same figures) from one run to the next.
   if (!RunQuietly({"espeak-ng", "-v", voice, "-s", std::to_string(speed_wpm), "-w", raw, text}) ||
-      !RunQuietly(
-          {"sox", raw, "-r", "16000", "-c", "1", "-b", "16", wav_path, "pad", "0.3", "0.3"})) {
+      !RunQuietly({"sox", "-R", raw, "-r", "16000", "-c", "1", "-b", "16", wav_path, "pad", "0.3",
+                   "0.3"})) {
     return std::nullopt;
   }
   std::remove(raw.c_str());

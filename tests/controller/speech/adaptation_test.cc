@@ -25,10 +25,10 @@ std::optional<Audio> Spoken(const std::string& text, const std::string& voice = 
   static int n = 0;
   const std::string wav =
       (fs::path(::testing::TempDir()) / ("adapt" + std::to_string(n++) + ".wav")).string();
-  return Speak(text, wav, voice, 160);
+  return speech::Speak(text, wav, voice, 160);
 }
 
-const dialogue::NluData& Training() {
+const dialogue::NluData& TrainingData() {
   static const dialogue::NluData kNlu =
       dialogue::LoadDialogueData(std::string(RAD_MODELS_DIR) + "/dialogue").nlu;
   return kNlu;
@@ -83,7 +83,7 @@ TEST(Adaptation, UnusableRecordingsAreNamedAndTooLittleSpeechChangesNothing) {
 TEST(Adaptation, AnAdaptedModelExplainsItsSpeakerBetterAndLoads) {
   std::vector<Prompted> recordings;
   std::vector<std::string> texts;
-  for (const dialogue::NluIntent& i : Training().intents) {
+  for (const dialogue::NluIntent& i : TrainingData().intents) {
     for (const dialogue::NluExample& e : i.examples) texts.push_back(e.text);
   }
   for (std::size_t k = 0; k < 40; ++k) {
@@ -106,7 +106,7 @@ TEST(Adaptation, AnAdaptedModelExplainsItsSpeakerBetterAndLoads) {
     EXPECT_TRUE(fs::is_regular_file(dir + "/" + f));
   RecognizerOptions o;
   o.speaker = dir;
-  Recognizer asr(Training(), o);
+  Recognizer asr(TrainingData(), o);
   const std::optional<Audio> stop = Spoken("please stop the robot");
   ASSERT_TRUE(stop.has_value());
   const Transcript t = asr.Transcribe(*stop);
@@ -114,7 +114,7 @@ TEST(Adaptation, AnAdaptedModelExplainsItsSpeakerBetterAndLoads) {
   // A folder without the model's files is refused by name.
   o.speaker = ::testing::TempDir();
   try {
-    Recognizer bad(Training(), o);
+    Recognizer bad(TrainingData(), o);
     ADD_FAILURE() << "a folder without means and variances was taken";
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("is not a speaker's adaptation"), std::string::npos)

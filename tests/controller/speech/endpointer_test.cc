@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <numbers>
 #include <random>
 #include <thread>
 
@@ -21,8 +22,8 @@ namespace {
 namespace fs = std::filesystem;
 
 // Quiet noise with bursts of a loud 300 Hz tone at the given [start, end) seconds.
-std::vector<std::int16_t> Signal(double length_s,
-                                 const std::vector<std::pair<double, double>>& on) {
+std::vector<std::int16_t> ToneBursts(double length_s,
+                                     const std::vector<std::pair<double, double>>& on) {
   std::mt19937 rng(7);
   std::normal_distribution<double> noise(0.0, 20.0);
   std::vector<std::int16_t> s(static_cast<std::size_t>(length_s * kSampleRateHz));
@@ -30,7 +31,7 @@ std::vector<std::int16_t> Signal(double length_s,
     const double t = static_cast<double>(k) / kSampleRateHz;
     double v = noise(rng);
     for (const auto& [a, b] : on) {
-      if (t >= a && t < b) v += 6000.0 * std::sin(2.0 * M_PI * 300.0 * t);
+      if (t >= a && t < b) v += 6000.0 * std::sin(2.0 * std::numbers::pi * 300.0 * t);
     }
     s[k] = static_cast<std::int16_t>(v);
   }
@@ -38,7 +39,7 @@ std::vector<std::int16_t> Signal(double length_s,
 }
 
 TEST(Endpointer, FindsEachUtteranceAndDropsClicks) {
-  const std::vector<std::int16_t> s = Signal(5.0, {{1.0, 1.6}, {2.3, 2.32}, {3.0, 3.4}});
+  const std::vector<std::int16_t> s = ToneBursts(5.0, {{1.0, 1.6}, {2.3, 2.32}, {3.0, 3.4}});
   Endpointer e;
   std::vector<Segment> got = e.Push(s);
   if (std::optional<Segment> last = e.Flush()) got.push_back(std::move(*last));
@@ -51,12 +52,12 @@ TEST(Endpointer, FindsEachUtteranceAndDropsClicks) {
   EXPECT_NEAR(e.time_s(), 5.0, 0.011);
   // Silence alone says nothing.
   Endpointer quiet;
-  EXPECT_TRUE(quiet.Push(Signal(3.0, {})).empty());
+  EXPECT_TRUE(quiet.Push(ToneBursts(3.0, {})).empty());
   EXPECT_FALSE(quiet.Flush().has_value());
 }
 
 TEST(Endpointer, TheSameSegmentsHoweverTheStreamIsChunked) {
-  const std::vector<std::int16_t> s = Signal(4.0, {{0.5, 1.2}, {2.0, 3.9}});
+  const std::vector<std::int16_t> s = ToneBursts(4.0, {{0.5, 1.2}, {2.0, 3.9}});
   Endpointer whole;
   std::vector<Segment> a = whole.Push(s);
   if (auto last = whole.Flush()) a.push_back(std::move(*last));
@@ -80,7 +81,7 @@ TEST(Endpointer, TheSameSegmentsHoweverTheStreamIsChunked) {
   EXPECT_NEAR(a[1].end_s, 3.9, 0.05);
 }
 
-std::string Write(const std::string& name, const std::string& bytes) {
+std::string WriteBytes(const std::string& name, const std::string& bytes) {
   const std::string path = (fs::path(::testing::TempDir()) / name).string();
   std::ofstream(path, std::ios::binary) << bytes;
   return path;
@@ -107,7 +108,7 @@ std::string WavHeader(int rate) {
   return h;
 }
 
-std::vector<Segment> ReadAll(StreamListener& l) {
+std::vector<Segment> ReadToTheEnd(StreamListener& l) {
   std::vector<Segment> out;
   for (int k = 0; k < 500 && !l.ended(); ++k) {
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
@@ -117,22 +118,21 @@ std::vector<Segment> ReadAll(StreamListener& l) {
 }
 
 TEST(StreamListener, ReadsRawAndWavStreamsAndRefusesOtherFormats) {
-  const std::vector<std::int16_t> s = Signal(3.0, {{1.0, 1.5}});
+  const std::vector<std::int16_t> s = ToneBursts(3.0, {{1.0, 1.5}});
   const std::string pcm(reinterpret_cast<const char*>(s.data()), s.size() * 2);
-  StreamListener raw(Write("stream.raw", pcm));
-  const std::vector<Segment> a = ReadAll(raw);
+  StreamListener raw(WriteBytes("stream.raw", pcm));
+  const std::vector<Segment> a = ReadToTheEnd(raw);
   ASSERT_TRUE(raw.ended());
   EXPECT_EQ(raw.error(), "");
   ASSERT_EQ(a.size(), 1U);
   EXPECT_NE(a[0].audio.source.find("stream.raw@0.8"), std::string::npos) << a[0].audio.source;
-  StreamListener wav(Write("stream.wav", WavHeader(16000) + pcm));
-  const std::vector<Segment> b = ReadAll(wav);
+  StreamListener wav(WriteBytes("stream.wav", WavHeader(16000) + pcm));
+  const std::vector<Segment> b = ReadToTheEnd(wav);
   ASSERT_EQ(b.size(), 1U);
   EXPECT_EQ(b[0].audio.samples, a[0].audio.samples);
-  StreamListener wrong(Write("wrong.wav", WavHeader(44100) + pcm));
-  EXPECT_TRUE(ReadAll(wrong).empty());
-  EXPECT_NE(wrong.error().find("wrong.wav: 44100 Hz; 16000 Hz needed"),
-            std::string::npos)
+  StreamListener wrong(WriteBytes("wrong.wav", WavHeader(44100) + pcm));
+  EXPECT_TRUE(ReadToTheEnd(wrong).empty());
+  EXPECT_NE(wrong.error().find("wrong.wav: 44100 Hz; 16000 Hz needed"), std::string::npos)
       << wrong.error();
   EXPECT_THROW(StreamListener("/nonexistent/stream.raw"), AudioError);
 }
