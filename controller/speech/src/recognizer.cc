@@ -52,8 +52,8 @@ std::vector<std::string> SpokenCues() {
 
 std::vector<std::string> ShippedKeywords() {
   // `rad asr calibrate` on the 800 renderings (700 without a cue; threshold 1e-2 per phone):
-  // left out, with their false alarms, ow 411, ache 204, aches 118, sting 34, freeze 24,
-  // aching 23, quit 17, wait 17, tight 12, stinging 9, enough 9, cramp 7.
+  // left out, with their false alarms, ow 410, ache 205, aches 115, sting 33, freeze 24,
+  // aching 23, wait 18, quit 17, tight 12, stinging 11, enough 10, cramp 7.
   return {"pain",      "pains",   "painful", "hurt",     "hurts",   "hurting",       "ouch",
           "sore",      "agony",   "pinch",   "pinching", "stings",  "uncomfortable", "discomfort",
           "injured",   "burning", "stop",    "halt",     "pause",   "abort",         "cancel",
