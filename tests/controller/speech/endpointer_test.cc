@@ -82,7 +82,7 @@ TEST(Endpointer, TheSameSegmentsHoweverTheStreamIsChunked) {
 }
 
 std::string WriteBytes(const std::string& name, const std::string& bytes) {
-  const std::string path = (fs::path(::testing::TempDir()) / name).string();
+  std::string path = (fs::path(::testing::TempDir()) / name).string();
   std::ofstream(path, std::ios::binary) << bytes;
   return path;
 }
