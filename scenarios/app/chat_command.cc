@@ -93,6 +93,12 @@ class ConsolePerson final : public runner::Person {
 
 int RunChat(const ChatArgs& args) {
   const bool interactive = isatty(0) != 0;
+  if (args.listen == "-" && interactive) {
+    std::cerr << "rad chat: --listen - reads audio from stdin, which is a terminal here: pipe it "
+                 "in (sox -d -t raw -r 16000 -c 1 -b 16 -e signed-integer - | rad chat --listen "
+                 "-)\n";
+    return 2;
+  }
   const bool paced = interactive || args.realtime;
   const scenarios::TrialSet set = SessionSet(args.scenario, "rad chat session");
   const std::optional<scenarios::TrialSpec> picked = PickTrial(set, args.trial, args.posture);

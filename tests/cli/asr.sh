@@ -67,6 +67,12 @@ if command -v espeak-ng >/dev/null && command -v sox >/dev/null; then
   code=$(exit_code "$rad" asr listen wrong.wav)
   [ "$code" = 2 ] || fail "asr listen on a 44.1 kHz stream: exit $code, expected 2"
   grep -q "wrong.wav: 44100 Hz; 16000 Hz needed" err.txt || fail "asr listen: the format is not named"
+  if command -v script >/dev/null; then  # stdin a terminal: refused, it cannot be the audio
+    code=0
+    script -qec "$rad chat --listen -" /dev/null >tty.txt 2>&1 </dev/null || code=$?
+    [ "$code" = 2 ] || fail "chat --listen - on a terminal: exit $code, expected 2"
+    grep -q "reads audio from stdin, which is a terminal" tty.txt || fail "chat --listen - on a terminal: $(cat tty.txt)"
+  fi
   code=0
   "$rad" chat --listen stream.raw --out listen_out </dev/null >listen.txt 2>&1 || code=$?
   [ "$code" = 0 ] || { cat listen.txt >&2; fail "rad chat --listen: exit $code"; }
