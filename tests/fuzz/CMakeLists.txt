@@ -8,6 +8,11 @@ if(NOT TARGET rad::scenarios OR NOT TARGET rad::dialogue OR NOT TARGET rad::sim 
    NOT TARGET rad::runner)
   return()
 endif()
+# Audio input, where speech recognition is built.
+if(TARGET rad::speech)
+  list(APPEND rad_fuzz_targets audio)
+  list(APPEND rad_fuzz_libs rad::speech)
+endif()
 
 set(rad_fuzz_sources)
 foreach(t ${rad_fuzz_targets})
@@ -20,6 +25,9 @@ rad_add_test(fuzz_corpus_test
   LABELS fuzz)
 target_compile_definitions(fuzz_corpus_test PRIVATE
   RAD_FUZZ_CORPUS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/corpus")
+if(TARGET rad::speech)
+  target_compile_definitions(fuzz_corpus_test PRIVATE RAD_FUZZ_AUDIO)
+endif()
 
 if(RAD_FUZZ)
   foreach(t ${rad_fuzz_targets})

@@ -135,6 +135,9 @@ TEST(FuzzCorpus, SimConfig) { Replay("sim_config", FuzzSimConfig); }
 TEST(FuzzCorpus, RasaApi) { Replay("rasa_api", FuzzRasaApi); }
 TEST(FuzzCorpus, RobotProtocol) { Replay("robot_protocol", FuzzRobotProtocol); }
 TEST(FuzzCorpus, PersonLink) { Replay("person_link", FuzzPersonLink); }
+#ifdef RAD_FUZZ_AUDIO
+TEST(FuzzCorpus, Audio) { Replay("audio", FuzzAudio); }
+#endif
 
 }  // namespace
 }  // namespace rad::fuzz

@@ -23,5 +23,6 @@ int FuzzSimConfig(const std::uint8_t* data, std::size_t size);
 int FuzzRasaApi(const std::uint8_t* data, std::size_t size);
 int FuzzRobotProtocol(const std::uint8_t* data, std::size_t size);
 int FuzzPersonLink(const std::uint8_t* data, std::size_t size);
+int FuzzAudio(const std::uint8_t* data, std::size_t size);  // builds with rad::speech only
 
 }  // namespace rad::fuzz
