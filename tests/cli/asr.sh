@@ -122,6 +122,33 @@ PROMPTS
   grep -q '"file":"start.wav"' out.txt || fail "transcribe --speaker said nothing"
   code=$(exit_code "$rad" asr transcribe --speaker "$PWD" start.wav)
   [ "$code" != 0 ] || fail "transcribe --speaker with a folder that is no adaptation: exit 0"
+  # rad run --speaker: a scenario phrase given as a recording is heard with the adapted model.
+  espeak-ng -v en-us+f3 -w raw.wav "abort the dressing"
+  sox raw.wav -r 16000 -c 1 -b 16 abort.wav pad 0.3 0.3
+  cat > spoken.yaml <<'YAML'
+set: spoken
+description: "the participant speaks their answer"
+controller: {}
+sim: {}
+defaults:
+  mode: human
+  time_limit_s: 150
+  participant: {reaction_delay_s: 1.0, typing_speed_cps: 20.0, fixing_time_s: 2.0}
+  phrases:
+    abort: ["audio:abort.wav"]
+trials:
+  - id: trial_01
+    seed: 5
+    snags:
+      - {at: {path_fraction: 0.3}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 1100, slack_m: 0.005, release: never, response: abort}
+YAML
+  code=$(exit_code "$rad" run spoken.yaml --speaker sp_f3 --out run_sp --quiet)
+  [ "$code" = 0 ] || fail "rad run --speaker: exit $code: $(cat err.txt)"
+  grep -rq '"audio":"[^"]*abort.wav"' run_sp/spoken/trial_01/dialogue.jsonl ||
+    fail "rad run --speaker: the recording is not in dialogue.jsonl"
+  grep -rq "user_request" run_sp || fail "rad run --speaker: the spoken abort did not abort the trial"
+  code=$(exit_code "$rad" run spoken.yaml --speaker "$PWD/no_such_dir" --out run_sp2 --quiet)
+  [ "$code" = 2 ] || fail "rad run --speaker with no such folder: exit $code, expected 2"
   # rad asr evaluate --adapt, small: the voice is adapted from training examples, then evaluated.
   code=$(exit_code "$rad" asr evaluate --adapt --adapt-utterances 20 --max-utterances 6 \
     --voices en-us --speeds 175 --noise clean --out eval_adapt)
