@@ -301,9 +301,8 @@ struct Utterance {
 constexpr int kStatesPerPhone = 3;  // the en-us model's HMM topology
 
 // The codebook of each frame on the best path through the phones (three states each, every
-// state at least one frame), and the path's log likelihood; empty when the recording is too
-// short for its phones.
-std::vector<int> Align(const Model& model, const Utterance& u, double* log_likelihood) {
+// state at least one frame); empty when the recording is too short for its phones.
+std::vector<int> Align(const Model& model, const Utterance& u) {
   const int frames = u.features.frames;
   const int dim = u.features.dimension();
   const int n_states = static_cast<int>(u.phones.size()) * kStatesPerPhone;
@@ -360,7 +359,6 @@ std::vector<int> Align(const Model& model, const Utterance& u, double* log_likel
     end = n_states - 1 - kStatesPerPhone;
   }
   if (score[static_cast<std::size_t>(end)] == kNone) return {};
-  *log_likelihood = score[static_cast<std::size_t>(end)];
   std::vector<int> path(static_cast<std::size_t>(frames));
   for (int t = frames - 1, j = end; t >= 0; --t) {
     path[static_cast<std::size_t>(t)] = u.phones[static_cast<std::size_t>(j / kStatesPerPhone)];
@@ -573,8 +571,7 @@ Adaptation Adapt(const std::vector<Prompted>& recordings, const RecognizerOption
     st.sum_sq.assign(model.original_means().size(), 0.0);
     int used = 0;
     for (const Utterance& u : utterances) {
-      double ll = 0.0;
-      const std::vector<int> path = Align(model, u, &ll);
+      const std::vector<int> path = Align(model, u);
       if (path.empty()) continue;
       ++used;
       Accumulate(model, u, path, &st);

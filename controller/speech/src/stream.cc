@@ -39,11 +39,6 @@ std::string StreamListener::error() const {
   return error_;
 }
 
-double StreamListener::time_s() const {
-  const std::lock_guard<std::mutex> lock(mutex_);
-  return time_s_;
-}
-
 void StreamListener::Run() {
   std::vector<unsigned char> bytes;
   bool header_checked = false;
@@ -61,7 +56,6 @@ void StreamListener::Run() {
       s.audio.source = source_ + "@" + at.substr(0, at.find('.') + 3) + "s";
       ready_.push_back(std::move(s));
     }
-    time_s_ = endpointer_.time_s();
   };
   unsigned char buffer[6400];  // 0.2 s
   while (!stop_) {

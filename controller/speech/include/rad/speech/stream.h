@@ -29,8 +29,6 @@ class StreamListener {
   [[nodiscard]] bool ended() const { return ended_.load(); }
   // Why it ended early: a header that is not 16 kHz mono PCM16, a read error; empty otherwise.
   [[nodiscard]] std::string error() const;
-  // Stream time read so far [s].
-  [[nodiscard]] double time_s() const;
 
  private:
   void Run();
@@ -42,7 +40,6 @@ class StreamListener {
   mutable std::mutex mutex_;
   std::vector<Segment> ready_;
   std::string error_;
-  double time_s_ = 0.0;
   std::atomic<bool> stop_{false};
   std::atomic<bool> ended_{false};
   std::thread thread_;
