@@ -3,7 +3,8 @@
 # exit 2 and a message naming it (the good files beside it are still transcribed); silence gives
 # no intent. Usage: asr.sh RAD SCRATCH_DIR
 set -euo pipefail
-source "$(dirname "$0")/cli_lib.sh"
+here=$(cd "$(dirname "$0")" && pwd)
+source "$here/cli_lib.sh"
 cli_setup "$@"
 
 # 0.5 s of 16 kHz mono PCM16 silence, and the same header claiming more data than the file holds.
@@ -125,28 +126,17 @@ PROMPTS
   # rad run --speaker: a scenario phrase given as a recording is heard with the adapted model.
   espeak-ng -v en-us+f3 -w raw.wav "abort the dressing"
   sox raw.wav -r 16000 -c 1 -b 16 abort.wav pad 0.3 0.3
-  cat > spoken.yaml <<'YAML'
-set: spoken
-description: "the participant speaks their answer"
-controller: {}
-sim: {}
-defaults:
-  mode: human
-  time_limit_s: 150
-  participant: {reaction_delay_s: 1.0, typing_speed_cps: 20.0, fixing_time_s: 2.0}
-  phrases:
-    abort: ["audio:abort.wav"]
-trials:
-  - id: trial_01
-    seed: 5
-    snags:
-      - {at: {path_fraction: 0.3}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 1100, slack_m: 0.005, release: never, response: abort}
-YAML
+  cp "$here/../controller/speech/spoken.yaml" spoken.yaml
   code=$(exit_code "$rad" run spoken.yaml --speaker sp_f3 --out run_sp --quiet)
   [ "$code" = 0 ] || fail "rad run --speaker: exit $code: $(cat err.txt)"
   grep -rq '"audio":"[^"]*abort.wav"' run_sp/spoken/trial_01/dialogue.jsonl ||
     fail "rad run --speaker: the recording is not in dialogue.jsonl"
   grep -rq "user_request" run_sp || fail "rad run --speaker: the spoken abort did not abort the trial"
+  # ...and it is that folder that is heard with: a damaged copy fails the trial, naming it.
+  mkdir -p sp_broken && cp sp_f3/* sp_broken/ && head -c 500 sp_f3/means > sp_broken/means
+  code=$(exit_code "$rad" run spoken.yaml --speaker sp_broken --out run_broken --quiet)
+  [ "$code" != 0 ] || fail "rad run --speaker with a damaged model: exit 0"
+  grep -rq "sp_broken" err.txt run_broken 2>/dev/null || fail "rad run --speaker: the damaged folder is not named"
   code=$(exit_code "$rad" run spoken.yaml --speaker "$PWD/no_such_dir" --out run_sp2 --quiet)
   [ "$code" = 2 ] || fail "rad run --speaker with no such folder: exit $code, expected 2"
   # rad asr evaluate --adapt, small: the voice is adapted from training examples, then evaluated.

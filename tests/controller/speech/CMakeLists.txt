@@ -8,4 +8,6 @@ if(TARGET rad::runner)
   rad_add_test(speech_replay_test
     SOURCES speech_replay_test.cc
     LIBS rad::speech rad::runner)
+  target_compile_definitions(speech_replay_test PRIVATE
+    RAD_SPOKEN_SCENARIO="${CMAKE_CURRENT_SOURCE_DIR}/spoken.yaml")
 endif()

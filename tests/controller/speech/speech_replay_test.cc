@@ -19,26 +19,15 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// A human-intervention trial whose snag never lets go and whose participant, asked, says the
-// recording `abort_wav` (relative to the scenario).
+// tests/controller/speech/spoken.yaml, the recording it names replaced by `abort_wav`.
 std::string Scenario(const std::string& abort_wav) {
-  return R"(set: spoken
-description: "the participant speaks their answer"
-controller: {}
-sim: {}
-defaults:
-  mode: human
-  time_limit_s: 150
-  participant: {reaction_delay_s: 1.0, typing_speed_cps: 20.0, fixing_time_s: 2.0}
-  phrases:
-    abort: ["audio:)" +
-         abort_wav + R"("]
-trials:
-  - id: trial_01
-    seed: 5
-    snags:
-      - {at: {path_fraction: 0.3}, kind: fabric_caught, anchor: world, stiffness_n_per_m: 1100, slack_m: 0.005, release: never, response: abort}
-)";
+  std::ifstream in(RAD_SPOKEN_SCENARIO);
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string s = text.str();
+  const std::string named = "audio:abort.wav";
+  s.replace(s.find(named), named.size(), "audio:" + abort_wav);
+  return s;
 }
 
 class SpeechReplay : public ::testing::Test {
