@@ -9,7 +9,7 @@ if(NOT RAD_POCKETSPHINX_FOUND)
   return()
 endif()
 add_library(rad_speech src/wav.cc src/dictionary.cc src/recognizer.cc src/adaptation.cc
-  src/endpointer.cc src/stream.cc
+  src/endpointer.cc src/stream.cc src/model_files.cc
   src/synthesis.cc)
 add_library(rad::speech ALIAS rad_speech)
 target_include_directories(rad_speech PUBLIC

@@ -17,6 +17,7 @@
 #include <stdexcept>
 
 #include "dictionary.h"
+#include "model_files.h"
 #include "rad/dialogue/safety_guard.h"
 #include "rad/dialogue/text.h"
 
@@ -233,6 +234,21 @@ Recognizer::Recognizer(const dialogue::NluData& nlu, const RecognizerOptions& o)
     throw std::runtime_error("speech: " + o.speaker +
                              " is not a speaker's adaptation (no means and variances; rad asr "
                              "adapt makes one)");
+  }
+  if (!o.speaker.empty()) {
+    // Checked here, shaped as the shipped model's: PocketSphinx's own loader, failing on a
+    // damaged file, says less and keeps what it had read.
+    const internal::GaussianFile shipped = internal::ReadGaussians(hmm + "/means");
+    for (const std::string& f : {means, variances}) {
+      const internal::GaussianFile g = internal::ReadGaussians(f);
+      if (g.codebooks != shipped.codebooks || g.densities != shipped.densities ||
+          g.veclen != shipped.veclen) {
+        std::string why = "speech: " + f + " is not shaped as the model's ";
+        why += hmm;
+        why += "/means (adapted from another model?)";
+        throw std::runtime_error(why);
+      }
+    }
   }
   auto make = [&](const char* search, const std::string& file, bool with_lw) {
     std::vector<const char*> args = {"-hmm",       hmm.c_str(), "-dict", dict.c_str(), search,

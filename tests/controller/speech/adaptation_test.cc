@@ -15,6 +15,7 @@
 
 #include "rad/dialogue/training_data.h"
 #include "rad/speech/synthesis.h"
+#include "scratch.h"
 
 namespace rad::speech {
 namespace {
@@ -23,8 +24,7 @@ namespace fs = std::filesystem;
 
 std::optional<Audio> Spoken(const std::string& text, const std::string& voice = "en-us+f3") {
   static int n = 0;
-  const std::string wav =
-      (fs::path(::testing::TempDir()) / ("adapt" + std::to_string(n++) + ".wav")).string();
+  const std::string wav = testing::Scratch("adapt" + std::to_string(n++) + ".wav");
   return speech::Speak(text, wav, voice, 160);
 }
 
@@ -100,7 +100,7 @@ TEST(Adaptation, AnAdaptedModelExplainsItsSpeakerBetterAndLoads) {
       << report.log_likelihood_before << " -> " << report.log_likelihood_after;
   ASSERT_EQ(out.means.size(), out.variances.size());
   EXPECT_FALSE(out.means.empty());
-  const std::string dir = (fs::path(::testing::TempDir()) / "speaker").string();
+  const std::string dir = testing::Scratch("speaker");
   out.Write(dir);
   for (const char* f : {"means", "variances", "mllr"})
     EXPECT_TRUE(fs::is_regular_file(dir + "/" + f));

@@ -15,6 +15,7 @@
 #include <thread>
 
 #include "rad/speech/stream.h"
+#include "scratch.h"
 
 namespace rad::speech {
 namespace {
@@ -82,7 +83,7 @@ TEST(Endpointer, TheSameSegmentsHoweverTheStreamIsChunked) {
 }
 
 std::string WriteBytes(const std::string& name, const std::string& bytes) {
-  std::string path = (fs::path(::testing::TempDir()) / name).string();
+  std::string path = testing::Scratch(name);
   std::ofstream(path, std::ios::binary) << bytes;
   return path;
 }

@@ -13,6 +13,7 @@
 #include "rad/dialogue/text.h"
 #include "rad/dialogue/training_data.h"
 #include "rad/speech/synthesis.h"
+#include "scratch.h"
 
 namespace rad::speech {
 namespace {
@@ -38,7 +39,7 @@ Recognizer& Asr() {
 
 // `text` spoken by espeak-ng's US English voice, or nullopt when espeak-ng or sox is missing.
 std::optional<Audio> Speak(const std::string& text) {
-  return speech::Speak(text, (fs::path(::testing::TempDir()) / "speak.wav").string());
+  return speech::Speak(text, testing::Scratch("speak.wav"));
 }
 
 TEST(Recognizer, SilenceSaysNothing) {

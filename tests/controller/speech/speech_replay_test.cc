@@ -13,6 +13,7 @@
 #include "rad/scenarios/scenario.h"
 #include "rad/speech/recognizer.h"
 #include "rad/speech/synthesis.h"
+#include "scratch.h"
 
 namespace rad::runner {
 namespace {
@@ -33,7 +34,7 @@ std::string Scenario(const std::string& abort_wav) {
 class SpeechReplay : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::path(::testing::TempDir()) / "speech_replay";
+    dir_ = fs::path(speech::testing::Scratch("speech_replay"));
     fs::create_directories(dir_);
     if (!speech::Speak("abort the dressing", (dir_ / "abort.wav").string())) {
       GTEST_SKIP() << "espeak-ng and sox are needed (scripts/setup.sh installs them)";

@@ -9,14 +9,14 @@
 #include <string>
 #include <vector>
 
+#include "scratch.h"
+
 namespace rad::speech {
 namespace {
 
 namespace fs = std::filesystem;
 
-std::string Scratch(const std::string& name) {
-  return (fs::path(::testing::TempDir()) / name).string();
-}
+using testing::Scratch;
 
 // A WAV header with the given format fields, then `data_bytes` of zeros (the data chunk claims
 // `claimed` bytes).
